@@ -1,0 +1,27 @@
+"""Shared helpers of the benchmark scripts: argument parsing and writing figures."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+from pathlib import Path
+from typing import Any
+
+
+def bench_parser(description: str) -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("--json", type=Path, default=None, help="write the figures to this JSON file")
+    parser.add_argument("--smoke", action="store_true", help="a few steps only, so CI can check the script runs")
+    parser.add_argument("--seed", type=int, default=0)
+    return parser
+
+
+def write_figures(figures: dict[str, Any], path: Path | None) -> None:
+    """Print the figures and write them, with the machine they were measured on, as JSON."""
+    figures = {**figures, "machine": {"python": platform.python_version(), "processor": platform.machine()}}
+    text = json.dumps(figures, indent=2)
+    print(text)
+    if path is not None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text + "\n")

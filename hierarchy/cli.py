@@ -1,0 +1,95 @@
+"""The ``drivestack`` command line."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from hierarchy.episode import RunConfig, run_episode
+from hierarchy.metrics import METRIC_KEYS
+from scenarios.errors import ScenarioError, SumoStartError
+from scenarios.world import WorldConfig
+
+
+def _positive_float(text: str) -> float:
+    value = float(text)
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
+    return value
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="drivestack", description="Hierarchical decision making and control in SUMO.")
+    commands = parser.add_subparsers(dest="command", required=True)
+    run = commands.add_parser("run", help="run one episode and print its metrics")
+    run.add_argument("--scenario", default="highway", help="built-in name (highway, highway-exit, intersection) "
+                                                           "or a .toml / .sumocfg file")
+    run.add_argument("--policy", default="keep-lane", help="tactical policy name")
+    run.add_argument("--duration", type=_positive_float, default=None, help="episode length in seconds")
+    run.add_argument("--density", type=float, default=None, help="traffic in vehicles per hour per lane")
+    run.add_argument("--seed", type=int, default=0, help="run seed (SUMO, traffic, noise)")
+    run.add_argument("--gui", action="store_true", help="watch in sumo-gui (through traci)")
+    run.add_argument("--record", type=Path, default=None, help="write the ego trace as CSV")
+    run.add_argument("--json", type=Path, default=None, help="write the metrics object as JSON")
+    return parser
+
+
+def format_metrics(metrics: dict[str, Any]) -> str:
+    """An aligned two-column table of the metrics object."""
+    lines = []
+    for key in METRIC_KEYS:
+        value = metrics[key]
+        if isinstance(value, float):
+            value = f"{value:.4g}"
+        elif value is None:
+            value = "-"
+        lines.append(f"  {key:<24} {value}")
+    return "\n".join(lines)
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    """Write a file whole or not at all."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    config = RunConfig(scenario=args.scenario, policy=args.policy, seed=args.seed, duration_s=args.duration,
+                       density_veh_h_lane=args.density, world=WorldConfig(gui=args.gui))
+    result = run_episode(config, progress=sys.stderr.isatty())
+    print(f"scenario {args.scenario}, policy {args.policy}, seed {args.seed}: {result.outcome}")
+    for c in result.collisions:
+        print(f"  collision at t={c.t:.1f} s with {c.other_id}: {c.kind}{' (ego at fault)' if c.ego_at_fault else ''}")
+    print(format_metrics(result.metrics))
+    if args.json is not None:
+        _write_atomic(args.json, json.dumps(result.metrics, indent=2) + "\n")
+    if args.record is not None:
+        tr = result.trace
+        rows = [("t_s", "x_m", "y_m", "yaw_rad", "speed_mps", "d_m", "lane_id")]
+        rows += [(f"{t:.1f}", f"{x:.3f}", f"{y:.3f}", f"{h:.5f}", f"{v:.3f}", f"{d:.3f}", lane)
+                 for t, x, y, h, v, d, lane in zip(tr.t, tr.x, tr.y, tr.yaw, tr.speed_mps, tr.d_m, tr.lane_ids)]
+        buffer = io.StringIO()
+        csv.writer(buffer).writerows(rows)
+        _write_atomic(args.record, buffer.getvalue())
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return cmd_run(args)
+    except (ScenarioError, SumoStartError, ValueError) as err:
+        print(f"drivestack: error: {err}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,117 @@
+"""The Stack: one control tick through perception, tactical, supervisor, trajectory and control."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from hierarchy.layers import Controller, Perception, Supervisor, TacticalPolicy, TrajectoryPlanner, reset_if_supported
+from hierarchy.types import (
+    Command,
+    Decision,
+    EgoState,
+    GroundTruth,
+    LaneGeometry,
+    Maneuver,
+    RouteContext,
+    Track,
+    Trajectory,
+    WorldModel,
+)
+
+
+@dataclass(frozen=True)
+class StackConfig:
+    tactical_period_s: float = 0.5
+    lane_change_centred_m: float = 0.2
+    lane_assignment_max_heading_rad: float = 1.0
+
+    def __post_init__(self) -> None:
+        if not self.tactical_period_s > 0:
+            raise ValueError(f"StackConfig.tactical_period_s must be > 0, got {self.tactical_period_s}")
+
+
+@dataclass(frozen=True)
+class TickOutput:
+    """What one tick decided: the world model, a decision (on tactical ticks), the reference, the command."""
+
+    world: WorldModel
+    decision: Decision | None
+    maneuver: Maneuver
+    trajectory: Trajectory
+    command: Command
+
+
+def assign_lanes(tracks: list[Track], lanes: LaneGeometry, ego_s: float, max_heading_rad: float) -> tuple[Track, ...]:
+    """Tracks with lane index and Frenet (s relative to the ego, d) in the ego's lane frame.
+
+    Tracks heading across or against the ego's lane (at a junction) get no lane.
+    """
+    if not tracks:
+        return ()
+    path = lanes.ego_lane
+    mean = np.array([t.mean for t in tracks])
+    s, d = path.project(mean[:, :2])
+    _, _, heading = path.pose_at(s)
+    track_heading = np.arctan2(mean[:, 3], mean[:, 2])
+    moving = np.hypot(mean[:, 2], mean[:, 3]) > 0.5
+    aligned = ~moving | (np.abs(np.angle(np.exp(1j * (track_heading - heading)))) < max_heading_rad)
+    index = lanes.lane_index + np.rint(d / path.width_m).astype(int)
+    valid = aligned & (index >= 0) & (index < lanes.lane_count)
+    return tuple(
+        Track(t.track_id, t.mean, t.covariance, t.length_m, t.width_m,
+              int(index[i]) if valid[i] else None, float(s[i] - ego_s), float(d[i]), t.age_s, t.last_update_s)
+        for i, t in enumerate(tracks))
+
+
+class Stack:
+    """Runs the layers at their rates; a lane change, once approved, runs until the ego is centred."""
+
+    def __init__(self, policy: TacticalPolicy, supervisor: Supervisor, planner: TrajectoryPlanner,
+                 controller: Controller, perception: Perception, config: StackConfig = StackConfig()):
+        self.policy, self.supervisor, self.planner = policy, supervisor, planner
+        self.controller, self.perception, self.config = controller, perception, config
+        self.reset()
+
+    def reset(self) -> None:
+        for layer in (self.policy, self.supervisor, self.planner, self.controller, self.perception):
+            reset_if_supported(layer)
+        self._next_decision_t = -math.inf
+        self._target_lanes: frozenset[str] | None = None
+        self._change: Maneuver = Maneuver.KEEP_LANE
+
+    @property
+    def changing_lanes(self) -> bool:
+        return self._target_lanes is not None
+
+    def tick(self, t: float, ego: EgoState, ground_truth: GroundTruth, lanes: LaneGeometry,
+             route: RouteContext) -> TickOutput:
+        tracks = self.perception.update(ground_truth, t)
+        world = WorldModel(t, ego, assign_lanes(tracks, lanes, lanes.ego_lane.ego_s,
+                                                self.config.lane_assignment_max_heading_rad),
+                           lanes, route, bool(getattr(self.perception, "degraded", False)))
+        decision = None
+        if not self.changing_lanes and t >= self._next_decision_t - 1e-9:
+            self._next_decision_t = t + self.config.tactical_period_s
+            decision = self.supervisor.review(world, self.policy.act(world))
+            if decision.approved is not Maneuver.KEEP_LANE and lanes.has_lane(decision.approved.lane_offset):
+                self._change = decision.approved
+                self._target_lanes = frozenset(lanes.paths[decision.approved.lane_offset].lane_ids)
+        maneuver = self._maneuver_now(world)
+        trajectory = self.planner.plan(world, maneuver)
+        return TickOutput(world, decision, maneuver, trajectory, self.controller.control(ego, trajectory))
+
+    def _maneuver_now(self, world: WorldModel) -> Maneuver:
+        """The running lane change seen from the current lane: change until across, then centre, then done."""
+        if self._target_lanes is None:
+            return Maneuver.KEEP_LANE
+        for offset, path in world.lanes.paths.items():
+            if path.lane_id in self._target_lanes:
+                if offset == 0 and abs(world.ego.d) < self.config.lane_change_centred_m:
+                    break
+                return self._change if offset != 0 else Maneuver.KEEP_LANE
+        self._target_lanes = None
+        self._next_decision_t = world.t
+        return Maneuver.KEEP_LANE

@@ -1,0 +1,249 @@
+"""Shared data types of the stack: frozen dataclasses in SI units (m, s, rad, m/s).
+
+Every layer speaks in these types; none of them carries a SUMO id except
+``GroundTruth``, which only the world, the perception layer's sensor model and the
+metrics may read.
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+
+class Maneuver(enum.IntEnum):
+    """A tactical decision; the value is the Discrete action index."""
+
+    KEEP_LANE = 0
+    CHANGE_LEFT = 1
+    CHANGE_RIGHT = 2
+
+    @property
+    def lane_offset(self) -> int:
+        """Target lane relative to the current one (SUMO counts lanes from the right)."""
+        return _LANE_OFFSET[self]
+
+
+_LANE_OFFSET = {Maneuver.KEEP_LANE: 0, Maneuver.CHANGE_LEFT: 1, Maneuver.CHANGE_RIGHT: -1}
+
+
+@dataclass(frozen=True)
+class EgoState:
+    """The ego's pose and motion at its centre of gravity; lane and Frenet from its lane path."""
+
+    x: float
+    y: float
+    yaw: float
+    speed_mps: float
+    accel_mps2: float = 0.0
+    steer_rad: float = 0.0
+    lane_id: str = ""
+    lane_index: int = 0
+    s: float = 0.0
+    d: float = 0.0
+
+
+@dataclass(frozen=True)
+class GroundTruth:
+    """SUMO's exact state of the vehicles around the ego (not the ego); arrays of equal length.
+
+    ``xy`` is the centre of each vehicle's box (SUMO reports the front bumper).
+    """
+
+    t: float
+    ids: tuple[str, ...]
+    xy: np.ndarray
+    yaw: np.ndarray
+    speed_mps: np.ndarray
+    length_m: np.ndarray
+    width_m: np.ndarray
+    lane_ids: tuple[str, ...]
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+
+@dataclass(frozen=True)
+class Detection:
+    """One object-level measurement; carries no identity."""
+
+    position: np.ndarray
+    covariance: np.ndarray
+    t: float
+    velocity: np.ndarray | None = None
+
+
+@dataclass(frozen=True)
+class Track:
+    """A tracked object: state mean [x, y, vx, vy] and covariance, lane and Frenet in the ego's lane frame.
+
+    ``lane_index`` is the SUMO lane index on the ego's edge the track is assigned to;
+    ``s`` and ``d`` are measured along the ego's current lane path (``s`` relative to
+    the ego, positive ahead; ``d`` positive to the left of the ego's lane centre).
+    """
+
+    track_id: int
+    mean: np.ndarray
+    covariance: np.ndarray
+    length_m: float = 4.5
+    width_m: float = 1.8
+    lane_index: int | None = None
+    s: float = 0.0
+    d: float = 0.0
+    age_s: float = 0.0
+    last_update_s: float = 0.0
+
+    @property
+    def position(self) -> np.ndarray:
+        return self.mean[:2]
+
+    @property
+    def velocity(self) -> np.ndarray:
+        return self.mean[2:4]
+
+    @property
+    def speed_mps(self) -> float:
+        return float(np.hypot(self.mean[2], self.mean[3]))
+
+
+@dataclass(frozen=True)
+class LanePath:
+    """Centre line of one lane followed along the route (through junctions), as a polyline.
+
+    ``lane_id`` is the lane the path was built for, ``lane_ids`` every lane it runs
+    through; ``s`` is the arc length of each vertex; ``ego_s`` is the ego's projection onto it.
+    """
+
+    lane_id: str
+    lane_ids: tuple[str, ...]
+    xy: np.ndarray
+    s: np.ndarray
+    width_m: float
+    speed_limit_mps: float
+    lane_index: int
+    ego_s: float = 0.0
+
+    @property
+    def length_m(self) -> float:
+        return float(self.s[-1])
+
+    def segment_headings(self) -> np.ndarray:
+        """Heading of each polyline segment (rad)."""
+        delta = np.diff(self.xy, axis=0)
+        return np.arctan2(delta[:, 1], delta[:, 0])
+
+    def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Frenet (s, d) of points of shape (n, 2); d is positive to the left of the path."""
+        points = np.atleast_2d(points)
+        start = self.xy[:-1]
+        seg = self.xy[1:] - start
+        seg_len2 = np.maximum(np.einsum("ij,ij->i", seg, seg), 1e-12)
+        rel = points[:, None, :] - start[None, :, :]
+        u = np.clip(np.einsum("nij,ij->ni", rel, seg) / seg_len2, 0.0, 1.0)
+        foot = start[None] + u[..., None] * seg[None]
+        dist2 = np.sum((points[:, None, :] - foot) ** 2, axis=2)
+        best = np.argmin(dist2, axis=1)
+        rows = np.arange(len(points))
+        seg_best = seg[best]
+        rel_best = rel[rows, best]
+        s = self.s[best] + u[rows, best] * np.sqrt(seg_len2[best])
+        cross = seg_best[:, 0] * rel_best[:, 1] - seg_best[:, 1] * rel_best[:, 0]
+        d = np.sign(cross) * np.sqrt(dist2[rows, best])
+        return s, d
+
+    def pose_at(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Position (x, y) and heading of the path at arc lengths ``s`` (clamped to the path)."""
+        s = np.clip(np.asarray(s, dtype=float), 0.0, self.s[-1])
+        x = np.interp(s, self.s, self.xy[:, 0])
+        y = np.interp(s, self.s, self.xy[:, 1])
+        seg = np.clip(np.searchsorted(self.s, s, side="right") - 1, 0, len(self.s) - 2)
+        return x, y, self.segment_headings()[seg]
+
+
+@dataclass(frozen=True)
+class LaneGeometry:
+    """The lanes around the ego: its own lane path and those of its neighbours, keyed by offset."""
+
+    lane_index: int
+    lane_count: int
+    paths: Mapping[int, LanePath]
+
+    @property
+    def ego_lane(self) -> LanePath:
+        return self.paths[0]
+
+    def has_lane(self, offset: int) -> bool:
+        return offset in self.paths
+
+
+@dataclass(frozen=True)
+class RouteContext:
+    """What the route asks of the ego's lane choice."""
+
+    edges: tuple[str, ...]
+    required_lane_offset: int = 0
+    distance_to_mandatory_change_m: float = float("inf")
+    distance_to_goal_m: float = float("inf")
+
+
+@dataclass(frozen=True)
+class Route:
+    """A route through the net: edge ids and total length."""
+
+    edges: tuple[str, ...]
+    length_m: float
+
+
+@dataclass(frozen=True)
+class WorldModel:
+    """Everything a decision layer may see at one tick: the ego, tracks, lanes, route."""
+
+    t: float
+    ego: EgoState
+    tracks: tuple[Track, ...]
+    lanes: LaneGeometry
+    route: RouteContext
+    perception_degraded: bool = False
+
+
+@dataclass(frozen=True)
+class Decision:
+    """A tactical decision as proposed by the policy and as approved by the supervisor."""
+
+    proposed: Maneuver
+    approved: Maneuver
+    decided_by: str = "policy"
+    override_reason: str | None = None
+
+    @property
+    def overridden(self) -> bool:
+        return self.override_reason is not None
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """A time-stamped reference for the controller, at the centre of gravity."""
+
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    yaw: np.ndarray
+    speed_mps: np.ndarray
+    curvature: np.ndarray
+    maneuver: Maneuver = Maneuver.KEEP_LANE
+
+    def __len__(self) -> int:
+        return len(self.t)
+
+
+@dataclass(frozen=True)
+class Command:
+    """Actuator request: longitudinal acceleration and front-wheel steering angle."""
+
+    accel_mps2: float
+    steer_rad: float
+    fallback: bool = False
+    solve_ms: float | None = None

@@ -1,0 +1,36 @@
+"""The ground-truth oracle: passes SUMO's exact state through as tracks (for ablations, not realism)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from hierarchy.types import GroundTruth, Track
+
+_ZERO_COVARIANCE = np.zeros((4, 4))
+_ZERO_COVARIANCE.setflags(write=False)
+
+
+class GroundTruthOracle:
+    """Exact tracks with zero covariance; SUMO ids become our own track ids, numbered as first seen."""
+
+    name = "oracle"
+
+    def __init__(self) -> None:
+        self._ids: dict[str, int] = {}
+        self._first_seen: dict[str, float] = {}
+
+    def reset(self) -> None:
+        self._ids.clear()
+        self._first_seen.clear()
+
+    def update(self, ground_truth: GroundTruth, t: float) -> list[Track]:
+        tracks = []
+        gt = ground_truth
+        velocity = gt.speed_mps[:, None] * np.stack([np.cos(gt.yaw), np.sin(gt.yaw)], axis=1)
+        for i, sumo_id in enumerate(gt.ids):
+            track_id = self._ids.setdefault(sumo_id, len(self._ids))
+            first = self._first_seen.setdefault(sumo_id, t)
+            tracks.append(Track(track_id=track_id, mean=np.concatenate([gt.xy[i], velocity[i]]),
+                                covariance=_ZERO_COVARIANCE, length_m=float(gt.length_m[i]),
+                                width_m=float(gt.width_m[i]), age_s=t - first, last_update_s=t))
+        return tracks

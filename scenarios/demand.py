@@ -1,0 +1,78 @@
+"""Per-episode traffic demand: Poisson arrivals per origin from a density and a seed, as SUMO trips."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from scenarios.errors import ScenarioError
+from scenarios.road import Road
+from scenarios.scenario import Scenario, VehicleType
+
+EGO_TYPE_ID = "drivestack_ego"
+
+
+def vtype_xml(vtype: VehicleType) -> str:
+    return (
+        f'    <vType id={quoteattr(vtype.id)} vClass="{vtype.vclass}" length="{vtype.length_m}" width="{vtype.width_m}" '
+        f'maxSpeed="{vtype.max_speed_mps}" accel="{vtype.accel_mps2}" decel="{vtype.decel_mps2}" '
+        f'sigma="{vtype.sigma}" speedDev="{vtype.speed_factor_dev}" minGap="{vtype.min_gap_m}" tau="{vtype.tau_s}" '
+        f'carFollowModel="{vtype.car_follow_model}" laneChangeModel="LC2013"/>'
+    )
+
+
+def ego_vtype_xml(length_m: float, width_m: float) -> str:
+    return (f'    <vType id="{EGO_TYPE_ID}" vClass="passenger" length="{length_m}" width="{width_m}" '
+            f'maxSpeed="60" sigma="0" speedDev="0" color="1,0,0"/>')
+
+
+def trip_rows(scenario: Scenario, road: Road, seed: int, end_s: float) -> list[tuple[float, str, str, str]]:
+    """Departures (time, type id, origin, destination) sorted by time; rate = density x origin lanes."""
+    density = scenario.density_veh_h_lane
+    if not math.isfinite(density) or density < 0:
+        raise ScenarioError(f"density must be a finite number >= 0 veh/h/lane, got {density!r}")
+    rng = np.random.default_rng(seed)
+    types = scenario.vehicle_types
+    type_p = np.array([v.share for v in types]) / sum(v.share for v in types)
+    by_origin: dict[str, list] = {}
+    for flow in scenario.flows:
+        for edge in (flow.origin, flow.destination):
+            if not road.has_edge(edge):
+                raise ScenarioError(f"scenario '{scenario.name}': flow edge '{edge}' is not in net {road.net_file}")
+        by_origin.setdefault(flow.origin, []).append(flow)
+    rows: list[tuple[float, str, str, str]] = []
+    for origin, flows in by_origin.items():
+        rate_per_s = density * road.lane_count(origin) / 3600.0
+        if rate_per_s <= 0:
+            continue
+        count = rng.poisson(rate_per_s * end_s)
+        times = np.sort(rng.uniform(0.0, end_s, size=count))
+        shares = np.array([f.share for f in flows]) / sum(f.share for f in flows)
+        flow_choice = rng.choice(len(flows), size=count, p=shares)
+        type_choice = rng.choice(len(types), size=count, p=type_p)
+        for t, fi, ti in zip(times, flow_choice, type_choice):
+            rows.append((round(float(t), 1), types[ti].id, origin, flows[fi].destination))
+    rows.sort(key=lambda r: r[0])
+    return rows
+
+
+def write_demand(scenario: Scenario, road: Road, seed: int, end_s: float, path: Path,
+                 ego_length_m: float | None = None, ego_width_m: float = 1.85) -> Path:
+    """Write the vehicle types (the ego's, given its length) and the trips of one episode to ``path``."""
+    rows = trip_rows(scenario, road, seed, end_s) if scenario.flows else []
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
+             f"<!-- drivestack demand: scenario {scenario.name}, {scenario.density_veh_h_lane} veh/h/lane, seed {seed} -->",
+             "<routes>"]
+    if ego_length_m is not None:
+        lines.append(ego_vtype_xml(ego_length_m, ego_width_m))
+    if scenario.flows:
+        lines += [vtype_xml(v) for v in scenario.vehicle_types]
+    lines += [f'    <trip id="v{k}" type="{type_id}" depart="{t:.1f}" from="{o}" to="{d}" '
+              f'departLane="random" departSpeed="desired" departPos="base"/>'
+              for k, (t, type_id, o, d) in enumerate(rows)]
+    lines.append("</routes>")
+    path.write_text("\n".join(lines) + "\n")
+    return path

@@ -1,0 +1,224 @@
+"""Static road geometry read once from a SUMO net: lane shapes, neighbours, connections, route lanes."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, replace
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+import sumolib
+
+from hierarchy.types import LaneGeometry, LanePath, Route
+from scenarios.errors import ScenarioError
+
+
+def parse_xml(path: Path, what: str) -> ET.Element:
+    """Parse an XML file, turning a missing file or a syntax error into a ScenarioError naming it."""
+    path = Path(path)
+    if not path.is_file():
+        raise ScenarioError(f"{what} file not found: {path}")
+    try:
+        return ET.parse(path).getroot()
+    except ET.ParseError as err:
+        raise ScenarioError(f"{what} file {path} is not valid XML: {err}") from err
+
+
+@dataclass(frozen=True)
+class RouteLanes:
+    """Per route edge, which lanes lead on towards the goal and how far each lane goes without a change."""
+
+    best: tuple[frozenset[int], ...]
+    continuation_m: tuple[tuple[float, ...], ...]
+    reaches_goal: tuple[tuple[bool, ...], ...]
+    edge_start_m: tuple[float, ...]
+    length_m: float
+
+
+class Road:
+    """A SUMO net as geometry: lanes as numpy polylines, their neighbours and connections."""
+
+    def __init__(self, net_file: Path):
+        self.net_file = Path(net_file)
+        root = parse_xml(self.net_file, "net")
+        if root.tag != "net":
+            raise ScenarioError(f"net file {self.net_file} has root <{root.tag}>, expected <net>")
+        self._net = sumolib.net.readNet(str(self.net_file), withInternal=True)
+        self._shapes: dict[str, np.ndarray] = {}
+        self._from_lane_of_internal: dict[str, str] = {}
+        for edge in self._net.getEdges(withInternal=False):
+            for lane in edge.getLanes():
+                for conn in lane.getOutgoing():
+                    for via in self.via_lanes(conn):
+                        self._from_lane_of_internal[via] = lane.getID()
+        self.lane_path = lru_cache(maxsize=4096)(self._lane_path)
+
+    # --- queries -------------------------------------------------------------------------
+
+    @property
+    def net(self) -> sumolib.net.Net:
+        return self._net
+
+    def has_edge(self, edge_id: str) -> bool:
+        return self._net.hasEdge(edge_id)
+
+    def lane_count(self, edge_id: str) -> int:
+        return self._net.getEdge(edge_id).getLaneNumber()
+
+    def lane_shape(self, lane_id: str) -> np.ndarray:
+        """Centre line of a lane as an (n, 2) array."""
+        shape = self._shapes.get(lane_id)
+        if shape is None:
+            shape = np.asarray(self._net.getLane(lane_id).getShape(), dtype=float)[:, :2]
+            self._shapes[lane_id] = shape
+        return shape
+
+    def lane_width(self, lane_id: str) -> float:
+        return float(self._net.getLane(lane_id).getWidth())
+
+    def speed_limit(self, lane_id: str) -> float:
+        return float(self._net.getLane(lane_id).getSpeed())
+
+    def base_lane(self, lane_id: str) -> str:
+        """The normal lane a lane belongs to: itself, or for an internal junction lane its incoming lane."""
+        seen = 0
+        while lane_id.startswith(":") and seen < 8:
+            parent = self._from_lane_of_internal.get(lane_id)
+            if parent is None:
+                incoming = self._net.getLane(lane_id).getIncoming()
+                if not incoming:
+                    raise ScenarioError(f"internal lane {lane_id} has no incoming lane in {self.net_file}")
+                parent = incoming[0].getID()
+            lane_id = parent
+            seen += 1
+        return lane_id
+
+    def via_lanes(self, conn) -> list[str]:
+        """The internal lanes a connection runs through (a turn that waits inside the junction has two)."""
+        chain = [conn.getViaLaneID()] if conn.getViaLaneID() else []
+        while chain and len(chain) < 8:
+            onward = self._net.getLane(chain[-1]).getOutgoing()
+            if not (onward and onward[0].getViaLaneID()):
+                break
+            chain.append(onward[0].getViaLaneID())
+        return chain
+
+    def edge_length(self, edge_id: str) -> float:
+        return float(self._net.getEdge(edge_id).getLength())
+
+    # --- routes --------------------------------------------------------------------------
+
+    def check_route(self, edges: tuple[str, ...], where: str = "route") -> None:
+        """Raise a ScenarioError naming the first unknown edge or unconnected pair of the route."""
+        if not edges:
+            raise ScenarioError(f"{where} is empty")
+        for edge_id in edges:
+            if not self._net.hasEdge(edge_id):
+                raise ScenarioError(f"{where}: edge '{edge_id}' is not in net {self.net_file}")
+        for a, b in zip(edges, edges[1:]):
+            if not self._net.getEdge(a).getConnections(self._net.getEdge(b)):
+                raise ScenarioError(
+                    f"{where} is not connected: no connection from edge '{a}' to '{b}' in {self.net_file}")
+
+    def route(self, edges: tuple[str, ...]) -> Route:
+        self.check_route(edges)
+        return Route(edges=tuple(edges), length_m=sum(self.edge_length(e) for e in edges))
+
+    def route_lanes(self, edges: tuple[str, ...]) -> RouteLanes:
+        """Backward pass over the route: continuation distances and the lanes to be in on each edge."""
+        n = len(edges)
+        best: list[frozenset[int]] = [frozenset()] * n
+        cont: list[tuple[float, ...]] = [()] * n
+        goal: list[tuple[bool, ...]] = [()] * n
+        for i in range(n - 1, -1, -1):
+            lanes = self._net.getEdge(edges[i]).getLanes()
+            c_i, g_i, target_of = [], [], {}
+            for lane in lanes:
+                length = lane.getLength()
+                if i == n - 1:
+                    c_i.append(length)
+                    g_i.append(True)
+                    continue
+                options = [(conn.getToLane().getIndex(), conn) for conn in lane.getOutgoing()
+                           if conn.getTo().getID() == edges[i + 1]]
+                if not options:
+                    c_i.append(length)
+                    g_i.append(False)
+                    continue
+                to_index, conn = max(options, key=lambda o: (goal[i + 1][o[0]], cont[i + 1][o[0]]))
+                via_len = sum(self._net.getLane(v).getLength() for v in self.via_lanes(conn))
+                c_i.append(length + via_len + cont[i + 1][to_index])
+                g_i.append(goal[i + 1][to_index])
+                target_of[lane.getIndex()] = [o[0] for o in options]
+            cont[i], goal[i] = tuple(c_i), tuple(g_i)
+            if i == n - 1:
+                best[i] = frozenset(range(len(lanes)))
+                continue
+            leading = {k for k, targets in target_of.items() if any(t in best[i + 1] for t in targets)}
+            if not leading:  # no lane leads straight into a best lane: take those that land nearest to one
+                miss = {k: min(abs(t - b) for t in targets for b in best[i + 1]) for k, targets in target_of.items()}
+                leading = {k for k, m in miss.items() if m == min(miss.values())}
+            best[i] = frozenset(leading)
+        starts = np.concatenate([[0.0], np.cumsum([self.edge_length(e) for e in edges])])
+        return RouteLanes(tuple(best), tuple(cont), tuple(goal), tuple(float(x) for x in starts[:-1]),
+                          float(starts[-1]))
+
+    # --- lane paths ------------------------------------------------------------------------
+
+    def _lane_path(self, lane_id: str, route: tuple[str, ...], route_index: int,
+                   behind_m: float = 150.0, ahead_m: float = 300.0) -> LanePath:
+        """Centre line of a lane, extended back and forth along the route through junction lanes."""
+        lane = self._net.getLane(lane_id)
+        pieces = [lane_id]
+        # backwards: a lane of the previous route edge that leads into this one
+        back, i, current = 0.0, route_index, lane
+        while back < behind_m and i > 0:
+            prev_edge = self._net.getEdge(route[i - 1])
+            feeding = [(ln, c) for ln in prev_edge.getLanes() for c in ln.getOutgoing() if c.getToLane() is current]
+            if not feeding:
+                break
+            prev_lane, conn = feeding[0]
+            pieces[:0] = [prev_lane.getID(), *self.via_lanes(conn)]
+            back += prev_lane.getLength()
+            current, i = prev_lane, i - 1
+        # forwards: follow the connection into the next route edge, keeping the lane's place
+        ahead, i, current = 0.0, route_index, lane
+        while ahead < ahead_m and i < len(route) - 1:
+            options = [c for c in current.getOutgoing() if c.getTo().getID() == route[i + 1]]
+            if not options:
+                break
+            conn = min(options, key=lambda c: abs(c.getToLane().getIndex() - current.getIndex()))
+            pieces += self.via_lanes(conn)
+            current, i = conn.getToLane(), i + 1
+            pieces.append(current.getID())
+            ahead += current.getLength()
+        xy = np.concatenate([self.lane_shape(p) for p in pieces])
+        keep = np.concatenate([[True], np.linalg.norm(np.diff(xy, axis=0), axis=1) > 0.05])
+        xy = xy[keep]
+        s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
+        return LanePath(
+            lane_id=lane_id,
+            lane_ids=tuple(pieces),
+            xy=xy,
+            s=s,
+            width_m=self.lane_width(lane_id),
+            speed_limit_mps=self.speed_limit(lane_id),
+            lane_index=lane.getIndex(),
+        )
+
+    def lane_geometry(self, lane_id: str, route: tuple[str, ...], route_index: int,
+                      ego_xy: np.ndarray) -> LaneGeometry:
+        """The ego's lane path and its neighbours', each with the ego projected onto it."""
+        base = self.base_lane(lane_id)
+        lane = self._net.getLane(base)
+        edge = lane.getEdge()
+        paths: dict[int, LanePath] = {}
+        for offset in (-1, 0, 1):
+            index = lane.getIndex() + offset
+            if 0 <= index < edge.getLaneNumber():
+                path = self.lane_path(edge.getLanes()[index].getID(), route, route_index)
+                ego_s, _ = path.project(ego_xy)
+                paths[offset] = replace(path, ego_s=float(ego_s[0]))
+        return LaneGeometry(lane_index=lane.getIndex(), lane_count=edge.getLaneNumber(), paths=paths)
+

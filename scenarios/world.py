@@ -1,0 +1,372 @@
+"""The SUMO world: starts and closes SUMO, inserts the externally driven ego, reads ground truth.
+
+libsumo runs one simulation per process; ``gui=True`` runs sumo-gui through traci instead.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import traci.constants as tc
+
+from hierarchy.types import GroundTruth, LaneGeometry, RouteContext
+from scenarios.binaries import sumo_binary
+from scenarios.collision import CollisionEvent, box_corners, boxes_overlap, classify_collision
+from scenarios.demand import EGO_TYPE_ID, write_demand
+from scenarios.errors import ScenarioError, SumoStartError
+from scenarios.road import Road
+from scenarios.scenario import Scenario
+
+EGO_ID = "ego"
+_EGO_VARS = (tc.VAR_LANE_ID, tc.VAR_LANEPOSITION)
+_OTHER_VARS = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH, tc.VAR_LANE_ID)
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    """How SUMO is run around the ego."""
+
+    step_length_s: float = 0.1
+    context_range_m: float = 150.0
+    ego_length_m: float = 4.7
+    ego_width_m: float = 1.85
+    gui: bool = False
+    sumo_binary: str = ""
+    insert_timeout_s: float = 30.0
+    goal_tolerance_m: float = 5.0
+    off_road_margin_m: float = 0.3
+    lateral_resolution_m: float = 0.0
+    end_on_collision: bool = True
+
+    def __post_init__(self) -> None:
+        for name in ("step_length_s", "context_range_m", "ego_length_m", "ego_width_m", "insert_timeout_s"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"WorldConfig.{name} must be a finite number > 0, got {value!r}")
+        if self.lateral_resolution_m < 0:
+            raise ValueError(f"WorldConfig.lateral_resolution_m must be >= 0, got {self.lateral_resolution_m!r}")
+
+
+@dataclass(frozen=True)
+class EgoPose:
+    """The ego's pose at the centre of its box, as our vehicle plant sees it."""
+
+    x: float
+    y: float
+    yaw: float
+    speed_mps: float
+
+
+def yaw_from_sumo_angle(angle_deg: float | np.ndarray) -> float | np.ndarray:
+    """SUMO's heading (degrees, 0 = north, clockwise) as yaw (rad, 0 = east, counter-clockwise)."""
+    return np.radians(90.0 - np.asarray(angle_deg))
+
+
+def sumo_angle_from_yaw(yaw: float) -> float:
+    return (90.0 - math.degrees(yaw)) % 360.0
+
+
+class SumoWorld:
+    """One SUMO episode with an ego moved by ``moveToXY`` from our own plant; use as a context manager."""
+
+    def __init__(self, scenario: Scenario, route: tuple[str, ...], seed: int,
+                 config: WorldConfig = WorldConfig(), road: Road | None = None):
+        scenario.validate_files()
+        self.scenario, self.config, self.seed = scenario, config, int(seed)
+        self.road = road if road is not None else Road(scenario.net_file)
+        self.route = tuple(route)
+        self.road.check_route(self.route, where=f"ego route of scenario '{scenario.name}'")
+        lanes = self.road.lane_count(self.route[0])
+        if scenario.ego_depart_lane >= lanes:
+            raise ScenarioError(f"scenario '{scenario.name}': ego_depart_lane {scenario.ego_depart_lane} "
+                                f"does not exist on edge '{self.route[0]}' ({lanes} lanes)")
+        if scenario.ego_depart_pos_m >= self.road.edge_length(self.route[0]):
+            raise ScenarioError(f"scenario '{scenario.name}': ego_depart_pos_m {scenario.ego_depart_pos_m} is beyond "
+                                f"the end of edge '{self.route[0]}'")
+        self._route_lanes = self.road.route_lanes(self.route)
+        self._has_signals = bool(self.road.net.getTrafficLights())
+        self._sumo = None
+        self._tmp: Path | None = None
+        self._route_index = 0
+        self._ego_lane = ""
+        self._ego_lane_pos = 0.0
+        self._pose: EgoPose | None = None
+        self._prev_pose: EgoPose | None = None
+        self._context: dict = {}
+        self._lanes: LaneGeometry | None = None
+        self._signal_ahead: tuple | None = None
+        self.collisions: list[CollisionEvent] = []
+        self.red_light_violations = 0
+        self.left_road = False
+        self.t = 0.0
+
+    # --- lifecycle -----------------------------------------------------------------------
+
+    def __enter__(self) -> SumoWorld:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def start(self) -> EgoPose:
+        """Start SUMO, let traffic warm up, insert the ego; returns its pose."""
+        try:
+            self._start_sumo()
+            self._sumo.simulationStep(self.scenario.warmup_s)
+            return self._insert_ego()
+        except BaseException:
+            self.close()
+            raise
+
+    def close(self) -> None:
+        """Close SUMO and remove the episode's temporary files; safe to call twice."""
+        sumo, self._sumo = self._sumo, None
+        if sumo is not None:
+            try:
+                sumo.close()
+            except Exception:  # noqa: BLE001 - closing a simulation that already died
+                pass
+        if self._tmp is not None:
+            shutil.rmtree(self._tmp, ignore_errors=True)
+            self._tmp = None
+
+    def _command(self) -> list[str]:
+        cfg, sc = self.config, self.scenario
+        end_s = sc.warmup_s + sc.duration_s + cfg.insert_timeout_s + 10.0
+        demand = write_demand(sc, self.road, self.seed, end_s, self._tmp / "demand.rou.xml",
+                              cfg.ego_length_m, cfg.ego_width_m)
+        routes = [str(demand)] + [str(p) for p in sc.route_files]
+        binary = cfg.sumo_binary or ("sumo-gui" if cfg.gui else "sumo")
+        cmd = [str(sumo_binary(binary)) if cfg.gui or cfg.sumo_binary else "sumo",
+               "-n", str(sc.net_file), "-r", ",".join(routes),
+               "--step-length", str(cfg.step_length_s), "--seed", str(self.seed),
+               "--collision.action", "warn", "--collision.check-junctions", "true",
+               "--collision.mingap-factor", "0", "--no-step-log", "true", "--no-warnings", "true",
+               "--error-log", str(self._tmp / "sumo-errors.log"), "--end", str(end_s)]
+        if sc.additional_files:
+            cmd += ["-a", ",".join(str(p) for p in sc.additional_files)]
+        if cfg.lateral_resolution_m > 0:
+            cmd += ["--lateral-resolution", str(cfg.lateral_resolution_m)]
+        if cfg.gui:
+            cmd += ["--start", "--delay", "50"]
+        return cmd
+
+    def _start_sumo(self) -> None:
+        self._tmp = Path(tempfile.mkdtemp(prefix="drivestack-"))
+        cmd = self._command()
+        if self.config.gui or self.config.sumo_binary:
+            import traci
+
+            label = f"drivestack-{id(self)}"
+            try:
+                traci.start(cmd, label=label)
+            except (OSError, traci.exceptions.TraCIException, traci.exceptions.FatalTraCIError) as err:
+                raise SumoStartError(f"could not start SUMO binary {cmd[0]}: {err}{self._sumo_errors()}") from err
+            self._sumo = traci.getConnection(label)
+            return
+        import libsumo
+
+        if libsumo.simulation.isLoaded():
+            raise SumoStartError("a libsumo simulation is already running in this process; "
+                                 "run parallel episodes in worker processes")
+        try:
+            libsumo.start(cmd)
+        except libsumo.TraCIException as err:
+            libsumo.close()  # a failed load still leaves libsumo's simulation marked as loaded
+            raise SumoStartError(f"SUMO could not load scenario '{self.scenario.name}': "
+                                 f"{err}{self._sumo_errors()}") from err
+        self._sumo = libsumo
+
+    def _sumo_errors(self) -> str:
+        log = self._tmp / "sumo-errors.log" if self._tmp else None
+        text = log.read_text().strip() if log is not None and log.is_file() else ""
+        return f"\n{text}" if text else ""
+
+    def _insert_ego(self) -> EgoPose:
+        sumo, sc = self._sumo, self.scenario
+        sumo.route.add("ego_route", list(self.route))
+        sumo.vehicle.add(EGO_ID, "ego_route", typeID=EGO_TYPE_ID, depart="now",
+                         departLane=str(sc.ego_depart_lane), departPos=str(sc.ego_depart_pos_m),
+                         departSpeed=str(sc.ego_depart_speed_mps), arrivalPos="max")
+        deadline = sumo.simulation.getTime() + self.config.insert_timeout_s
+        while EGO_ID not in sumo.simulation.getDepartedIDList():
+            if sumo.simulation.getTime() >= deadline:
+                raise ScenarioError(
+                    f"scenario '{sc.name}': the ego could not enter edge '{self.route[0]}' lane "
+                    f"{sc.ego_depart_lane} at {sc.ego_depart_pos_m} m within {self.config.insert_timeout_s} s "
+                    f"(traffic too dense there?)")
+            sumo.simulationStep()
+        sumo.vehicle.setSpeedMode(EGO_ID, 0)
+        sumo.vehicle.setLaneChangeMode(EGO_ID, 0)
+        sumo.vehicle.subscribe(EGO_ID, _EGO_VARS)
+        sumo.vehicle.subscribeContext(EGO_ID, tc.CMD_GET_VEHICLE_VARIABLE, self.config.context_range_m, _OTHER_VARS)
+        fx, fy = sumo.vehicle.getPosition(EGO_ID)
+        yaw = float(yaw_from_sumo_angle(sumo.vehicle.getAngle(EGO_ID)))
+        half = self.config.ego_length_m / 2
+        self._pose = EgoPose(fx - half * math.cos(yaw), fy - half * math.sin(yaw), yaw, sumo.vehicle.getSpeed(EGO_ID))
+        self._read_subscriptions()
+        self.t = sumo.simulation.getTime()
+        return self._pose
+
+    # --- stepping ------------------------------------------------------------------------
+
+    def step(self, pose: EgoPose) -> None:
+        """Place the ego at ``pose`` and advance SUMO by one step."""
+        sumo, half = self._sumo, self.config.ego_length_m / 2
+        self._prev_pose, self._pose = self._pose, pose
+        front_x, front_y = pose.x + half * math.cos(pose.yaw), pose.y + half * math.sin(pose.yaw)
+        try:
+            sumo.vehicle.moveToXY(EGO_ID, "", -1, front_x, front_y, sumo_angle_from_yaw(pose.yaw), keepRoute=1)
+            sumo.vehicle.setSpeed(EGO_ID, max(pose.speed_mps, 0.0))
+        except Exception as err:  # noqa: BLE001 - SUMO found no lane of the route near the pose
+            if type(err).__name__ not in ("TraCIException", "FatalTraCIError"):
+                raise
+            self.left_road = True
+        if self._has_signals:
+            self._signal_ahead = self._next_signal()
+        sumo.simulationStep()
+        self.t = sumo.simulation.getTime()
+        if EGO_ID not in sumo.vehicle.getIDList():
+            self.left_road = True
+            return
+        self._read_subscriptions()
+        self._check_red_light()
+        self._check_collisions()
+
+    def _read_subscriptions(self) -> None:
+        ego = self._sumo.vehicle.getSubscriptionResults(EGO_ID)
+        self._ego_lane = ego[tc.VAR_LANE_ID]
+        self._ego_lane_pos = ego[tc.VAR_LANEPOSITION]
+        edge = self.road.base_lane(self._ego_lane).rsplit("_", 1)[0]
+        if edge in self.route[self._route_index:]:
+            self._route_index = self.route.index(edge, self._route_index)
+        self._context = self._sumo.vehicle.getContextSubscriptionResults(EGO_ID) or {}
+        self._lanes = None
+
+    def _next_signal(self) -> tuple | None:
+        ahead = self._sumo.vehicle.getNextTLS(EGO_ID)
+        return ahead[0] if ahead else None
+
+    def _check_red_light(self) -> None:
+        before = self._signal_ahead
+        if before is None:
+            return
+        now = self._next_signal()
+        passed = now is None or now[:2] != before[:2]
+        travelled = self._pose.speed_mps * self.config.step_length_s + 1.0
+        if passed and before[3] in "rR" and before[2] <= travelled:
+            self.red_light_violations += 1
+
+    def _check_collisions(self) -> None:
+        seen = {c.other_id for c in self.collisions}
+        for hit in self._sumo.simulation.getCollisions():
+            if EGO_ID in (hit.collider, hit.victim):
+                other = hit.victim if hit.collider == EGO_ID else hit.collider
+                if other not in seen and other in self._context:
+                    self._record_collision(other, "sumo")
+                    seen.add(other)
+        truth = self.ground_truth()
+        if not len(truth):
+            return
+        pose = self._pose
+        reach = (self.config.ego_length_m + truth.length_m) / 2 + 1.0
+        near = np.flatnonzero(np.hypot(*(truth.xy - [pose.x, pose.y]).T) < reach)
+        ego_box = box_corners(pose.x, pose.y, pose.yaw, self.config.ego_length_m, self.config.ego_width_m)
+        for i in near:
+            other = truth.ids[i]
+            if other in seen:
+                continue
+            box = box_corners(*truth.xy[i], truth.yaw[i], truth.length_m[i], truth.width_m[i])
+            if boxes_overlap(ego_box, box):
+                self._record_collision(other, "box")
+                seen.add(other)
+
+    def _record_collision(self, other: str, source: str) -> None:
+        values = self._context[other]
+        yaw = float(yaw_from_sumo_angle(values[tc.VAR_ANGLE]))
+        half = values[tc.VAR_LENGTH] / 2
+        fx, fy = values[tc.VAR_POSITION]
+        other_xy = np.array([fx - half * math.cos(yaw), fy - half * math.sin(yaw)])
+        kind, at_fault = classify_collision(np.array([self._pose.x, self._pose.y]), self._pose.yaw,
+                                            self.ego_lateral_speed_mps(), other_xy)
+        self.collisions.append(CollisionEvent(self.t, other, kind, at_fault, source))
+
+    # --- queries -------------------------------------------------------------------------
+
+    @property
+    def ego_pose(self) -> EgoPose:
+        return self._pose
+
+    @property
+    def ego_lane_id(self) -> str:
+        return self._ego_lane
+
+    def ego_lateral_speed_mps(self) -> float:
+        """The ego's speed to the left of its lane direction, from its last two poses."""
+        if self._prev_pose is None:
+            return 0.0
+        path = self.lane_geometry().ego_lane
+        lane_heading = float(path.pose_at(path.ego_s)[2])
+        dx, dy = self._pose.x - self._prev_pose.x, self._pose.y - self._prev_pose.y
+        return float(-dx * math.sin(lane_heading) + dy * math.cos(lane_heading)) / self.config.step_length_s
+
+    def ground_truth(self) -> GroundTruth:
+        """Vehicles within the context range of the ego (the ego excluded), boxes at their centres."""
+        items = [(vid, v) for vid, v in self._context.items() if vid != EGO_ID]
+        n = len(items)
+        xy = np.empty((n, 2))
+        angle, speed, length, width = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+        for i, (_, v) in enumerate(items):
+            xy[i] = v[tc.VAR_POSITION]
+            angle[i], speed[i] = v[tc.VAR_ANGLE], v[tc.VAR_SPEED]
+            length[i], width[i] = v[tc.VAR_LENGTH], v[tc.VAR_WIDTH]
+        yaw = yaw_from_sumo_angle(angle)
+        xy -= (length / 2)[:, None] * np.stack([np.cos(yaw), np.sin(yaw)], axis=1)
+        return GroundTruth(t=self.t, ids=tuple(vid for vid, _ in items), xy=xy, yaw=yaw, speed_mps=speed,
+                           length_m=length, width_m=width, lane_ids=tuple(v[tc.VAR_LANE_ID] for _, v in items))
+
+    def lane_geometry(self) -> LaneGeometry:
+        """The ego's lane and its neighbours along the route, the ego projected onto each."""
+        if self._lanes is None:
+            xy = np.array([[self._pose.x, self._pose.y]])
+            self._lanes = self.road.lane_geometry(self._ego_lane, self.route, self._route_index, xy)
+        return self._lanes
+
+    def route_context(self) -> RouteContext:
+        """Lane offset the route requires and the distances to the next mandatory change and the goal."""
+        rl, i = self._route_lanes, self._route_index
+        base = self.road.base_lane(self._ego_lane)
+        lane_index = int(base.rsplit("_", 1)[1])
+        on_lane_m = self._ego_lane_pos if base == self._ego_lane else self.road.net.getLane(base).getLength()
+        best = rl.best[i]
+        offset = 0 if lane_index in best else min((b - lane_index for b in best), key=abs)
+        to_change = math.inf if rl.reaches_goal[i][lane_index] else rl.continuation_m[i][lane_index] - on_lane_m
+        to_goal = rl.length_m - rl.edge_start_m[i] - on_lane_m
+        return RouteContext(self.route, offset, to_change, to_goal)
+
+    def outcome(self) -> str | None:
+        """Why the episode ends now: 'collision', 'off_road', 'goal', or None to go on."""
+        if self.collisions and self.config.end_on_collision:
+            return "collision"
+        if self.left_road or self._off_road():
+            return "off_road"
+        if self.route_context().distance_to_goal_m <= self.config.goal_tolerance_m:
+            return "goal"
+        return None
+
+    def _off_road(self) -> bool:
+        lanes = self.lane_geometry()
+        path = lanes.ego_lane
+        _, d = path.project(np.array([[self._pose.x, self._pose.y]]))
+        edge = path.width_m / 2 + self.config.off_road_margin_m
+        return bool((d[0] < -edge and not lanes.has_lane(-1)) or (d[0] > edge and not lanes.has_lane(1)))
+
+    @property
+    def sumo(self):
+        """The running simulation's API (libsumo, or a traci connection with --gui); for tests and benches."""
+        return self._sumo

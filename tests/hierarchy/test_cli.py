@@ -1,0 +1,37 @@
+"""The command line on real SUMO: the run command's summary and JSON, and its errors."""
+
+import csv
+import json
+
+from hierarchy.cli import main
+from hierarchy.metrics import METRIC_KEYS
+
+
+def test_run_writes_every_metric_and_the_ego_trace(tmp_path, capsys):
+    out, record = tmp_path / "m.json", tmp_path / "ego.csv"
+    code = main(["run", "--scenario", "highway", "--policy", "keep-lane", "--duration", "8", "--density", "600",
+                 "--seed", "3", "--json", str(out), "--record", str(record)])
+    assert code == 0
+    metrics = json.loads(out.read_text())
+    assert list(metrics) == list(METRIC_KEYS)
+    assert metrics["duration_s"] > 7.9 and metrics["distance_km"] > 0.1
+    printed = capsys.readouterr().out
+    assert "mean_speed_mps" in printed and "policy keep-lane, seed 3" in printed
+    rows = list(csv.DictReader(record.open()))
+    assert len(rows) == 80 and rows[0]["lane_id"].startswith("main_in")
+
+
+def test_unknown_scenario_is_a_clear_error(tmp_path, capsys):
+    assert main(["run", "--scenario", "nowhere", "--json", str(tmp_path / "m.json")]) == 2
+    assert "unknown scenario 'nowhere'" in capsys.readouterr().err
+    assert not (tmp_path / "m.json").exists()
+
+
+def test_negative_density_is_a_clear_error(capsys):
+    assert main(["run", "--density", "-3"]) == 2
+    assert "density must be a finite number >= 0 veh/h/lane, got -3" in capsys.readouterr().err
+
+
+def test_unknown_policy_is_a_clear_error(capsys):
+    assert main(["run", "--policy", "dqm", "--duration", "1"]) == 2
+    assert "unknown policy 'dqm'" in capsys.readouterr().err

@@ -1,0 +1,79 @@
+"""The Stack on synthetic straight lanes (a unit test of the tick logic; SUMO runs in tests/scenarios)."""
+
+import numpy as np
+
+from controllers.pure_pursuit import PurePursuitController
+from controllers.vehicle import KinematicBicycle
+from hierarchy.policies import CallablePolicy, KeepLanePolicy, resolve_policy
+from hierarchy.stack import Stack, StackConfig, assign_lanes
+from hierarchy.supervisor import PassThroughSupervisor
+from hierarchy.types import EgoState, GroundTruth, Maneuver, RouteContext, Track
+from perception.oracle import GroundTruthOracle
+from planners.trajectory import LaneFollowPlanner
+from tests.conftest import LANE_WIDTH_M, straight_lanes
+
+NO_TRAFFIC = GroundTruth(0.0, (), np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0), ())
+
+
+def drive(policy, seconds, start=EgoState(0.0, LANE_WIDTH_M, 0.0, 25.0)):
+    stack = Stack(policy, PassThroughSupervisor(), LaneFollowPlanner(), PurePursuitController(), GroundTruthOracle(),
+                  StackConfig(tactical_period_s=0.5))
+    plant = KinematicBicycle(start)
+    decisions, states = [], []
+    for k in range(int(seconds / 0.1)):
+        s = plant.state
+        lanes = straight_lanes(s.x, s.y)
+        ego = EgoState(s.x, s.y, s.yaw, s.speed_mps, s.accel_mps2, s.steer_rad, lanes.ego_lane.lane_id,
+                       lanes.lane_index, lanes.ego_lane.ego_s, s.y - lanes.lane_index * LANE_WIDTH_M)
+        out = stack.tick(k * 0.1, ego, NO_TRAFFIC, lanes, RouteContext(("e",)))
+        if out.decision is not None:
+            decisions.append((k * 0.1, out.decision))
+        states.append(plant.step(out.command, 0.1))
+    return decisions, states
+
+
+def test_tactical_decisions_come_at_the_tactical_period():
+    decisions, _ = drive(KeepLanePolicy(), 3.0)
+    assert [round(t, 1) for t, _ in decisions] == [0.0, 0.5, 1.0, 1.5, 2.0, 2.5]
+
+
+def test_an_approved_lane_change_runs_until_the_ego_is_centred_in_the_target_lane():
+    asked = []
+
+    def once_left(world):
+        asked.append(world.t)
+        return Maneuver.CHANGE_LEFT if len(asked) == 1 else Maneuver.KEEP_LANE
+
+    decisions, states = drive(CallablePolicy(once_left), 12.0)
+    assert decisions[0][1].approved is Maneuver.CHANGE_LEFT
+    assert abs(states[-1].y - 2 * LANE_WIDTH_M) < 0.05
+    # no decision is asked for while the change runs
+    assert asked[1] - asked[0] > 1.0
+
+
+def test_a_change_towards_a_missing_lane_is_overridden():
+    decisions, states = drive(CallablePolicy(lambda w: Maneuver.CHANGE_RIGHT), 2.0,
+                              EgoState(0.0, 0.0, 0.0, 25.0))
+    assert all(d.approved is Maneuver.KEEP_LANE and d.override_reason == "no_lane" for _, d in decisions)
+    assert abs(states[-1].y) < 1e-6
+
+
+def test_tracks_are_assigned_to_lanes_relative_to_the_ego():
+    lanes = straight_lanes(100.0, LANE_WIDTH_M)
+    tracks = [Track(0, np.array([130.0, 2 * LANE_WIDTH_M + 0.4, 20.0, 0.0]), np.zeros((4, 4))),
+              Track(1, np.array([80.0, 0.2, 20.0, 0.0]), np.zeros((4, 4))),
+              Track(2, np.array([120.0, LANE_WIDTH_M, -20.0, 0.0]), np.zeros((4, 4))),  # oncoming
+              Track(3, np.array([90.0, 12 * LANE_WIDTH_M, 20.0, 0.0]), np.zeros((4, 4)))]  # off the road
+    out = assign_lanes(tracks, lanes, lanes.ego_lane.ego_s, 1.0)
+    assert [t.lane_index for t in out] == [2, 0, None, None]
+    assert out[0].s == np.float64(30.0) and abs(out[0].d - (LANE_WIDTH_M + 0.4)) < 1e-9
+    assert out[1].s == -20.0
+
+
+def test_policy_registry_names_the_known_policies():
+    import pytest
+
+    assert isinstance(resolve_policy("keep-lane"), KeepLanePolicy)
+    with pytest.raises(ValueError, match="unknown policy 'bogus': registered policies are keep-lane"):
+        resolve_policy("bogus")
+    assert resolve_policy(lambda w: 0).act(None) is Maneuver.KEEP_LANE

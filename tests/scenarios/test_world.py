@@ -1,0 +1,151 @@
+"""The world on real SUMO: warm-up, the externally driven ego, ground truth, collisions, determinism."""
+
+import numpy as np
+import pytest
+
+from hierarchy.episode import RunConfig, run_episode
+from scenarios.scenario import SCENARIO_DIR, load_scenario
+from scenarios.world import EGO_ID, EgoPose, SumoWorld, WorldConfig
+
+THROUGH = ("main_in", "merge", "main_mid", "diverge", "main_out")
+
+
+@pytest.fixture(scope="module")
+def keep_lane_run():
+    return run_episode(RunConfig(scenario="highway", policy="keep-lane", duration_s=120.0,
+                                 density_veh_h_lane=300.0, seed=0))
+
+
+def test_keep_lane_runs_120_s_without_collision(keep_lane_run):
+    assert keep_lane_run.outcome == "time_limit"
+    assert keep_lane_run.metrics["duration_s"] == pytest.approx(120.0, abs=0.05)
+    assert keep_lane_run.collisions == ()
+
+
+def test_keep_lane_ends_on_the_lane_centre_at_a_plausible_speed(keep_lane_run):
+    trace = keep_lane_run.trace
+    assert abs(trace.d_m[-1]) < 0.05
+    assert np.max(np.abs(trace.d_m)) < 0.3  # also through the merge and the diverge
+    assert 20.0 < keep_lane_run.metrics["mean_speed_mps"] <= 33.34
+    assert np.all(trace.speed_mps <= 33.34 + 0.3)
+    assert trace.lane_ids[-1].startswith("main_out")
+
+
+def test_ego_is_seen_by_sumo_at_the_plant_speed(keep_lane_run):
+    # the keep-lane ego reached the last edge: SUMO followed our pose along the whole route
+    assert {lane.rsplit("_", 1)[0] for lane in keep_lane_run.trace.lane_ids if not lane.startswith(":")} == set(THROUGH)
+
+
+def drive_scripted(world, speed_mps, steps, lateral_offset_m=0.0):
+    """Move the ego along its lane at a constant speed (no stack), returning ground truth per step."""
+    pose = world.ego_pose
+    seen = []
+    for _ in range(steps):
+        path = world.lane_geometry().ego_lane
+        x, y, yaw = path.pose_at(path.ego_s + speed_mps * 0.1)
+        nx, ny = -np.sin(yaw), np.cos(yaw)
+        pose = EgoPose(float(x + lateral_offset_m * nx), float(y + lateral_offset_m * ny), float(yaw), speed_mps)
+        world.step(pose)
+        truth = world.ground_truth()
+        seen.append((truth.ids, truth.xy.copy(), truth.speed_mps.copy()))
+        if world.outcome() is not None:
+            break
+    return seen
+
+
+def test_same_seed_same_ground_truth_other_seed_differs():
+    scenario = load_scenario("highway", density_veh_h_lane=1200.0, warmup_s=30.0)
+
+    def run(seed):
+        with SumoWorld(scenario, THROUGH, seed=seed) as world:
+            world.start()
+            return drive_scripted(world, 20.0, 100)
+
+    a, b, c = run(11), run(11), run(12)
+    assert len(a) == len(b) == 100
+    for (ids_a, xy_a, v_a), (ids_b, xy_b, v_b) in zip(a, b):
+        assert ids_a == ids_b
+        assert np.array_equal(xy_a, xy_b) and np.array_equal(v_a, v_b)
+    assert any(ids_a != ids_c or not np.array_equal(xy_a, xy_c) for (ids_a, xy_a, _), (ids_c, xy_c, _) in zip(a, c))
+
+
+def test_same_seed_same_metrics_other_seed_differs():
+    config = RunConfig(scenario="highway", duration_s=20.0, density_veh_h_lane=1200.0, seed=21)
+    first, second = run_episode(config), run_episode(config)
+    assert first.metrics == second.metrics
+    assert np.array_equal(first.trace.x, second.trace.x)
+    other = run_episode(RunConfig(scenario="highway", duration_s=20.0, density_veh_h_lane=1200.0, seed=22))
+    assert other.metrics != first.metrics
+
+
+def stopped_vehicle_ahead(world, gap_m):
+    sumo = world.sumo
+    lane_pos = sumo.vehicle.getLanePosition(EGO_ID)
+    sumo.vehicle.add("stopped", "ego_route", typeID="car_krauss", depart="now", departLane="1",
+                     departPos=str(lane_pos + gap_m), departSpeed="0")
+    sumo.vehicle.setSpeedMode("stopped", 0)
+    sumo.vehicle.setLaneChangeMode("stopped", 0)
+    sumo.vehicle.setSpeed("stopped", 0.0)
+
+
+def test_staged_rear_end_by_the_ego_is_detected_and_the_ego_is_at_fault():
+    scenario = load_scenario("highway", density_veh_h_lane=0.0, warmup_s=0.0)
+    with SumoWorld(scenario, THROUGH, seed=0) as world:
+        world.start()
+        stopped_vehicle_ahead(world, 60.0)
+        drive_scripted(world, 15.0, 100)
+        assert world.outcome() == "collision"
+        (hit,) = world.collisions
+        assert hit.other_id == "stopped" and hit.kind == "front" and hit.ego_at_fault
+
+
+def test_staged_hit_from_behind_is_not_the_ego_s_fault():
+    scenario = load_scenario("highway", density_veh_h_lane=0.0, warmup_s=0.0, ego_depart_pos_m=200.0)
+    with SumoWorld(scenario, THROUGH, seed=0) as world:
+        world.start()
+        sumo = world.sumo
+        sumo.vehicle.add("reckless", "ego_route", typeID="car_krauss", depart="now", departLane="1",
+                         departPos="20", departSpeed="0")
+        sumo.vehicle.setSpeedMode("reckless", 0)
+        sumo.vehicle.setLaneChangeMode("reckless", 0)
+        sumo.vehicle.setSpeed("reckless", 30.0)
+        drive_scripted(world, 3.0, 300)
+        assert world.outcome() == "collision"
+        hit = world.collisions[0]
+        assert hit.other_id == "reckless" and hit.kind == "hit_from_behind" and not hit.ego_at_fault
+
+
+def test_leaving_the_road_ends_the_episode():
+    scenario = load_scenario("highway", density_veh_h_lane=0.0, warmup_s=0.0, ego_depart_lane=0)
+    with SumoWorld(scenario, THROUGH, seed=0) as world:
+        world.start()
+        drive_scripted(world, 10.0, 5, lateral_offset_m=-2.6)
+        assert world.outcome() == "off_road"
+
+
+def test_keep_lane_ego_turns_left_through_the_intersection():
+    config = RunConfig(scenario="intersection", duration_s=60.0, density_veh_h_lane=0.0, seed=0)
+    result = run_episode(config)
+    assert result.outcome == "goal"
+    assert any(lane.startswith(":centre") for lane in result.trace.lane_ids)
+    assert np.max(np.abs(result.trace.d_m)) < 0.6
+    assert result.trace.lane_ids[-1].startswith("north_out")
+
+
+def test_driving_through_a_red_light_is_counted():
+    scenario = load_scenario("intersection", density_veh_h_lane=0.0, warmup_s=0.0, ego_depart_pos_m=300.0)
+    with SumoWorld(scenario, ("west_in", "east_out"), seed=0) as world:
+        world.start()
+        world.sumo.trafficlight.setRedYellowGreenState("centre", "r" * 16)
+        drive_scripted(world, 10.0, 150)
+        assert world.red_light_violations == 1
+
+
+def test_users_own_sumocfg_runs_with_its_own_traffic():
+    path = SCENARIO_DIR / "highway" / "highway.sumocfg"
+    scenario = load_scenario(path, ego_route=THROUGH, warmup_s=20.0, duration_s=10.0)
+    assert scenario.route_files and not scenario.flows
+    with SumoWorld(scenario, THROUGH, seed=0, config=WorldConfig()) as world:
+        world.start()
+        drive_scripted(world, 20.0, 50)
+        assert world.sumo.vehicle.getIDCount() > 5
