@@ -2,7 +2,8 @@
 
     python bench/sumo_throughput.py --json runs/bench/sumo_throughput.json
 
-All three run the ``highway`` scenario at 1,200 veh/h/lane after the same warm-up,
+The world runs once more with SUMO's sublane model (``--lateral-resolution 0.8``) to
+show what it costs. All of them run the ``highway`` scenario at 1,200 veh/h/lane after the same warm-up,
 one after another in this process (libsumo runs one simulation per process).
 """
 
@@ -22,7 +23,7 @@ from hierarchy.episode import RunConfig, plan_ego_route, run_episode  # noqa: E4
 from scenarios.demand import write_demand  # noqa: E402
 from scenarios.road import Road  # noqa: E402
 from scenarios.scenario import load_scenario  # noqa: E402
-from scenarios.world import EgoPose, SumoWorld  # noqa: E402
+from scenarios.world import EgoPose, SumoWorld, WorldConfig  # noqa: E402
 
 DENSITY = 1200.0
 
@@ -51,11 +52,12 @@ def bare_sumo(steps: int, seed: int, warmup_s: float) -> tuple[float, float]:
     return steps / elapsed, vehicles / steps
 
 
-def world_with_ego(steps: int, seed: int, warmup_s: float) -> float:
+def world_with_ego(steps: int, seed: int, warmup_s: float, lateral_resolution_m: float = 0.0) -> float:
     """Steps/s of the world: moveToXY from a lane-following pose, subscriptions, ground truth, lanes, outcome."""
     scenario = load_scenario("highway", density_veh_h_lane=DENSITY, warmup_s=warmup_s)
     road = Road(scenario.net_file)
-    with SumoWorld(scenario, plan_ego_route(scenario, road), seed, road=road) as world:
+    config = WorldConfig(lateral_resolution_m=lateral_resolution_m)
+    with SumoWorld(scenario, plan_ego_route(scenario, road), seed, config=config, road=road) as world:
         pose = world.start()
         start = time.perf_counter()
         for _ in range(steps):
@@ -65,6 +67,7 @@ def world_with_ego(steps: int, seed: int, warmup_s: float) -> float:
             world.step(pose)
             world.ground_truth()
             world.route_context()
+            world.outcome()
         return steps / (time.perf_counter() - start)
 
 
@@ -80,6 +83,7 @@ def main() -> None:
     steps, warmup = (50, 10.0) if args.smoke else (1000, 60.0)
     bare, vehicles = bare_sumo(steps, args.seed, warmup)
     world = world_with_ego(steps, args.seed, warmup)
+    sublane = world_with_ego(steps, args.seed, warmup, lateral_resolution_m=0.8)
     stack = full_stack(steps, args.seed, warmup)
     write_figures({
         "density_veh_h_lane": DENSITY,
@@ -87,9 +91,11 @@ def main() -> None:
         "mean_vehicles": vehicles,
         "bare_sumo_steps_per_s": bare,
         "world_steps_per_s": world,
+        "world_sublane_steps_per_s": sublane,
         "stack_ticks_per_s": stack,
         "world_over_bare": world / bare,
         "stack_over_bare": stack / bare,
+        "sublane_over_world": sublane / world,
     }, args.json)
 
 

@@ -139,9 +139,8 @@ def run_episode(config: RunConfig, policy: TacticalPolicy | Callable | str | Non
         loop_start = time.perf_counter()
         for _ in tqdm(range(steps), desc=f"{scenario.name} seed {config.seed}", disable=not progress, leave=False):
             lanes = world.lane_geometry()
-            _, d = lanes.ego_lane.project(np.array([[plant.state.x, plant.state.y]]))
             ego = replace(plant.state, lane_id=world.ego_lane_id, lane_index=lanes.lane_index,
-                          s=lanes.ego_lane.ego_s, d=float(d[0]))
+                          s=lanes.ego_lane.ego_s, d=lanes.ego_lane.ego_d)
             truth = world.ground_truth()
             out = stack.tick(world.t, ego, truth, lanes, world.route_context())
             recorder.on_tick(ego, lateral_error_m(ego, out.trajectory), out.decision, out.command, truth)

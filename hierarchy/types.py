@@ -114,7 +114,8 @@ class LanePath:
     """Centre line of one lane followed along the route (through junctions), as a polyline.
 
     ``lane_id`` is the lane the path was built for, ``lane_ids`` every lane it runs
-    through; ``s`` is the arc length of each vertex; ``ego_s`` is the ego's projection onto it.
+    through; ``s`` is the arc length of each vertex; ``ego_s`` and ``ego_d`` are the ego's
+    Frenet coordinates on it.
     """
 
     lane_id: str
@@ -125,6 +126,7 @@ class LanePath:
     speed_limit_mps: float
     lane_index: int
     ego_s: float = 0.0
+    ego_d: float = 0.0
 
     @property
     def length_m(self) -> float:

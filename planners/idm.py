@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
+import math
 
 
 @dataclass(frozen=True)
@@ -18,13 +18,12 @@ class IDMParams:
     exponent: float = 4.0
 
 
-def idm_accel(speed_mps, desired_speed_mps, gap_m, closing_speed_mps, params: IDMParams = IDMParams()):
+def idm_accel(speed_mps: float, desired_speed_mps: float, gap_m: float, closing_speed_mps: float,
+              params: IDMParams = IDMParams()) -> float:
     """IDM acceleration; ``gap_m`` bumper to bumper (inf for a free road), closing speed = own minus leader's."""
     p = params
-    speed = np.maximum(np.asarray(speed_mps, dtype=float), 0.0)
-    desired = np.maximum(np.asarray(desired_speed_mps, dtype=float), 0.1)
-    free = 1.0 - (speed / desired) ** p.exponent
-    desired_gap = p.min_gap_m + np.maximum(
-        0.0, speed * p.time_headway_s + speed * closing_speed_mps / (2.0 * np.sqrt(p.max_accel_mps2 * p.comfort_decel_mps2)))
-    gap = np.maximum(np.asarray(gap_m, dtype=float), 0.1)
-    return p.max_accel_mps2 * (free - (desired_gap / gap) ** 2)
+    speed = max(speed_mps, 0.0)
+    free = 1.0 - (speed / max(desired_speed_mps, 0.1)) ** p.exponent
+    desired_gap = p.min_gap_m + max(
+        0.0, speed * p.time_headway_s + speed * closing_speed_mps / (2.0 * math.sqrt(p.max_accel_mps2 * p.comfort_decel_mps2)))
+    return p.max_accel_mps2 * (free - (desired_gap / max(gap_m, 0.1)) ** 2)

@@ -73,7 +73,8 @@ class LaneFollowPlanner:
         travelled = np.empty(n)
         speed[0], travelled[0] = world.ego.speed_mps, 0.0
         for k in range(1, n):
-            accel = float(idm_accel(speed[k - 1], desired, gap, speed[k - 1] - leader_speed, c.idm))
+            v = float(speed[k - 1])
+            accel = idm_accel(v, desired, gap, v - leader_speed, c.idm)
             speed[k] = max(speed[k - 1] + accel * c.dt_s, 0.0)
             step = 0.5 * (speed[k - 1] + speed[k]) * c.dt_s
             travelled[k] = travelled[k - 1] + step

@@ -15,12 +15,12 @@ from scenarios.scenario import Scenario, VehicleType
 EGO_TYPE_ID = "drivestack_ego"
 
 
-def vtype_xml(vtype: VehicleType) -> str:
+def vtype_xml(vtype: VehicleType, lane_change_model: str = "LC2013") -> str:
     return (
         f'    <vType id={quoteattr(vtype.id)} vClass="{vtype.vclass}" length="{vtype.length_m}" width="{vtype.width_m}" '
         f'maxSpeed="{vtype.max_speed_mps}" accel="{vtype.accel_mps2}" decel="{vtype.decel_mps2}" '
         f'sigma="{vtype.sigma}" speedDev="{vtype.speed_factor_dev}" minGap="{vtype.min_gap_m}" tau="{vtype.tau_s}" '
-        f'carFollowModel="{vtype.car_follow_model}" laneChangeModel="LC2013"/>'
+        f'carFollowModel="{vtype.car_follow_model}" laneChangeModel="{lane_change_model}"/>'
     )
 
 
@@ -60,8 +60,11 @@ def trip_rows(scenario: Scenario, road: Road, seed: int, end_s: float) -> list[t
 
 
 def write_demand(scenario: Scenario, road: Road, seed: int, end_s: float, path: Path,
-                 ego_length_m: float | None = None, ego_width_m: float = 1.85) -> Path:
-    """Write the vehicle types (the ego's, given its length) and the trips of one episode to ``path``."""
+                 ego_length_m: float | None = None, ego_width_m: float = 1.85, sublane: bool = False) -> Path:
+    """Write the vehicle types (the ego's, given its length) and the trips of one episode to ``path``.
+
+    SUMO's sublane model needs the SL2015 lane-change model instead of LC2013.
+    """
     rows = trip_rows(scenario, road, seed, end_s) if scenario.flows else []
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              f"<!-- drivestack demand: scenario {scenario.name}, {scenario.density_veh_h_lane} veh/h/lane, seed {seed} -->",
@@ -69,7 +72,7 @@ def write_demand(scenario: Scenario, road: Road, seed: int, end_s: float, path: 
     if ego_length_m is not None:
         lines.append(ego_vtype_xml(ego_length_m, ego_width_m))
     if scenario.flows:
-        lines += [vtype_xml(v) for v in scenario.vehicle_types]
+        lines += [vtype_xml(v, "SL2015" if sublane else "LC2013") for v in scenario.vehicle_types]
     lines += [f'    <trip id="v{k}" type="{type_id}" depart="{t:.1f}" from="{o}" to="{d}" '
               f'departLane="random" departSpeed="desired" departPos="base"/>'
               for k, (t, type_id, o, d) in enumerate(rows)]

@@ -218,7 +218,7 @@ class Road:
             index = lane.getIndex() + offset
             if 0 <= index < edge.getLaneNumber():
                 path = self.lane_path(edge.getLanes()[index].getID(), route, route_index)
-                ego_s, _ = path.project(ego_xy)
-                paths[offset] = replace(path, ego_s=float(ego_s[0]))
+                ego_s, ego_d = path.project(ego_xy)
+                paths[offset] = replace(path, ego_s=float(ego_s[0]), ego_d=float(ego_d[0]))
         return LaneGeometry(lane_index=lane.getIndex(), lane_count=edge.getLaneNumber(), paths=paths)
 

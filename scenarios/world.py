@@ -99,6 +99,7 @@ class SumoWorld:
         self._prev_pose: EgoPose | None = None
         self._context: dict = {}
         self._lanes: LaneGeometry | None = None
+        self._truth: GroundTruth | None = None
         self._signal_ahead: tuple | None = None
         self.collisions: list[CollisionEvent] = []
         self.red_light_violations = 0
@@ -139,7 +140,7 @@ class SumoWorld:
         cfg, sc = self.config, self.scenario
         end_s = sc.warmup_s + sc.duration_s + cfg.insert_timeout_s + 10.0
         demand = write_demand(sc, self.road, self.seed, end_s, self._tmp / "demand.rou.xml",
-                              cfg.ego_length_m, cfg.ego_width_m)
+                              cfg.ego_length_m, cfg.ego_width_m, sublane=cfg.lateral_resolution_m > 0)
         routes = [str(demand)] + [str(p) for p in sc.route_files]
         binary = cfg.sumo_binary or ("sumo-gui" if cfg.gui else "sumo")
         cmd = [str(sumo_binary(binary)) if cfg.gui or cfg.sumo_binary else "sumo",
@@ -231,7 +232,7 @@ class SumoWorld:
             self._signal_ahead = self._next_signal()
         sumo.simulationStep()
         self.t = sumo.simulation.getTime()
-        if EGO_ID not in sumo.vehicle.getIDList():
+        if not sumo.vehicle.getSubscriptionResults(EGO_ID):  # SUMO removed the ego
             self.left_road = True
             return
         self._read_subscriptions()
@@ -246,7 +247,7 @@ class SumoWorld:
         if edge in self.route[self._route_index:]:
             self._route_index = self.route.index(edge, self._route_index)
         self._context = self._sumo.vehicle.getContextSubscriptionResults(EGO_ID) or {}
-        self._lanes = None
+        self._lanes = self._truth = None
 
     def _next_signal(self) -> tuple | None:
         ahead = self._sumo.vehicle.getNextTLS(EGO_ID)
@@ -317,6 +318,11 @@ class SumoWorld:
 
     def ground_truth(self) -> GroundTruth:
         """Vehicles within the context range of the ego (the ego excluded), boxes at their centres."""
+        if self._truth is None:
+            self._truth = self._read_ground_truth()
+        return self._truth
+
+    def _read_ground_truth(self) -> GroundTruth:
         items = [(vid, v) for vid, v in self._context.items() if vid != EGO_ID]
         n = len(items)
         xy = np.empty((n, 2))
@@ -361,10 +367,8 @@ class SumoWorld:
 
     def _off_road(self) -> bool:
         lanes = self.lane_geometry()
-        path = lanes.ego_lane
-        _, d = path.project(np.array([[self._pose.x, self._pose.y]]))
-        edge = path.width_m / 2 + self.config.off_road_margin_m
-        return bool((d[0] < -edge and not lanes.has_lane(-1)) or (d[0] > edge and not lanes.has_lane(1)))
+        d, edge = lanes.ego_lane.ego_d, lanes.ego_lane.width_m / 2 + self.config.off_road_margin_m
+        return bool((d < -edge and not lanes.has_lane(-1)) or (d > edge and not lanes.has_lane(1)))
 
     @property
     def sumo(self):

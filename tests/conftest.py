@@ -21,7 +21,7 @@ def straight_lanes(ego_x: float, ego_y: float, lane_count: int = 3, length_m: fl
             y = index * LANE_WIDTH_M
             xy = np.array([[-100.0, y], [length_m, y]])
             paths[offset] = LanePath(f"e_{index}", (f"e_{index}",), xy, np.array([0.0, length_m + 100.0]),
-                                     LANE_WIDTH_M, speed_limit_mps, index, ego_s=ego_x + 100.0)
+                                     LANE_WIDTH_M, speed_limit_mps, index, ego_s=ego_x + 100.0, ego_d=ego_y - y)
     return LaneGeometry(lane_index, lane_count, paths)
 
 

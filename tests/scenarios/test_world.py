@@ -149,3 +149,15 @@ def test_users_own_sumocfg_runs_with_its_own_traffic():
         world.start()
         drive_scripted(world, 20.0, 50)
         assert world.sumo.vehicle.getIDCount() > 5
+
+
+def test_traci_path_runs_the_sumo_binary_like_libsumo():
+    """--gui runs sumo-gui through traci; the same path with the plain sumo binary, headless here."""
+    scenario = load_scenario("highway", density_veh_h_lane=600.0, warmup_s=10.0)
+    results = []
+    for config in (WorldConfig(), WorldConfig(sumo_binary="sumo")):
+        with SumoWorld(scenario, THROUGH, seed=4, config=config) as world:
+            world.start()
+            results.append(drive_scripted(world, 20.0, 30))
+    (ids_lib, xy_lib, _), (ids_traci, xy_traci, _) = results[0][-1], results[1][-1]
+    assert ids_lib == ids_traci and np.allclose(xy_lib, xy_traci, atol=1e-6)
