@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import math
+from dataclasses import dataclass
 
 
 @dataclass(frozen=True)
@@ -24,6 +23,6 @@ def idm_accel(speed_mps: float, desired_speed_mps: float, gap_m: float, closing_
     p = params
     speed = max(speed_mps, 0.0)
     free = 1.0 - (speed / max(desired_speed_mps, 0.1)) ** p.exponent
-    desired_gap = p.min_gap_m + max(
-        0.0, speed * p.time_headway_s + speed * closing_speed_mps / (2.0 * math.sqrt(p.max_accel_mps2 * p.comfort_decel_mps2)))
+    braking_term = speed * closing_speed_mps / (2.0 * math.sqrt(p.max_accel_mps2 * p.comfort_decel_mps2))
+    desired_gap = p.min_gap_m + max(0.0, speed * p.time_headway_s + braking_term)
     return p.max_accel_mps2 * (free - (desired_gap / max(gap_m, 0.1)) ** 2)
