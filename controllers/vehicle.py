@@ -1,4 +1,9 @@
-"""The ego's simulated vehicle: a kinematic bicycle at the centre of gravity with actuator lag and limits."""
+"""The ego's simulated vehicle: bicycle models at the centre of gravity with actuator lag and limits.
+
+``DynamicBicycle`` (linear tyres, RK4) is the plant the ego drives with; the MPCs predict
+with the kinematic bicycle, so they face a realistic model mismatch. ``KinematicBicycle``
+is kept for tests and for comparison.
+"""
 
 from __future__ import annotations
 
@@ -13,9 +18,13 @@ class VehicleParams:
     """A mid-size car. Limits are physical: the plant clips every request to them."""
 
     wheelbase_m: float = 2.8
-    cg_to_rear_m: float = 1.4
+    cg_to_rear_m: float = 1.5
     length_m: float = 4.7
     width_m: float = 1.85
+    mass_kg: float = 1500.0
+    yaw_inertia_kgm2: float = 2500.0
+    cornering_stiffness_front_npr: float = 80000.0
+    cornering_stiffness_rear_npr: float = 95000.0
     max_steer_rad: float = 0.55
     max_steer_rate_radps: float = 0.6
     max_accel_mps2: float = 3.0
@@ -31,9 +40,15 @@ class VehicleParams:
         if self.min_accel_mps2 >= self.max_accel_mps2:
             raise ValueError(f"VehicleParams: min_accel_mps2 {self.min_accel_mps2} must be below "
                              f"max_accel_mps2 {self.max_accel_mps2}")
-        for name in ("max_steer_rad", "max_steer_rate_radps", "max_jerk_mps3", "steer_lag_s", "accel_lag_s"):
-            if not getattr(self, name) > 0:
-                raise ValueError(f"VehicleParams.{name} must be > 0, got {getattr(self, name)}")
+        for name in ("max_steer_rad", "max_steer_rate_radps", "max_jerk_mps3", "steer_lag_s", "accel_lag_s",
+                     "mass_kg", "yaw_inertia_kgm2", "cornering_stiffness_front_npr", "cornering_stiffness_rear_npr"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"VehicleParams.{name} must be a finite number > 0, got {value}")
+
+    @property
+    def cg_to_front_m(self) -> float:
+        return self.wheelbase_m - self.cg_to_rear_m
 
 
 def _clip(value: float, low: float, high: float) -> float:
@@ -45,8 +60,22 @@ def slip_angle(steer_rad: float, params: VehicleParams) -> float:
     return math.atan(params.cg_to_rear_m / params.wheelbase_m * math.tan(steer_rad))
 
 
+def _check_command(command: Command) -> None:
+    if not (math.isfinite(command.accel_mps2) and math.isfinite(command.steer_rad)):
+        raise ValueError(f"non-finite command {command}")
+
+
+def _actuator_rates(state_steer: float, state_accel: float, command: Command, p: VehicleParams) -> tuple[float, float]:
+    """Steering rate and jerk of the first-order actuators, limited."""
+    steer_target = _clip(command.steer_rad, -p.max_steer_rad, p.max_steer_rad)
+    accel_target = _clip(command.accel_mps2, p.min_accel_mps2, p.max_accel_mps2)
+    steer_rate = _clip((steer_target - state_steer) / p.steer_lag_s, -p.max_steer_rate_radps, p.max_steer_rate_radps)
+    jerk = _clip((accel_target - state_accel) / p.accel_lag_s, -p.max_jerk_mps3, p.max_jerk_mps3)
+    return steer_rate, jerk
+
+
 class KinematicBicycle:
-    """Integrates the ego's motion: first-order lag towards the (rate- and jerk-limited) command."""
+    """Kinematic bicycle; the actuators follow the command with a first-order lag, rate- and jerk-limited."""
 
     def __init__(self, state: EgoState, params: VehicleParams = VehicleParams()):
         self.params = params
@@ -54,23 +83,87 @@ class KinematicBicycle:
 
     def step(self, command: Command, dt: float) -> EgoState:
         """Advance by ``dt`` seconds under ``command``; returns the new state."""
+        _check_command(command)
         p, s = self.params, self.state
-        if not (math.isfinite(command.accel_mps2) and math.isfinite(command.steer_rad)):
-            raise ValueError(f"non-finite command {command}")
-        steer_target = _clip(command.steer_rad, -p.max_steer_rad, p.max_steer_rad)
-        steer_rate = _clip((steer_target - s.steer_rad) / p.steer_lag_s, -p.max_steer_rate_radps, p.max_steer_rate_radps)
+        steer_rate, jerk = _actuator_rates(s.steer_rad, s.accel_mps2, command, p)
         steer = _clip(s.steer_rad + steer_rate * dt, -p.max_steer_rad, p.max_steer_rad)
-        accel_target = _clip(command.accel_mps2, p.min_accel_mps2, p.max_accel_mps2)
-        jerk = _clip((accel_target - s.accel_mps2) / p.accel_lag_s, -p.max_jerk_mps3, p.max_jerk_mps3)
         accel = _clip(s.accel_mps2 + jerk * dt, p.min_accel_mps2, p.max_accel_mps2)
         speed = _clip(s.speed_mps + accel * dt, 0.0, p.max_speed_mps)
         if speed == 0.0 and accel < 0.0:
             accel = 0.0
         mean_speed = 0.5 * (s.speed_mps + speed)
-        beta = slip_angle(0.5 * (s.steer_rad + steer), p)
-        yaw_rate = mean_speed * math.cos(beta) * math.tan(0.5 * (s.steer_rad + steer)) / p.wheelbase_m
+        mean_steer = 0.5 * (s.steer_rad + steer)
+        beta = slip_angle(mean_steer, p)
+        yaw_rate = mean_speed * math.cos(beta) * math.tan(mean_steer) / p.wheelbase_m
         yaw_mid = s.yaw + 0.5 * yaw_rate * dt
         x = s.x + mean_speed * math.cos(yaw_mid + beta) * dt
         y = s.y + mean_speed * math.sin(yaw_mid + beta) * dt
         self.state = replace(s, x=x, y=y, yaw=s.yaw + yaw_rate * dt, speed_mps=speed, accel_mps2=accel, steer_rad=steer)
+        return self.state
+
+
+class DynamicBicycle:
+    """Dynamic bicycle with linear tyres, integrated by RK4 in sub-steps; kinematic below ``blend_speed_mps``.
+
+    State: position and yaw at the centre of gravity, body-frame velocities (vx, vy),
+    yaw rate, and the actuator states (steering angle, acceleration).
+    """
+
+    blend_speed_mps = 3.0
+    substeps = 4
+
+    def __init__(self, state: EgoState, params: VehicleParams = VehicleParams()):
+        self.params = params
+        beta = 0.0
+        self._z = [state.x, state.y, state.yaw, state.speed_mps * math.cos(beta), state.speed_mps * math.sin(beta),
+                   0.0, state.steer_rad, state.accel_mps2]
+        self.state = state
+
+    @property
+    def yaw_rate_radps(self) -> float:
+        return self._z[5]
+
+    def _derivatives(self, z: list[float], steer_rate: float, jerk: float) -> list[float]:
+        p = self.params
+        _, _, yaw, vx, vy, r, steer, accel = z
+        c, s = math.cos(yaw), math.sin(yaw)
+        lf, lr = p.cg_to_front_m, p.cg_to_rear_m
+        if vx < self.blend_speed_mps:
+            # kinematic bicycle at low speed, where the tyre model is singular
+            beta = math.atan(lr / p.wheelbase_m * math.tan(steer))
+            speed = math.hypot(vx, vy)
+            r_kin = speed * math.cos(beta) * math.tan(steer) / p.wheelbase_m
+            vy_target = speed * math.sin(beta)
+            return [vx * c - vy * s, vx * s + vy * c, r, accel, (vy_target - vy) / 0.05, (r_kin - r) / 0.05,
+                    steer_rate, jerk]
+        alpha_f = steer - math.atan2(vy + lf * r, vx)
+        alpha_r = -math.atan2(vy - lr * r, vx)
+        force_f = p.cornering_stiffness_front_npr * alpha_f
+        force_r = p.cornering_stiffness_rear_npr * alpha_r
+        vx_dot = accel - force_f * math.sin(steer) / p.mass_kg + vy * r
+        vy_dot = (force_f * math.cos(steer) + force_r) / p.mass_kg - vx * r
+        r_dot = (lf * force_f * math.cos(steer) - lr * force_r) / p.yaw_inertia_kgm2
+        return [vx * c - vy * s, vx * s + vy * c, r, vx_dot, vy_dot, r_dot, steer_rate, jerk]
+
+    def step(self, command: Command, dt: float) -> EgoState:
+        """Advance by ``dt`` seconds under ``command``; returns the new state."""
+        _check_command(command)
+        p = self.params
+        h = dt / self.substeps
+        z = self._z
+        for _ in range(self.substeps):
+            steer_rate, jerk = _actuator_rates(z[6], z[7], command, p)
+            k1 = self._derivatives(z, steer_rate, jerk)
+            k2 = self._derivatives([a + 0.5 * h * b for a, b in zip(z, k1)], steer_rate, jerk)
+            k3 = self._derivatives([a + 0.5 * h * b for a, b in zip(z, k2)], steer_rate, jerk)
+            k4 = self._derivatives([a + h * b for a, b in zip(z, k3)], steer_rate, jerk)
+            z = [a + h / 6.0 * (b1 + 2 * b2 + 2 * b3 + b4) for a, b1, b2, b3, b4 in zip(z, k1, k2, k3, k4)]
+            z[6] = _clip(z[6], -p.max_steer_rad, p.max_steer_rad)
+            z[7] = _clip(z[7], p.min_accel_mps2, p.max_accel_mps2)
+            if z[3] <= 0.0:  # the brakes hold the car at standstill; no reversing
+                z[3], z[4], z[5] = 0.0, 0.0, 0.0
+                z[7] = max(z[7], 0.0) if command.accel_mps2 <= 0.0 else z[7]
+        self._z = z
+        speed = math.hypot(z[3], z[4])
+        self.state = replace(self.state, x=z[0], y=z[1], yaw=z[2], speed_mps=speed, accel_mps2=z[7], steer_rad=z[6])
         return self.state

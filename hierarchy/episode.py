@@ -11,21 +11,25 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from controllers.mpc_common import MpcConfig
 from controllers.pure_pursuit import PurePursuitController
-from controllers.vehicle import KinematicBicycle, VehicleParams
-from hierarchy.layers import TacticalPolicy
-from hierarchy.metrics import EpisodeSummary, MetricsRecorder, summarize
+from controllers.vehicle import DynamicBicycle, VehicleParams
+from hierarchy.layers import Controller, TacticalPolicy
+from hierarchy.metrics import EpisodeSummary, MetricsRecorder, lateral_error_m, summarize
 from hierarchy.policies import resolve_policy
 from hierarchy.stack import Stack, StackConfig
 from hierarchy.supervisor import PassThroughSupervisor
-from hierarchy.types import EgoState, Trajectory
+from hierarchy.types import EgoState
 from perception.oracle import GroundTruthOracle
 from planners.route import ShortestPathRoutePlanner
-from planners.trajectory import LaneFollowConfig, LaneFollowPlanner
+from planners.trajectory import FrenetPlanner, TrajectoryConfig
 from scenarios.errors import ScenarioError
 from scenarios.road import Road
 from scenarios.scenario import Scenario, load_scenario
 from scenarios.world import EgoPose, SumoWorld, WorldConfig
+
+
+CONTROLLERS = ("osqp", "casadi-ipopt", "casadi-rti", "pure-pursuit")
 
 
 @dataclass(frozen=True)
@@ -41,9 +45,13 @@ class RunConfig:
     world: WorldConfig = field(default_factory=WorldConfig)
     vehicle: VehicleParams = field(default_factory=VehicleParams)
     stack: StackConfig = field(default_factory=StackConfig)
-    planner: LaneFollowConfig = field(default_factory=LaneFollowConfig)
+    planner: TrajectoryConfig = field(default_factory=TrajectoryConfig)
+    controller: str = "osqp"
+    mpc: MpcConfig = field(default_factory=MpcConfig)
 
     def __post_init__(self) -> None:
+        if self.controller not in CONTROLLERS:
+            raise ValueError(f"unknown controller '{self.controller}': available: {', '.join(CONTROLLERS)}")
         if self.perception != "oracle":
             raise ValueError(f"unknown perception '{self.perception}': available: oracle")
         if self.duration_s is not None and not (math.isfinite(self.duration_s) and self.duration_s > 0):
@@ -107,16 +115,27 @@ def plan_ego_route(scenario: Scenario, road: Road) -> tuple[str, ...]:
         raise ScenarioError(f"scenario '{scenario.name}': {err} ({road.net_file})") from err
 
 
+def build_controller(name: str, params: VehicleParams, mpc: MpcConfig) -> Controller:
+    """A controller by name: the OSQP LTV-MPC (default), CasADi NMPC (ipopt or real-time iteration), pure pursuit."""
+    if name == "osqp":
+        from controllers.mpc_osqp import LtvMpcOsqp
+
+        return LtvMpcOsqp(params, mpc)
+    if name in ("casadi-ipopt", "casadi-rti"):
+        from controllers.mpc_casadi import NonlinearMpcCasadi
+
+        return NonlinearMpcCasadi(params, mpc, mode=name.split("-")[1])
+    if name == "pure-pursuit":
+        return PurePursuitController(params)
+    raise ValueError(f"unknown controller '{name}': available: {', '.join(CONTROLLERS)}")
+
+
 def build_stack(config: RunConfig, policy: TacticalPolicy) -> Stack:
-    return Stack(policy=policy, supervisor=PassThroughSupervisor(), planner=LaneFollowPlanner(config.planner),
-                 controller=PurePursuitController(config.vehicle), perception=GroundTruthOracle(),
-                 config=config.stack)
-
-
-def lateral_error_m(ego: EgoState, trajectory: Trajectory) -> float:
-    """Signed lateral distance of the ego from the reference's first sample (its foot point on the path)."""
-    yaw0 = trajectory.yaw[0]
-    return float(-(ego.x - trajectory.x[0]) * math.sin(yaw0) + (ego.y - trajectory.y[0]) * math.cos(yaw0))
+    planner = FrenetPlanner(replace(config.planner, ego_length_m=config.vehicle.length_m,
+                                    cg_to_rear_m=config.vehicle.cg_to_rear_m))
+    return Stack(policy=policy, supervisor=PassThroughSupervisor(), planner=planner,
+                 controller=build_controller(config.controller, config.vehicle, config.mpc),
+                 perception=GroundTruthOracle(), config=config.stack)
 
 
 def run_episode(config: RunConfig, policy: TacticalPolicy | Callable | str | None = None,
@@ -134,7 +153,7 @@ def run_episode(config: RunConfig, policy: TacticalPolicy | Callable | str | Non
     lanes_seen: list[str] = []
     with SumoWorld(scenario, route, config.seed, world_config, road) as world:
         pose = world.start()
-        plant = KinematicBicycle(EgoState(pose.x, pose.y, pose.yaw, pose.speed_mps), config.vehicle)
+        plant = DynamicBicycle(EgoState(pose.x, pose.y, pose.yaw, pose.speed_mps), config.vehicle)
         outcome = "time_limit"
         loop_start = time.perf_counter()
         for _ in tqdm(range(steps), desc=f"{scenario.name} seed {config.seed}", disable=not progress, leave=False):

@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from hierarchy.types import EgoState, GroundTruth, Maneuver
+from hierarchy.types import EgoState, GroundTruth, Maneuver, Trajectory
 
 METRIC_KEYS = (
     "episodes", "distance_km", "duration_s", "goal_reached_rate", "collisions", "collisions_at_fault",
@@ -24,6 +24,12 @@ METRIC_KEYS = (
     "peak_lat_accel_mps2", "tracking_rms_m", "mpc_solve_ms_p50", "mpc_solve_ms_p99", "controller_fallbacks",
     "track_rmse_m", "nees_mean", "missed_objects", "false_tracks", "accuracy",
 )
+
+
+def lateral_error_m(ego: EgoState, trajectory: Trajectory) -> float:
+    """Signed lateral distance of the ego from the reference's first sample (the reference at this instant)."""
+    yaw0 = trajectory.yaw[0]
+    return float(-(ego.x - trajectory.x[0]) * math.sin(yaw0) + (ego.y - trajectory.y[0]) * math.cos(yaw0))
 
 
 @dataclass(frozen=True)

@@ -183,12 +183,13 @@ class LaneGeometry:
 
 @dataclass(frozen=True)
 class RouteContext:
-    """What the route asks of the ego's lane choice."""
+    """What the route asks of the ego: lane choice, the goal, and a stop line at a red or amber signal ahead."""
 
     edges: tuple[str, ...]
     required_lane_offset: int = 0
     distance_to_mandatory_change_m: float = float("inf")
     distance_to_goal_m: float = float("inf")
+    distance_to_stop_m: float = float("inf")
 
 
 @dataclass(frozen=True)

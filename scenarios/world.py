@@ -211,6 +211,8 @@ class SumoWorld:
         half = self.config.ego_length_m / 2
         self._pose = EgoPose(fx - half * math.cos(yaw), fy - half * math.sin(yaw), yaw, sumo.vehicle.getSpeed(EGO_ID))
         self._read_subscriptions()
+        if self._has_signals:
+            self._signal_ahead = self._next_signal()
         self.t = sumo.simulation.getTime()
         return self._pose
 
@@ -228,8 +230,6 @@ class SumoWorld:
             if type(err).__name__ not in ("TraCIException", "FatalTraCIError"):
                 raise
             self.left_road = True
-        if self._has_signals:
-            self._signal_ahead = self._next_signal()
         sumo.simulationStep()
         self.t = sumo.simulation.getTime()
         if not sumo.vehicle.getSubscriptionResults(EGO_ID):  # SUMO removed the ego
@@ -254,10 +254,13 @@ class SumoWorld:
         return ahead[0] if ahead else None
 
     def _check_red_light(self) -> None:
-        before = self._signal_ahead
+        """Count passing a stop line that was red at the step before; keeps the next signal for the route context."""
+        if not self._has_signals:
+            return
+        before, now = self._signal_ahead, self._next_signal()
+        self._signal_ahead = now
         if before is None:
             return
-        now = self._next_signal()
         passed = now is None or now[:2] != before[:2]
         travelled = self._pose.speed_mps * self.config.step_length_s + 1.0
         if passed and before[3] in "rR" and before[2] <= travelled:
@@ -353,7 +356,9 @@ class SumoWorld:
         offset = 0 if lane_index in best else min((b - lane_index for b in best), key=abs)
         to_change = math.inf if rl.reaches_goal[i][lane_index] else rl.continuation_m[i][lane_index] - on_lane_m
         to_goal = rl.length_m - rl.edge_start_m[i] - on_lane_m
-        return RouteContext(self.route, offset, to_change, to_goal)
+        signal = self._signal_ahead
+        to_stop = signal[2] if signal is not None and signal[3] in "rRyY" else math.inf
+        return RouteContext(self.route, offset, to_change, to_goal, to_stop)
 
     def outcome(self) -> str | None:
         """Why the episode ends now: 'collision', 'off_road', 'goal', or None to go on."""

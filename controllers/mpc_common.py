@@ -1,0 +1,243 @@
+"""What both MPCs share: configuration, the reference they track, the prediction model's constants,
+and the failure handling (shifted previous solution, then pure pursuit), counted."""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field, fields
+
+import numpy as np
+
+from controllers.pure_pursuit import PurePursuitController
+from controllers.vehicle import VehicleParams
+from hierarchy.types import Command, EgoState, Trajectory
+
+STATE_NAMES = ("x", "y", "yaw", "speed", "steer", "accel")
+
+
+@dataclass(frozen=True)
+class MpcWeights:
+    """Cost weights: errors in the reference's frame (m, rad, m/s), inputs against the reference, input rates."""
+
+    lateral: float = 200.0
+    longitudinal: float = 2.0
+    heading: float = 100.0
+    speed: float = 2.0
+    steer: float = 1.0
+    accel: float = 0.05
+    steer_rate: float = 20.0
+    jerk: float = 0.05
+    terminal_factor: float = 3.0
+    slack: float = 1000.0
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
+                raise ValueError(f"MpcWeights.{f.name} must be a finite number >= 0, got {value!r}")
+
+    @classmethod
+    def from_diagonals(cls, state: np.ndarray, inputs: np.ndarray, rates: np.ndarray, **rest: float) -> "MpcWeights":
+        """Weights from diagonals: state (lateral, longitudinal, heading, speed), inputs and rates (steer, accel)."""
+        for name, array, size in (("state", state, 4), ("inputs", inputs, 2), ("rates", rates, 2)):
+            if np.shape(array) != (size,):
+                raise ValueError(f"MpcWeights.from_diagonals: {name} must have shape ({size},), got {np.shape(array)}")
+        return cls(*map(float, state), *map(float, inputs), *map(float, rates), **rest)
+
+
+@dataclass(frozen=True)
+class MpcConfig:
+    """Horizon, weights, soft limits and solver budget shared by both MPCs."""
+
+    horizon: int = 25
+    dt_s: float = 0.1
+    weights: MpcWeights = field(default_factory=MpcWeights)
+    max_lat_accel_mps2: float = 4.0
+    accel_bounds_mps2: tuple[float, float] | None = None
+    time_budget_ms: float = 50.0
+    max_shifted_steps: int = 5
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.horizon, int) and self.horizon >= 2):
+            raise ValueError(f"MpcConfig.horizon must be an integer >= 2, got {self.horizon!r}")
+        if not (self.dt_s > 0 and self.time_budget_ms > 0 and self.max_lat_accel_mps2 > 0):
+            raise ValueError("MpcConfig: dt_s, time_budget_ms and max_lat_accel_mps2 must be > 0")
+        if self.accel_bounds_mps2 is not None and not self.accel_bounds_mps2[0] < self.accel_bounds_mps2[1]:
+            raise ValueError(f"MpcConfig.accel_bounds_mps2: lower bound above upper: {self.accel_bounds_mps2}")
+
+
+@dataclass(frozen=True)
+class Limits:
+    """Input limits of the controller (the plant's, possibly tightened)."""
+
+    steer_rad: float
+    steer_rate_radps: float
+    accel_min_mps2: float
+    accel_max_mps2: float
+    jerk_mps3: float
+
+    @classmethod
+    def of(cls, params: VehicleParams, config: MpcConfig) -> "Limits":
+        low, high = config.accel_bounds_mps2 or (params.min_accel_mps2, params.max_accel_mps2)
+        low, high = max(low, params.min_accel_mps2), min(high, params.max_accel_mps2)
+        if not low < high:
+            raise ValueError(f"acceleration bounds [{low}, {high}] are empty")
+        return cls(params.max_steer_rad, params.max_steer_rate_radps, low, high, params.max_jerk_mps3)
+
+
+@dataclass(frozen=True)
+class Reference:
+    """The trajectory resampled at the MPC's steps k = 0..N, with feed-forward inputs for k = 0..N-1."""
+
+    x: np.ndarray
+    y: np.ndarray
+    yaw: np.ndarray
+    speed: np.ndarray
+    path_heading: np.ndarray
+    steer: np.ndarray
+    accel: np.ndarray
+
+
+def initial_state(ego: EgoState) -> np.ndarray:
+    """The MPC state of the ego; a non-finite value is an error naming the field."""
+    z = np.array([ego.x, ego.y, ego.yaw, ego.speed_mps, ego.steer_rad, ego.accel_mps2], dtype=float)
+    bad = [name for name, value in zip(STATE_NAMES, z) if not math.isfinite(value)]
+    if bad:
+        raise ValueError(f"MPC got a non-finite ego state in {', '.join(bad)}: {ego}")
+    return z
+
+
+def resample_reference(trajectory: Trajectory, horizon: int, dt_s: float, params: VehicleParams,
+                       ego_yaw: float) -> Reference:
+    """Interpolate the trajectory at the MPC steps; steering from curvature, acceleration from speed."""
+    t = np.asarray(trajectory.t, dtype=float)
+    if len(t) < 2:
+        raise ValueError(f"reference has {len(t)} samples; the MPC needs at least 2")
+    span = t[-1] - t[0]
+    if span < horizon * dt_s - 1e-6:
+        raise ValueError(f"reference covers {span:.2f} s, shorter than the MPC horizon of {horizon * dt_s:.2f} s "
+                         f"({horizon} steps of {dt_s} s)")
+    for name in ("x", "y", "yaw", "speed_mps", "curvature"):
+        if not np.all(np.isfinite(getattr(trajectory, name))):
+            raise ValueError(f"reference {name} has non-finite values")
+    times = t[0] + np.arange(horizon + 1) * dt_s
+    yaw = np.unwrap(np.asarray(trajectory.yaw, dtype=float))
+    yaw += 2 * math.pi * round((ego_yaw - yaw[0]) / (2 * math.pi))
+    curvature = np.interp(times, t, trajectory.curvature)
+    speed = np.interp(times, t, trajectory.speed_mps)
+    sideslip = np.arcsin(np.clip(params.cg_to_rear_m * curvature, -0.9, 0.9))
+    steer = np.clip(np.arctan(params.wheelbase_m * curvature / np.cos(sideslip)), -params.max_steer_rad,
+                    params.max_steer_rad)
+    yaw_k = np.interp(times, t, yaw)
+    return Reference(x=np.interp(times, t, trajectory.x), y=np.interp(times, t, trajectory.y), yaw=yaw_k,
+                     speed=speed, path_heading=yaw_k + sideslip, steer=steer[:-1],
+                     accel=np.diff(speed) / dt_s)
+
+
+def lag_factors(params: VehicleParams, dt_s: float) -> tuple[float, float, float, float]:
+    """Exact zero-order-hold discretisation of the first-order actuators.
+
+    Returns (e_steer, g_steer, e_accel, g_accel): the state keeps ``e`` of its value over a
+    step, and ``g`` is the share of the step's mean value that is still the old state.
+    """
+    def pair(tau: float) -> tuple[float, float]:
+        e = math.exp(-dt_s / tau)
+        return e, tau / dt_s * (1.0 - e)
+    e_s, g_s = pair(params.steer_lag_s)
+    e_a, g_a = pair(params.accel_lag_s)
+    return e_s, g_s, e_a, g_a
+
+
+@dataclass
+class ControllerStats:
+    """Counts of what the controller did; fallbacks are also flagged on each Command."""
+
+    solves: int = 0
+    failures: int = 0
+    overruns: int = 0
+    shifted_used: int = 0
+    pure_pursuit_used: int = 0
+    last_iterations: int = 0
+    last_status: str = ""
+
+
+@dataclass(frozen=True)
+class SolveResult:
+    ok: bool
+    inputs: np.ndarray
+    iterations: int
+    status: str
+
+
+class GuardedMpc:
+    """Template for an MPC: solve, check, and on failure or overrun degrade safely.
+
+    Subclasses implement ``_solve(z0, reference, previous_input) -> SolveResult`` with
+    inputs of shape (N, 2) = (steer, accel). A solution is applied only if the solver
+    says it solved, it arrived within the time budget, and it is finite and within limits.
+    """
+
+    name = "mpc"
+
+    def __init__(self, params: VehicleParams, config: MpcConfig):
+        self.params, self.config = params, config
+        self.limits = Limits.of(params, config)
+        self.stats = ControllerStats()
+        self._fallback_controller = PurePursuitController(params)
+        self._previous_inputs: np.ndarray | None = None
+        self._previous_age = 0
+        self._last_command = np.zeros(2)
+
+    def reset(self) -> None:
+        self._previous_inputs, self._previous_age = None, 0
+        self._last_command = np.zeros(2)
+        self._fallback_controller.reset()
+        self._reset_solver()
+
+    def _reset_solver(self) -> None:
+        """Forget warm-start data (subclasses)."""
+
+    def _solve(self, z0: np.ndarray, ref: Reference, previous_input: np.ndarray) -> SolveResult:
+        raise NotImplementedError
+
+    def _acceptable(self, result: SolveResult) -> bool:
+        u = result.inputs
+        lim = self.limits
+        return bool(result.ok and u.shape == (self.config.horizon, 2) and np.all(np.isfinite(u))
+                    and np.all(np.abs(u[:, 0]) <= lim.steer_rad + 1e-3)
+                    and np.all((u[:, 1] >= lim.accel_min_mps2 - 1e-3) & (u[:, 1] <= lim.accel_max_mps2 + 1e-3)))
+
+    def control(self, ego: EgoState, trajectory: Trajectory) -> Command:
+        z0 = initial_state(ego)
+        ref = resample_reference(trajectory, self.config.horizon, self.config.dt_s, self.params, ego.yaw)
+        previous = np.array([np.clip(self._last_command[0], -self.limits.steer_rad, self.limits.steer_rad),
+                             np.clip(self._last_command[1], self.limits.accel_min_mps2, self.limits.accel_max_mps2)])
+        start = time.perf_counter()
+        try:
+            result = self._solve(z0, ref, previous)
+        except (RuntimeError, ArithmeticError) as err:  # a solver that raised instead of reporting
+            result = SolveResult(False, np.zeros((0, 2)), 0, f"exception: {err}")
+        solve_ms = (time.perf_counter() - start) * 1e3
+        self.stats.solves += 1
+        self.stats.last_iterations, self.stats.last_status = result.iterations, result.status
+        overrun = solve_ms > self.config.time_budget_ms
+        if not overrun and self._acceptable(result):
+            self._previous_inputs, self._previous_age = result.inputs, 0
+            return self._apply(result.inputs[0], False, solve_ms)
+        self.stats.failures += 1
+        self.stats.overruns += int(overrun)
+        self._reset_solver()
+        if self._previous_inputs is not None and self._previous_age + 1 < min(self.config.max_shifted_steps + 1,
+                                                                               self.config.horizon):
+            self._previous_age += 1
+            self.stats.shifted_used += 1
+            return self._apply(self._previous_inputs[self._previous_age], True, solve_ms)
+        self._previous_inputs = None
+        self.stats.pure_pursuit_used += 1
+        command = self._fallback_controller.control(ego, trajectory)
+        return self._apply(np.array([command.steer_rad, command.accel_mps2]), True, solve_ms)
+
+    def _apply(self, u: np.ndarray, fallback: bool, solve_ms: float) -> Command:
+        self._last_command = np.array(u, dtype=float)
+        return Command(accel_mps2=float(u[1]), steer_rad=float(u[0]), fallback=fallback, solve_ms=solve_ms)

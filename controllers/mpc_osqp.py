@@ -1,0 +1,260 @@
+"""Linear time-varying MPC on OSQP: the default controller.
+
+The kinematic bicycle at the centre of gravity, with first-order steering and
+acceleration actuators, is linearised along the reference (vectorised over the horizon)
+and the QP is posed in deviations from the reference:
+
+    min  sum_k e_k' Q_k e_k + du_k' R du_k + rate terms + w_s s_k
+    s.t. e_{k+1} = A_k e_k + B_k du_k,  e_0 = z_0 - z_ref,0
+         input bounds, steering-rate and jerk bounds on command changes,
+         speed >= 0, |lateral acceleration| <= a_max + s_k, s_k >= 0 (soft).
+
+Q_k weighs the lateral and longitudinal error in the reference's frame. The sparsity
+pattern is built once; each step only the values change (``update`` of P, A, q, l, u),
+and the previous solution, shifted by one step, warm-starts the next.
+
+Solver settings: eps_abs = eps_rel = 1e-4 (well below the 1 cm that tracking needs),
+polish off (it doubled the solve time here without changing the applied input by
+more than 1e-4 rad), max_iter 200, time_limit = the controller's time budget.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import osqp
+import scipy.sparse as sp
+
+from controllers.mpc_common import GuardedMpc, MpcConfig, Reference, SolveResult, lag_factors
+from controllers.vehicle import VehicleParams
+
+NX, NU = 6, 2
+X, Y, YAW, V, STEER, ACC = range(NX)
+_ACCEPTED = (1, 2)  # OSQP_SOLVED, OSQP_SOLVED_INACCURATE
+
+
+class _Pattern:
+    """A sparse matrix assembled from groups of entries whose values may change every step."""
+
+    def __init__(self, shape: tuple[int, int]):
+        self.shape = shape
+        self._rows: list[np.ndarray] = []
+        self._cols: list[np.ndarray] = []
+        self._values: list[np.ndarray] = []
+        self._size = 0
+
+    def add(self, rows, cols, values) -> slice:
+        rows, cols = np.asarray(rows, dtype=int).ravel(), np.asarray(cols, dtype=int).ravel()
+        values = np.broadcast_to(np.asarray(values, dtype=float), rows.shape).copy()
+        self._rows.append(rows)
+        self._cols.append(cols)
+        self._values.append(values)
+        start, self._size = self._size, self._size + len(rows)
+        return slice(start, self._size)
+
+    def build(self) -> sp.csc_matrix:
+        rows, cols = np.concatenate(self._rows), np.concatenate(self._cols)
+        self.values = np.concatenate(self._values)
+        tags = sp.coo_matrix((np.arange(1, len(rows) + 1, dtype=float), (rows, cols)), shape=self.shape).tocsc()
+        if tags.nnz != len(rows):
+            raise AssertionError("duplicate entries in an MPC sparsity pattern")
+        self.order = tags.data.astype(int) - 1
+        return sp.csc_matrix((self.values[self.order], tags.indices, tags.indptr), shape=self.shape)
+
+    def data(self) -> np.ndarray:
+        """The values in the matrix's CSC order."""
+        return self.values[self.order]
+
+
+class LtvMpcOsqp(GuardedMpc):
+    """LTV-MPC on OSQP (see the module docstring)."""
+
+    name = "osqp_ltv"
+
+    def __init__(self, params: VehicleParams = VehicleParams(), config: MpcConfig = MpcConfig()):
+        super().__init__(params, config)
+        N, dt = config.horizon, config.dt_s
+        self.e_s, self.g_s, self.e_a, self.g_a = lag_factors(params, dt)
+        self.nz, self.nu = NX * (N + 1), NU * N
+        self.nvar = self.nz + self.nu + N
+        k = np.arange(N)
+        self._iz = lambda step, j: NX * step + j
+        self._iu = lambda step, j: self.nz + NU * step + j
+        self._is = self.nz + self.nu + k
+        self._build_cost()
+        self._build_constraints()
+        self._solver = osqp.OSQP()
+        self._solver.setup(self._P_pattern.build(), self._q, self._A_pattern.build(), self._l, self._u,
+                           eps_abs=1e-4, eps_rel=1e-4, max_iter=200, polishing=False, warm_starting=True,
+                           verbose=False, time_limit=config.time_budget_ms / 1e3)
+        self._x_prev: np.ndarray | None = None
+
+    # --- structure, built once -------------------------------------------------------------
+
+    def _build_cost(self) -> None:
+        c, N, dt = self.config.weights, self.config.horizon, self.config.dt_s
+        P = _Pattern((self.nvar, self.nvar))
+        steps = np.arange(1, N + 1)
+        factor = np.where(steps == N, c.terminal_factor, 1.0)
+        self._factor = factor
+        iz = self._iz
+        self._p_xx = P.add(iz(steps, X), iz(steps, X), 1.0)
+        self._p_xy = P.add(iz(steps, X), iz(steps, Y), 0.0)
+        self._p_yy = P.add(iz(steps, Y), iz(steps, Y), 1.0)
+        P.add(iz(steps, YAW), iz(steps, YAW), 2 * c.heading * factor)
+        P.add(iz(steps, V), iz(steps, V), 2 * c.speed * factor)
+        P.add(iz(0, np.arange(NX)), iz(0, np.arange(NX)), 1e-6)  # e_0 is fixed; keeps P's diagonal complete
+        P.add(iz(steps, np.full(N, STEER)), iz(steps, np.full(N, STEER)), 1e-6)
+        P.add(iz(steps, np.full(N, ACC)), iz(steps, np.full(N, ACC)), 1e-6)
+        k = np.arange(N)
+        rate = np.array([c.steer_rate, c.jerk]) / dt ** 2
+        inputs = np.array([c.steer, c.accel])
+        last = (k == N - 1)
+        for j in range(NU):
+            P.add(self._iu(k, j), self._iu(k, j), 2 * (inputs[j] + rate[j] * np.where(last, 1.0, 2.0)))
+            P.add(self._iu(k[:-1], j), self._iu(k[1:], j), -2 * rate[j])
+        P.add(self._is, self._is, 2e-3)
+        self._P_pattern = P
+        self._rate_weights = rate
+        self._q = np.zeros(self.nvar)
+        self._q[self._is] = c.slack
+
+    def _build_constraints(self) -> None:
+        N = self.config.horizon
+        k = np.arange(N)
+        A = _Pattern((0, 0))
+        iz, iu = self._iz, self._iu
+        rows = {}
+        # e_0 = z_0 - z_ref,0, and the dynamics e_{k+1} - A_k e_k - B_k du_k = 0
+        A.add(np.arange(NX * (N + 1)), np.arange(NX * (N + 1)), 1.0)
+        dyn = lambda j: NX * (k + 1) + j  # noqa: E731
+        self._a = {}
+        for j, m in ((X, YAW), (X, V), (X, STEER), (Y, YAW), (Y, V), (Y, STEER), (YAW, V), (YAW, STEER), (V, ACC)):
+            self._a[(j, m)] = A.add(dyn(j), iz(k, m), 0.0)
+        for j in range(NX):
+            diagonal = {STEER: -self.e_s, ACC: -self.e_a}.get(j, -1.0)
+            A.add(dyn(j), iz(k, j), diagonal)
+        self._b = {}
+        for j, m in ((X, 0), (Y, 0), (YAW, 0)):
+            self._b[(j, m)] = A.add(dyn(j), iu(k, m), 0.0)
+        A.add(dyn(V), iu(k, 1), -(1.0 - self.g_a) * self.config.dt_s)
+        A.add(dyn(STEER), iu(k, 0), -(1.0 - self.e_s))
+        A.add(dyn(ACC), iu(k, 1), -(1.0 - self.e_a))
+        row = NX * (N + 1)
+        rows["input"] = row
+        A.add(row + np.arange(NU * N), self.nz + np.arange(NU * N), 1.0)
+        row += NU * N
+        rows["rate"] = row
+        A.add(row + np.arange(NU * N), self.nz + np.arange(NU * N), 1.0)
+        A.add(row + NU + np.arange(NU * (N - 1)), self.nz + np.arange(NU * (N - 1)), -1.0)
+        row += NU * N
+        rows["speed"] = row
+        A.add(row + k, iz(k + 1, V), 1.0)
+        row += N
+        rows["lat"] = row
+        self._lat_plus = A.add(row + k, iz(k + 1, STEER), 1.0)
+        A.add(row + k, self._is, -1.0)
+        self._lat_minus = A.add(row + N + k, iz(k + 1, STEER), -1.0)
+        A.add(row + N + k, self._is, -1.0)
+        row += 2 * N
+        rows["slack"] = row
+        A.add(row + k, self._is, 1.0)
+        row += N
+        A.shape = (row, self.nvar)
+        self._rows = rows
+        self._A_pattern = A
+        self._l = np.zeros(row)
+        self._u = np.zeros(row)
+        self._l[rows["speed"]:rows["speed"] + N] = 0.0
+        self._u[rows["speed"]:rows["speed"] + N] = np.inf
+        self._l[rows["lat"]:rows["lat"] + 2 * N] = -np.inf
+        self._l[rows["slack"]:rows["slack"] + N] = 0.0
+        self._u[rows["slack"]:rows["slack"] + N] = np.inf
+
+    def _reset_solver(self) -> None:
+        self._x_prev = None
+
+    # --- per step ----------------------------------------------------------------------------
+
+    def _update(self, z0: np.ndarray, ref: Reference, previous_input: np.ndarray) -> None:
+        p, c, N, dt = self.params, self.config.weights, self.config.horizon, self.config.dt_s
+        L, lr = p.wheelbase_m, p.cg_to_rear_m
+        psi, v, steer = ref.yaw[:-1], ref.speed[:-1], ref.steer
+        ratio = lr / L
+        tan_d = np.tan(steer)
+        beta = np.arctan(ratio * tan_d)
+        dbeta = ratio / np.cos(steer) ** 2 / (1.0 + (ratio * tan_d) ** 2)
+        theta = psi + beta
+        sin_t, cos_t = np.sin(theta), np.cos(theta)
+        g_s, g_a = self.g_s, self.g_a
+        # A_k and B_k entries, written as the negated coefficients that stand in the constraint rows
+        vals = self._A_pattern.values
+        a = self._a
+        vals[a[(X, YAW)]] = dt * v * sin_t
+        vals[a[(X, V)]] = -dt * cos_t
+        vals[a[(X, STEER)]] = dt * v * sin_t * dbeta * g_s
+        vals[a[(Y, YAW)]] = -dt * v * cos_t
+        vals[a[(Y, V)]] = -dt * sin_t
+        vals[a[(Y, STEER)]] = -dt * v * cos_t * dbeta * g_s
+        vals[a[(YAW, V)]] = -dt * np.sin(beta) / lr
+        vals[a[(YAW, STEER)]] = -dt * v * np.cos(beta) * dbeta / lr * g_s
+        vals[a[(V, ACC)]] = -dt * g_a
+        b = self._b
+        vals[b[(X, 0)]] = dt * v * sin_t * dbeta * (1 - g_s)
+        vals[b[(Y, 0)]] = -dt * v * cos_t * dbeta * (1 - g_s)
+        vals[b[(YAW, 0)]] = -dt * v * np.cos(beta) * dbeta / lr * (1 - g_s)
+        lat_coeff = ref.speed[1:] ** 2 / L
+        vals[self._lat_plus] = lat_coeff
+        vals[self._lat_minus] = -lat_coeff
+        # position weights rotated into the reference's frame
+        heading = ref.path_heading[1:]
+        sh, ch = np.sin(heading), np.cos(heading)
+        w_lat, w_lon = 2 * c.lateral * self._factor, 2 * c.longitudinal * self._factor
+        pv = self._P_pattern.values
+        pv[self._p_xx] = w_lon * ch ** 2 + w_lat * sh ** 2
+        pv[self._p_xy] = (w_lon - w_lat) * ch * sh
+        pv[self._p_yy] = w_lon * sh ** 2 + w_lat * ch ** 2
+        # bounds
+        lim, rows = self.limits, self._rows
+        u_ref = np.stack([ref.steer, ref.accel], axis=1)
+        e0 = z0 - np.array([ref.x[0], ref.y[0], ref.yaw[0], ref.speed[0], ref.steer[0], ref.accel[0]])
+        l, u = self._l, self._u
+        l[:NX], u[:NX] = e0, e0
+        low = np.array([-lim.steer_rad, lim.accel_min_mps2])
+        high = np.array([lim.steer_rad, lim.accel_max_mps2])
+        r = rows["input"]
+        l[r:r + NU * N] = (low - u_ref).ravel()
+        u[r:r + NU * N] = (high - u_ref).ravel()
+        step = np.array([lim.steer_rate_radps, lim.jerk_mps3]) * dt
+        change = np.diff(np.vstack([previous_input, u_ref]), axis=0)  # reference change per step, k = 0..N-1
+        r = rows["rate"]
+        l[r:r + NU * N] = (-step - change).ravel()
+        u[r:r + NU * N] = (step - change).ravel()
+        r = rows["speed"]
+        l[r:r + N] = -ref.speed[1:]
+        a_max = self.config.max_lat_accel_mps2
+        steer_state_ref = np.append(ref.steer[1:], ref.steer[-1])
+        r = rows["lat"]
+        u[r:r + N] = a_max - lat_coeff * steer_state_ref
+        u[r + N:r + 2 * N] = a_max + lat_coeff * steer_state_ref
+        # linear cost of the rate terms
+        change_next = np.vstack([change[1:], np.zeros((1, NU))])
+        self._q[self.nz:self.nz + NU * N] = (2 * self._rate_weights * (change - change_next)).ravel()
+
+    def _solve(self, z0: np.ndarray, ref: Reference, previous_input: np.ndarray) -> SolveResult:
+        self._update(z0, ref, previous_input)
+        solver = self._solver
+        solver.update(Px=self._P_pattern.data(), Ax=self._A_pattern.data(), q=self._q, l=self._l, u=self._u)
+        if self._x_prev is not None:
+            x = self._x_prev
+            shifted = np.concatenate([x[NX:self.nz], x[self.nz - NX:self.nz], x[self.nz + NU:self.nz + self.nu],
+                                      x[self.nz + self.nu - NU:self.nz + self.nu], x[self.nz + self.nu:]])
+            solver.warm_start(x=shifted)
+        result = solver.solve(raise_error=False)
+        status = int(result.info.status_val)
+        iterations = int(result.info.iter)
+        if status not in _ACCEPTED or result.x is None:
+            return SolveResult(False, np.zeros((0, NU)), iterations, str(result.info.status))
+        self._x_prev = result.x
+        du = result.x[self.nz:self.nz + self.nu].reshape(-1, NU)
+        inputs = np.stack([ref.steer, ref.accel], axis=1) + du
+        return SolveResult(True, inputs, iterations, str(result.info.status))
