@@ -13,7 +13,7 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 
-from controllers.mpc_common import GuardedMpc, MpcConfig, Reference, SolveResult, lag_factors
+from controllers.mpc_common import GuardedMpc, MpcConfig, Reference, SolveResult
 from controllers.vehicle import VehicleParams
 
 NX, NU = 6, 2

@@ -38,7 +38,7 @@ class MpcWeights:
                 raise ValueError(f"MpcWeights.{f.name} must be a finite number >= 0, got {value!r}")
 
     @classmethod
-    def from_diagonals(cls, state: np.ndarray, inputs: np.ndarray, rates: np.ndarray, **rest: float) -> "MpcWeights":
+    def from_diagonals(cls, state: np.ndarray, inputs: np.ndarray, rates: np.ndarray, **rest: float) -> MpcWeights:
         """Weights from diagonals: state (lateral, longitudinal, heading, speed), inputs and rates (steer, accel)."""
         for name, array, size in (("state", state, 4), ("inputs", inputs, 2), ("rates", rates, 2)):
             if np.shape(array) != (size,):
@@ -48,21 +48,29 @@ class MpcWeights:
 
 @dataclass(frozen=True)
 class MpcConfig:
-    """Horizon, weights, soft limits and solver budget shared by both MPCs."""
+    """Horizon, weights, soft limits and solver budget shared by both MPCs.
+
+    ``time_budget_ms`` is a wall-clock deadline: a solve that takes longer is treated as a
+    failure. It is off by default, because a deadline makes a simulated run depend on how
+    busy the machine is (the same seed would no longer give the same metrics); the solvers'
+    iteration limits bound the work instead. Set it when the stack drives in real time.
+    """
 
     horizon: int = 25
     dt_s: float = 0.1
     weights: MpcWeights = field(default_factory=MpcWeights)
     max_lat_accel_mps2: float = 4.0
     accel_bounds_mps2: tuple[float, float] | None = None
-    time_budget_ms: float = 50.0
+    time_budget_ms: float | None = None
     max_shifted_steps: int = 5
 
     def __post_init__(self) -> None:
         if not (isinstance(self.horizon, int) and self.horizon >= 2):
             raise ValueError(f"MpcConfig.horizon must be an integer >= 2, got {self.horizon!r}")
-        if not (self.dt_s > 0 and self.time_budget_ms > 0 and self.max_lat_accel_mps2 > 0):
-            raise ValueError("MpcConfig: dt_s, time_budget_ms and max_lat_accel_mps2 must be > 0")
+        if not (self.dt_s > 0 and self.max_lat_accel_mps2 > 0):
+            raise ValueError("MpcConfig: dt_s and max_lat_accel_mps2 must be > 0")
+        if self.time_budget_ms is not None and not self.time_budget_ms > 0:
+            raise ValueError(f"MpcConfig.time_budget_ms must be > 0 or None, got {self.time_budget_ms}")
         if self.accel_bounds_mps2 is not None and not self.accel_bounds_mps2[0] < self.accel_bounds_mps2[1]:
             raise ValueError(f"MpcConfig.accel_bounds_mps2: lower bound above upper: {self.accel_bounds_mps2}")
 
@@ -78,7 +86,7 @@ class Limits:
     jerk_mps3: float
 
     @classmethod
-    def of(cls, params: VehicleParams, config: MpcConfig) -> "Limits":
+    def of(cls, params: VehicleParams, config: MpcConfig) -> Limits:
         low, high = config.accel_bounds_mps2 or (params.min_accel_mps2, params.max_accel_mps2)
         low, high = max(low, params.min_accel_mps2), min(high, params.max_accel_mps2)
         if not low < high:
@@ -221,7 +229,8 @@ class GuardedMpc:
         solve_ms = (time.perf_counter() - start) * 1e3
         self.stats.solves += 1
         self.stats.last_iterations, self.stats.last_status = result.iterations, result.status
-        overrun = solve_ms > self.config.time_budget_ms
+        budget = self.config.time_budget_ms
+        overrun = budget is not None and solve_ms > budget
         if not overrun and self._acceptable(result):
             self._previous_inputs, self._previous_age = result.inputs, 0
             return self._apply(result.inputs[0], False, solve_ms)

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numpy as np
 
@@ -34,14 +34,14 @@ class SyntheticRoad:
     lanes: tuple[LanePath, ...]
 
     @classmethod
-    def straight(cls, lane_count: int = 3, length_m: float = 3000.0, speed_limit_mps: float = 33.3) -> "SyntheticRoad":
+    def straight(cls, lane_count: int = 3, length_m: float = 3000.0, speed_limit_mps: float = 33.3) -> SyntheticRoad:
         """Parallel lanes along +x from x = -100 m, lane i centred at y = i * 3.5 m."""
         return cls(tuple(_lane_path(f"lane_{i}", i, np.array([[-100.0, i * LANE_WIDTH_M], [length_m, i * LANE_WIDTH_M]]),
                                     speed_limit_mps) for i in range(lane_count)))
 
     @classmethod
     def turn(cls, radius_m: float, angle_rad: float = math.pi / 2, straight_m: float = 80.0,
-             speed_limit_mps: float = 6.0) -> "SyntheticRoad":
+             speed_limit_mps: float = 6.0) -> SyntheticRoad:
         """One lane: straight along +x to the origin, a left arc of ``radius_m``, straight again."""
         phi = np.linspace(0.0, angle_rad, max(int(angle_rad * radius_m / 0.5), 8))
         arc = np.stack([radius_m * np.sin(phi), radius_m * (1 - np.cos(phi))], axis=1)

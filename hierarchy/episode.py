@@ -28,7 +28,6 @@ from scenarios.road import Road
 from scenarios.scenario import Scenario, load_scenario
 from scenarios.world import EgoPose, SumoWorld, WorldConfig
 
-
 CONTROLLERS = ("osqp", "casadi-ipopt", "casadi-rti", "pure-pursuit")
 
 

@@ -25,6 +25,14 @@ METRIC_KEYS = (
     "track_rmse_m", "nees_mean", "missed_objects", "false_tracks", "accuracy",
 )
 
+# measurements of the machine, not of the run: the only metrics that differ between two runs of one seed
+TIMING_KEYS = ("mpc_solve_ms_p50", "mpc_solve_ms_p99")
+
+
+def reproducible_part(metrics: dict[str, Any]) -> dict[str, Any]:
+    """The metrics without the timing figures: equal, bit for bit, for equal seeds."""
+    return {k: v for k, v in metrics.items() if k not in TIMING_KEYS}
+
 
 def lateral_error_m(ego: EgoState, trajectory: Trajectory) -> float:
     """Signed lateral distance of the ego from the reference's first sample (the reference at this instant)."""

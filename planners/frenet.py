@@ -58,7 +58,7 @@ class Quintic:
     duration_s: float
 
     @staticmethod
-    def between(d0: float, v0: float, a0: float, d1: float, duration_s: float) -> "Quintic":
+    def between(d0: float, v0: float, a0: float, d1: float, duration_s: float) -> Quintic:
         """The quintic from (d0, v0, a0) to (d1, 0, 0) in ``duration_s`` seconds."""
         T = duration_s
         c0, c1, c2 = d0, v0, a0 / 2.0

@@ -7,7 +7,7 @@
     <edge id="diverge"    from="d0"    to="d1"  numLanes="4" speed="33.33" width="3.5" priority="3"/>
     <edge id="main_out"   from="d1"    to="end" numLanes="3" speed="33.33" width="3.5" priority="3"/>
     <edge id="onramp"     from="ramp_in" to="m1" numLanes="1" speed="22.22" width="3.5" priority="1"
-          shape="450.0,-160.0 700.0,-60.0 900.0,-10.5 1000.0,-5.25"/>
+          shape="450.0,-160.0 700.0,-60.0 880.0,-14.0 1000.0,-12.25"/>
     <edge id="offramp"    from="d1" to="ramp_out" numLanes="1" speed="22.22" width="3.5" priority="1"
-          shape="2450.0,-5.25 2600.0,-20.0 2800.0,-100.0 2950.0,-220.0"/>
+          shape="2450.0,-12.25 2570.0,-14.0 2800.0,-100.0 2950.0,-220.0"/>
 </edges>

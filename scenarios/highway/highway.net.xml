@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T16:03:20.654249+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T16:16:20.813109+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -39,20 +39,20 @@
         <lane id=":d0_0_2" index="2" speed="33.33" length="8.00" width="3.50" shape="2196.00,-1.75 2204.00,-1.75"/>
     </edge>
     <edge id=":d1_0" function="internal">
-        <lane id=":d1_0_0" index="0" speed="27.77" length="3.17" width="3.50" shape="2501.72,-12.25 2502.66,-12.25 2503.30,-12.27 2503.95,-12.32 2504.88,-12.41"/>
+        <lane id=":d1_0_0" index="0" speed="27.77" length="3.40" width="3.50" shape="2448.53,-12.25 2451.43,-14.02"/>
     </edge>
     <edge id=":d1_1" function="internal">
-        <lane id=":d1_1_0" index="0" speed="33.33" length="3.17" width="3.50" shape="2501.72,-8.75 2504.89,-8.75"/>
-        <lane id=":d1_1_1" index="1" speed="33.33" length="3.17" width="3.50" shape="2501.72,-5.25 2504.89,-5.25"/>
-        <lane id=":d1_1_2" index="2" speed="33.33" length="3.17" width="3.50" shape="2501.72,-1.75 2504.89,-1.75"/>
+        <lane id=":d1_1_0" index="0" speed="33.33" length="3.03" width="3.50" shape="2448.53,-8.75 2451.51,-8.75"/>
+        <lane id=":d1_1_1" index="1" speed="33.33" length="3.03" width="3.50" shape="2448.53,-5.25 2451.56,-5.25"/>
+        <lane id=":d1_1_2" index="2" speed="33.33" length="3.03" width="3.50" shape="2448.53,-1.75 2451.61,-1.75"/>
     </edge>
     <edge id=":m1_0" function="internal">
-        <lane id=":m1_0_0" index="0" speed="27.77" length="5.97" width="3.50" shape="998.47,-7.08 1001.47,-12.25"/>
+        <lane id=":m1_0_0" index="0" speed="27.77" length="3.48" width="3.50" shape="998.50,-14.02 1001.50,-12.25"/>
     </edge>
     <edge id=":m1_1" function="internal">
-        <lane id=":m1_1_0" index="0" speed="33.33" length="3.00" width="3.50" shape="998.47,-8.75 1001.47,-8.75"/>
-        <lane id=":m1_1_1" index="1" speed="33.33" length="3.00" width="3.50" shape="998.47,-5.25 1001.47,-5.25"/>
-        <lane id=":m1_1_2" index="2" speed="33.33" length="3.00" width="3.50" shape="998.47,-1.75 1001.47,-1.75"/>
+        <lane id=":m1_1_0" index="0" speed="33.33" length="3.00" width="3.50" shape="998.50,-8.75 1001.50,-8.75"/>
+        <lane id=":m1_1_1" index="1" speed="33.33" length="3.00" width="3.50" shape="998.50,-5.25 1001.50,-5.25"/>
+        <lane id=":m1_1_2" index="2" speed="33.33" length="3.00" width="3.50" shape="998.50,-1.75 1001.50,-1.75"/>
     </edge>
     <edge id=":m2_0" function="internal">
         <lane id=":m2_0_0" index="0" speed="33.33" length="8.00" width="3.50" shape="1246.00,-8.75 1254.00,-8.75"/>
@@ -61,15 +61,15 @@
     </edge>
 
     <edge id="diverge" from="d0" to="d1" priority="3">
-        <lane id="diverge_0" index="0" speed="33.33" length="297.72" width="3.50" shape="2204.00,-12.25 2501.72,-12.25"/>
-        <lane id="diverge_1" index="1" speed="33.33" length="297.72" width="3.50" shape="2204.00,-8.75 2501.72,-8.75"/>
-        <lane id="diverge_2" index="2" speed="33.33" length="297.72" width="3.50" shape="2204.00,-5.25 2501.72,-5.25"/>
-        <lane id="diverge_3" index="3" speed="33.33" length="297.72" width="3.50" shape="2204.00,-1.75 2501.72,-1.75"/>
+        <lane id="diverge_0" index="0" speed="33.33" length="244.53" width="3.50" shape="2204.00,-12.25 2448.53,-12.25"/>
+        <lane id="diverge_1" index="1" speed="33.33" length="244.53" width="3.50" shape="2204.00,-8.75 2448.53,-8.75"/>
+        <lane id="diverge_2" index="2" speed="33.33" length="244.53" width="3.50" shape="2204.00,-5.25 2448.53,-5.25"/>
+        <lane id="diverge_3" index="3" speed="33.33" length="244.53" width="3.50" shape="2204.00,-1.75 2448.53,-1.75"/>
     </edge>
     <edge id="main_in" from="start" to="m1" priority="3">
-        <lane id="main_in_0" index="0" speed="33.33" length="998.47" width="3.50" shape="0.00,-8.75 998.47,-8.75"/>
-        <lane id="main_in_1" index="1" speed="33.33" length="998.47" width="3.50" shape="0.00,-5.25 998.47,-5.25"/>
-        <lane id="main_in_2" index="2" speed="33.33" length="998.47" width="3.50" shape="0.00,-1.75 998.47,-1.75"/>
+        <lane id="main_in_0" index="0" speed="33.33" length="998.50" width="3.50" shape="0.00,-8.75 998.50,-8.75"/>
+        <lane id="main_in_1" index="1" speed="33.33" length="998.50" width="3.50" shape="0.00,-5.25 998.50,-5.25"/>
+        <lane id="main_in_2" index="2" speed="33.33" length="998.50" width="3.50" shape="0.00,-1.75 998.50,-1.75"/>
     </edge>
     <edge id="main_mid" from="m2" to="d0" priority="3">
         <lane id="main_mid_0" index="0" speed="33.33" length="942.00" width="3.50" shape="1254.00,-8.75 2196.00,-8.75"/>
@@ -77,21 +77,21 @@
         <lane id="main_mid_2" index="2" speed="33.33" length="942.00" width="3.50" shape="1254.00,-1.75 2196.00,-1.75"/>
     </edge>
     <edge id="main_out" from="d1" to="end" priority="3">
-        <lane id="main_out_0" index="0" speed="33.33" length="2095.11" width="3.50" shape="2504.89,-8.75 4600.00,-8.75"/>
-        <lane id="main_out_1" index="1" speed="33.33" length="2095.11" width="3.50" shape="2504.89,-5.25 4600.00,-5.25"/>
-        <lane id="main_out_2" index="2" speed="33.33" length="2095.11" width="3.50" shape="2504.89,-1.75 4600.00,-1.75"/>
+        <lane id="main_out_0" index="0" speed="33.33" length="2148.44" width="3.50" shape="2451.51,-8.75 4600.00,-8.75"/>
+        <lane id="main_out_1" index="1" speed="33.33" length="2148.44" width="3.50" shape="2451.56,-5.25 4600.00,-5.25"/>
+        <lane id="main_out_2" index="2" speed="33.33" length="2148.44" width="3.50" shape="2451.61,-1.75 4600.00,-1.75"/>
     </edge>
     <edge id="merge" from="m1" to="m2" priority="3">
-        <lane id="merge_0" index="0" speed="33.33" length="244.53" width="3.50" acceleration="1" shape="1001.47,-12.25 1246.00,-12.25"/>
-        <lane id="merge_1" index="1" speed="33.33" length="244.53" width="3.50" shape="1001.47,-8.75 1246.00,-8.75"/>
-        <lane id="merge_2" index="2" speed="33.33" length="244.53" width="3.50" shape="1001.47,-5.25 1246.00,-5.25"/>
-        <lane id="merge_3" index="3" speed="33.33" length="244.53" width="3.50" shape="1001.47,-1.75 1246.00,-1.75"/>
+        <lane id="merge_0" index="0" speed="33.33" length="244.50" width="3.50" acceleration="1" shape="1001.50,-12.25 1246.00,-12.25"/>
+        <lane id="merge_1" index="1" speed="33.33" length="244.50" width="3.50" shape="1001.50,-8.75 1246.00,-8.75"/>
+        <lane id="merge_2" index="2" speed="33.33" length="244.50" width="3.50" shape="1001.50,-5.25 1246.00,-5.25"/>
+        <lane id="merge_3" index="3" speed="33.33" length="244.50" width="3.50" shape="1001.50,-1.75 1246.00,-1.75"/>
     </edge>
-    <edge id="offramp" from="d1" to="ramp_out" priority="1" shape="2450.00,-5.25 2600.00,-20.00 2800.00,-100.00 2950.00,-220.00">
-        <lane id="offramp_0" index="0" speed="22.22" length="501.89" width="3.50" shape="2504.88,-12.41 2599.58,-21.72 2799.11,-101.53 2948.91,-221.37"/>
+    <edge id="offramp" from="d1" to="ramp_out" priority="1" shape="2450.00,-12.25 2570.00,-14.00 2800.00,-100.00 2950.00,-220.00">
+        <lane id="offramp_0" index="0" speed="22.22" length="555.03" width="3.50" shape="2451.43,-14.02 2569.67,-15.75 2799.13,-101.54 2948.91,-221.37"/>
     </edge>
-    <edge id="onramp" from="ramp_in" to="m1" priority="1" shape="450.00,-160.00 700.00,-60.00 900.00,-10.50 1000.00,-5.25">
-        <lane id="onramp_0" index="0" speed="22.22" length="573.23" width="3.50" shape="450.65,-161.62 700.54,-61.67 900.26,-12.24 998.47,-7.08"/>
+    <edge id="onramp" from="ramp_in" to="m1" priority="1" shape="450.00,-160.00 700.00,-60.00 880.00,-14.00 1000.00,-12.25">
+        <lane id="onramp_0" index="0" speed="22.22" length="572.89" width="3.50" shape="450.65,-161.62 700.54,-61.67 880.23,-15.75 998.50,-14.02"/>
     </edge>
 
     <junction id="d0" type="priority" x="2200.00" y="0.00" incLanes="main_mid_0 main_mid_1 main_mid_2" intLanes=":d0_0_0 :d0_0_1 :d0_0_2" shape="2204.00,0.00 2204.00,-14.00 2200.96,-13.09 2199.04,-11.41 2197.81,-10.76 2196.00,-10.50 2196.00,0.00">
@@ -99,14 +99,14 @@
         <request index="1" response="000" foes="000" cont="0"/>
         <request index="2" response="000" foes="000" cont="0"/>
     </junction>
-    <junction id="d1" type="priority" x="2450.00" y="0.00" incLanes="diverge_0 diverge_1 diverge_2 diverge_3" intLanes=":d1_0_0 :d1_1_0 :d1_1_1 :d1_1_2" shape="2504.89,0.00 2504.89,-10.50 2505.05,-10.66 2504.71,-14.15 2503.61,-14.04 2503.22,-14.02 2502.83,-14.01 2502.36,-14.00 2501.72,-14.00 2501.72,0.00">
+    <junction id="d1" type="priority" x="2450.00" y="0.00" incLanes="diverge_0 diverge_1 diverge_2 diverge_3" intLanes=":d1_0_0 :d1_1_0 :d1_1_1 :d1_1_2" shape="2451.64,0.00 2451.41,-15.77 2448.53,-14.00 2448.53,0.00">
         <request index="0" response="0000" foes="0000" cont="0"/>
         <request index="1" response="0000" foes="0000" cont="0"/>
         <request index="2" response="0000" foes="0000" cont="0"/>
         <request index="3" response="0000" foes="0000" cont="0"/>
     </junction>
     <junction id="end" type="dead_end" x="4600.00" y="0.00" incLanes="main_out_0 main_out_1 main_out_2" intLanes="" shape="4600.00,-10.50 4600.00,0.00"/>
-    <junction id="m1" type="priority" x="1000.00" y="0.00" incLanes="onramp_0 main_in_0 main_in_1 main_in_2" intLanes=":m1_0_0 :m1_1_0 :m1_1_1 :m1_1_2" shape="1001.47,0.00 1001.47,-14.00 998.47,-8.84 998.47,0.00">
+    <junction id="m1" type="priority" x="1000.00" y="0.00" incLanes="onramp_0 main_in_0 main_in_1 main_in_2" intLanes=":m1_0_0 :m1_1_0 :m1_1_1 :m1_1_2" shape="1001.50,0.00 1001.50,-14.00 1000.33,-14.45 999.66,-15.30 999.20,-15.63 998.50,-15.77 998.50,0.00">
         <request index="0" response="0000" foes="0000" cont="0"/>
         <request index="1" response="0000" foes="0000" cont="0"/>
         <request index="2" response="0000" foes="0000" cont="0"/>

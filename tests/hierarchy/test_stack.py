@@ -4,27 +4,28 @@ import numpy as np
 
 from controllers.pure_pursuit import PurePursuitController
 from controllers.vehicle import KinematicBicycle
+from hierarchy.closed_loop import LANE_WIDTH_M
 from hierarchy.policies import CallablePolicy, KeepLanePolicy, resolve_policy
 from hierarchy.stack import Stack, StackConfig, assign_lanes
 from hierarchy.supervisor import PassThroughSupervisor
 from hierarchy.types import EgoState, GroundTruth, Maneuver, RouteContext, Track
 from perception.oracle import GroundTruthOracle
-from planners.trajectory import LaneFollowPlanner
-from tests.conftest import LANE_WIDTH_M, straight_lanes
+from planners.trajectory import FrenetPlanner
+from tests.conftest import STRAIGHT
 
 NO_TRAFFIC = GroundTruth(0.0, (), np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0), ())
 
 
 def drive(policy, seconds, start=EgoState(0.0, LANE_WIDTH_M, 0.0, 25.0)):
-    stack = Stack(policy, PassThroughSupervisor(), LaneFollowPlanner(), PurePursuitController(), GroundTruthOracle(),
+    stack = Stack(policy, PassThroughSupervisor(), FrenetPlanner(), PurePursuitController(), GroundTruthOracle(),
                   StackConfig(tactical_period_s=0.5))
     plant = KinematicBicycle(start)
     decisions, states = [], []
     for k in range(int(seconds / 0.1)):
         s = plant.state
-        lanes = straight_lanes(s.x, s.y)
+        lanes = STRAIGHT.geometry(s.x, s.y)
         ego = EgoState(s.x, s.y, s.yaw, s.speed_mps, s.accel_mps2, s.steer_rad, lanes.ego_lane.lane_id,
-                       lanes.lane_index, lanes.ego_lane.ego_s, s.y - lanes.lane_index * LANE_WIDTH_M)
+                       lanes.lane_index, lanes.ego_lane.ego_s, lanes.ego_lane.ego_d)
         out = stack.tick(k * 0.1, ego, NO_TRAFFIC, lanes, RouteContext(("e",)))
         if out.decision is not None:
             decisions.append((k * 0.1, out.decision))
@@ -59,7 +60,7 @@ def test_a_change_towards_a_missing_lane_is_overridden():
 
 
 def test_tracks_are_assigned_to_lanes_relative_to_the_ego():
-    lanes = straight_lanes(100.0, LANE_WIDTH_M)
+    lanes = STRAIGHT.geometry(100.0, LANE_WIDTH_M)
     tracks = [Track(0, np.array([130.0, 2 * LANE_WIDTH_M + 0.4, 20.0, 0.0]), np.zeros((4, 4))),
               Track(1, np.array([80.0, 0.2, 20.0, 0.0]), np.zeros((4, 4))),
               Track(2, np.array([120.0, LANE_WIDTH_M, -20.0, 0.0]), np.zeros((4, 4))),  # oncoming

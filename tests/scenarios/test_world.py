@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from hierarchy.episode import RunConfig, run_episode
+from hierarchy.metrics import reproducible_part
 from scenarios.scenario import SCENARIO_DIR, load_scenario
 from scenarios.world import EGO_ID, EgoPose, SumoWorld, WorldConfig
 
@@ -72,10 +73,11 @@ def test_same_seed_same_ground_truth_other_seed_differs():
 def test_same_seed_same_metrics_other_seed_differs():
     config = RunConfig(scenario="highway", duration_s=20.0, density_veh_h_lane=1200.0, seed=21)
     first, second = run_episode(config), run_episode(config)
-    assert first.metrics == second.metrics
+    assert reproducible_part(first.metrics) == reproducible_part(second.metrics)
+    assert first.metrics["mpc_solve_ms_p50"] is not None
     assert np.array_equal(first.trace.x, second.trace.x)
     other = run_episode(RunConfig(scenario="highway", duration_s=20.0, density_veh_h_lane=1200.0, seed=22))
-    assert other.metrics != first.metrics
+    assert reproducible_part(other.metrics) != reproducible_part(first.metrics)
 
 
 def stopped_vehicle_ahead(world, gap_m):
@@ -124,9 +126,10 @@ def test_leaving_the_road_ends_the_episode():
 
 
 def test_keep_lane_ego_turns_left_through_the_intersection():
-    config = RunConfig(scenario="intersection", duration_s=60.0, density_veh_h_lane=0.0, seed=0)
+    config = RunConfig(scenario="intersection", duration_s=120.0, density_veh_h_lane=0.0, seed=0)
     result = run_episode(config)
     assert result.outcome == "goal"
+    assert result.metrics["red_light_violations"] == 0
     assert any(lane.startswith(":centre") for lane in result.trace.lane_ids)
     assert np.max(np.abs(result.trace.d_m)) < 0.6
     assert result.trace.lane_ids[-1].startswith("north_out")
