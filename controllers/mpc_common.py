@@ -126,20 +126,27 @@ def resample_reference(trajectory: Trajectory, horizon: int, dt_s: float, params
     if span < horizon * dt_s - 1e-6:
         raise ValueError(f"reference covers {span:.2f} s, shorter than the MPC horizon of {horizon * dt_s:.2f} s "
                          f"({horizon} steps of {dt_s} s)")
-    for name in ("x", "y", "yaw", "speed_mps", "curvature"):
-        if not np.all(np.isfinite(getattr(trajectory, name))):
-            raise ValueError(f"reference {name} has non-finite values")
+    if not all(np.isfinite(getattr(trajectory, name)).all() for name in ("x", "y", "yaw", "speed_mps", "curvature")):
+        bad = [n for n in ("x", "y", "yaw", "speed_mps", "curvature") if not np.isfinite(getattr(trajectory, n)).all()]
+        raise ValueError(f"reference {', '.join(bad)} has non-finite values")
     times = t[0] + np.arange(horizon + 1) * dt_s
-    yaw = np.unwrap(np.asarray(trajectory.yaw, dtype=float))
-    yaw += 2 * math.pi * round((ego_yaw - yaw[0]) / (2 * math.pi))
-    curvature = np.interp(times, t, trajectory.curvature)
-    speed = np.interp(times, t, trajectory.speed_mps)
+    yaw = np.asarray(trajectory.yaw, dtype=float)
+    if np.max(np.abs(np.diff(yaw))) > math.pi:
+        yaw = np.unwrap(yaw)
+    yaw = yaw + 2 * math.pi * round((ego_yaw - yaw[0]) / (2 * math.pi))
+    steps = np.diff(t[:horizon + 1])
+    if len(t) > horizon and abs(steps.max() - dt_s) < 1e-9 and abs(steps.min() - dt_s) < 1e-9:
+        n = horizon + 1  # the planner's steps are the MPC's: no interpolation needed
+        x, y, yaw_k = trajectory.x[:n], trajectory.y[:n], yaw[:n]
+        speed, curvature = trajectory.speed_mps[:n], trajectory.curvature[:n]
+    else:
+        x, y, yaw_k = np.interp(times, t, trajectory.x), np.interp(times, t, trajectory.y), np.interp(times, t, yaw)
+        speed, curvature = np.interp(times, t, trajectory.speed_mps), np.interp(times, t, trajectory.curvature)
     sideslip = np.arcsin(np.clip(params.cg_to_rear_m * curvature, -0.9, 0.9))
     steer = np.clip(np.arctan(params.wheelbase_m * curvature / np.cos(sideslip)), -params.max_steer_rad,
                     params.max_steer_rad)
-    yaw_k = np.interp(times, t, yaw)
-    return Reference(x=np.interp(times, t, trajectory.x), y=np.interp(times, t, trajectory.y), yaw=yaw_k,
-                     speed=speed, path_heading=yaw_k + sideslip, steer=steer[:-1],
+    return Reference(x=np.asarray(x, dtype=float), y=np.asarray(y, dtype=float), yaw=yaw_k,
+                     speed=np.asarray(speed, dtype=float), path_heading=yaw_k + sideslip, steer=steer[:-1],
                      accel=np.diff(speed) / dt_s)
 
 

@@ -86,8 +86,11 @@ class ClosedLoopRecord:
 def run_closed_loop(road: SyntheticRoad, controller: Controller, start: EgoState, seconds: float,
                     schedule: Callable[[float, LaneGeometry], Maneuver] = lambda t, lanes: Maneuver.KEEP_LANE,
                     params: VehicleParams = VehicleParams(), planner: FrenetPlanner | None = None,
-                    dt_s: float = 0.1) -> ClosedLoopRecord:
-    """Drive the dynamic plant with ``controller`` along references from ``planner``; maneuvers from ``schedule``."""
+                    dt_s: float = 0.1, clock: Callable[[], float] = time.perf_counter) -> ClosedLoopRecord:
+    """Drive the dynamic plant with ``controller`` along references from ``planner``; maneuvers from ``schedule``.
+
+    ``clock`` times each controller step (``time.thread_time`` gives CPU time).
+    """
     planner = planner or FrenetPlanner(TrajectoryConfig(ego_length_m=params.length_m, cg_to_rear_m=params.cg_to_rear_m,
                                                         max_speed_mps=max(lane.speed_limit_mps for lane in road.lanes)))
     plant = DynamicBicycle(start, params)
@@ -100,9 +103,9 @@ def run_closed_loop(road: SyntheticRoad, controller: Controller, start: EgoState
         ego = EgoState(s.x, s.y, s.yaw, s.speed_mps, s.accel_mps2, s.steer_rad, lanes.ego_lane.lane_id,
                        lanes.lane_index, lanes.ego_lane.ego_s, lanes.ego_lane.ego_d)
         trajectory = planner.plan(WorldModel(t, ego, (), lanes, route), schedule(t, lanes))
-        began = time.perf_counter()
+        began = clock()
         command: Command = controller.control(ego, trajectory)
-        record.step_ms.append((time.perf_counter() - began) * 1e3)
+        record.step_ms.append((clock() - began) * 1e3)
         stats = getattr(controller, "stats", None)
         record.iterations.append(stats.last_iterations if stats is not None else 0)
         record.t.append(t)

@@ -13,6 +13,7 @@ BENCH = Path(__file__).resolve().parents[2] / "bench"
 
 @pytest.mark.parametrize("script, keys", [
     ("sumo_throughput.py", ("bare_sumo_steps_per_s", "world_steps_per_s", "stack_ticks_per_s", "stack_over_bare")),
+    ("mpc.py", ("osqp_ltv", "casadi_ipopt", "casadi_rti", "pure_pursuit")),
 ])
 def test_benchmark_smoke(tmp_path, script, keys):
     out = tmp_path / "figures.json"
@@ -20,4 +21,9 @@ def test_benchmark_smoke(tmp_path, script, keys):
                    capture_output=True, timeout=300)
     figures = json.loads(out.read_text())
     for key in keys:
-        assert math.isfinite(figures[key]) and figures[key] > 0, key
+        values = figures[key].values() if isinstance(figures[key], dict) else [figures[key]]
+        assert all(math.isfinite(v) and v >= 0 for v in values), key
+    for controller in ("osqp_ltv", "casadi_ipopt", "casadi_rti", "pure_pursuit"):
+        if controller in figures:
+            assert set(figures[controller]) >= {"step_ms_p50", "step_ms_p99", "iterations_p50", "lane_change_rms_m",
+                                                "lane_change_max_m", "turn_rms_m", "fallbacks"}

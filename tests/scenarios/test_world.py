@@ -5,6 +5,7 @@ import pytest
 
 from hierarchy.episode import RunConfig, run_episode
 from hierarchy.metrics import reproducible_part
+from hierarchy.types import Maneuver
 from scenarios.scenario import SCENARIO_DIR, load_scenario
 from scenarios.world import EGO_ID, EgoPose, SumoWorld, WorldConfig
 
@@ -164,3 +165,28 @@ def test_traci_path_runs_the_sumo_binary_like_libsumo():
             results.append(drive_scripted(world, 20.0, 30))
     (ids_lib, xy_lib, _), (ids_traci, xy_traci, _) = results[0][-1], results[1][-1]
     assert ids_lib == ids_traci and np.allclose(xy_lib, xy_traci, atol=1e-6)
+
+
+def scripted_lane_changes(*plan):
+    """A policy that asks for each (seconds after the first decision, maneuver) once."""
+    state = {"t0": None, "done": 0}
+
+    def policy(world):
+        state["t0"] = world.t if state["t0"] is None else state["t0"]
+        if state["done"] < len(plan) and world.t - state["t0"] >= plan[state["done"]][0]:
+            state["done"] += 1
+            return plan[state["done"] - 1][1]
+        return Maneuver.KEEP_LANE
+
+    return policy
+
+
+def test_mpc_driven_ego_completes_scripted_lane_changes_on_the_highway():
+    config = RunConfig(scenario="highway", controller="osqp", duration_s=40.0, density_veh_h_lane=150.0, seed=5)
+    result = run_episode(config, policy=scripted_lane_changes((3.0, Maneuver.CHANGE_LEFT), (20.0, Maneuver.CHANGE_RIGHT)))
+    assert result.outcome == "time_limit" and result.collisions == ()
+    lanes = [int(lane.rsplit("_", 1)[1]) for lane in result.trace.lane_ids if lane.startswith("main_in")]
+    assert lanes[0] == 1 and 2 in lanes and lanes[-1] == 1  # over to the left and back again
+    assert result.metrics["lane_changes_per_km"] > 0 and result.metrics["controller_fallbacks"] == 0
+    assert abs(result.trace.d_m[-1]) < 0.05
+    assert result.metrics["tracking_rms_m"] < 0.05
