@@ -14,13 +14,16 @@ from tqdm import tqdm
 from controllers.mpc_common import MpcConfig
 from controllers.pure_pursuit import PurePursuitController
 from controllers.vehicle import DynamicBicycle, VehicleParams
-from hierarchy.layers import Controller, TacticalPolicy
+from hierarchy.layers import Controller, Perception, TacticalPolicy
 from hierarchy.metrics import EpisodeSummary, MetricsRecorder, lateral_error_m, summarize
+from hierarchy.perception_metrics import PerceptionEvaluator
 from hierarchy.policies import resolve_policy
+from hierarchy.seeding import derive_seed
 from hierarchy.stack import Stack, StackConfig
 from hierarchy.supervisor import PassThroughSupervisor
 from hierarchy.types import EgoState
 from perception.oracle import GroundTruthOracle
+from perception.pipeline import PerceptionConfig, SensorTracker
 from planners.route import ShortestPathRoutePlanner
 from planners.trajectory import FrenetPlanner, TrajectoryConfig
 from scenarios.errors import ScenarioError
@@ -29,6 +32,7 @@ from scenarios.scenario import Scenario, load_scenario
 from scenarios.world import EgoPose, SumoWorld, WorldConfig
 
 CONTROLLERS = ("osqp", "casadi-ipopt", "casadi-rti", "pure-pursuit")
+PERCEPTIONS = ("tracker", "oracle")
 
 
 @dataclass(frozen=True)
@@ -40,7 +44,8 @@ class RunConfig:
     seed: int = 0
     duration_s: float | None = None
     density_veh_h_lane: float | None = None
-    perception: str = "oracle"
+    perception: str = "tracker"
+    sensing: PerceptionConfig = field(default_factory=PerceptionConfig)
     world: WorldConfig = field(default_factory=WorldConfig)
     vehicle: VehicleParams = field(default_factory=VehicleParams)
     stack: StackConfig = field(default_factory=StackConfig)
@@ -51,8 +56,8 @@ class RunConfig:
     def __post_init__(self) -> None:
         if self.controller not in CONTROLLERS:
             raise ValueError(f"unknown controller '{self.controller}': available: {', '.join(CONTROLLERS)}")
-        if self.perception != "oracle":
-            raise ValueError(f"unknown perception '{self.perception}': available: oracle")
+        if self.perception not in PERCEPTIONS:
+            raise ValueError(f"unknown perception '{self.perception}': available: {', '.join(PERCEPTIONS)}")
         if self.duration_s is not None and not (math.isfinite(self.duration_s) and self.duration_s > 0):
             raise ValueError(f"duration must be a finite number of seconds > 0, got {self.duration_s!r}")
         if self.density_veh_h_lane is not None and not (
@@ -129,12 +134,19 @@ def build_controller(name: str, params: VehicleParams, mpc: MpcConfig) -> Contro
     raise ValueError(f"unknown controller '{name}': available: {', '.join(CONTROLLERS)}")
 
 
+def build_perception(config: RunConfig) -> Perception:
+    """The sensor model and tracker (default), or the ground-truth oracle for ablations."""
+    if config.perception == "oracle":
+        return GroundTruthOracle()
+    return SensorTracker(config.sensing, seed=derive_seed(config.seed, "sensor"))
+
+
 def build_stack(config: RunConfig, policy: TacticalPolicy) -> Stack:
     planner = FrenetPlanner(replace(config.planner, ego_length_m=config.vehicle.length_m,
                                     cg_to_rear_m=config.vehicle.cg_to_rear_m))
     return Stack(policy=policy, supervisor=PassThroughSupervisor(), planner=planner,
                  controller=build_controller(config.controller, config.vehicle, config.mpc),
-                 perception=GroundTruthOracle(), config=config.stack)
+                 perception=build_perception(config), config=config.stack)
 
 
 def run_episode(config: RunConfig, policy: TacticalPolicy | Callable | str | None = None,
@@ -148,6 +160,8 @@ def run_episode(config: RunConfig, policy: TacticalPolicy | Callable | str | Non
     dt = world_config.step_length_s
     steps = int(round(scenario.duration_s / dt))
     recorder = MetricsRecorder(dt_s=dt)
+    evaluator = PerceptionEvaluator(range_m=config.sensing.sensor.max_range_m) \
+        if isinstance(stack.perception, SensorTracker) else None
     rows: list[tuple] = []
     lanes_seen: list[str] = []
     with SumoWorld(scenario, route, config.seed, world_config, road) as world:
@@ -162,6 +176,8 @@ def run_episode(config: RunConfig, policy: TacticalPolicy | Callable | str | Non
             truth = world.ground_truth()
             out = stack.tick(world.t, ego, truth, lanes, world.route_context())
             recorder.on_tick(ego, lateral_error_m(ego, out.trajectory), out.decision, out.command, truth)
+            if evaluator is not None:
+                evaluator.on_tick(truth, list(out.world.tracks), dt)
             rows.append((world.t, ego.x, ego.y, ego.yaw, ego.speed_mps, ego.d))
             lanes_seen.append(world.ego_lane_id)
             state = plant.step(out.command, dt)
@@ -171,7 +187,8 @@ def run_episode(config: RunConfig, policy: TacticalPolicy | Callable | str | Non
                 outcome = ended
                 break
         loop_wall_s = time.perf_counter() - loop_start
-        summary = recorder.finish(outcome, world.collisions, world.red_light_violations)
+        perception_stats = evaluator.stats(world.t) if evaluator is not None else None
+        summary = recorder.finish(outcome, world.collisions, world.red_light_violations, perception_stats)
         collisions = tuple(world.collisions)
     table = np.array(rows, dtype=float).reshape(-1, 6)
     trace = EgoTrace(*table.T, lane_ids=tuple(lanes_seen))

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import enum
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -50,7 +50,8 @@ class EgoState:
 class GroundTruth:
     """SUMO's exact state of the vehicles around the ego (not the ego); arrays of equal length.
 
-    ``xy`` is the centre of each vehicle's box (SUMO reports the front bumper).
+    ``xy`` is the centre of each vehicle's box (SUMO reports the front bumper); the ego's
+    pose is where the sensors are mounted.
     """
 
     t: float
@@ -61,6 +62,8 @@ class GroundTruth:
     length_m: np.ndarray
     width_m: np.ndarray
     lane_ids: tuple[str, ...]
+    ego_xy: np.ndarray = field(default_factory=lambda: np.zeros(2))
+    ego_yaw: float = 0.0
 
     def __len__(self) -> int:
         return len(self.ids)

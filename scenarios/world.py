@@ -29,7 +29,12 @@ _OTHER_VARS = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VA
 
 @dataclass(frozen=True)
 class WorldConfig:
-    """How SUMO is run around the ego."""
+    """How SUMO is run around the ego.
+
+    Traffic changes lanes continuously over ``lane_change_duration_s`` (SUMO's default is
+    a jump in one step, which no sensor or tracker could follow); ``lateral_resolution_m``
+    > 0 switches to SUMO's sublane model instead (about 3.5 times slower, bench/sumo_throughput.py).
+    """
 
     step_length_s: float = 0.1
     context_range_m: float = 150.0
@@ -41,6 +46,7 @@ class WorldConfig:
     goal_tolerance_m: float = 5.0
     off_road_margin_m: float = 0.3
     lateral_resolution_m: float = 0.0
+    lane_change_duration_s: float = 3.0
     end_on_collision: bool = True
 
     def __post_init__(self) -> None:
@@ -153,6 +159,8 @@ class SumoWorld:
             cmd += ["-a", ",".join(str(p) for p in sc.additional_files)]
         if cfg.lateral_resolution_m > 0:
             cmd += ["--lateral-resolution", str(cfg.lateral_resolution_m)]
+        elif cfg.lane_change_duration_s > 0:  # traffic moves sideways over seconds, not in one step
+            cmd += ["--lanechange.duration", str(cfg.lane_change_duration_s)]
         if cfg.gui:
             cmd += ["--start", "--delay", "50"]
         return cmd
@@ -337,7 +345,8 @@ class SumoWorld:
         yaw = yaw_from_sumo_angle(angle)
         xy -= (length / 2)[:, None] * np.stack([np.cos(yaw), np.sin(yaw)], axis=1)
         return GroundTruth(t=self.t, ids=tuple(vid for vid, _ in items), xy=xy, yaw=yaw, speed_mps=speed,
-                           length_m=length, width_m=width, lane_ids=tuple(v[tc.VAR_LANE_ID] for _, v in items))
+                           length_m=length, width_m=width, lane_ids=tuple(v[tc.VAR_LANE_ID] for _, v in items),
+                           ego_xy=np.array([self._pose.x, self._pose.y]), ego_yaw=self._pose.yaw)
 
     def lane_geometry(self) -> LaneGeometry:
         """The ego's lane and its neighbours along the route, the ego projected onto each."""

@@ -1,0 +1,93 @@
+"""Perception diagnostics against ground truth, for evaluation only (never fed back to the stack).
+
+Each tick every vehicle within sensor range is matched to the nearest confirmed track
+within ``match_m``: squared position error, NEES of the full state, identity switches
+(the matched track id of a vehicle changes). Missed objects: vehicles in range for at
+least ``missed_after_s`` that never got a track. False tracks: confirmed tracks that
+never matched a vehicle.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from hierarchy.metrics import PerceptionStats
+from hierarchy.types import GroundTruth, Track
+
+
+@dataclass
+class PerceptionEvaluator:
+    range_m: float
+    match_m: float = 3.0
+    missed_after_s: float = 1.0
+    squared_error_sum_m2: float = 0.0
+    raw_squared_error_sum_m2: float = 0.0
+    raw_samples: int = 0
+    error_samples: int = 0
+    nees_sum: float = 0.0
+    nees_samples: int = 0
+    identity_switches: int = 0
+    _in_range_since: dict = field(default_factory=dict)
+    _ever_tracked: set = field(default_factory=set)
+    _matched_track: dict = field(default_factory=dict)
+    _track_ever_matched: dict = field(default_factory=dict)
+
+    def on_tick(self, gt: GroundTruth, tracks: list[Track], dt_s: float) -> None:
+        """Match this tick's confirmed tracks to the vehicles in range."""
+        if not len(gt):
+            return
+        distance = np.hypot(*(gt.xy - gt.ego_xy).T)
+        in_range = np.flatnonzero(distance <= self.range_m)
+        for track in tracks:
+            self._track_ever_matched.setdefault(track.track_id, False)
+        if not tracks:
+            for i in in_range:
+                self._in_range_since.setdefault(gt.ids[i], gt.t)
+            return
+        means = np.array([t.mean for t in tracks])
+        velocity = gt.speed_mps[:, None] * np.stack([np.cos(gt.yaw), np.sin(gt.yaw)], axis=1)
+        for i in in_range:
+            vid = gt.ids[i]
+            self._in_range_since.setdefault(vid, gt.t)
+            d = np.hypot(*(means[:, :2] - gt.xy[i]).T)
+            k = int(np.argmin(d))
+            if d[k] > self.match_m:
+                continue
+            track = tracks[k]
+            self._ever_tracked.add(vid)
+            self._track_ever_matched[track.track_id] = True
+            previous = self._matched_track.get(vid)
+            if previous is not None and previous != track.track_id:
+                self.identity_switches += 1
+            self._matched_track[vid] = track.track_id
+            self.squared_error_sum_m2 += float(d[k] ** 2)
+            self.error_samples += 1
+            error = track.mean - np.concatenate([gt.xy[i], velocity[i]])
+            self.nees_sum += float(error @ np.linalg.solve(track.covariance, error))
+            self.nees_samples += 1
+
+    def on_raw(self, gt: GroundTruth, z: np.ndarray) -> None:
+        """Error of raw detections (matched to the nearest vehicle), the baseline the tracker must beat."""
+        if not len(gt) or not len(z):
+            return
+        d = np.hypot(z[:, None, 0] - gt.xy[None, :, 0], z[:, None, 1] - gt.xy[None, :, 1]).min(axis=1)
+        d = d[d <= self.match_m]
+        self.raw_squared_error_sum_m2 += float(np.sum(d ** 2))
+        self.raw_samples += len(d)
+
+    @property
+    def track_rmse_m(self) -> float | None:
+        return float(np.sqrt(self.squared_error_sum_m2 / self.error_samples)) if self.error_samples else None
+
+    @property
+    def raw_rmse_m(self) -> float | None:
+        return float(np.sqrt(self.raw_squared_error_sum_m2 / self.raw_samples)) if self.raw_samples else None
+
+    def stats(self, t_end: float) -> PerceptionStats:
+        missed = sum(1 for vid, since in self._in_range_since.items()
+                     if vid not in self._ever_tracked and t_end - since >= self.missed_after_s)
+        false_tracks = sum(1 for matched in self._track_ever_matched.values() if not matched)
+        return PerceptionStats(self.squared_error_sum_m2, self.error_samples, self.nees_sum, self.nees_samples,
+                               missed, false_tracks)

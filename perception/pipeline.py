@@ -1,0 +1,42 @@
+"""The default perception: the object sensor feeding the multi-object tracker."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from hierarchy.types import GroundTruth, Track
+from perception.sensor import DetectionFrame, ObjectSensor, SensorConfig
+from perception.tracker import MultiObjectTracker, TrackerConfig
+
+
+@dataclass(frozen=True)
+class PerceptionConfig:
+    sensor: SensorConfig = field(default_factory=SensorConfig)
+    tracker: TrackerConfig = field(default_factory=TrackerConfig)
+
+
+class SensorTracker:
+    """``update(ground_truth, t)``: measure with the sensor model, track, return confirmed tracks at ``t``."""
+
+    name = "tracker"
+
+    def __init__(self, config: PerceptionConfig = PerceptionConfig(), seed: int = 0):
+        self.config = config
+        self.sensor = ObjectSensor(config.sensor, seed)
+        self.tracker = MultiObjectTracker(config.tracker)
+        self.last_frame: DetectionFrame | None = None
+
+    def reset(self) -> None:
+        self.sensor.reset()
+        self.tracker.reset()
+        self.last_frame = None
+
+    @property
+    def degraded(self) -> bool:
+        return self.tracker.degraded
+
+    def update(self, ground_truth: GroundTruth, t: float) -> list[Track]:
+        frame = self.sensor.frame(ground_truth, ground_truth.ego_xy, ground_truth.ego_yaw, t)
+        self.last_frame = frame
+        self.tracker.step(frame)
+        return self.tracker.confirmed_tracks(t)

@@ -1,0 +1,195 @@
+"""Object-level sensor model (fused radar and camera) over SUMO ground truth.
+
+Each field of view sees vehicles within its range and angle; a vehicle whose angular
+extent lies wholly behind a nearer vehicle's is occluded. Seen vehicles are detected
+with a probability below one, with Gaussian noise on position, velocity and box size;
+clutter adds false detections; every frame reaches the tracker after a latency.
+Detections carry no identity. Faults can be switched on for an interval: dropout
+(extra miss probability), noise (sigmas multiplied) and a frozen sensor (the last frame
+again and again, timestamp included).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from hierarchy.types import Detection, GroundTruth
+
+
+@dataclass(frozen=True)
+class FieldOfView:
+    """A sensor cone relative to the ego's heading."""
+
+    name: str
+    mount_yaw_rad: float
+    half_angle_rad: float
+    range_m: float
+
+
+DEFAULT_FIELDS_OF_VIEW = (
+    FieldOfView("front_long", 0.0, math.radians(20), 160.0),
+    FieldOfView("front_wide", 0.0, math.radians(75), 60.0),
+    FieldOfView("rear", math.pi, math.radians(20), 100.0),
+    FieldOfView("rear_wide", math.pi, math.radians(75), 40.0),
+    FieldOfView("left", math.pi / 2, math.radians(60), 25.0),
+    FieldOfView("right", -math.pi / 2, math.radians(60), 25.0),
+)
+
+
+@dataclass(frozen=True)
+class Fault:
+    """A sensor fault from ``start_s`` to ``end_s``: 'dropout' (miss probability), 'noise' (sigma factor), 'frozen'."""
+
+    kind: str
+    start_s: float
+    end_s: float
+    magnitude: float = 1.0
+
+    def __post_init__(self) -> None:
+        if self.kind not in ("dropout", "noise", "frozen"):
+            raise ValueError(f"unknown sensor fault '{self.kind}': use dropout, noise or frozen")
+        if not self.start_s < self.end_s:
+            raise ValueError(f"sensor fault '{self.kind}' ends ({self.end_s}) before it starts ({self.start_s})")
+
+    def active(self, t: float) -> bool:
+        return self.start_s <= t < self.end_s
+
+
+def dropout_bursts(start_s: float, end_s: float, fraction: float, burst_s: float = 0.5) -> tuple[Fault, ...]:
+    """Total dropouts of ``burst_s`` seconds, evenly spaced so that they cover ``fraction`` of the time."""
+    period = burst_s / fraction
+    starts = np.arange(start_s + period - burst_s, end_s, period)
+    return tuple(Fault("dropout", float(s), float(min(s + burst_s, end_s)), 1.0) for s in starts)
+
+
+@dataclass(frozen=True)
+class SensorConfig:
+    """Automotive-radar-like defaults: tenths of a metre in position, a few tenths of m/s in speed."""
+
+    position_sigma_m: float = 0.3
+    velocity_sigma_mps: float = 0.3
+    size_sigma_m: float = 0.3
+    detection_probability: float = 0.95
+    clutter_per_frame: float = 0.3
+    latency_s: float = 0.1
+    fields_of_view: tuple[FieldOfView, ...] = DEFAULT_FIELDS_OF_VIEW
+    occlusion: bool = True
+    faults: tuple[Fault, ...] = ()
+
+    def __post_init__(self) -> None:
+        for name in ("position_sigma_m", "velocity_sigma_mps", "size_sigma_m"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"SensorConfig.{name} must be > 0, got {value}")
+        if not 0 < self.detection_probability <= 1:
+            raise ValueError(f"SensorConfig.detection_probability must lie in (0, 1], got {self.detection_probability}")
+        if self.clutter_per_frame < 0 or self.latency_s < 0:
+            raise ValueError("SensorConfig: clutter_per_frame and latency_s must be >= 0")
+
+    @property
+    def max_range_m(self) -> float:
+        return max(f.range_m for f in self.fields_of_view)
+
+    def measurement_covariance(self, sigma_factor: float = 1.0) -> np.ndarray:
+        p, v = (self.position_sigma_m * sigma_factor) ** 2, (self.velocity_sigma_mps * sigma_factor) ** 2
+        return np.diag([p, p, v, v])
+
+
+@dataclass(frozen=True)
+class DetectionFrame:
+    """All detections of one measurement instant: z = [x, y, vx, vy] per row, one covariance for all."""
+
+    t: float
+    z: np.ndarray
+    size: np.ndarray
+    covariance: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.z)
+
+    def detections(self) -> list[Detection]:
+        return [Detection(position=row[:2].copy(), velocity=row[2:].copy(), covariance=self.covariance, t=self.t)
+                for row in self.z]
+
+
+def visible(gt: GroundTruth, ego_xy: np.ndarray, ego_yaw: float, config: SensorConfig) -> np.ndarray:
+    """Mask of the vehicles inside some field of view and, with occlusion on, not hidden behind a nearer one."""
+    if not len(gt):
+        return np.zeros(0, dtype=bool)
+    rel = gt.xy - ego_xy
+    distance = np.hypot(rel[:, 0], rel[:, 1])
+    bearing = np.arctan2(rel[:, 1], rel[:, 0]) - ego_yaw
+    inside = np.zeros(len(gt), dtype=bool)
+    for fov in config.fields_of_view:
+        off_axis = np.abs(np.angle(np.exp(1j * (bearing - fov.mount_yaw_rad))))
+        inside |= (distance <= fov.range_m) & (off_axis <= fov.half_angle_rad)
+    if not config.occlusion or inside.sum() < 2:
+        return inside
+    half_width = np.arctan2(0.5 * np.maximum(gt.width_m, 1.0), np.maximum(distance, 1.0))
+    # i is hidden when a nearer j covers i's whole angular extent (bearings taken relative to i's)
+    centred = np.angle(np.exp(1j * (bearing[None, :] - bearing[:, None])))
+    covers = (centred - half_width[None, :] <= -half_width[:, None]) & \
+             (centred + half_width[None, :] >= half_width[:, None]) & (distance[None, :] < distance[:, None])
+    np.fill_diagonal(covers, False)
+    return inside & ~np.any(covers & inside[None, :], axis=1)
+
+
+class ObjectSensor:
+    """Turns ground truth into delayed, noisy, incomplete detection frames; seeded."""
+
+    def __init__(self, config: SensorConfig = SensorConfig(), seed: int = 0):
+        self.config = config
+        self._seed = seed
+        self.reset()
+
+    def reset(self) -> None:
+        self._rng = np.random.default_rng(self._seed)
+        self._pipeline: deque[DetectionFrame] = deque()
+        self.latest_measurement: DetectionFrame | None = None
+        self._last_delivered: DetectionFrame | None = None
+
+    def _fault(self, kind: str, t: float) -> Fault | None:
+        return next((f for f in self.config.faults if f.kind == kind and f.active(t)), None)
+
+    def measure(self, gt: GroundTruth, ego_xy: np.ndarray, ego_yaw: float, t: float) -> DetectionFrame:
+        """The frame measured now (before latency)."""
+        c, rng = self.config, self._rng
+        seen = visible(gt, ego_xy, ego_yaw, c)
+        dropout = self._fault("dropout", t)
+        p_detect = c.detection_probability * (1.0 - (dropout.magnitude if dropout else 0.0))
+        detected = seen & (rng.random(len(gt)) < p_detect)
+        noise = self._fault("noise", t)
+        factor = noise.magnitude if noise else 1.0
+        covariance = c.measurement_covariance(factor)
+        idx = np.flatnonzero(detected)
+        velocity = gt.speed_mps[idx, None] * np.stack([np.cos(gt.yaw[idx]), np.sin(gt.yaw[idx])], axis=1)
+        truth = np.hstack([gt.xy[idx], velocity])
+        z = truth + rng.standard_normal(truth.shape) * np.sqrt(np.diag(covariance))
+        size = np.stack([gt.length_m[idx], gt.width_m[idx]], axis=1) + rng.standard_normal((len(idx), 2)) * c.size_sigma_m
+        clutter = rng.poisson(c.clutter_per_frame * (0.0 if dropout and dropout.magnitude >= 1.0 else 1.0))
+        if clutter:
+            fov = c.fields_of_view[rng.integers(len(c.fields_of_view))]
+            rho = fov.range_m * np.sqrt(rng.random(clutter))
+            phi = ego_yaw + fov.mount_yaw_rad + rng.uniform(-fov.half_angle_rad, fov.half_angle_rad, clutter)
+            ghosts = np.stack([ego_xy[0] + rho * np.cos(phi), ego_xy[1] + rho * np.sin(phi),
+                               rng.normal(0.0, 1.0, clutter), rng.normal(0.0, 1.0, clutter)], axis=1)
+            z = np.vstack([z, ghosts])
+            size = np.vstack([size, np.full((clutter, 2), [1.0, 1.0])])
+        return DetectionFrame(t, z, np.maximum(size, 0.5), covariance)
+
+    def frame(self, gt: GroundTruth, ego_xy: np.ndarray, ego_yaw: float, t: float) -> DetectionFrame | None:
+        """The frame that reaches the tracker at time ``t`` (measured ``latency_s`` earlier), or None yet."""
+        self.latest_measurement = self.measure(gt, ego_xy, ego_yaw, t)
+        self._pipeline.append(self.latest_measurement)
+        delivered = None
+        while self._pipeline and self._pipeline[0].t <= t - self.config.latency_s + 1e-9:
+            delivered = self._pipeline.popleft()
+        if self._fault("frozen", t) and self._last_delivered is not None:
+            return self._last_delivered
+        if delivered is not None:
+            self._last_delivered = delivered
+        return delivered

@@ -1,0 +1,159 @@
+"""Multi-object tracker: batched constant-velocity Kalman filters, global nearest-neighbour association.
+
+Association minimises the total squared Mahalanobis distance (Hungarian assignment)
+among pairs inside the chi-square gate. A new track is tentative until it has been
+updated in M of its last N frames; a confirmed track coasts on predictions through
+missed frames up to ``coast_s`` and is then deleted. Frames whose measurements are not
+finite are dropped row by row and counted; a frame that is no newer than the last one
+(a frozen sensor) is not used, and after a few such frames perception reports itself
+degraded.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from hierarchy.types import Track
+from perception import kalman
+from perception.sensor import DetectionFrame
+
+
+@dataclass(frozen=True)
+class TrackerConfig:
+    accel_variance_m2ps4: float = 2.0
+    gate_chi2: float = 13.28  # 99 % of chi-square with 4 degrees of freedom
+    confirm_hits: int = 3
+    confirm_window: int = 4
+    coast_s: float = 1.5
+    stale_frames_degraded: int = 3
+    size_smoothing: float = 0.2
+
+    def __post_init__(self) -> None:
+        if not 1 <= self.confirm_hits <= self.confirm_window:
+            raise ValueError(f"TrackerConfig: need 1 <= confirm_hits <= confirm_window, got "
+                             f"{self.confirm_hits} of {self.confirm_window}")
+        if not (self.accel_variance_m2ps4 > 0 and self.gate_chi2 > 0 and self.coast_s > 0):
+            raise ValueError("TrackerConfig: accel_variance_m2ps4, gate_chi2 and coast_s must be > 0")
+
+
+class MultiObjectTracker:
+    """Tracks in arrays: mean (n, 4), covariance (n, 4, 4), and their bookkeeping."""
+
+    def __init__(self, config: TrackerConfig = TrackerConfig()):
+        self.config = config
+        self.reset()
+
+    def reset(self) -> None:
+        self.x = np.zeros((0, 4))
+        self.P = np.zeros((0, 4, 4))
+        self.size = np.zeros((0, 2))
+        self.ids = np.zeros(0, dtype=int)
+        self.born = np.zeros(0)
+        self.updated = np.zeros(0)
+        self.hits = np.zeros((0, self.config.confirm_window), dtype=bool)
+        self.frames = np.zeros(0, dtype=int)
+        self.confirmed = np.zeros(0, dtype=bool)
+        self.t: float | None = None
+        self._next_id = 0
+        self.rejected_measurements = 0
+        self.stale_frames = 0
+
+    @property
+    def degraded(self) -> bool:
+        """True while the sensor delivers no fresh frames (a frozen or dead sensor)."""
+        return self.stale_frames >= self.config.stale_frames_degraded
+
+    def _keep(self, mask: np.ndarray) -> None:
+        for name in ("x", "P", "size", "ids", "born", "updated", "hits", "frames", "confirmed"):
+            setattr(self, name, getattr(self, name)[mask])
+
+    def step(self, frame: DetectionFrame | None) -> None:
+        """Use one frame: predict to its time, associate, update, confirm, delete, start new tracks."""
+        if frame is None:
+            return
+        if self.t is not None and frame.t <= self.t:
+            self.stale_frames += 1
+            return
+        self.stale_frames = 0
+        finite = np.all(np.isfinite(frame.z), axis=1) & np.all(np.isfinite(frame.size), axis=1)
+        self.rejected_measurements += int(np.count_nonzero(~finite))
+        z, size, R = frame.z[finite], frame.size[finite], frame.covariance
+        c = self.config
+        if self.t is not None and len(self.x):
+            self.x, self.P = kalman.predict(self.x, self.P, frame.t - self.t, c.accel_variance_m2ps4)
+        self.t = frame.t
+        assigned_tracks, assigned_dets, near_a_track = self._associate(z, R)
+        hit = np.zeros(len(self.x), dtype=bool)
+        if len(assigned_tracks):
+            n = len(assigned_tracks)
+            x_new, P_new = kalman.update(self.x[assigned_tracks], self.P[assigned_tracks], z[assigned_dets],
+                                         np.broadcast_to(R, (n, 4, 4)))
+            self.x[assigned_tracks], self.P[assigned_tracks] = x_new, P_new
+            self.size[assigned_tracks] += c.size_smoothing * (size[assigned_dets] - self.size[assigned_tracks])
+            self.updated[assigned_tracks] = frame.t
+            hit[assigned_tracks] = True
+        self.hits = np.hstack([self.hits[:, 1:], hit[:, None]])
+        self.frames += 1
+        hits = self.hits.sum(axis=1)
+        self.confirmed |= hits >= c.confirm_hits
+        # a tentative track goes once it can no longer reach M of N; a confirmed one once it coasted too long
+        hopeless = (self.frames - hits > c.confirm_window - c.confirm_hits) | (self.frames >= c.confirm_window)
+        expired = np.where(self.confirmed, frame.t - self.updated > c.coast_s, hopeless)
+        self._keep(~expired & ~self._duplicates())
+        # a detection inside some track's gate is that track's, even when another detection won it
+        fresh = np.setdiff1d(np.flatnonzero(~near_a_track), assigned_dets)
+        self._start_tracks(fresh, z, size, R, frame.t)
+
+    def _associate(self, z: np.ndarray, R: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Assigned (track, detection) index pairs, and which detections lie inside any track's gate."""
+        none = np.zeros(0, dtype=int)
+        if not len(self.x) or not len(z):
+            return none, none, np.zeros(len(z), dtype=bool)
+        d2 = kalman.mahalanobis_sq(self.x, self.P, z, R)
+        gated = d2 <= self.config.gate_chi2
+        rows, cols = linear_sum_assignment(np.where(gated, d2, 1e6))
+        keep = gated[rows, cols]
+        return rows[keep], cols[keep], gated.any(axis=0)
+
+    def _duplicates(self) -> np.ndarray:
+        """Younger tracks that follow the same object as an older confirmed one (within a metre and 1 m/s)."""
+        n = len(self.x)
+        if n < 2:
+            return np.zeros(n, dtype=bool)
+        close = (np.hypot(*(self.x[:, None, :2] - self.x[None, :, :2]).transpose(2, 0, 1)) < 1.0) & \
+                (np.hypot(*(self.x[:, None, 2:] - self.x[None, :, 2:]).transpose(2, 0, 1)) < 1.0)
+        older = self.born[None, :] < self.born[:, None]
+        return np.any(close & older & self.confirmed[None, :], axis=1)
+
+    def _start_tracks(self, detections: np.ndarray, z: np.ndarray, size: np.ndarray, R: np.ndarray, t: float) -> None:
+        n = len(detections)
+        if not n:
+            return
+        window = self.config.confirm_window
+        hits = np.zeros((n, window), dtype=bool)
+        hits[:, -1] = True
+        self.x = np.vstack([self.x, z[detections]])
+        self.P = np.concatenate([self.P, np.broadcast_to(R, (n, 4, 4))])
+        self.size = np.vstack([self.size, size[detections]])
+        self.ids = np.concatenate([self.ids, self._next_id + np.arange(n)])
+        self._next_id += n
+        self.born = np.concatenate([self.born, np.full(n, t)])
+        self.updated = np.concatenate([self.updated, np.full(n, t)])
+        self.hits = np.vstack([self.hits, hits])
+        self.frames = np.concatenate([self.frames, np.ones(n, dtype=int)])
+        self.confirmed = np.concatenate([self.confirmed, np.zeros(n, dtype=bool)])
+
+    def confirmed_tracks(self, t: float) -> list[Track]:
+        """Confirmed tracks predicted to time ``t`` (the filters themselves stay at the last frame)."""
+        index = np.flatnonzero(self.confirmed)
+        if not len(index) or self.t is None:
+            return []
+        x, P = kalman.predict(self.x[index], self.P[index], max(t - self.t, 0.0), self.config.accel_variance_m2ps4) \
+            if t > self.t else (self.x[index], self.P[index])
+        return [Track(track_id=int(self.ids[i]), mean=x[k], covariance=P[k], length_m=float(self.size[i, 0]),
+                      width_m=float(self.size[i, 1]), age_s=t - float(self.born[i]), last_update_s=float(self.updated[i]))
+                for k, i in enumerate(index)]
+
