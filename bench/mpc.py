@@ -15,10 +15,10 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+# the repository root instead of bench/, where perception.py would shadow the perception package
+sys.path[0] = str(Path(__file__).resolve().parents[1])
 
-from common import bench_parser, write_figures  # noqa: E402
-
+from bench.common import bench_parser, write_figures  # noqa: E402
 from controllers.mpc_casadi import NonlinearMpcCasadi  # noqa: E402
 from controllers.mpc_common import MpcConfig  # noqa: E402
 from controllers.mpc_osqp import LtvMpcOsqp  # noqa: E402

@@ -15,15 +15,15 @@ import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+# the repository root instead of bench/, where perception.py would shadow the perception package
+sys.path[0] = str(Path(__file__).resolve().parents[1])
 
-from common import bench_parser, write_figures  # noqa: E402
-
+from bench.common import bench_parser, write_figures  # noqa: E402
 from hierarchy.episode import RunConfig, plan_ego_route, run_episode  # noqa: E402
 from scenarios.demand import write_demand  # noqa: E402
 from scenarios.road import Road  # noqa: E402
 from scenarios.scenario import load_scenario  # noqa: E402
-from scenarios.world import EgoPose, SumoWorld, WorldConfig  # noqa: E402
+from scenarios.world import SumoWorld, WorldConfig, lane_following_pose  # noqa: E402
 
 DENSITY = 1200.0
 
@@ -58,13 +58,10 @@ def world_with_ego(steps: int, seed: int, warmup_s: float, lateral_resolution_m:
     road = Road(scenario.net_file)
     config = WorldConfig(lateral_resolution_m=lateral_resolution_m)
     with SumoWorld(scenario, plan_ego_route(scenario, road), seed, config=config, road=road) as world:
-        pose = world.start()
+        speed = world.start().speed_mps
         start = time.perf_counter()
         for _ in range(steps):
-            path = world.lane_geometry().ego_lane
-            x, y, yaw = path.pose_at(path.ego_s + pose.speed_mps * 0.1)
-            pose = EgoPose(float(x), float(y), float(yaw), pose.speed_mps)
-            world.step(pose)
+            world.step(lane_following_pose(world, speed))
             world.ground_truth()
             world.route_context()
             world.outcome()

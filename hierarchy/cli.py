@@ -11,7 +11,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from hierarchy.episode import CONTROLLERS, RunConfig, run_episode
+from hierarchy.episode import CONTROLLERS, PERCEPTIONS, RunConfig, run_episode
 from hierarchy.metrics import METRIC_KEYS
 from scenarios.errors import ScenarioError, SumoStartError
 from scenarios.world import WorldConfig
@@ -33,6 +33,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--policy", default="keep-lane", help="tactical policy name")
     run.add_argument("--controller", default="osqp", choices=CONTROLLERS,
                      help="tracking controller (OSQP LTV-MPC, CasADi NMPC, or the pure-pursuit baseline)")
+    run.add_argument("--perception", default="tracker", choices=PERCEPTIONS,
+                     help="sensor model and tracker, or the ground-truth oracle (for ablations)")
     run.add_argument("--duration", type=_positive_float, default=None, help="episode length in seconds")
     run.add_argument("--density", type=float, default=None, help="traffic in vehicles per hour per lane")
     run.add_argument("--seed", type=int, default=0, help="run seed (SUMO, traffic, noise)")
@@ -64,7 +66,8 @@ def _write_atomic(path: Path, text: str) -> None:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    config = RunConfig(scenario=args.scenario, policy=args.policy, controller=args.controller, seed=args.seed,
+    config = RunConfig(scenario=args.scenario, policy=args.policy, controller=args.controller,
+                       perception=args.perception, seed=args.seed,
                        duration_s=args.duration,
                        density_veh_h_lane=args.density, world=WorldConfig(gui=args.gui))
     result = run_episode(config, progress=sys.stderr.isatty())

@@ -9,6 +9,7 @@ never matched a vehicle.
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -28,7 +29,7 @@ class PerceptionEvaluator:
     error_samples: int = 0
     nees_sum: float = 0.0
     nees_samples: int = 0
-    identity_switches: int = 0
+    switches_by_vehicle: Counter = field(default_factory=Counter)
     _in_range_since: dict = field(default_factory=dict)
     _ever_tracked: set = field(default_factory=set)
     _matched_track: dict = field(default_factory=dict)
@@ -60,7 +61,7 @@ class PerceptionEvaluator:
             self._track_ever_matched[track.track_id] = True
             previous = self._matched_track.get(vid)
             if previous is not None and previous != track.track_id:
-                self.identity_switches += 1
+                self.switches_by_vehicle[vid] += 1
             self._matched_track[vid] = track.track_id
             self.squared_error_sum_m2 += float(d[k] ** 2)
             self.error_samples += 1
@@ -76,6 +77,18 @@ class PerceptionEvaluator:
         d = d[d <= self.match_m]
         self.raw_squared_error_sum_m2 += float(np.sum(d ** 2))
         self.raw_samples += len(d)
+
+    @property
+    def identity_switches(self) -> int:
+        return sum(self.switches_by_vehicle.values())
+
+    @property
+    def tracked_vehicles(self) -> int:
+        return len(self._ever_tracked)
+
+    def share_without_switches(self) -> float:
+        """Share of the tracked vehicles that kept one track id throughout."""
+        return 1.0 - len(self.switches_by_vehicle) / self.tracked_vehicles if self.tracked_vehicles else 1.0
 
     @property
     def track_rmse_m(self) -> float | None:

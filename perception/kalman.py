@@ -59,4 +59,4 @@ def mahalanobis_sq(x: np.ndarray, P: np.ndarray, z: np.ndarray, R: np.ndarray) -
     """Squared Mahalanobis distances (n_tracks, n_detections) of the innovations."""
     S_inv = np.linalg.inv(innovation_covariance(P, R))
     diff = z[None, :, :] - x[:, None, :]
-    return np.einsum("nmi,nij,nmj->nm", diff, S_inv, diff)
+    return np.sum((diff @ S_inv) * diff, axis=2)

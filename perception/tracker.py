@@ -23,8 +23,9 @@ from perception.sensor import DetectionFrame
 
 @dataclass(frozen=True)
 class TrackerConfig:
-    accel_variance_m2ps4: float = 2.0
-    gate_chi2: float = 13.28  # 99 % of chi-square with 4 degrees of freedom
+    accel_variance_m2ps4: float = 4.0
+    gate_chi2: float = 18.47  # 99.9 % of chi-square with 4 degrees of freedom
+    birth_clearance_m: float = 2.0
     confirm_hits: int = 3
     confirm_window: int = 4
     coast_s: float = 1.5
@@ -103,8 +104,8 @@ class MultiObjectTracker:
         hopeless = (self.frames - hits > c.confirm_window - c.confirm_hits) | (self.frames >= c.confirm_window)
         expired = np.where(self.confirmed, frame.t - self.updated > c.coast_s, hopeless)
         self._keep(~expired & ~self._duplicates())
-        # a detection inside some track's gate is that track's, even when another detection won it
-        fresh = np.setdiff1d(np.flatnonzero(~near_a_track), assigned_dets)
+        # a detection inside a track's gate, or within birth_clearance_m of a confirmed track, is no new object
+        fresh = np.setdiff1d(np.flatnonzero(~near_a_track & ~self._near_confirmed(z)), assigned_dets)
         self._start_tracks(fresh, z, size, R, frame.t)
 
     def _associate(self, z: np.ndarray, R: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -118,13 +119,22 @@ class MultiObjectTracker:
         keep = gated[rows, cols]
         return rows[keep], cols[keep], gated.any(axis=0)
 
+    def _near_confirmed(self, z: np.ndarray) -> np.ndarray:
+        if not len(z) or not self.confirmed.any():
+            return np.zeros(len(z), dtype=bool)
+        positions = self.x[self.confirmed, :2]
+        distance = np.hypot(z[:, None, 0] - positions[None, :, 0], z[:, None, 1] - positions[None, :, 1])
+        return distance.min(axis=1) < self.config.birth_clearance_m
+
     def _duplicates(self) -> np.ndarray:
         """Younger tracks that follow the same object as an older confirmed one (within a metre and 1 m/s)."""
         n = len(self.x)
         if n < 2:
             return np.zeros(n, dtype=bool)
-        close = (np.hypot(*(self.x[:, None, :2] - self.x[None, :, :2]).transpose(2, 0, 1)) < 1.0) & \
-                (np.hypot(*(self.x[:, None, 2:] - self.x[None, :, 2:]).transpose(2, 0, 1)) < 1.0)
+        x = self.x
+        def near(i: int, j: int) -> np.ndarray:
+            return (x[:, None, i] - x[None, :, i]) ** 2 + (x[:, None, j] - x[None, :, j]) ** 2 < 1.0
+        close = near(0, 1) & near(2, 3)
         older = self.born[None, :] < self.born[:, None]
         return np.any(close & older & self.confirmed[None, :], axis=1)
 

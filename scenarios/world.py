@@ -388,3 +388,11 @@ class SumoWorld:
     def sumo(self):
         """The running simulation's API (libsumo, or a traci connection with --gui); for tests and benches."""
         return self._sumo
+
+
+def lane_following_pose(world: SumoWorld, speed_mps: float, lateral_offset_m: float = 0.0) -> EgoPose:
+    """The ego's next pose when it simply rides its lane at a constant speed (a scripted ego, no stack)."""
+    path = world.lane_geometry().ego_lane
+    x, y, yaw = path.pose_at(path.ego_s + speed_mps * world.config.step_length_s)
+    return EgoPose(float(x - lateral_offset_m * math.sin(yaw)), float(y + lateral_offset_m * math.cos(yaw)),
+                   float(yaw), speed_mps)

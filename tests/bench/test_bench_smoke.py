@@ -14,6 +14,7 @@ BENCH = Path(__file__).resolve().parents[2] / "bench"
 @pytest.mark.parametrize("script, keys", [
     ("sumo_throughput.py", ("bare_sumo_steps_per_s", "world_steps_per_s", "stack_ticks_per_s", "stack_over_bare")),
     ("mpc.py", ("osqp_ltv", "casadi_ipopt", "casadi_rti", "pure_pursuit")),
+    ("perception.py", ("per_tick_ms", "track_rmse_m", "raw_rmse_m", "nees_mean")),
 ])
 def test_benchmark_smoke(tmp_path, script, keys):
     out = tmp_path / "figures.json"

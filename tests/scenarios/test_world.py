@@ -7,7 +7,7 @@ from hierarchy.episode import RunConfig, run_episode
 from hierarchy.metrics import reproducible_part
 from hierarchy.types import Maneuver
 from scenarios.scenario import SCENARIO_DIR, load_scenario
-from scenarios.world import EGO_ID, EgoPose, SumoWorld, WorldConfig
+from scenarios.world import EGO_ID, SumoWorld, WorldConfig, lane_following_pose
 
 THROUGH = ("main_in", "merge", "main_mid", "diverge", "main_out")
 
@@ -40,14 +40,9 @@ def test_ego_is_seen_by_sumo_at_the_plant_speed(keep_lane_run):
 
 def drive_scripted(world, speed_mps, steps, lateral_offset_m=0.0):
     """Move the ego along its lane at a constant speed (no stack), returning ground truth per step."""
-    pose = world.ego_pose
     seen = []
     for _ in range(steps):
-        path = world.lane_geometry().ego_lane
-        x, y, yaw = path.pose_at(path.ego_s + speed_mps * 0.1)
-        nx, ny = -np.sin(yaw), np.cos(yaw)
-        pose = EgoPose(float(x + lateral_offset_m * nx), float(y + lateral_offset_m * ny), float(yaw), speed_mps)
-        world.step(pose)
+        world.step(lane_following_pose(world, speed_mps, lateral_offset_m))
         truth = world.ground_truth()
         seen.append((truth.ids, truth.xy.copy(), truth.speed_mps.copy()))
         if world.outcome() is not None:

@@ -1,0 +1,105 @@
+"""Perception cost per tick against the number of objects in range, and tracking accuracy in SUMO traffic.
+
+    python bench/perception.py --json runs/bench/perception.json
+
+Cost: the sensor model and tracker on synthetic traffic of 10, 20, 50 and 100 vehicles
+around the ego (CPU time per tick once the tracks are established), beside filterpy's
+one-object-per-track KalmanFilter doing the predict and update alone for 20 tracks.
+Accuracy: confirmed-track and raw-detection position RMSE and the NEES on the highway at
+1,200 veh/h/lane, the ego riding its lane at 22 m/s.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from filterpy.kalman import KalmanFilter
+
+# the repository root instead of bench/, where perception.py would shadow the perception package
+sys.path[0] = str(Path(__file__).resolve().parents[1])
+
+from bench.common import bench_parser, write_figures  # noqa: E402
+from hierarchy.perception_metrics import PerceptionEvaluator  # noqa: E402
+from hierarchy.types import GroundTruth  # noqa: E402
+from perception import kalman  # noqa: E402
+from perception.pipeline import SensorTracker  # noqa: E402
+from scenarios.scenario import load_scenario  # noqa: E402
+from scenarios.world import SumoWorld, lane_following_pose  # noqa: E402
+
+THROUGH = ("main_in", "merge", "main_mid", "diverge", "main_out")
+
+
+def synthetic_traffic(n: int, t: float, rng_seed: int = 0) -> GroundTruth:
+    """n vehicles on 3 lanes within 60 m ahead and behind, spaced so that none hides another."""
+    rng = np.random.default_rng(rng_seed)
+    lanes = np.arange(n) % 3
+    x = np.linspace(-55.0, 55.0, n) + rng.uniform(-0.5, 0.5, n) + 2.0 * t
+    xy = np.stack([x, 3.5 * (lanes - 1) + 0.0 * x], axis=1)
+    return GroundTruth(t, tuple(f"v{i}" for i in range(n)), xy, np.zeros(n), np.full(n, 22.0), np.full(n, 4.5),
+                       np.full(n, 1.8), tuple("lane" for _ in range(n)), np.array([2.0 * t, 0.0]), 0.0)
+
+
+def per_tick_ms(n: int, ticks: int) -> float:
+    from dataclasses import replace
+
+    from perception.pipeline import PerceptionConfig
+    from perception.sensor import SensorConfig
+
+    perception = SensorTracker(PerceptionConfig(sensor=replace(SensorConfig(), occlusion=False)), seed=0)
+    times = []
+    for k in range(ticks):
+        truth = synthetic_traffic(n, 0.1 * k)
+        start = time.thread_time()
+        perception.update(truth, 0.1 * k)
+        times.append(time.thread_time() - start)
+    return float(np.median(times[10:]) * 1e3)
+
+
+def filterpy_per_tick_ms(tracks: int, ticks: int) -> float:
+    """Predict and update of ``tracks`` separate filterpy filters, no association (the reference's floor)."""
+    filters = []
+    for _ in range(tracks):
+        kf = KalmanFilter(dim_x=4, dim_z=4)
+        kf.F, kf.Q, kf.H, kf.R = kalman.transition(0.1), kalman.process_noise(0.1, 4.0), np.eye(4), np.eye(4) * 0.09
+        filters.append(kf)
+    z = np.zeros(4)
+    start = time.thread_time()
+    for _ in range(ticks):
+        for kf in filters:
+            kf.predict()
+            kf.update(z)
+    return (time.thread_time() - start) / ticks * 1e3
+
+
+def tracking_in_traffic(seconds: float, seed: int) -> dict:
+    perception = SensorTracker(seed=7)
+    evaluator = PerceptionEvaluator(range_m=perception.config.sensor.max_range_m)
+    scenario = load_scenario("highway", density_veh_h_lane=1200.0, warmup_s=60.0)
+    with SumoWorld(scenario, THROUGH, seed=seed) as world:
+        world.start()
+        for _ in range(int(seconds / 0.1)):
+            world.step(lane_following_pose(world, 22.0))
+            truth = world.ground_truth()
+            evaluator.on_tick(truth, perception.update(truth, world.t), 0.1)
+            evaluator.on_raw(truth, perception.sensor.latest_measurement.z)
+    return {"track_rmse_m": evaluator.track_rmse_m, "raw_rmse_m": evaluator.raw_rmse_m,
+            "track_over_raw": evaluator.track_rmse_m / evaluator.raw_rmse_m,
+            "nees_mean": evaluator.nees_sum / evaluator.nees_samples,
+            "identity_switches": evaluator.identity_switches, "tracked_vehicles": evaluator.tracked_vehicles}
+
+
+def main() -> None:
+    args = bench_parser(__doc__.splitlines()[0]).parse_args()
+    ticks, seconds = (30, 5.0) if args.smoke else (300, 60.0)
+    figures = {"per_tick_ms": {str(n): per_tick_ms(n, ticks) for n in (10, 20, 50, 100)},
+               "filterpy_20_tracks_ms": filterpy_per_tick_ms(20, ticks)}
+    figures["budget_20_objects_ms"] = 0.5
+    figures.update(tracking_in_traffic(seconds, args.seed + 2))
+    write_figures(figures, args.json)
+
+
+if __name__ == "__main__":
+    main()

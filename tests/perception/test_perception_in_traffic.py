@@ -1,0 +1,103 @@
+"""The sensor model and tracker in real SUMO highway traffic (medium density)."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from hierarchy.episode import RunConfig, run_episode
+from hierarchy.perception_metrics import PerceptionEvaluator
+from perception.pipeline import PerceptionConfig, SensorTracker
+from perception.sensor import Fault, SensorConfig, dropout_bursts
+from scenarios.scenario import load_scenario
+from scenarios.world import SumoWorld, lane_following_pose
+
+THROUGH = ("main_in", "merge", "main_mid", "diverge", "main_out")
+SIGMA_M = SensorConfig().position_sigma_m
+DURATION_S = 60.0
+
+
+def drive(perception: SensorTracker, seed: int = 2, scramble_ids: bool = False):
+    """Drive the ego along its lane at 22 m/s through medium traffic; perception and its evaluation each tick."""
+    scenario = load_scenario("highway", density_veh_h_lane=1200.0, warmup_s=60.0)
+    evaluator = PerceptionEvaluator(range_m=perception.config.sensor.max_range_m)
+    rng = np.random.default_rng(99)
+    history, degraded = [], []
+    with SumoWorld(scenario, THROUGH, seed=seed) as world:
+        world.start()
+        for _ in range(int(DURATION_S / 0.1)):
+            world.step(lane_following_pose(world, 22.0))
+            truth = world.ground_truth()
+            seen = replace(truth, ids=tuple(f"x{rng.integers(1e9)}" for _ in truth.ids)) if scramble_ids else truth
+            tracks = perception.update(seen, world.t)
+            evaluator.on_tick(truth, tracks, 0.1)
+            evaluator.on_raw(truth, perception.sensor.latest_measurement.z)
+            history.append([(t.track_id, *t.mean) for t in tracks])
+            degraded.append((world.t, perception.degraded))
+    return evaluator, history, degraded
+
+
+@pytest.fixture(scope="module")
+def nominal():
+    return drive(SensorTracker(seed=7))
+
+
+def test_confirmed_tracks_are_clearly_more_accurate_than_raw_detections(nominal):
+    evaluator, _, _ = nominal
+    assert evaluator.error_samples > 2000
+    # raw 2-D error of the detections is sigma * sqrt(2); the tracks must reach 0.6 of it or better
+    assert evaluator.raw_rmse_m == pytest.approx(SIGMA_M * np.sqrt(2), rel=0.1)
+    ratio = evaluator.track_rmse_m / evaluator.raw_rmse_m
+    assert ratio <= 0.6, f"track/raw RMSE ratio {ratio:.2f}"
+
+
+def test_the_filter_is_consistent(nominal):
+    evaluator, _, _ = nominal
+    nees = evaluator.nees_sum / evaluator.nees_samples
+    assert 0.484 <= nees <= 11.14  # 95 % chi-square interval for 4 degrees of freedom
+
+
+def test_no_false_tracks_and_few_identity_switches(nominal):
+    evaluator, _, _ = nominal
+    stats = evaluator.stats(DURATION_S)
+    assert stats.false_tracks <= 2
+    assert evaluator.tracked_vehicles > 15
+    assert evaluator.share_without_switches() >= 0.75
+
+
+def test_tracks_coast_through_30_percent_dropout_bursts_without_identity_switches_for_most_vehicles():
+    faults = dropout_bursts(60.0, 60.0 + DURATION_S + 1.0, fraction=0.3, burst_s=0.5)
+    evaluator, _, _ = drive(SensorTracker(PerceptionConfig(sensor=SensorConfig(faults=faults)), seed=7))
+    assert evaluator.tracked_vehicles > 15
+    assert evaluator.share_without_switches() >= 0.75
+    assert evaluator.track_rmse_m < SIGMA_M * np.sqrt(2)
+
+
+def test_a_frozen_sensor_is_reported_as_degraded_perception():
+    faults = (Fault("frozen", 80.0, 85.0),)  # simulation time; the drive runs from about 62 s to 122 s
+    _, _, degraded = drive(SensorTracker(PerceptionConfig(sensor=SensorConfig(faults=faults)), seed=7))
+    flags = {round(t, 1): flag for t, flag in degraded}
+    assert not any(flag for t, flag in flags.items() if t < 80.0)
+    assert all(flag for t, flag in flags.items() if 80.5 <= t < 85.0)
+    assert not any(flag for t, flag in flags.items() if t >= 85.5)
+
+
+def test_perception_never_reads_sumo_ids(nominal):
+    _, plain, _ = nominal
+    _, scrambled, _ = drive(SensorTracker(seed=7), scramble_ids=True)
+    assert plain == scrambled
+
+
+def test_decisions_do_not_change_when_sumo_ids_are_scrambled(monkeypatch):
+    config = RunConfig(scenario="highway", duration_s=15.0, density_veh_h_lane=900.0, seed=3)
+    plain = run_episode(config)
+    original = SumoWorld.ground_truth
+    rng = np.random.default_rng(5)
+
+    def scrambled(self):
+        truth = original(self)
+        return replace(truth, ids=tuple(f"id{rng.integers(1e9)}" for _ in truth.ids))
+
+    monkeypatch.setattr(SumoWorld, "ground_truth", scrambled)
+    other = run_episode(config)
+    assert np.array_equal(plain.trace.x, other.trace.x) and np.array_equal(plain.trace.y, other.trace.y)

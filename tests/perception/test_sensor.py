@@ -1,0 +1,90 @@
+import math
+
+import numpy as np
+import pytest
+
+from hierarchy.types import GroundTruth
+from perception.sensor import Fault, ObjectSensor, SensorConfig, dropout_bursts, visible
+
+
+def truth(xy, speed=20.0, length=4.5, width=1.8, t=0.0):
+    xy = np.atleast_2d(np.asarray(xy, dtype=float))
+    n = len(xy)
+    return GroundTruth(t, tuple(f"veh{i}" for i in range(n)), xy, np.zeros(n), np.full(n, speed), np.full(n, length),
+                       np.full(n, width), tuple("lane_0" for _ in range(n)), np.zeros(2), 0.0)
+
+
+def test_fields_of_view_limit_range_and_angle():
+    gt = truth([[150.0, 0.0], [170.0, 0.0], [-90.0, 0.0], [-120.0, 0.0], [0.0, 20.0], [0.0, 40.0]])
+    assert visible(gt, np.zeros(2), 0.0, SensorConfig()).tolist() == [True, False, True, False, True, False]
+
+
+def test_a_car_wholly_behind_a_truck_is_occluded_but_one_beside_it_is_not():
+    gt = truth([[20.0, 0.0], [50.0, 0.0], [50.0, 3.5]], width=2.5)
+    assert visible(gt, np.zeros(2), 0.0, SensorConfig()).tolist() == [True, False, True]
+    assert visible(gt, np.zeros(2), 0.0, SensorConfig(occlusion=False)).all()
+
+
+def test_noise_has_the_configured_sigmas_and_detections_carry_no_identity():
+    config = SensorConfig(clutter_per_frame=0.0, detection_probability=1.0, latency_s=0.0, occlusion=False)
+    sensor = ObjectSensor(config, seed=3)
+    gt = truth([[30.0 + 10 * i, 3.5 * (i % 3)] for i in range(8)])
+    errors = []
+    for k in range(400):
+        frame = sensor.frame(gt, np.zeros(2), 0.0, 0.1 * k)
+        errors.append(frame.z - np.hstack([gt.xy, np.tile([20.0, 0.0], (8, 1))]))
+    errors = np.concatenate(errors)
+    assert np.std(errors[:, :2]) == pytest.approx(0.3, rel=0.05)
+    assert np.std(errors[:, 2:]) == pytest.approx(0.3, rel=0.05)
+    detection = frame.detections()[0]
+    assert not any(isinstance(v, str) for v in vars(detection).values())
+
+
+def test_detection_probability_and_clutter_rates():
+    config = SensorConfig(detection_probability=0.8, clutter_per_frame=0.5, latency_s=0.0)
+    sensor = ObjectSensor(config, seed=4)
+    gt = truth([[40.0, 0.0]])
+    counts = [len(sensor.frame(gt, np.zeros(2), 0.0, 0.1 * k)) for k in range(2000)]
+    assert np.mean(counts) == pytest.approx(0.8 + 0.5, abs=0.06)
+
+
+def test_frames_arrive_after_the_latency_with_their_measurement_time():
+    sensor = ObjectSensor(SensorConfig(latency_s=0.2), seed=0)
+    gt = truth([[40.0, 0.0]])
+    assert sensor.frame(gt, np.zeros(2), 0.0, 0.0) is None
+    assert sensor.frame(gt, np.zeros(2), 0.0, 0.1) is None
+    assert sensor.frame(gt, np.zeros(2), 0.0, 0.2).t == 0.0
+
+
+def test_frozen_sensor_repeats_its_last_frame_and_dropout_silences_it():
+    config = SensorConfig(latency_s=0.0, clutter_per_frame=0.0, detection_probability=1.0,
+                          faults=(Fault("frozen", 1.0, 2.0), Fault("dropout", 3.0, 4.0)))
+    sensor = ObjectSensor(config, seed=0)
+    gt = truth([[40.0, 0.0]])
+    frames = {round(0.1 * k, 1): sensor.frame(gt, np.zeros(2), 0.0, 0.1 * k) for k in range(45)}
+    assert frames[1.5] is frames[1.0] is frames[0.9] and frames[2.0].t == 2.0
+    assert len(frames[3.5]) == 0 and len(frames[4.0]) == 1
+
+
+def test_dropout_bursts_cover_the_asked_fraction():
+    bursts = dropout_bursts(0.0, 100.0, 0.3, burst_s=0.5)
+    assert sum(b.end_s - b.start_s for b in bursts) == pytest.approx(30.0, abs=0.6)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"position_sigma_m": 0.0}, "position_sigma_m must be > 0"),
+    ({"velocity_sigma_mps": -1.0}, "velocity_sigma_mps must be > 0"),
+    ({"detection_probability": 0.0}, r"detection_probability must lie in \(0, 1\]"),
+    ({"detection_probability": 1.2}, r"detection_probability must lie in \(0, 1\]"),
+])
+def test_bad_sensor_config_is_named(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        SensorConfig(**kwargs)
+
+
+def test_bad_fault_is_named():
+    with pytest.raises(ValueError, match="unknown sensor fault 'blind'"):
+        Fault("blind", 0.0, 1.0)
+    with pytest.raises(ValueError, match="ends"):
+        Fault("dropout", 2.0, 1.0)
+    assert math.isfinite(SensorConfig().max_range_m)

@@ -1,0 +1,72 @@
+import numpy as np
+
+from perception.sensor import DetectionFrame
+from perception.tracker import MultiObjectTracker, TrackerConfig
+
+R = np.diag([0.09, 0.09, 0.09, 0.09])
+
+
+def frame(t, positions, velocity=(20.0, 0.0)):
+    positions = np.atleast_2d(np.asarray(positions, dtype=float))
+    z = np.hstack([positions, np.tile(velocity, (len(positions), 1))])
+    return DetectionFrame(t, z, np.tile([4.5, 1.8], (len(z), 1)), R)
+
+
+def drive(tracker, frames):
+    out = []
+    for f in frames:
+        tracker.step(f)
+        out.append(tracker.confirmed_tracks(f.t))
+    return out
+
+
+def test_a_track_is_confirmed_after_3_of_4_frames_and_follows_its_target():
+    tracker = MultiObjectTracker()
+    out = drive(tracker, [frame(0.1 * k, [[20.0 + 2.0 * k, 0.0], [40.0 + 2.0 * k, 3.5]]) for k in range(10)])
+    assert [len(t) for t in out[:3]] == [0, 0, 2]
+    assert sorted(round(t.position[0], 1) for t in out[-1]) == [38.0, 58.0]
+
+
+def test_tracks_coast_through_misses_and_are_deleted_after_the_coast_limit():
+    tracker = MultiObjectTracker(TrackerConfig(coast_s=1.0))
+    frames = [frame(0.1 * k, [[20.0 + 2.0 * k, 0.0]]) for k in range(5)]
+    frames += [frame(0.1 * k, np.zeros((0, 2))) for k in range(5, 14)]
+    frames += [frame(0.1 * k, [[20.0 + 2.0 * k, 0.0]]) for k in range(14, 16)]
+    out = drive(tracker, frames)
+    assert len(out[12]) == 1 and abs(out[12][0].position[0] - (20.0 + 2.0 * 12)) < 0.5  # coasting on prediction
+    assert out[15][0].track_id == out[4][0].track_id  # recovered, same identity
+    tracker = MultiObjectTracker(TrackerConfig(coast_s=1.0))
+    out = drive(tracker, frames[:5] + [frame(0.1 * k, np.zeros((0, 2))) for k in range(5, 20)])
+    assert out[-1] == []
+
+
+def test_clutter_does_not_become_tracks():
+    rng = np.random.default_rng(0)
+    tracker = MultiObjectTracker()
+    out = drive(tracker, [frame(0.1 * k, rng.uniform(-50, 50, size=(2, 2)), velocity=(0.0, 0.0)) for k in range(50)])
+    assert all(len(t) == 0 for t in out)
+
+
+def test_non_finite_measurements_are_rejected_and_counted():
+    tracker = MultiObjectTracker()
+    frames = [frame(0.1 * k, [[20.0 + 2.0 * k, 0.0], [np.nan, 1.0]]) for k in range(6)]
+    out = drive(tracker, frames)
+    assert tracker.rejected_measurements == 6
+    assert len(out[-1]) == 1 and np.all(np.isfinite(out[-1][0].mean))
+
+
+def test_stale_frames_mark_perception_degraded_and_fresh_ones_clear_it():
+    tracker = MultiObjectTracker()
+    frozen = frame(0.0, [[20.0, 0.0]])
+    drive(tracker, [frozen] * 4)
+    assert tracker.degraded
+    drive(tracker, [frame(0.5, [[30.0, 0.0]])])
+    assert not tracker.degraded
+
+
+def test_tracks_are_predicted_to_the_asked_time():
+    tracker = MultiObjectTracker()
+    drive(tracker, [frame(0.1 * k, [[20.0 + 2.0 * k, 0.0]]) for k in range(5)])
+    (now,) = tracker.confirmed_tracks(0.4 + 0.1)
+    assert abs(now.position[0] - (28.0 + 2.0)) < 0.2
+    assert now.covariance[0, 0] > tracker.P[0, 0, 0]
