@@ -14,16 +14,17 @@ from tqdm import tqdm
 from controllers.mpc_common import MpcConfig
 from controllers.pure_pursuit import PurePursuitController
 from controllers.vehicle import DynamicBicycle, VehicleParams
-from hierarchy.layers import Controller, Perception, TacticalPolicy
+from hierarchy.layers import Controller, Perception, Supervisor, TacticalPolicy
 from hierarchy.metrics import EpisodeSummary, MetricsRecorder, lateral_error_m, summarize
 from hierarchy.perception_metrics import PerceptionEvaluator
 from hierarchy.policies import resolve_policy
 from hierarchy.seeding import derive_seed
-from hierarchy.stack import Stack, StackConfig
-from hierarchy.supervisor import PassThroughSupervisor
-from hierarchy.types import EgoState
+from hierarchy.stack import Stack, StackConfig, TickOutput
+from hierarchy.supervisor import PassThroughSupervisor, SafetySupervisor, SupervisorConfig
+from hierarchy.types import EgoState, WorldModel
 from perception.oracle import GroundTruthOracle
 from perception.pipeline import PerceptionConfig, SensorTracker
+from planners.fsm import FsmPolicy
 from planners.route import ShortestPathRoutePlanner
 from planners.trajectory import FrenetPlanner, TrajectoryConfig
 from scenarios.errors import ScenarioError
@@ -33,6 +34,7 @@ from scenarios.world import EgoPose, SumoWorld, WorldConfig
 
 CONTROLLERS = ("osqp", "casadi-ipopt", "casadi-rti", "pure-pursuit")
 PERCEPTIONS = ("tracker", "oracle")
+SUPERVISORS = ("safety", "none")
 
 
 @dataclass(frozen=True)
@@ -51,11 +53,15 @@ class RunConfig:
     stack: StackConfig = field(default_factory=StackConfig)
     planner: TrajectoryConfig = field(default_factory=TrajectoryConfig)
     controller: str = "osqp"
+    supervisor: str = "safety"
+    safety: SupervisorConfig = field(default_factory=SupervisorConfig)
     mpc: MpcConfig = field(default_factory=MpcConfig)
 
     def __post_init__(self) -> None:
         if self.controller not in CONTROLLERS:
             raise ValueError(f"unknown controller '{self.controller}': available: {', '.join(CONTROLLERS)}")
+        if self.supervisor not in SUPERVISORS:
+            raise ValueError(f"unknown supervisor '{self.supervisor}': available: {', '.join(SUPERVISORS)}")
         if self.perception not in PERCEPTIONS:
             raise ValueError(f"unknown perception '{self.perception}': available: {', '.join(PERCEPTIONS)}")
         if self.duration_s is not None and not (math.isfinite(self.duration_s) and self.duration_s > 0):
@@ -95,6 +101,7 @@ class EpisodeResult:
     collisions: tuple
     trace: EgoTrace
     loop_wall_s: float
+    traffic_mean_speed_mps: float | None = None
 
 
 def resolve_scenario(config: RunConfig) -> Scenario:
@@ -141,55 +148,129 @@ def build_perception(config: RunConfig) -> Perception:
     return SensorTracker(config.sensing, seed=derive_seed(config.seed, "sensor"))
 
 
+def build_supervisor(config: RunConfig) -> Supervisor:
+    """The safety supervisor with the FSM as its fallback (default), or none (the ablation)."""
+    if config.supervisor == "none":
+        return PassThroughSupervisor()
+    return SafetySupervisor(config.safety, fallback=FsmPolicy())
+
+
 def build_stack(config: RunConfig, policy: TacticalPolicy) -> Stack:
     planner = FrenetPlanner(replace(config.planner, ego_length_m=config.vehicle.length_m,
                                     cg_to_rear_m=config.vehicle.cg_to_rear_m))
-    return Stack(policy=policy, supervisor=PassThroughSupervisor(), planner=planner,
+    return Stack(policy=policy, supervisor=build_supervisor(config), planner=planner,
                  controller=build_controller(config.controller, config.vehicle, config.mpc),
-                 perception=build_perception(config), config=config.stack)
+                 perception=build_perception(config),
+                 config=replace(config.stack, ego_length_m=config.vehicle.length_m),
+                 max_decel_mps2=-config.vehicle.min_accel_mps2)
+
+
+class EpisodeRunner:
+    """One episode, tick by tick: the SUMO world, the vehicle plant, the Stack and the metrics.
+
+    ``run_episode`` drives it to the end; the Gymnasium environment drives it one
+    tactical decision at a time. Always ``close()`` it (or use it as a context manager).
+    """
+
+    def __init__(self, config: RunConfig, policy: TacticalPolicy | Callable | str | None = None):
+        self.config = config
+        self.scenario = resolve_scenario(config)
+        self.road = Road(self.scenario.net_file)
+        self.route = plan_ego_route(self.scenario, self.road)
+        self.world_config = replace(config.world, ego_length_m=config.vehicle.length_m,
+                                    ego_width_m=config.vehicle.width_m)
+        self.policy = resolve_policy(policy if policy is not None else config.policy, config.seed)
+        self.stack = build_stack(config, self.policy)
+        self.dt = self.world_config.step_length_s
+        self.steps = int(round(self.scenario.duration_s / self.dt))
+        self.recorder = MetricsRecorder(dt_s=self.dt)
+        self.evaluator = PerceptionEvaluator(range_m=config.sensing.sensor.max_range_m) \
+            if isinstance(self.stack.perception, SensorTracker) else None
+        self.world = SumoWorld(self.scenario, self.route, config.seed, self.world_config, self.road)
+        self.outcome: str | None = None
+        self.tick_count = 0
+        self.loop_wall_s = 0.0
+        self._rows: list[tuple] = []
+        self._lanes_seen: list[str] = []
+        self._traffic_speed_sum = 0.0
+        self._traffic_speed_samples = 0
+        self._pending: WorldModel | None = None
+        self._truth = None
+
+    def __enter__(self) -> EpisodeRunner:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def close(self) -> None:
+        self.world.close()
+
+    def start(self) -> WorldModel:
+        """Start SUMO, insert the ego; returns the first world model."""
+        pose = self.world.start()
+        self.plant = DynamicBicycle(EgoState(pose.x, pose.y, pose.yaw, pose.speed_mps), self.config.vehicle)
+        self.stack.reset()
+        return self.perceive()
+
+    def perceive(self) -> WorldModel:
+        """The world model of the current tick (perception runs here, once per tick)."""
+        world = self.world
+        lanes = world.lane_geometry()
+        ego = replace(self.plant.state, lane_id=world.ego_lane_id, lane_index=lanes.lane_index,
+                      s=lanes.ego_lane.ego_s, d=lanes.ego_lane.ego_d)
+        self._truth = world.ground_truth()
+        self._pending = self.stack.perceive(world.t, ego, self._truth, lanes, world.route_context())
+        return self._pending
+
+    @property
+    def done(self) -> bool:
+        return self.outcome is not None
+
+    def tick(self) -> TickOutput:
+        """Run the current tick: decide, plan, control, move the plant and SUMO; then perceive the next."""
+        began = time.perf_counter()
+        world_model, truth = self._pending, self._truth
+        out = self.stack.step(world_model)
+        ego = world_model.ego
+        self.recorder.on_tick(ego, lateral_error_m(ego, out.trajectory), out.decision, out.command, truth,
+                              aborted=out.aborted, emergency_braking=out.emergency_braking)
+        if self.evaluator is not None:
+            self.evaluator.on_tick(truth, list(world_model.tracks), self.dt)
+        if len(truth):
+            self._traffic_speed_sum += float(np.sum(truth.speed_mps))
+            self._traffic_speed_samples += len(truth)
+        self._rows.append((self.world.t, ego.x, ego.y, ego.yaw, ego.speed_mps, ego.d))
+        self._lanes_seen.append(self.world.ego_lane_id)
+        state = self.plant.step(out.command, self.dt)
+        self.world.step(EgoPose(state.x, state.y, state.yaw, state.speed_mps))
+        self.tick_count += 1
+        self.outcome = self.world.outcome() or ("time_limit" if self.tick_count >= self.steps else None)
+        if not self.done:
+            self.perceive()
+        self.loop_wall_s += time.perf_counter() - began
+        return out
+
+    def result(self) -> EpisodeResult:
+        world = self.world
+        perception_stats = self.evaluator.stats(world.t) if self.evaluator is not None else None
+        summary = self.recorder.finish(self.outcome or "time_limit", world.collisions, world.red_light_violations,
+                                       perception_stats)
+        table = np.array(self._rows, dtype=float).reshape(-1, 6)
+        trace = EgoTrace(*table.T, lane_ids=tuple(self._lanes_seen))
+        traffic = self._traffic_speed_sum / self._traffic_speed_samples if self._traffic_speed_samples else None
+        return EpisodeResult(summary, summarize([summary]), summary.outcome, tuple(world.collisions), trace,
+                             self.loop_wall_s, traffic)
 
 
 def run_episode(config: RunConfig, policy: TacticalPolicy | Callable | str | None = None,
                 progress: bool = False) -> EpisodeResult:
     """Run one episode and return its metrics; SUMO is closed whatever happens."""
-    scenario = resolve_scenario(config)
-    road = Road(scenario.net_file)
-    route = plan_ego_route(scenario, road)
-    world_config = replace(config.world, ego_length_m=config.vehicle.length_m, ego_width_m=config.vehicle.width_m)
-    stack = build_stack(config, resolve_policy(policy if policy is not None else config.policy))
-    dt = world_config.step_length_s
-    steps = int(round(scenario.duration_s / dt))
-    recorder = MetricsRecorder(dt_s=dt)
-    evaluator = PerceptionEvaluator(range_m=config.sensing.sensor.max_range_m) \
-        if isinstance(stack.perception, SensorTracker) else None
-    rows: list[tuple] = []
-    lanes_seen: list[str] = []
-    with SumoWorld(scenario, route, config.seed, world_config, road) as world:
-        pose = world.start()
-        plant = DynamicBicycle(EgoState(pose.x, pose.y, pose.yaw, pose.speed_mps), config.vehicle)
-        outcome = "time_limit"
-        loop_start = time.perf_counter()
-        for _ in tqdm(range(steps), desc=f"{scenario.name} seed {config.seed}", disable=not progress, leave=False):
-            lanes = world.lane_geometry()
-            ego = replace(plant.state, lane_id=world.ego_lane_id, lane_index=lanes.lane_index,
-                          s=lanes.ego_lane.ego_s, d=lanes.ego_lane.ego_d)
-            truth = world.ground_truth()
-            out = stack.tick(world.t, ego, truth, lanes, world.route_context())
-            recorder.on_tick(ego, lateral_error_m(ego, out.trajectory), out.decision, out.command, truth)
-            if evaluator is not None:
-                evaluator.on_tick(truth, list(out.world.tracks), dt)
-            rows.append((world.t, ego.x, ego.y, ego.yaw, ego.speed_mps, ego.d))
-            lanes_seen.append(world.ego_lane_id)
-            state = plant.step(out.command, dt)
-            world.step(EgoPose(state.x, state.y, state.yaw, state.speed_mps))
-            ended = world.outcome()
-            if ended is not None:
-                outcome = ended
-                break
-        loop_wall_s = time.perf_counter() - loop_start
-        perception_stats = evaluator.stats(world.t) if evaluator is not None else None
-        summary = recorder.finish(outcome, world.collisions, world.red_light_violations, perception_stats)
-        collisions = tuple(world.collisions)
-    table = np.array(rows, dtype=float).reshape(-1, 6)
-    trace = EgoTrace(*table.T, lane_ids=tuple(lanes_seen))
-    return EpisodeResult(summary, summarize([summary]), outcome, collisions, trace, loop_wall_s)
+    with EpisodeRunner(config, policy) as runner:
+        runner.start()
+        name = f"{runner.scenario.name} seed {config.seed}"
+        with tqdm(total=runner.steps, desc=name, disable=not progress, leave=False) as bar:
+            while not runner.done:
+                runner.tick()
+                bar.update()
+        return runner.result()

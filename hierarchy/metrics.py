@@ -99,12 +99,14 @@ class MetricsRecorder:
     solve_ms: list = field(default_factory=list)
     controller_fallbacks: int = 0
     _prev: EgoState | None = None
+    _braking: bool = False
     _prev_lat_accel: float | None = None
     _first_side: dict = field(default_factory=dict)
     _last_side: dict = field(default_factory=dict)
 
-    def on_tick(self, ego: EgoState, tracking_error_m: float, decision, command, ground_truth: GroundTruth) -> None:
-        """Record the ego's state before this tick's command, the tick's decision and command."""
+    def on_tick(self, ego: EgoState, tracking_error_m: float, decision, command, ground_truth: GroundTruth,
+                aborted: bool = False, emergency_braking: bool = False) -> None:
+        """Record the ego's state before this tick's command, the tick's decision, command and overrides."""
         dt = self.dt_s
         self.duration_s += dt
         self.distance_m += ego.speed_mps * dt
@@ -125,6 +127,13 @@ class MetricsRecorder:
                 self.lane_changes += 1
             if decision.override_reason is not None:
                 self.overrides[decision.override_reason] += 1
+        if aborted:
+            self.aborted_lane_changes += 1
+            self.overrides["lane_change_abort"] += 1
+        if emergency_braking and not self._braking:
+            self.aeb_activations += 1
+            self.overrides["aeb"] += 1
+        self._braking = emergency_braking
         if command.solve_ms is not None:
             self.solve_ms.append(command.solve_ms)
         self.controller_fallbacks += int(command.fallback)

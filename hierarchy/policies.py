@@ -4,7 +4,10 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+import numpy as np
+
 from hierarchy.layers import TacticalPolicy
+from hierarchy.seeding import derive_seed
 from hierarchy.types import Maneuver, WorldModel
 
 
@@ -28,14 +31,36 @@ class CallablePolicy:
         return Maneuver(self._fn(world))
 
 
-POLICY_NAMES = ("keep-lane",)
+class RandomPolicy:
+    """Uniformly random maneuvers, seeded: what a supervisor must keep safe."""
+
+    name = "random"
+
+    def __init__(self, seed: int = 0):
+        self._seed = seed
+        self.reset()
+
+    def reset(self) -> None:
+        self._rng = np.random.default_rng(self._seed)
+
+    def act(self, world: WorldModel) -> Maneuver:
+        return Maneuver(int(self._rng.integers(len(Maneuver))))
 
 
-def resolve_policy(spec: str | TacticalPolicy | Callable) -> TacticalPolicy:
-    """A policy from a registered name, an object with ``act``, or a callable."""
+POLICY_NAMES = ("keep-lane", "fsm", "random")
+
+
+def resolve_policy(spec: str | TacticalPolicy | Callable, seed: int = 0) -> TacticalPolicy:
+    """A policy from a registered name, an object with ``act``, or a callable; ``seed`` seeds random ones."""
     if isinstance(spec, str):
         if spec == "keep-lane":
             return KeepLanePolicy()
+        if spec == "fsm":
+            from planners.fsm import FsmPolicy
+
+            return FsmPolicy()
+        if spec == "random":
+            return RandomPolicy(derive_seed(seed, "policy"))
         raise ValueError(f"unknown policy '{spec}': registered policies are {', '.join(POLICY_NAMES)}")
     if hasattr(spec, "act"):
         return spec

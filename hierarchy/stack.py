@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -27,6 +27,7 @@ class StackConfig:
     tactical_period_s: float = 0.5
     lane_change_centred_m: float = 0.2
     lane_assignment_max_heading_rad: float = 1.0
+    ego_length_m: float = 4.7
 
     def __post_init__(self) -> None:
         if not self.tactical_period_s > 0:
@@ -42,6 +43,8 @@ class TickOutput:
     maneuver: Maneuver
     trajectory: Trajectory
     command: Command
+    aborted: bool = False
+    emergency_braking: bool = False
 
 
 def assign_lanes(tracks: list[Track], lanes: LaneGeometry, ego_s: float, max_heading_rad: float) -> tuple[Track, ...]:
@@ -67,12 +70,19 @@ def assign_lanes(tracks: list[Track], lanes: LaneGeometry, ego_s: float, max_hea
 
 
 class Stack:
-    """Runs the layers at their rates; a lane change, once approved, runs until the ego is centred."""
+    """Runs the layers at their rates; a lane change, once approved, runs until the ego is centred.
+
+    Optional supervisor hooks: ``should_abort(world, target_offset)`` is asked every tick
+    of a lane change (True sends the ego back to its origin lane) and
+    ``emergency_brake(world)`` every tick (True overrides the controller with full braking).
+    """
 
     def __init__(self, policy: TacticalPolicy, supervisor: Supervisor, planner: TrajectoryPlanner,
-                 controller: Controller, perception: Perception, config: StackConfig = StackConfig()):
+                 controller: Controller, perception: Perception, config: StackConfig = StackConfig(),
+                 max_decel_mps2: float = 8.0):
         self.policy, self.supervisor, self.planner = policy, supervisor, planner
         self.controller, self.perception, self.config = controller, perception, config
+        self.max_decel_mps2 = max_decel_mps2
         self.reset()
 
     def reset(self) -> None:
@@ -80,28 +90,56 @@ class Stack:
             reset_if_supported(layer)
         self._next_decision_t = -math.inf
         self._target_lanes: frozenset[str] | None = None
+        self._origin_lanes: frozenset[str] | None = None
         self._change: Maneuver = Maneuver.KEEP_LANE
 
     @property
     def changing_lanes(self) -> bool:
         return self._target_lanes is not None
 
+    def decision_due(self, t: float) -> bool:
+        """Whether the tick at time ``t`` asks the tactical layer for a decision."""
+        return not self.changing_lanes and t >= self._next_decision_t - 1e-9
+
+    def perceive(self, t: float, ego: EgoState, ground_truth: GroundTruth, lanes: LaneGeometry,
+                 route: RouteContext) -> WorldModel:
+        """Perception and the world model of this tick (call once per tick)."""
+        tracks = self.perception.update(ground_truth, t)
+        return WorldModel(t, ego, assign_lanes(tracks, lanes, lanes.ego_lane.ego_s,
+                                               self.config.lane_assignment_max_heading_rad),
+                          lanes, route, bool(getattr(self.perception, "degraded", False)), self.config.ego_length_m)
+
     def tick(self, t: float, ego: EgoState, ground_truth: GroundTruth, lanes: LaneGeometry,
              route: RouteContext) -> TickOutput:
-        tracks = self.perception.update(ground_truth, t)
-        world = WorldModel(t, ego, assign_lanes(tracks, lanes, lanes.ego_lane.ego_s,
-                                                self.config.lane_assignment_max_heading_rad),
-                           lanes, route, bool(getattr(self.perception, "degraded", False)))
+        return self.step(self.perceive(t, ego, ground_truth, lanes, route))
+
+    def step(self, world: WorldModel) -> TickOutput:
+        """Decide (when due), watch a running lane change, plan, control, and brake in an emergency."""
         decision = None
-        if not self.changing_lanes and t >= self._next_decision_t - 1e-9:
-            self._next_decision_t = t + self.config.tactical_period_s
+        if self.decision_due(world.t):
+            self._next_decision_t = world.t + self.config.tactical_period_s
             decision = self.supervisor.review(world, self.policy.act(world))
+            lanes = world.lanes
             if decision.approved is not Maneuver.KEEP_LANE and lanes.has_lane(decision.approved.lane_offset):
                 self._change = decision.approved
                 self._target_lanes = frozenset(lanes.paths[decision.approved.lane_offset].lane_ids)
+                self._origin_lanes = frozenset(lanes.ego_lane.lane_ids)
         maneuver = self._maneuver_now(world)
+        aborted = False
+        should_abort = getattr(self.supervisor, "should_abort", None)
+        if self.changing_lanes and self._origin_lanes is not None and callable(should_abort) \
+                and should_abort(world, maneuver.lane_offset):
+            aborted = True
+            self._change = Maneuver.CHANGE_RIGHT if self._change is Maneuver.CHANGE_LEFT else Maneuver.CHANGE_LEFT
+            self._target_lanes, self._origin_lanes = self._origin_lanes, None
+            maneuver = self._maneuver_now(world)
         trajectory = self.planner.plan(world, maneuver)
-        return TickOutput(world, decision, maneuver, trajectory, self.controller.control(ego, trajectory))
+        command = self.controller.control(world.ego, trajectory)
+        emergency_brake = getattr(self.supervisor, "emergency_brake", None)
+        braking = bool(callable(emergency_brake) and emergency_brake(world))
+        if braking:
+            command = replace(command, accel_mps2=-self.max_decel_mps2)
+        return TickOutput(world, decision, maneuver, trajectory, command, aborted, braking)
 
     def _maneuver_now(self, world: WorldModel) -> Maneuver:
         """The running lane change seen from the current lane: change until across, then centre, then done."""
@@ -111,7 +149,9 @@ class Stack:
             if path.lane_id in self._target_lanes:
                 if offset == 0 and abs(world.ego.d) < self.config.lane_change_centred_m:
                     break
-                return self._change if offset != 0 else Maneuver.KEEP_LANE
-        self._target_lanes = None
+                if offset == 0:
+                    return Maneuver.KEEP_LANE
+                return Maneuver.CHANGE_LEFT if offset > 0 else Maneuver.CHANGE_RIGHT
+        self._target_lanes = self._origin_lanes = None
         self._next_decision_t = world.t
         return Maneuver.KEEP_LANE

@@ -1,17 +1,175 @@
-"""Supervisors that review the tactical layer's proposals."""
+"""Supervisors that review the tactical layer's proposals.
+
+The ``SafetySupervisor`` checks every proposed maneuver for legality (the lane exists,
+the route allows it), safety (gap acceptance on tracks inflated by their uncertainty:
+an RSS safe longitudinal distance to the new leader and follower, and a floor on the
+time to collision) and certainty (no lane change on degraded perception or on too
+uncertain tracks in the target lane). A rejected maneuver is replaced by the fallback
+policy's choice when that one passes, else by keeping the lane. While a lane change
+runs it is watched every tick and aborted back to the origin lane when its gap closes;
+automatic emergency braking overrides the controller when the time to collision with
+the leader falls below its threshold. Every override carries its reason.
+
+RSS parameters (Shalev-Shwartz et al. 2017, "On a formal model of safe and scalable
+self-driving cars"): response time 0.5 s for the ego and 1.0 s for others, at most
+2 m/s^2 of acceleration during the response, at least 4 m/s^2 of braking by the rear
+vehicle, at most 8 m/s^2 by the front one.
+"""
 
 from __future__ import annotations
 
-from hierarchy.types import Decision, Maneuver, WorldModel
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from hierarchy.layers import TacticalPolicy
+from hierarchy.types import Decision, Maneuver, Neighbour, WorldModel
+
+MANEUVERS = tuple(Maneuver)
 
 
 class PassThroughSupervisor:
-    """Approves every maneuver whose target lane exists; a placeholder for the safety supervisor."""
+    """Approves every maneuver whose target lane exists: the 'no supervisor' ablation."""
 
-    name = "pass-through"
+    name = "none"
 
     def review(self, world: WorldModel, proposed: Maneuver) -> Decision:
         if world.lanes.has_lane(proposed.lane_offset):
             return Decision(proposed=proposed, approved=proposed)
         return Decision(proposed=proposed, approved=Maneuver.KEEP_LANE, decided_by="supervisor",
                         override_reason="no_lane")
+
+
+@dataclass(frozen=True)
+class SupervisorConfig:
+    ego_response_s: float = 0.5
+    other_response_s: float = 1.0
+    response_accel_mps2: float = 2.0
+    rear_brake_min_mps2: float = 4.0
+    front_brake_max_mps2: float = 8.0
+    uncertainty_sigmas: float = 2.0
+    min_time_to_collision_s: float = 4.0
+    max_track_sigma_m: float = 1.5
+    mandatory_margin_m: float = 150.0
+    lane_end_margin_m: float = 200.0
+    aeb_time_to_collision_s: float = 1.5
+    aeb_release_time_to_collision_s: float = 3.0
+    abort_gap_factor: float = 0.5
+
+    def __post_init__(self) -> None:
+        for name, value in vars(self).items():
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"SupervisorConfig.{name} must be a finite number > 0, got {value}")
+
+
+def rss_safe_distance(rear_speed_mps: float, front_speed_mps: float, response_s: float, accel_mps2: float,
+                      rear_brake_mps2: float, front_brake_mps2: float) -> float:
+    """RSS minimum longitudinal gap between a rear and a front vehicle driving the same way (m)."""
+    v_r, v_f = max(rear_speed_mps, 0.0), max(front_speed_mps, 0.0)
+    v_after = v_r + response_s * accel_mps2
+    d = v_r * response_s + 0.5 * accel_mps2 * response_s ** 2 + v_after ** 2 / (2 * rear_brake_mps2) \
+        - v_f ** 2 / (2 * front_brake_mps2)
+    return max(d, 0.0)
+
+
+def position_sigma_m(neighbour: Neighbour) -> float:
+    """Standard deviation of a track's position along its largest axis."""
+    return float(math.sqrt(max(np.linalg.eigvalsh(neighbour.track.covariance[:2, :2])[-1], 0.0)))
+
+
+class SafetySupervisor:
+    """Legality, safety and certainty checks with fallback, lane-change abort and AEB (see the module docstring)."""
+
+    name = "safety"
+
+    def __init__(self, config: SupervisorConfig = SupervisorConfig(), fallback: TacticalPolicy | None = None):
+        self.config = config
+        self.fallback = fallback
+        self._braking = False
+
+    def reset(self) -> None:
+        self._braking = False
+        reset = getattr(self.fallback, "reset", None)
+        if callable(reset):
+            reset()
+
+    # --- checks --------------------------------------------------------------------------
+
+    def gap_is_safe(self, world: WorldModel, offset: int, margin: float = 1.0) -> str | None:
+        """None when the lane ``offset`` has safe gaps ahead and behind, else the reason it has not."""
+        c = self.config
+        ahead, behind = world.neighbours(offset)
+        v = world.ego.speed_mps
+        if ahead is not None:
+            gap = ahead.gap_m - c.uncertainty_sigmas * position_sigma_m(ahead)
+            need = rss_safe_distance(v, ahead.track.speed_mps, c.ego_response_s, c.response_accel_mps2,
+                                     c.rear_brake_min_mps2, c.front_brake_max_mps2)
+            if gap < margin * need:
+                return "unsafe_gap_ahead"
+            if ahead.closing_speed_mps > 0 and gap / ahead.closing_speed_mps < margin * c.min_time_to_collision_s:
+                return "low_ttc_ahead"
+        if behind is not None:
+            gap = behind.gap_m - c.uncertainty_sigmas * position_sigma_m(behind)
+            need = rss_safe_distance(behind.track.speed_mps, v, c.other_response_s, c.response_accel_mps2,
+                                     c.rear_brake_min_mps2, c.front_brake_max_mps2)
+            if gap < margin * need:
+                return "unsafe_gap_behind"
+            if behind.closing_speed_mps > 0 and gap / behind.closing_speed_mps < margin * c.min_time_to_collision_s:
+                return "low_ttc_behind"
+        return None
+
+    def rejection(self, world: WorldModel, maneuver: Maneuver) -> str | None:
+        """Why ``maneuver`` may not start now (None: it may)."""
+        offset = maneuver.lane_offset
+        if offset == 0:
+            return None
+        c, lanes, route = self.config, world.lanes, world.route
+        if not lanes.has_lane(offset):
+            return "no_lane"
+        if route.required_lane_offset * offset <= 0 and route.required_lane_offset != 0 \
+                and route.distance_to_mandatory_change_m < c.mandatory_margin_m * (1 + abs(route.required_lane_offset)):
+            return "route_requires_other_side"
+        target = lanes.paths[offset]
+        left_on_target = target.length_m - target.ego_s
+        if left_on_target < c.lane_end_margin_m and left_on_target + 1.0 < route.distance_to_goal_m:
+            return "target_lane_ends"
+        if world.perception_degraded:
+            return "perception_degraded"
+        for neighbour in world.neighbours(offset):
+            if neighbour is not None and neighbour.gap_m < 60.0 and position_sigma_m(neighbour) > c.max_track_sigma_m:
+                return "uncertain_track"
+        return self.gap_is_safe(world, offset)
+
+    def allowed(self, world: WorldModel) -> np.ndarray:
+        """Mask of the maneuvers that would be approved now, in Maneuver order."""
+        return np.array([self.rejection(world, m) is None for m in MANEUVERS])
+
+    # --- decisions -------------------------------------------------------------------------
+
+    def review(self, world: WorldModel, proposed: Maneuver) -> Decision:
+        reason = self.rejection(world, proposed)
+        if reason is None:
+            return Decision(proposed=proposed, approved=proposed)
+        if self.fallback is not None:
+            alternative = self.fallback.act(world)
+            if alternative is not proposed and self.rejection(world, alternative) is None:
+                return Decision(proposed, alternative, decided_by="fallback", override_reason=reason)
+        return Decision(proposed, Maneuver.KEEP_LANE, decided_by="supervisor", override_reason=reason)
+
+    def should_abort(self, world: WorldModel, target_offset: int) -> bool:
+        """A running lane change whose target-lane gap has closed to under half the safe distance."""
+        if target_offset == 0:
+            return False
+        return self.gap_is_safe(world, target_offset, margin=self.config.abort_gap_factor) is not None
+
+    def emergency_brake(self, world: WorldModel) -> bool:
+        """AEB: brake fully while the time to collision with the leader is short (with hysteresis)."""
+        ahead, _ = world.neighbours(0)
+        if ahead is None or ahead.closing_speed_mps <= 0.0:
+            self._braking = False
+            return False
+        ttc = max(ahead.gap_m, 0.0) / ahead.closing_speed_mps
+        threshold = self.config.aeb_release_time_to_collision_s if self._braking else self.config.aeb_time_to_collision_s
+        self._braking = ttc < threshold
+        return self._braking

@@ -204,6 +204,15 @@ class Route:
 
 
 @dataclass(frozen=True)
+class Neighbour:
+    """A track ahead of or behind the ego in some lane: bumper-to-bumper gap and how fast it shrinks."""
+
+    track: Track
+    gap_m: float
+    closing_speed_mps: float
+
+
+@dataclass(frozen=True)
 class WorldModel:
     """Everything a decision layer may see at one tick: the ego, tracks, lanes, route."""
 
@@ -213,6 +222,30 @@ class WorldModel:
     lanes: LaneGeometry
     route: RouteContext
     perception_degraded: bool = False
+    ego_length_m: float = 4.7
+
+    def neighbours(self, offset: int) -> tuple[Neighbour | None, Neighbour | None]:
+        """The nearest tracks ahead and behind in the lane ``offset`` lanes to the left (negative: right).
+
+        A track level with the ego counts as ahead when its centre is ahead; its gap is then negative.
+        """
+        lane = self.lanes.lane_index + offset
+        ahead = behind = None
+        for track in self.tracks:
+            if track.lane_index != lane:
+                continue
+            if track.s >= 0.0:
+                if ahead is None or track.s < ahead.s:
+                    ahead = track
+            elif behind is None or track.s > behind.s:
+                behind = track
+        v = self.ego.speed_mps
+        return (
+            None if ahead is None else Neighbour(ahead, ahead.s - 0.5 * (ahead.length_m + self.ego_length_m),
+                                                 v - ahead.speed_mps),
+            None if behind is None else Neighbour(behind, -behind.s - 0.5 * (behind.length_m + self.ego_length_m),
+                                                  behind.speed_mps - v),
+        )
 
 
 @dataclass(frozen=True)

@@ -177,7 +177,8 @@ def scripted_lane_changes(*plan):
 
 
 def test_mpc_driven_ego_completes_scripted_lane_changes_on_the_highway():
-    config = RunConfig(scenario="highway", controller="osqp", duration_s=40.0, density_veh_h_lane=150.0, seed=5)
+    config = RunConfig(scenario="highway", controller="osqp", supervisor="none", duration_s=40.0,
+                       density_veh_h_lane=150.0, seed=5)
     result = run_episode(config, policy=scripted_lane_changes((3.0, Maneuver.CHANGE_LEFT), (20.0, Maneuver.CHANGE_RIGHT)))
     assert result.outcome == "time_limit" and result.collisions == ()
     lanes = [int(lane.rsplit("_", 1)[1]) for lane in result.trace.lane_ids if lane.startswith("main_in")]
