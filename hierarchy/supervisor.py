@@ -44,12 +44,12 @@ class PassThroughSupervisor:
 @dataclass(frozen=True)
 class SupervisorConfig:
     ego_response_s: float = 0.5
-    other_response_s: float = 1.0
+    other_response_s: float = 0.75
     response_accel_mps2: float = 2.0
-    rear_brake_min_mps2: float = 4.0
+    rear_brake_min_mps2: float = 6.0
     front_brake_max_mps2: float = 8.0
     uncertainty_sigmas: float = 2.0
-    min_time_to_collision_s: float = 4.0
+    min_time_to_collision_s: float = 3.0
     max_track_sigma_m: float = 1.5
     mandatory_margin_m: float = 150.0
     lane_end_margin_m: float = 200.0
@@ -71,6 +71,14 @@ def rss_safe_distance(rear_speed_mps: float, front_speed_mps: float, response_s:
     d = v_r * response_s + 0.5 * accel_mps2 * response_s ** 2 + v_after ** 2 / (2 * rear_brake_mps2) \
         - v_f ** 2 / (2 * front_brake_mps2)
     return max(d, 0.0)
+
+
+def lane_ends_sooner(world: WorldModel, offset: int, margin_m: float) -> bool:
+    """Whether the lane ``offset`` ends before the goal and before the ego's own lane does (less a margin)."""
+    target, own = world.lanes.paths[offset], world.lanes.ego_lane
+    left_on_target, left_on_own = target.length_m - target.ego_s, own.length_m - own.ego_s
+    ends_before_goal = left_on_target + 1.0 < world.route.distance_to_goal_m
+    return ends_before_goal and (left_on_target < margin_m or left_on_target + margin_m < left_on_own)
 
 
 def position_sigma_m(neighbour: Neighbour) -> float:
@@ -130,9 +138,7 @@ class SafetySupervisor:
         if route.required_lane_offset * offset <= 0 and route.required_lane_offset != 0 \
                 and route.distance_to_mandatory_change_m < c.mandatory_margin_m * (1 + abs(route.required_lane_offset)):
             return "route_requires_other_side"
-        target = lanes.paths[offset]
-        left_on_target = target.length_m - target.ego_s
-        if left_on_target < c.lane_end_margin_m and left_on_target + 1.0 < route.distance_to_goal_m:
+        if lane_ends_sooner(world, offset, c.lane_end_margin_m) and route.required_lane_offset * offset <= 0:
             return "target_lane_ends"
         if world.perception_degraded:
             return "perception_degraded"

@@ -73,6 +73,11 @@ class FsmPolicy:
         """MOBIL incentive of changing by ``offset`` lanes, or None when the change is unsafe or impossible."""
         if not world.lanes.has_lane(offset):
             return None
+        target, own = world.lanes.paths[offset], world.lanes.ego_lane
+        left_on_target = target.length_m - target.ego_s
+        if left_on_target + 1.0 < world.route.distance_to_goal_m and left_on_target < own.length_m - own.ego_s \
+                and world.route.required_lane_offset * offset <= 0:
+            return None  # the target lane ends first (an acceleration lane): not worth it
         c, m = self.config, self.config.mobil
         v = world.ego.speed_mps
         desired = min(c.desired_speed_mps, world.lanes.paths[offset].speed_limit_mps)

@@ -34,6 +34,8 @@ class TrajectoryConfig:
     min_lane_change_s: float = 3.0
     curve_preview_m: float = 150.0
     max_stop_decel_mps2: float = 4.0
+    max_decel_mps2: float = 8.0
+    max_curvature_1pm: float = 0.2
     idm: IDMParams = field(default_factory=IDMParams)
 
     def __post_init__(self) -> None:
@@ -133,8 +135,8 @@ class FrenetPlanner:
         speed[0], travelled[0] = speed0, 0.0
         for k in range(1, n):
             v = float(speed[k - 1])
-            accel[k - 1] = idm_accel(v, desired, gap, v - leader_speed, c.idm)
-            speed[k] = max(v + accel[k - 1] * c.dt_s, 0.0)
+            wanted = idm_accel(v, desired, gap, v - leader_speed, c.idm)
+            speed[k] = max(v + min(max(wanted, -c.max_decel_mps2), c.idm.max_accel_mps2) * c.dt_s, 0.0)
             accel[k - 1] = (speed[k] - v) / c.dt_s
             step = 0.5 * (v + speed[k]) * c.dt_s
             travelled[k] = travelled[k - 1] + step
@@ -152,12 +154,14 @@ class FrenetPlanner:
         speed, travelled, accel = self._speed_profile(world, path, offset, frame)
         times = np.arange(len(speed)) * c.dt_s
         d, d_dot, d_ddot = plan.quintic.evaluate(world.t - plan.t0 + times)
-        s_dot = np.maximum(speed, 1.0)
+        # lateral derivatives in time become derivatives along the path; slower than 3 m/s they would blow up
+        s_dot = np.maximum(speed, 3.0)
         d_prime = d_dot / s_dot
-        d_second = (d_ddot - d_prime * accel) / s_dot ** 2
+        d_second = (d_ddot - d_prime * np.where(speed > 3.0, accel, 0.0)) / s_dot ** 2
         # a minimum spacing keeps headings defined at standstill
         s = path.ego_s + np.maximum(travelled, times * 0.05)
         x, y, heading, curvature = frame.to_cartesian(s, d, d_prime, d_second)
+        curvature = np.clip(curvature, -c.max_curvature_1pm, c.max_curvature_1pm)
         sideslip = np.arcsin(np.clip(c.cg_to_rear_m * curvature, -0.9, 0.9))
         return Trajectory(t=world.t + times, x=x, y=y, yaw=heading - sideslip, speed_mps=speed,
                           curvature=curvature, maneuver=maneuver)

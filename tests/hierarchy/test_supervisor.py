@@ -1,0 +1,106 @@
+"""The safety supervisor on staged situations (synthetic straight lanes, tracks placed by hand)."""
+
+import numpy as np
+import pytest
+
+from hierarchy.closed_loop import LANE_WIDTH_M
+from hierarchy.stack import assign_lanes
+from hierarchy.supervisor import SafetySupervisor, SupervisorConfig, rss_safe_distance
+from hierarchy.types import EgoState, Maneuver, Track
+from planners.fsm import FsmPolicy
+
+EGO = EgoState(500.0, LANE_WIDTH_M, 0.0, 25.0)
+
+
+def staged(straight_world, vehicles, sigma_m=0.2, ego=EGO, **world_changes):
+    """A world with vehicles given as (x, y, speed) and a position uncertainty of ``sigma_m``."""
+    world = straight_world(ego)
+    covariance = np.diag([sigma_m ** 2, sigma_m ** 2, 0.1, 0.1])
+    tracks = [Track(i, np.array([x, y, v, 0.0]), covariance) for i, (x, y, v) in enumerate(vehicles)]
+    world = straight_world(ego, assign_lanes(tracks, world.lanes, world.lanes.ego_lane.ego_s, 1.0))
+    if world_changes:
+        from dataclasses import replace
+
+        world = replace(world, **world_changes)
+    return world
+
+
+def test_rss_distance_grows_with_the_rear_speed_and_shrinks_with_the_front_speed():
+    assert rss_safe_distance(30, 30, 0.5, 2, 6, 8) > rss_safe_distance(20, 20, 0.5, 2, 6, 8)
+    assert rss_safe_distance(25, 30, 0.5, 2, 6, 8) < rss_safe_distance(25, 20, 0.5, 2, 6, 8)
+    assert rss_safe_distance(0, 30, 0.5, 2, 6, 8) == 0.0
+
+
+def test_rejects_a_change_into_a_car_alongside_and_accepts_an_empty_lane(straight_world):
+    supervisor = SafetySupervisor()
+    beside = staged(straight_world, [(502.0, 2 * LANE_WIDTH_M, 25.0)])
+    decision = supervisor.review(beside, Maneuver.CHANGE_LEFT)
+    assert decision.approved is Maneuver.KEEP_LANE and decision.override_reason == "unsafe_gap_ahead"
+    empty = staged(straight_world, [])
+    assert supervisor.review(empty, Maneuver.CHANGE_LEFT).approved is Maneuver.CHANGE_LEFT
+    assert supervisor.allowed(empty).tolist() == [True, True, True]
+
+
+def test_accepts_a_generous_gap_and_rejects_a_fast_follower(straight_world):
+    supervisor = SafetySupervisor()
+    generous = staged(straight_world, [(600.0, 2 * LANE_WIDTH_M, 25.0), (430.0, 2 * LANE_WIDTH_M, 25.0)])
+    assert supervisor.review(generous, Maneuver.CHANGE_LEFT).approved is Maneuver.CHANGE_LEFT
+    closing = staged(straight_world, [(440.0, 2 * LANE_WIDTH_M, 38.0)])
+    assert supervisor.review(closing, Maneuver.CHANGE_LEFT).override_reason in ("unsafe_gap_behind", "low_ttc_behind")
+
+
+def test_uncertain_tracks_or_degraded_perception_forbid_lane_changes(straight_world):
+    supervisor = SafetySupervisor()
+    uncertain = staged(straight_world, [(560.0, 2 * LANE_WIDTH_M, 25.0)], sigma_m=3.0)
+    assert supervisor.review(uncertain, Maneuver.CHANGE_LEFT).override_reason == "uncertain_track"
+    degraded = staged(straight_world, [], perception_degraded=True)
+    assert supervisor.review(degraded, Maneuver.CHANGE_LEFT).override_reason == "perception_degraded"
+    assert supervisor.allowed(degraded).tolist() == [True, False, False]
+
+
+def test_no_lane_and_the_route_are_respected(straight_world):
+    from hierarchy.types import RouteContext
+
+    supervisor = SafetySupervisor()
+    rightmost = staged(straight_world, [], ego=EgoState(500.0, 0.0, 0.0, 25.0))
+    assert supervisor.review(rightmost, Maneuver.CHANGE_RIGHT).override_reason == "no_lane"
+    exit_soon = staged(straight_world, [], route=RouteContext(("e",), required_lane_offset=-1,
+                                                               distance_to_mandatory_change_m=200.0))
+    assert supervisor.review(exit_soon, Maneuver.CHANGE_LEFT).override_reason == "route_requires_other_side"
+    assert supervisor.review(exit_soon, Maneuver.CHANGE_RIGHT).approved is Maneuver.CHANGE_RIGHT
+
+
+def test_a_rejected_maneuver_falls_back_to_the_fsm_when_its_choice_is_safe(straight_world):
+    supervisor = SafetySupervisor(fallback=FsmPolicy())
+    # slow leader ahead, unsafe left lane, free right lane: the FSM's choice (right) replaces the rejected left
+    world = staged(straight_world, [(530.0, LANE_WIDTH_M, 15.0), (505.0, 2 * LANE_WIDTH_M, 25.0)])
+    first = supervisor.review(world, Maneuver.CHANGE_LEFT)  # the FSM prepares its change for one decision
+    assert first.approved is Maneuver.KEEP_LANE and first.decided_by == "fallback"
+    decision = supervisor.review(world, Maneuver.CHANGE_LEFT)
+    assert decision.approved is Maneuver.CHANGE_RIGHT and decision.decided_by == "fallback"
+    assert decision.override_reason == "unsafe_gap_ahead"
+
+
+def test_a_lane_change_whose_gap_closes_is_aborted(straight_world):
+    supervisor = SafetySupervisor()
+    open_gap = staged(straight_world, [(430.0, 2 * LANE_WIDTH_M, 25.0)])
+    assert not supervisor.should_abort(open_gap, 1)
+    cut_off = staged(straight_world, [(510.0, 2 * LANE_WIDTH_M, 20.0)])
+    assert supervisor.should_abort(cut_off, 1)
+    assert not supervisor.should_abort(cut_off, 0)
+
+
+def test_emergency_braking_on_a_low_time_to_collision_with_hysteresis(straight_world):
+    supervisor = SafetySupervisor(SupervisorConfig(aeb_time_to_collision_s=1.5, aeb_release_time_to_collision_s=3.0))
+    far = staged(straight_world, [(600.0, LANE_WIDTH_M, 20.0)])
+    assert not supervisor.emergency_brake(far)
+    stopped_close = staged(straight_world, [(530.0, LANE_WIDTH_M, 0.0)])  # 25 m gap at 25 m/s: TTC 1 s
+    assert supervisor.emergency_brake(stopped_close)
+    easing = staged(straight_world, [(560.0, LANE_WIDTH_M, 0.0)])  # TTC about 2.2 s: still braking
+    assert supervisor.emergency_brake(easing)
+    assert not supervisor.emergency_brake(far)
+
+
+def test_bad_config_is_named():
+    with pytest.raises(ValueError, match="SupervisorConfig.ego_response_s must be a finite number > 0"):
+        SupervisorConfig(ego_response_s=0.0)
