@@ -11,7 +11,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from hierarchy.episode import CONTROLLERS, PERCEPTIONS, RunConfig, run_episode
+from hierarchy.episode import CONTROLLERS, PERCEPTIONS, SUPERVISORS, RunConfig, run_episode
 from hierarchy.metrics import METRIC_KEYS
 from scenarios.errors import ScenarioError, SumoStartError
 from scenarios.world import WorldConfig
@@ -41,7 +41,35 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--gui", action="store_true", help="watch in sumo-gui (through traci)")
     run.add_argument("--record", type=Path, default=None, help="write the ego trace as CSV")
     run.add_argument("--json", type=Path, default=None, help="write the metrics object as JSON")
+    evaluate = commands.add_parser("eval", help="compare policies over the same seeds")
+    evaluate.add_argument("--scenario", default="highway")
+    evaluate.add_argument("--policies", default="fsm,random,keep-lane", help="comma-separated policy names")
+    evaluate.add_argument("--episodes", type=int, default=3)
+    evaluate.add_argument("--duration", type=_positive_float, default=None, help="episode length in seconds")
+    evaluate.add_argument("--density", type=float, default=None, help="traffic in vehicles per hour per lane")
+    evaluate.add_argument("--seed", type=int, default=0, help="first seed; episode i runs seed + i")
+    evaluate.add_argument("--workers", type=int, default=1, help="worker processes (one SUMO each)")
+    evaluate.add_argument("--supervisor", default="safety", choices=SUPERVISORS)
+    evaluate.add_argument("--out", type=Path, default=Path("runs/eval"))
     return parser
+
+
+def cmd_eval(args: argparse.Namespace) -> int:
+    from hierarchy.evaluation import evaluate, format_table, write_report
+    from hierarchy.policies import resolve_policy
+
+    policies = [p.strip() for p in args.policies.split(",") if p.strip()]
+    for name in policies:
+        resolve_policy(name)  # an unknown name fails here, before any SUMO runs
+    if args.episodes < 1 or args.workers < 1:
+        raise ValueError("--episodes and --workers must be at least 1")
+    base = RunConfig(scenario=args.scenario, seed=args.seed, duration_s=args.duration,
+                     density_veh_h_lane=args.density, supervisor=args.supervisor)
+    report = evaluate(base, policies, args.episodes, args.workers, progress=sys.stderr.isatty())
+    print(format_table(report))
+    write_report(report, args.out)
+    print(f"wrote {args.out / 'metrics.json'}, metrics.csv, episodes.csv and metrics.png")
+    return 0
 
 
 def format_metrics(metrics: dict[str, Any]) -> str:
@@ -91,7 +119,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
-        return cmd_run(args)
+        return cmd_eval(args) if args.command == "eval" else cmd_run(args)
     except (ScenarioError, SumoStartError, ValueError) as err:
         print(f"drivestack: error: {err}", file=sys.stderr)
         return 2

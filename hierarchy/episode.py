@@ -46,6 +46,7 @@ class RunConfig:
     seed: int = 0
     duration_s: float | None = None
     density_veh_h_lane: float | None = None
+    warmup_s: float | None = None
     perception: str = "tracker"
     sensing: PerceptionConfig = field(default_factory=PerceptionConfig)
     world: WorldConfig = field(default_factory=WorldConfig)
@@ -111,6 +112,8 @@ def resolve_scenario(config: RunConfig) -> Scenario:
         overrides["duration_s"] = config.duration_s
     if config.density_veh_h_lane is not None:
         overrides["density_veh_h_lane"] = config.density_veh_h_lane
+    if config.warmup_s is not None:
+        overrides["warmup_s"] = config.warmup_s
     return load_scenario(config.scenario, **overrides)
 
 

@@ -35,3 +35,22 @@ def test_negative_density_is_a_clear_error(capsys):
 def test_unknown_policy_is_a_clear_error(capsys):
     assert main(["run", "--policy", "dqm", "--duration", "1"]) == 2
     assert "unknown policy 'dqm'" in capsys.readouterr().err
+
+
+def test_eval_compares_policies_on_the_same_seeds(tmp_path, capsys):
+    out = tmp_path / "eval"
+    code = main(["eval", "--policies", "fsm,keep-lane", "--episodes", "2", "--duration", "6", "--density", "600",
+                 "--seed", "7", "--workers", "2", "--out", str(out)])
+    assert code == 0
+    report = json.loads((out / "metrics.json").read_text())
+    assert set(report["policies"]) == {"fsm", "keep-lane"} and report["seeds"] == [7, 8]
+    assert all(list(m) == list(METRIC_KEYS) and m["episodes"] == 2 for m in report["policies"].values())
+    assert report["scenario"] == "highway" and "config" in report
+    assert (out / "metrics.png").stat().st_size > 1000 and (out / "metrics.csv").exists()
+    table = capsys.readouterr().out
+    assert "fsm" in table and "keep-lane" in table and "mean_speed_mps" in table
+
+
+def test_eval_rejects_an_unknown_policy_before_running(capsys):
+    assert main(["eval", "--policies", "fsm,nope", "--episodes", "1"]) == 2
+    assert "unknown policy 'nope'" in capsys.readouterr().err
