@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parent
 VENV = ROOT / ".venv"
 BIN = VENV / ("Scripts" if os.name == "nt" else "bin")
 STAMP = VENV / ".drivestack-installed"
-DEMO = ["run", "--scenario", "highway", "--policy", "keep-lane", "--duration", "120", "--seed", "0",
+DEMO = ["run", "--scenario", "highway", "--policy", "dqn", "--duration", "120", "--seed", "0",
         "--json", "runs/demo/metrics.json", "--record", "runs/demo/ego.csv"]
 
 

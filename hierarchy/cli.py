@@ -51,7 +51,30 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate.add_argument("--workers", type=int, default=1, help="worker processes (one SUMO each)")
     evaluate.add_argument("--supervisor", default="safety", choices=SUPERVISORS)
     evaluate.add_argument("--out", type=Path, default=Path("runs/eval"))
+    training = commands.add_parser("train", help="train the DQN tactical policy")
+    training.add_argument("--scenario", default="highway")
+    training.add_argument("--steps", type=int, default=30_000, help="environment steps (tactical decisions)")
+    training.add_argument("--workers", type=int, default=2, help="environment worker processes (one SUMO each)")
+    training.add_argument("--seed", type=int, default=0)
+    training.add_argument("--eval-every", type=int, default=5_000)
+    training.add_argument("--eval-episodes", type=int, default=4)
+    training.add_argument("--resume", action="store_true", help="continue from OUT/last")
+    training.add_argument("--out", type=Path, default=Path("runs/train"))
     return parser
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    from hierarchy.gym_env import EnvConfig
+    from hierarchy.training import TrainConfig, train
+
+    if args.resume and not (args.out / "state.pt").exists():
+        raise ValueError(f"--resume: no training state in {args.out} (expected {args.out / 'state.pt'})")
+    config = TrainConfig(steps=args.steps, workers=args.workers, seed=args.seed, env=EnvConfig(scenario=args.scenario),
+                         eval_every=args.eval_every, eval_episodes=args.eval_episodes)
+    summary = train(config, args.out, resume=args.resume, progress=sys.stderr.isatty())
+    print(json.dumps(summary, indent=2))
+    print(f"checkpoints {args.out / 'best.pt'} and {args.out / 'last.pt'}; curve {args.out / 'learning_curve.png'}")
+    return 0
 
 
 def cmd_eval(args: argparse.Namespace) -> int:
@@ -119,7 +142,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
-        return cmd_eval(args) if args.command == "eval" else cmd_run(args)
+        return {"run": cmd_run, "eval": cmd_eval, "train": cmd_train}[args.command](args)
     except (ScenarioError, SumoStartError, ValueError) as err:
         print(f"drivestack: error: {err}", file=sys.stderr)
         return 2

@@ -47,7 +47,7 @@ class RandomPolicy:
         return Maneuver(int(self._rng.integers(len(Maneuver))))
 
 
-POLICY_NAMES = ("keep-lane", "fsm", "random")
+POLICY_NAMES = ("keep-lane", "fsm", "random", "dqn", "dqn:PATH")
 
 
 def resolve_policy(spec: str | TacticalPolicy | Callable, seed: int = 0) -> TacticalPolicy:
@@ -61,6 +61,10 @@ def resolve_policy(spec: str | TacticalPolicy | Callable, seed: int = 0) -> Tact
             return FsmPolicy()
         if spec == "random":
             return RandomPolicy(derive_seed(seed, "policy"))
+        if spec == "dqn" or spec.startswith("dqn:"):
+            from hierarchy.learned_policy import SHIPPED_WEIGHTS, DQNPolicy
+
+            return DQNPolicy(spec[4:] or SHIPPED_WEIGHTS)
         raise ValueError(f"unknown policy '{spec}': registered policies are {', '.join(POLICY_NAMES)}")
     if hasattr(spec, "act"):
         return spec
