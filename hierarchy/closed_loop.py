@@ -91,7 +91,7 @@ def run_closed_loop(road: SyntheticRoad, controller: Controller, start: EgoState
 
     ``clock`` times each controller step (``time.thread_time`` gives CPU time).
     """
-    planner = planner or FrenetPlanner(TrajectoryConfig(ego_length_m=params.length_m, cg_to_rear_m=params.cg_to_rear_m,
+    planner = planner or FrenetPlanner(TrajectoryConfig(cg_to_rear_m=params.cg_to_rear_m,
                                                         max_speed_mps=max(lane.speed_limit_mps for lane in road.lanes)))
     plant = DynamicBicycle(start, params)
     record = ClosedLoopRecord()

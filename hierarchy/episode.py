@@ -159,8 +159,7 @@ def build_supervisor(config: RunConfig) -> Supervisor:
 
 
 def build_stack(config: RunConfig, policy: TacticalPolicy) -> Stack:
-    planner = FrenetPlanner(replace(config.planner, ego_length_m=config.vehicle.length_m,
-                                    cg_to_rear_m=config.vehicle.cg_to_rear_m))
+    planner = FrenetPlanner(replace(config.planner, cg_to_rear_m=config.vehicle.cg_to_rear_m))
     return Stack(policy=policy, supervisor=build_supervisor(config), planner=planner,
                  controller=build_controller(config.controller, config.vehicle, config.mpc),
                  perception=build_perception(config),

@@ -1,11 +1,13 @@
-"""Gymnasium environment: one tactical decision per step, the lower layers ticking inside.
+"""Gymnasium environment: one step per tactical period, the lower layers ticking inside.
 
 ``reset(seed=...)`` starts a new SUMO episode whose every random source (traffic, SUMO,
-sensor noise, density) follows from that seed; ``step(action)`` applies the maneuver at
-the pending decision and runs 0.1 s ticks until the Stack asks for the next decision
-(after the tactical period, or when a lane change has finished). A collision or leaving
-the road (a missed exit) terminates; the episode's time limit truncates. The action
-mask of the supervisor is in ``info["action_mask"]``.
+sensor noise, density) follows from that seed; ``step(action)`` hands the maneuver to
+the Stack as its tactical decision and runs the 0.1 s ticks of one tactical period. While
+an approved lane change runs there is nothing to decide: the mask then allows only
+keeping the lane and the action is ignored. Every step thus spans the same time, so
+rewards and discounting mean the same at every step. A collision or leaving the road (a
+missed exit) terminates; the episode's time limit truncates. The action mask of the
+supervisor is in ``info["action_mask"]``.
 """
 
 from __future__ import annotations
@@ -107,7 +109,7 @@ class DriveStackEnv(gym.Env):
         return RunConfig(scenario=c.scenario, seed=seed, duration_s=c.episode_s, density_veh_h_lane=density,
                          warmup_s=c.warmup_s, controller=c.controller, perception=c.perception,
                          supervisor="safety" if c.supervisor else "none",
-                         stack=StackConfig(tactical_period_s=c.tactical_period_s))
+                         stack=StackConfig(tactical_period_s=1e9))  # the environment sets the decision rate
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
@@ -128,14 +130,15 @@ class DriveStackEnv(gym.Env):
             raise ValueError(f"action {action!r} is outside the action space {self.action_space}")
         runner, c = self._runner, self.config.reward
         self._agent.maneuver = Maneuver(int(action))
+        runner.stack.force_decision()
         start_goal = runner._pending.route.distance_to_goal_m
         speeds, decision, aborted = [], None, False
-        while True:
+        for _ in range(max(1, int(round(self.config.tactical_period_s / runner.dt)))):
             out = runner.tick()
             speeds.append(out.world.ego.speed_mps)
             decision = decision or out.decision
             aborted |= out.aborted
-            if runner.done or runner.stack.decision_due(runner.world.t):
+            if runner.done:
                 break
         world = runner._pending if not runner.done else out.world
         outcome = runner.outcome
@@ -174,8 +177,14 @@ class DriveStackEnv(gym.Env):
         return np.clip(observe(world, self.config.observation), -1.0, 1.0)
 
     def _info(self, world: WorldModel, extra: dict) -> dict:
-        allowed = getattr(self._runner.stack.supervisor, "allowed", None)
-        mask = allowed(world) if callable(allowed) else np.array([world.lanes.has_lane(m.lane_offset) for m in Maneuver])
+        stack = self._runner.stack
+        allowed = getattr(stack.supervisor, "allowed", None)
+        if stack.changing_lanes:
+            mask = np.array([m is Maneuver.KEEP_LANE for m in Maneuver])
+        elif callable(allowed):
+            mask = allowed(world)
+        else:
+            mask = np.array([world.lanes.has_lane(m.lane_offset) for m in Maneuver])
         return {"action_mask": np.asarray(mask, dtype=bool), **extra}
 
     def action_masks(self) -> np.ndarray:

@@ -97,6 +97,11 @@ class Stack:
     def changing_lanes(self) -> bool:
         return self._target_lanes is not None
 
+    def force_decision(self) -> None:
+        """Ask the tactical layer at the next tick (unless a lane change runs); for callers that set the rate."""
+        if not self.changing_lanes:
+            self._next_decision_t = -math.inf
+
     def decision_due(self, t: float) -> bool:
         """Whether the tick at time ``t`` asks the tactical layer for a decision."""
         return not self.changing_lanes and t >= self._next_decision_t - 1e-9

@@ -56,6 +56,7 @@ class SupervisorConfig:
     aeb_time_to_collision_s: float = 1.5
     aeb_release_time_to_collision_s: float = 3.0
     abort_gap_factor: float = 0.5
+    merging_horizon_s: float = 2.0
 
     def __post_init__(self) -> None:
         for name, value in vars(self).items():
@@ -107,7 +108,7 @@ class SafetySupervisor:
     def gap_is_safe(self, world: WorldModel, offset: int, margin: float = 1.0) -> str | None:
         """None when the lane ``offset`` has safe gaps ahead and behind, else the reason it has not."""
         c = self.config
-        ahead, behind = world.neighbours(offset)
+        ahead, behind = world.neighbours(offset, c.merging_horizon_s)
         v = world.ego.speed_mps
         if ahead is not None:
             gap = ahead.gap_m - c.uncertainty_sigmas * position_sigma_m(ahead)
@@ -164,14 +165,15 @@ class SafetySupervisor:
         return Decision(proposed, Maneuver.KEEP_LANE, decided_by="supervisor", override_reason=reason)
 
     def should_abort(self, world: WorldModel, target_offset: int) -> bool:
-        """A running lane change whose target-lane gap has closed to under half the safe distance."""
-        if target_offset == 0:
-            return False
+        """A running lane change whose target-lane gap has closed to under half the safe distance.
+
+        Asked until the ego is centred, so ``target_offset`` is 0 once it is across.
+        """
         return self.gap_is_safe(world, target_offset, margin=self.config.abort_gap_factor) is not None
 
     def emergency_brake(self, world: WorldModel) -> bool:
         """AEB: brake fully while the time to collision with the leader is short (with hysteresis)."""
-        ahead, _ = world.neighbours(0)
+        ahead, _ = world.neighbours(0, 0.5 * self.config.merging_horizon_s)
         if ahead is None or ahead.closing_speed_mps <= 0.0:
             self._braking = False
             return False

@@ -5,7 +5,8 @@ same-step autoreset, so that a transition that ends an episode keeps its true fi
 observation: a time-limit truncation bootstraps from it, a termination does not. Every
 ``eval_every`` steps the greedy policy and the FSM baseline drive the same held-out seeds
 (never drawn for training) and the best checkpoint is kept. Logs: ``progress.csv``,
-``learning_curve.png``, TensorBoard when it is installed. ``resume=True`` continues from
+``learning_curve.png``, TensorBoard when it is installed. The best checkpoint is the one
+that beats the FSM by the most at its worst evaluation density, with no at-fault collision. ``resume=True`` continues from
 ``last`` (weights, optimiser, replay, counters).
 """
 
@@ -46,7 +47,7 @@ class TrainConfig:
     dqn: DQNConfig = field(default_factory=DQNConfig)
     eval_every: int = 5_000
     eval_episodes: int = 4
-    eval_density_veh_h_lane: float = 800.0
+    eval_densities_veh_h_lane: tuple[float, ...] = (600.0, 1000.0)
     eval_duration_s: float = 90.0
 
     def __post_init__(self) -> None:
@@ -125,12 +126,27 @@ def _save(out: Path, name: str, learner: DQNLearner, normalizer: RunningNormaliz
                                                  **extra})
 
 
-def _evaluate(out: Path, checkpoint: str, config: TrainConfig, policies: list[str]) -> dict:
-    base = RunConfig(scenario=config.env.scenario, seed=EVAL_SEED_START, duration_s=config.eval_duration_s,
-                     density_veh_h_lane=config.eval_density_veh_h_lane)
-    names = [f"dqn:{checkpoint}" if p == "dqn" else p for p in policies]
-    report = evaluate(base, names, config.eval_episodes, workers=max(1, min(config.workers, 2)), progress=False)
-    return {p: report["policies"][n] for p, n in zip(policies, names)}
+def evaluate_policies(config: TrainConfig, policies: list[str]) -> dict[str, dict[float, dict]]:
+    """Metrics of each policy at each evaluation density, on the held-out seeds."""
+    results: dict[str, dict[float, dict]] = {p: {} for p in policies}
+    for density in config.eval_densities_veh_h_lane:
+        base = RunConfig(scenario=config.env.scenario, seed=EVAL_SEED_START, duration_s=config.eval_duration_s,
+                         density_veh_h_lane=density)
+        report = evaluate(base, policies, config.eval_episodes, workers=max(1, min(config.workers, 2)), progress=False)
+        for p in policies:
+            results[p][density] = report["policies"][p]
+    return results
+
+
+def selection_score(dqn: dict[float, dict], fsm: dict[float, dict]) -> float:
+    """How far the DQN beats the FSM in mean speed at its worst density; -inf after any at-fault collision."""
+    if any(m["collisions_at_fault"] for m in dqn.values()):
+        return -math.inf
+    return min(dqn[d]["mean_speed_mps"] - fsm[d]["mean_speed_mps"] for d in dqn)
+
+
+def _mean_over(results: dict[float, dict], key: str) -> float:
+    return float(np.mean([m[key] for m in results.values()]))
 
 
 def train(config: TrainConfig, out: Path, resume: bool = False, progress: bool = True) -> dict:
@@ -142,7 +158,7 @@ def train(config: TrainConfig, out: Path, resume: bool = False, progress: bool =
     buffer_cls = PrioritizedReplayBuffer if c.prioritized else ReplayBuffer
     buffer = buffer_cls(c.buffer_size, size, count, **({"alpha": c.priority_alpha} if c.prioritized else {}))
     normalizer = RunningNormalizer(size)
-    step, episodes, best_speed, returns = 0, 0, -math.inf, []
+    step, episodes, best_score, returns = 0, 0, -math.inf, []
     if resume:
         state = torch.load(out / "state.pt", weights_only=False)
         learner.online.load_state_dict(state["online"])
@@ -152,12 +168,13 @@ def train(config: TrainConfig, out: Path, resume: bool = False, progress: bool =
         learner.updates = state["updates"]
         normalizer = RunningNormalizer.from_state(state["normalizer"])
         buffer.load_state(state["buffer"])
-        step, episodes, best_speed, returns = state["step"], state["episodes"], state["best_speed"], state["returns"]
+        step, episodes, best_score, returns = state["step"], state["episodes"], state["best_score"], state["returns"]
     log = _Log(out, resume)
     (out / "config.json").write_text(json.dumps(asdict(config), indent=2, default=str) + "\n")
-    fsm = _evaluate(out, "", config, ["fsm"])["fsm"] if not resume or not (out / "fsm.json").exists() else \
-        json.loads((out / "fsm.json").read_text())
-    (out / "fsm.json").write_text(json.dumps(fsm, indent=2) + "\n")
+    fsm_path = out / "fsm.json"
+    fsm = {float(d): m for d, m in json.loads(fsm_path.read_text()).items()} if resume and fsm_path.exists() \
+        else evaluate_policies(config, ["fsm"])["fsm"]
+    fsm_path.write_text(json.dumps(fsm, indent=2) + "\n")
 
     envs = gym.vector.AsyncVectorEnv([_make_env(config.env)] * config.workers, context="spawn",
                                      autoreset_mode=gym.vector.AutoresetMode.SAME_STEP)
@@ -207,30 +224,33 @@ def train(config: TrainConfig, out: Path, resume: bool = False, progress: bool =
                     next_eval += config.eval_every
                     elapsed = time.perf_counter() - started
                     _save(out, "last", learner, normalizer, config, step, {})
-                    dqn = _evaluate(out, str(out / "last"), config, ["dqn"])["dqn"]
-                    safe = dqn["collisions_at_fault"] == 0
-                    if safe and dqn["mean_speed_mps"] > best_speed:
-                        best_speed = dqn["mean_speed_mps"]
+                    name = f"dqn:{out / 'last'}"
+                    dqn = evaluate_policies(config, [name])[name]
+                    score = selection_score(dqn, fsm)
+                    if score > best_score:
+                        best_score = score
                         _save(out, "best", learner, normalizer, config, step, {"eval": dqn, "fsm": fsm})
                     log.write({"step": step, "episodes": episodes,
                                "return_mean_20": float(np.mean(returns[-20:])) if returns else None,
                                "loss_mean": float(np.mean(losses)) if losses else None,
                                "epsilon": c.exploration.epsilon(step), "env_steps_per_s": env_steps_since / elapsed,
-                               "updates_per_s": updates_since / elapsed, "eval_mean_speed_mps": dqn["mean_speed_mps"],
-                               "eval_collisions_at_fault": dqn["collisions_at_fault"],
-                               "fsm_mean_speed_mps": fsm["mean_speed_mps"]})
+                               "updates_per_s": updates_since / elapsed,
+                               "eval_mean_speed_mps": _mean_over(dqn, "mean_speed_mps"),
+                               "eval_collisions_at_fault": _mean_over(dqn, "collisions_at_fault"),
+                               "fsm_mean_speed_mps": _mean_over(fsm, "mean_speed_mps")})
                     log.plot(out / "learning_curve.png")
                     torch.save({"online": learner.online.state_dict(), "target": learner.target.state_dict(),
                                 "optimizer": learner.optimizer.state_dict(), "rng": learner.rng,
                                 "updates": learner.updates, "normalizer": normalizer.state(),
                                 "buffer": buffer.state(), "step": step, "episodes": episodes,
-                                "best_speed": best_speed, "returns": returns}, out / "state.pt")
-                    bar.set_postfix(eval_speed=f"{dqn['mean_speed_mps']:.2f}", fsm=f"{fsm['mean_speed_mps']:.2f}")
+                                "best_score": best_score, "returns": returns}, out / "state.pt")
+                    bar.set_postfix(eval_speed=f"{_mean_over(dqn, 'mean_speed_mps'):.2f}",
+                                    fsm=f"{_mean_over(fsm, 'mean_speed_mps'):.2f}")
                     losses, env_steps_since, updates_since, started = [], 0, 0, time.perf_counter()
     finally:
         envs.close()
     summary = {"steps": step, "episodes": episodes, "wall_s": time.perf_counter() - wall_start,
-               "best_eval_mean_speed_mps": best_speed, "fsm_mean_speed_mps": fsm["mean_speed_mps"],
+               "best_score_mps": best_score, "fsm_mean_speed_mps": _mean_over(fsm, "mean_speed_mps"),
                "last": log.rows[-1] if log.rows else None}
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     return summary

@@ -8,6 +8,7 @@ metrics may read.
 from __future__ import annotations
 
 import enum
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
@@ -224,16 +225,29 @@ class WorldModel:
     perception_degraded: bool = False
     ego_length_m: float = 4.7
 
-    def neighbours(self, offset: int) -> tuple[Neighbour | None, Neighbour | None]:
+    def neighbours(self, offset: int, merging_horizon_s: float = 0.0) -> tuple[Neighbour | None, Neighbour | None]:
         """The nearest tracks ahead and behind in the lane ``offset`` lanes to the left (negative: right).
 
-        A track level with the ego counts as ahead when its centre is ahead; its gap is then negative.
+        A track level with the ego counts as ahead when its centre is ahead; its gap is then
+        negative. With ``merging_horizon_s`` > 0, a track in another lane whose lateral motion
+        brings it into this lane within that time counts as in it already.
         """
         lane = self.lanes.lane_index + offset
         ahead = behind = None
+        normal = None
+        if merging_horizon_s > 0 and self.tracks:
+            heading = float(self.lanes.ego_lane.pose_at(self.lanes.ego_lane.ego_s)[2])
+            normal = np.array([-math.sin(heading), math.cos(heading)])
+            width = self.lanes.ego_lane.width_m
         for track in self.tracks:
-            if track.lane_index != lane:
+            if track.lane_index is None:
                 continue
+            if track.lane_index != lane:
+                if normal is None or abs(track.lane_index - lane) != 1:
+                    continue
+                predicted_d = track.d + float(track.velocity @ normal) * merging_horizon_s
+                if int(round(predicted_d / width)) + self.lanes.lane_index != lane:
+                    continue
             if track.s >= 0.0:
                 if ahead is None or track.s < ahead.s:
                     ahead = track

@@ -48,11 +48,11 @@ class FsmConfig:
     prepare_decisions: int = 1
 
 
-def _accel(speed: float, desired: float, leader: Neighbour | None, idm: IDMParams, own_speed: float | None = None) -> float:
+def _accel(speed: float, desired: float, leader: Neighbour | None, idm: IDMParams) -> float:
+    """IDM acceleration behind ``leader`` (a free road when None)."""
     if leader is None:
         return idm_accel(speed, desired, float("inf"), 0.0, idm)
-    closing = speed - (leader.track.speed_mps if own_speed is None else own_speed)
-    return idm_accel(speed, desired, leader.gap_m, closing, idm)
+    return idm_accel(speed, desired, leader.gap_m, speed - leader.track.speed_mps, idm)
 
 
 class FsmPolicy:

@@ -25,7 +25,6 @@ from planners.idm import IDMParams, idm_accel
 class TrajectoryConfig:
     horizon_s: float = 3.0
     dt_s: float = 0.1
-    ego_length_m: float = 4.7
     cg_to_rear_m: float = 1.5
     max_speed_mps: float = 33.4
     max_lat_accel_mps2: float = 2.0
@@ -45,17 +44,6 @@ class TrajectoryConfig:
                      "max_stop_decel_mps2"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"TrajectoryConfig.{name} must be > 0, got {getattr(self, name)}")
-
-
-def leader_in_lane(world: WorldModel, lane_index: int, ego_length_m: float) -> tuple[float, float]:
-    """Bumper-to-bumper gap and speed of the nearest track ahead in a lane (inf, 0 if none)."""
-    best_gap, best_speed = np.inf, 0.0
-    for track in world.tracks:
-        if track.lane_index == lane_index and track.s > 0:
-            gap = track.s - 0.5 * (track.length_m + ego_length_m)
-            if gap < best_gap:
-                best_gap, best_speed = gap, track.speed_mps
-    return best_gap, best_speed
 
 
 def curve_speed_limit(frame: FrenetFrame, ego_s: float, preview_m: float, max_lat_accel_mps2: float,
@@ -114,12 +102,10 @@ class FrenetPlanner:
 
     def _speed_profile(self, world: WorldModel, path: LanePath, offset: int, frame: FrenetFrame):
         c = self.config
-        lanes = world.lanes
-        gap, leader_speed = leader_in_lane(world, lanes.lane_index + offset, c.ego_length_m)
-        if offset != 0:  # during a lane change, mind the leader in the origin lane too
-            origin_gap, origin_speed = leader_in_lane(world, lanes.lane_index, c.ego_length_m)
-            if origin_gap < gap:
-                gap, leader_speed = origin_gap, origin_speed
+        # during a lane change, mind the leader in the origin lane too
+        leaders = [n for n in (world.neighbours(offset)[0], world.neighbours(0)[0] if offset else None) if n is not None]
+        nearest = min(leaders, key=lambda n: n.gap_m, default=None)
+        gap, leader_speed = (nearest.gap_m, nearest.track.speed_mps) if nearest is not None else (np.inf, 0.0)
         to_path_end = path.length_m - path.ego_s
         if to_path_end + 1.0 < world.route.distance_to_goal_m and to_path_end < gap:
             gap, leader_speed = to_path_end, 0.0  # the lane ends before the goal

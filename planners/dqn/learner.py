@@ -50,7 +50,7 @@ class ExplorationSchedule:
 class DQNConfig:
     hidden: tuple[int, ...] = (256, 256)
     dueling: bool = True
-    gamma: float = 0.95
+    gamma: float = 0.98
     n_step: int = 3
     learning_rate: float = 5e-4
     batch_size: int = 128
@@ -66,7 +66,7 @@ class DQNConfig:
     prioritized: bool = True
     priority_alpha: float = 0.6
     priority_beta_start: float = 0.4
-    exploration: ExplorationSchedule = ExplorationSchedule()
+    exploration: ExplorationSchedule = ExplorationSchedule(decay_steps=20_000)
 
     def __post_init__(self) -> None:
         if self.target not in TARGETS:

@@ -168,6 +168,14 @@ class PrioritizedReplayBuffer(ReplayBuffer):
         weights = (self.size * probability) ** (-self.beta)
         return index, self.batch(index), (weights / weights.max()).astype(np.float32)
 
+    def state(self) -> dict[str, np.ndarray]:
+        return {**super().state(), "tree": self.tree.nodes.copy(), "max_priority": np.array(self.max_priority)}
+
+    def load_state(self, state: dict[str, np.ndarray]) -> None:
+        super().load_state(state)
+        self.tree.nodes[...] = state["tree"]
+        self.max_priority = float(state["max_priority"])
+
     def update_priorities(self, index: np.ndarray, td_errors: np.ndarray) -> None:
         priority = np.abs(td_errors) + self.epsilon
         self.max_priority = max(self.max_priority, float(priority.max()))

@@ -3,23 +3,21 @@
 import pytest
 
 from hierarchy.episode import RunConfig, run_episode
+from hierarchy.metrics import summarize
 
 SEEDS = (2_000_000_000, 2_000_000_001, 2_000_000_002)  # training draws seeds below 10^9, its evaluation just above
 
 
 def compare(density):
+    """The metrics of each policy over all seeds together (one definition: hierarchy.metrics.summarize)."""
     rows = {}
     for policy in ("dqn", "fsm"):
         runs = [run_episode(RunConfig(scenario="highway", policy=policy, duration_s=120.0, density_veh_h_lane=density,
                                       seed=seed)) for seed in SEEDS]
-        km = sum(r.metrics["distance_km"] for r in runs)
-        rows[policy] = {
-            "collisions_at_fault": sum(r.metrics["collisions_at_fault"] for r in runs),
-            "mean_speed_mps": sum(r.metrics["distance_km"] for r in runs) * 1000 / sum(r.metrics["duration_s"] for r in runs),
-            "lane_changes_per_km": sum(r.metrics["lane_changes_per_km"] * r.metrics["distance_km"] for r in runs) / km,
-            "overrides_per_km": sum(r.metrics["overrides_per_km"] * r.metrics["distance_km"] for r in runs) / km,
-        }
-    print(f"\ndensity {density} veh/h/lane: {rows}")
+        rows[policy] = summarize([r.summary for r in runs])
+    keys = ("collisions_at_fault", "mean_speed_mps", "lane_changes_per_km", "overrides_per_km")
+    print(f"\ndensity {density} veh/h/lane: " + "; ".join(f"{p}: " + ", ".join(f"{k} {m[k]:.3g}" for k in keys)
+                                                      for p, m in rows.items()))
     return rows
 
 

@@ -130,3 +130,15 @@ def test_an_update_moves_q_towards_the_target():
     for _ in range(200):
         loss, td = learner.update(batch, np.ones(8, np.float32))
     assert loss < first * 0.01 and np.all(np.abs(td) < 0.2)
+
+
+def test_prioritized_replay_state_round_trip_keeps_the_priorities():
+    buffer = PrioritizedReplayBuffer(8, 2, 3)
+    for k in range(5):
+        buffer.add(transition(k))
+    buffer.update_priorities(np.arange(5), np.array([0.1, 0.2, 3.0, 0.4, 0.5]))
+    restored = PrioritizedReplayBuffer(8, 2, 3)
+    restored.load_state(buffer.state())
+    assert restored.tree.total == pytest.approx(buffer.tree.total) and len(restored) == 5
+    index, _, weights = restored.sample(4, np.random.default_rng(0))
+    assert np.all(np.isfinite(weights)) and np.all(index < 5)
