@@ -39,7 +39,7 @@ SUPERVISORS = ("safety", "none")
 
 @dataclass(frozen=True)
 class RunConfig:
-    """Everything one episode needs; defaults run the highway demo."""
+    """Everything one episode needs; the defaults drive the highway with the keep-lane policy."""
 
     scenario: str = "highway"
     policy: str = "keep-lane"
@@ -223,6 +223,11 @@ class EpisodeRunner:
                       s=lanes.ego_lane.ego_s, d=lanes.ego_lane.ego_d)
         self._truth = world.ground_truth()
         self._pending = self.stack.perceive(world.t, ego, self._truth, lanes, world.route_context())
+        return self._pending
+
+    @property
+    def world_model(self) -> WorldModel:
+        """The world model of the tick that runs next."""
         return self._pending
 
     @property

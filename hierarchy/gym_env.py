@@ -131,7 +131,7 @@ class DriveStackEnv(gym.Env):
         runner, c = self._runner, self.config.reward
         self._agent.maneuver = Maneuver(int(action))
         runner.stack.force_decision()
-        start_goal = runner._pending.route.distance_to_goal_m
+        start_goal = runner.world_model.route.distance_to_goal_m
         speeds, decision, aborted = [], None, False
         for _ in range(max(1, int(round(self.config.tactical_period_s / runner.dt)))):
             out = runner.tick()
@@ -140,7 +140,7 @@ class DriveStackEnv(gym.Env):
             aborted |= out.aborted
             if runner.done:
                 break
-        world = runner._pending if not runner.done else out.world
+        world = runner.world_model if not runner.done else out.world
         outcome = runner.outcome
         terms = {"speed": c.speed * float(np.mean(speeds)) / self.config.observation.speed_scale_mps}
         travelled = max(start_goal - world.route.distance_to_goal_m, 0.0) if not runner.done else sum(speeds) * 0.1
@@ -189,4 +189,4 @@ class DriveStackEnv(gym.Env):
 
     def action_masks(self) -> np.ndarray:
         """The supervisor's mask of the pending decision (sb3-contrib's MaskablePPO convention)."""
-        return self._info(self._runner._pending, {})["action_mask"]
+        return self._info(self._runner.world_model, {})["action_mask"]

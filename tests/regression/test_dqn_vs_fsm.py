@@ -1,6 +1,6 @@
 """Regression: the shipped DQN behind the supervisor against the FSM baseline, on seeds never used in training."""
 
-from functools import lru_cache
+from functools import cache
 
 import pytest
 
@@ -10,7 +10,7 @@ from hierarchy.metrics import summarize
 SEEDS = (2_000_000_000, 2_000_000_001, 2_000_000_002)  # training draws seeds below 10^9, its evaluation just above
 
 
-@lru_cache(maxsize=None)
+@cache
 def compare(density):
     """The metrics of each policy over all seeds together (one definition: hierarchy.metrics.summarize)."""
     rows = {}
