@@ -33,7 +33,7 @@ class RewardConfig:
     speed: float = 0.6
     progress: float = 0.2
     collision: float = -1.0
-    lane_change: float = -0.05
+    lane_change: float = -0.15
     oscillation: float = -0.2
     override: float = -0.05
     missed_exit: float = -1.0

@@ -31,7 +31,7 @@ def test_shipped_dqn_is_never_at_fault(density):
 
 @pytest.mark.parametrize("density", [
     pytest.param(600.0, marks=pytest.mark.xfail(
-        reason="open in issue 6: at 600 veh/h/lane the shipped DQN is 0.6 % slower than the FSM (28.24 vs 28.42 m/s)",
+        reason="open in issue 6: at 600 veh/h/lane the shipped DQN is 0.7 % slower than the FSM (28.21 vs 28.42 m/s)",
         strict=False)),
     1000.0,
 ])
