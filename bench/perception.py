@@ -83,7 +83,7 @@ def tracking_in_traffic(seconds: float, seed: int) -> dict:
         for _ in range(int(seconds / 0.1)):
             world.step(lane_following_pose(world, 22.0))
             truth = world.ground_truth()
-            evaluator.on_tick(truth, perception.update(truth, world.t), 0.1)
+            evaluator.on_tick(truth, perception.update(truth, world.t))
             evaluator.on_raw(truth, perception.sensor.latest_measurement.z)
     return {"track_rmse_m": evaluator.track_rmse_m, "raw_rmse_m": evaluator.raw_rmse_m,
             "track_over_raw": evaluator.track_rmse_m / evaluator.raw_rmse_m,

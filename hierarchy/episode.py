@@ -243,7 +243,7 @@ class EpisodeRunner:
         self.recorder.on_tick(ego, lateral_error_m(ego, out.trajectory), out.decision, out.command, truth,
                               aborted=out.aborted, emergency_braking=out.emergency_braking)
         if self.evaluator is not None:
-            self.evaluator.on_tick(truth, list(world_model.tracks), self.dt)
+            self.evaluator.on_tick(truth, list(world_model.tracks))
         if len(truth):
             self._traffic_speed_sum += float(np.sum(truth.speed_mps))
             self._traffic_speed_samples += len(truth)

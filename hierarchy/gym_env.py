@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 from typing import Any
 
 import gymnasium as gym
@@ -92,8 +92,6 @@ class DriveStackEnv(gym.Env):
         unknown = set(overrides) - {f.name for f in fields(EnvConfig)}
         if unknown:
             raise ValueError(f"unknown environment option(s) {sorted(unknown)}")
-        from dataclasses import replace
-
         self.config = replace(base, **overrides)
         size = self.config.observation.size
         self.observation_space = gym.spaces.Box(-1.0, 1.0, shape=(size,), dtype=np.float32)

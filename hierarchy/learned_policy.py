@@ -27,8 +27,8 @@ class ObservationPolicy:
     on: the FSM decides and the event is counted in ``nan_observations``.
     """
 
-    def __init__(self, fn: Callable[[np.ndarray], int | np.ndarray], observation: ObservationConfig = ObservationConfig(),
-                 name: str = "observation-policy"):
+    def __init__(self, fn: Callable[[np.ndarray], int | np.ndarray] | None,
+                 observation: ObservationConfig = ObservationConfig(), name: str = "observation-policy"):
         self._fn, self.observation, self.name = fn, observation, name
         self._mask = SafetySupervisor()
         self._fallback = FsmPolicy()
@@ -43,11 +43,16 @@ class ObservationPolicy:
         if not np.all(np.isfinite(obs)):
             self.nan_observations += 1
             return self._fallback.act(world)
-        action = int(np.asarray(self._fn(np.clip(obs, -1.0, 1.0))).ravel()[0])
-        if not (0 <= action < len(Maneuver)) or not self._mask.allowed(world)[action]:
+        allowed = self._mask.allowed(world)
+        action = self._choose(np.clip(obs, -1.0, 1.0), allowed)
+        if not (0 <= action < len(Maneuver)) or not allowed[action]:
             self.masked_actions += 1
             return self._fallback.act(world)
         return Maneuver(action)
+
+    def _choose(self, obs: np.ndarray, allowed: np.ndarray) -> int:
+        """The wrapped callable's action (the mask is applied by ``act``)."""
+        return int(np.asarray(self._fn(obs)).ravel()[0])
 
 
 class DQNPolicy(ObservationPolicy):
@@ -67,17 +72,12 @@ class DQNPolicy(ObservationPolicy):
         if loaded.meta["actions"] != ACTIONS:
             raise CheckpointError(f"checkpoint {checkpoint}: actions {loaded.meta['actions']} differ from {ACTIONS}")
         self.network, self.normalizer, self.meta = loaded.network, loaded.normalizer, loaded.meta
-        super().__init__(self._greedy_masked, observation, name="dqn")
-        self._world: WorldModel | None = None
+        super().__init__(None, observation, name="dqn")  # chooses by its own _choose
 
-    def act(self, world: WorldModel) -> Maneuver:
-        self._world = world
-        return super().act(world)
-
-    def _greedy_masked(self, obs: np.ndarray) -> int:
+    def _choose(self, obs: np.ndarray, allowed: np.ndarray) -> int:
+        """Masked greedy action: the highest Q-value among the allowed maneuvers."""
         with torch.no_grad():
             q = self.network(torch.as_tensor(self.normalizer(obs[None]))).numpy()[0]
-        allowed = self._mask.allowed(self._world)
         return int(np.argmax(np.where(allowed, q, -np.inf)))
 
 

@@ -35,7 +35,7 @@ class PerceptionEvaluator:
     _matched_track: dict = field(default_factory=dict)
     _track_ever_matched: dict = field(default_factory=dict)
 
-    def on_tick(self, gt: GroundTruth, tracks: list[Track], dt_s: float) -> None:
+    def on_tick(self, gt: GroundTruth, tracks: list[Track]) -> None:
         """Match this tick's confirmed tracks to the vehicles in range."""
         if not len(gt):
             return

@@ -30,7 +30,7 @@ def drive(perception: SensorTracker, seed: int = 2, scramble_ids: bool = False):
             truth = world.ground_truth()
             seen = replace(truth, ids=tuple(f"x{rng.integers(1e9)}" for _ in truth.ids)) if scramble_ids else truth
             tracks = perception.update(seen, world.t)
-            evaluator.on_tick(truth, tracks, 0.1)
+            evaluator.on_tick(truth, tracks)
             evaluator.on_raw(truth, perception.sensor.latest_measurement.z)
             history.append([(t.track_id, *t.mean) for t in tracks])
             degraded.append((world.t, perception.degraded))
