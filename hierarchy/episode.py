@@ -30,7 +30,7 @@ from planners.trajectory import FrenetPlanner, TrajectoryConfig
 from scenarios.errors import ScenarioError
 from scenarios.road import Road
 from scenarios.scenario import Scenario, load_scenario
-from scenarios.world import EgoPose, SumoWorld, WorldConfig
+from scenarios.world import EgoPose, SumoWorld, WorldConfig, check_seed
 
 CONTROLLERS = ("osqp", "casadi-ipopt", "casadi-rti", "pure-pursuit")
 PERCEPTIONS = ("tracker", "oracle")
@@ -59,6 +59,7 @@ class RunConfig:
     mpc: MpcConfig = field(default_factory=MpcConfig)
 
     def __post_init__(self) -> None:
+        check_seed(self.seed)
         if self.controller not in CONTROLLERS:
             raise ValueError(f"unknown controller '{self.controller}': available: {', '.join(CONTROLLERS)}")
         if self.supervisor not in SUPERVISORS:

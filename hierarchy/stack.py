@@ -73,7 +73,8 @@ class Stack:
     """Runs the layers at their rates; a lane change, once approved, runs until the ego is centred.
 
     Optional supervisor hooks: ``should_abort(world, target_offset)`` is asked every tick
-    of a lane change (True sends the ego back to its origin lane) and
+    of a lane change (True keeps the ego in the lane it is still in, or, once it is across,
+    sends it back to its origin lane; a return is itself abandoned only before it is across) and
     ``emergency_brake(world)`` every tick (True overrides the controller with full braking).
     """
 
@@ -91,7 +92,6 @@ class Stack:
         self._next_decision_t = -math.inf
         self._target_lanes: frozenset[str] | None = None
         self._origin_lanes: frozenset[str] | None = None
-        self._change: Maneuver = Maneuver.KEEP_LANE
 
     @property
     def changing_lanes(self) -> bool:
@@ -126,17 +126,19 @@ class Stack:
             decision = self.supervisor.review(world, self.policy.act(world))
             lanes = world.lanes
             if decision.approved is not Maneuver.KEEP_LANE and lanes.has_lane(decision.approved.lane_offset):
-                self._change = decision.approved
                 self._target_lanes = frozenset(lanes.paths[decision.approved.lane_offset].lane_ids)
                 self._origin_lanes = frozenset(lanes.ego_lane.lane_ids)
         maneuver = self._maneuver_now(world)
         aborted = False
         should_abort = getattr(self.supervisor, "should_abort", None)
-        if self.changing_lanes and self._origin_lanes is not None and callable(should_abort) \
+        across = maneuver.lane_offset == 0
+        if self.changing_lanes and (not across or self._origin_lanes is not None) and callable(should_abort) \
                 and should_abort(world, maneuver.lane_offset):
             aborted = True
-            self._change = Maneuver.CHANGE_RIGHT if self._change is Maneuver.CHANGE_LEFT else Maneuver.CHANGE_LEFT
-            self._target_lanes, self._origin_lanes = self._origin_lanes, None
+            # not across yet: stay in the lane the ego is in (the origin, or on a return the lane it left);
+            # across: go back to the origin lane, once
+            self._target_lanes = frozenset(world.lanes.ego_lane.lane_ids) if not across else self._origin_lanes
+            self._origin_lanes = None
             maneuver = self._maneuver_now(world)
         trajectory = self.planner.plan(world, maneuver)
         command = self.controller.control(world.ego, trajectory)

@@ -64,8 +64,9 @@ def _make_env(config: EnvConfig):
 class _Log:
     """progress.csv, optional TensorBoard, and the learning-curve figure."""
 
-    columns = ("step", "episodes", "return_mean_20", "loss_mean", "epsilon", "env_steps_per_s",
-               "updates_per_s", "eval_mean_speed_mps", "eval_collisions_at_fault", "fsm_mean_speed_mps")
+    columns = ("step", "episodes", "train_wall_s", "return_mean_20", "loss_mean", "epsilon", "env_steps_per_s",
+               "updates_per_s", "eval_mean_speed_mps", "eval_collisions_at_fault", "fsm_mean_speed_mps",
+               "eval_score_mps")
 
     def __init__(self, out: Path, resume: bool):
         self.path = out / "progress.csv"
@@ -170,6 +171,7 @@ def train(config: TrainConfig, out: Path, resume: bool = False, progress: bool =
         buffer.load_state(state["buffer"])
         step, episodes, best_score, returns = state["step"], state["episodes"], state["best_score"], state["returns"]
     log = _Log(out, resume)
+    train_wall_s = (log.rows[-1].get("train_wall_s") or 0.0) if log.rows else 0.0  # collection and updates only
     (out / "config.json").write_text(json.dumps(asdict(config), indent=2, default=str) + "\n")
     fsm_path = out / "fsm.json"
     fsm = {float(d): m for d, m in json.loads(fsm_path.read_text()).items()} if resume and fsm_path.exists() \
@@ -223,6 +225,7 @@ def train(config: TrainConfig, out: Path, resume: bool = False, progress: bool =
                 if step >= next_eval or step >= config.steps:
                     next_eval += config.eval_every
                     elapsed = time.perf_counter() - started
+                    train_wall_s += elapsed
                     _save(out, "last", learner, normalizer, config, step, {})
                     name = f"dqn:{out / 'last'}"
                     dqn = evaluate_policies(config, [name])[name]
@@ -230,14 +233,14 @@ def train(config: TrainConfig, out: Path, resume: bool = False, progress: bool =
                     if score > best_score:
                         best_score = score
                         _save(out, "best", learner, normalizer, config, step, {"eval": dqn, "fsm": fsm})
-                    log.write({"step": step, "episodes": episodes,
+                    log.write({"step": step, "episodes": episodes, "train_wall_s": train_wall_s,
                                "return_mean_20": float(np.mean(returns[-20:])) if returns else None,
                                "loss_mean": float(np.mean(losses)) if losses else None,
                                "epsilon": c.exploration.epsilon(step), "env_steps_per_s": env_steps_since / elapsed,
                                "updates_per_s": updates_since / elapsed,
                                "eval_mean_speed_mps": _mean_over(dqn, "mean_speed_mps"),
                                "eval_collisions_at_fault": _mean_over(dqn, "collisions_at_fault"),
-                               "fsm_mean_speed_mps": _mean_over(fsm, "mean_speed_mps")})
+                               "fsm_mean_speed_mps": _mean_over(fsm, "mean_speed_mps"), "eval_score_mps": score})
                     log.plot(out / "learning_curve.png")
                     torch.save({"online": learner.online.state_dict(), "target": learner.target.state_dict(),
                                 "optimizer": learner.optimizer.state_dict(), "rng": learner.rng,

@@ -77,11 +77,21 @@ def sumo_angle_from_yaw(yaw: float) -> float:
     return (90.0 - math.degrees(yaw)) % 360.0
 
 
+MAX_SEED = 2 ** 31 - 1  # SUMO's --seed is a signed 32-bit integer
+
+
+def check_seed(seed: int) -> None:
+    """Reject a seed SUMO cannot take, naming it (SUMO itself only says it cannot parse its options)."""
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= MAX_SEED:
+        raise ValueError(f"seed must be an integer in [0, {MAX_SEED}] (SUMO's --seed is 32-bit), got {seed!r}")
+
+
 class SumoWorld:
     """One SUMO episode with an ego moved by ``moveToXY`` from our own plant; use as a context manager."""
 
     def __init__(self, scenario: Scenario, route: tuple[str, ...], seed: int,
                  config: WorldConfig = WorldConfig(), road: Road | None = None):
+        check_seed(seed)
         scenario.validate_files()
         self.scenario, self.config, self.seed = scenario, config, int(seed)
         self.road = road if road is not None else Road(scenario.net_file)

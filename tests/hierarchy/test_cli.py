@@ -54,3 +54,8 @@ def test_eval_compares_policies_on_the_same_seeds(tmp_path, capsys):
 def test_eval_rejects_an_unknown_policy_before_running(capsys):
     assert main(["eval", "--policies", "fsm,nope", "--episodes", "1"]) == 2
     assert "unknown policy 'nope'" in capsys.readouterr().err
+
+
+def test_eval_rejects_seeds_beyond_sumos_range_before_running(capsys):
+    assert main(["eval", "--policies", "fsm", "--episodes", "2", "--seed", str(2 ** 31 - 1)]) == 2
+    assert "got 2147483648" in capsys.readouterr().err

@@ -16,9 +16,9 @@ from tests.conftest import STRAIGHT
 NO_TRAFFIC = GroundTruth(0.0, (), np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0), ())
 
 
-def drive(policy, seconds, start=EgoState(0.0, LANE_WIDTH_M, 0.0, 25.0)):
-    stack = Stack(policy, PassThroughSupervisor(), FrenetPlanner(), PurePursuitController(), GroundTruthOracle(),
-                  StackConfig(tactical_period_s=0.5))
+def drive(policy, seconds, start=EgoState(0.0, LANE_WIDTH_M, 0.0, 25.0), supervisor=None):
+    stack = Stack(policy, supervisor or PassThroughSupervisor(), FrenetPlanner(), PurePursuitController(),
+                  GroundTruthOracle(), StackConfig(tactical_period_s=0.5))
     plant = KinematicBicycle(start)
     decisions, states = [], []
     for k in range(int(seconds / 0.1)):
@@ -50,6 +50,47 @@ def test_an_approved_lane_change_runs_until_the_ego_is_centred_in_the_target_lan
     assert abs(states[-1].y - 2 * LANE_WIDTH_M) < 0.05
     # no decision is asked for while the change runs
     assert asked[1] - asked[0] > 1.0
+
+
+class ScriptedAborts(PassThroughSupervisor):
+    """Calls for an abort the first time it is asked about each listed target offset (a fake of one hook)."""
+
+    def __init__(self, offsets):
+        self.pending, self.asked = list(offsets), []
+
+    def should_abort(self, world, target_offset):
+        self.asked.append((round(world.t, 1), target_offset, world.lanes.lane_index))
+        if self.pending and self.pending[0] == target_offset:
+            self.pending.pop(0)
+            return True
+        return False
+
+
+def once_left(world):
+    return Maneuver.CHANGE_LEFT if world.t == 0.0 else Maneuver.KEEP_LANE
+
+
+def test_an_abort_before_the_ego_is_across_keeps_it_in_its_lane():
+    supervisor = ScriptedAborts([1])
+    _, states = drive(CallablePolicy(once_left), 8.0, supervisor=supervisor)
+    assert abs(states[-1].y - LANE_WIDTH_M) < 0.05
+    assert supervisor.asked[0][:2] == (0.0, 1) and len(supervisor.asked) < 40
+
+
+def test_an_abort_once_across_returns_to_the_origin_lane():
+    supervisor = ScriptedAborts([0])
+    _, states = drive(CallablePolicy(once_left), 12.0, supervisor=supervisor)
+    assert abs(states[-1].y - LANE_WIDTH_M) < 0.05
+    assert max(s.y for s in states) > 1.5 * LANE_WIDTH_M  # it was across
+
+
+def test_a_return_whose_lane_closes_before_the_ego_is_back_stays_in_the_lane_it_is_in():
+    supervisor = ScriptedAborts([0, -1])  # across, abort; on the way back, the origin lane closes too
+    _, states = drive(CallablePolicy(once_left), 12.0, supervisor=supervisor)
+    assert abs(states[-1].y - 2 * LANE_WIDTH_M) < 0.05
+    assert not supervisor.pending
+    returns = [a for a in supervisor.asked if a[1] == -1]
+    assert len(returns) == 1 and returns[0][2] == 2  # asked once, from the target lane; never again after
 
 
 def test_a_change_towards_a_missing_lane_is_overridden():

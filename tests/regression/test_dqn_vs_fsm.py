@@ -1,16 +1,16 @@
 """Regression: the shipped DQN behind the supervisor against the FSM baseline, on seeds never used in training."""
 
-from functools import cache
-
 import pytest
 
 from hierarchy.episode import RunConfig, run_episode
 from hierarchy.metrics import summarize
 
-SEEDS = (2_000_000_000, 2_000_000_001, 2_000_000_002)  # training draws seeds below 10^9, its evaluation just above
+# training draws seeds below 10^9, its evaluation just above; 12 episodes because single
+# episodes differ by up to 4 m/s between the two policies either way (3 were too few to tell)
+SEEDS = tuple(2_000_000_000 + k for k in range(12))
+DENSITIES = (600.0, 1000.0)
 
 
-@cache
 def compare(density):
     """The metrics of each policy over all seeds together (one definition: hierarchy.metrics.summarize)."""
     rows = {}
@@ -19,22 +19,14 @@ def compare(density):
                                       seed=seed)) for seed in SEEDS]
         rows[policy] = summarize([r.summary for r in runs])
     keys = ("collisions_at_fault", "mean_speed_mps", "lane_changes_per_km", "overrides_per_km")
-    print(f"\ndensity {density} veh/h/lane: " + "; ".join(f"{p}: " + ", ".join(f"{k} {m[k]:.3g}" for k in keys)
+    print(f"\ndensity {density} veh/h/lane: " + "; ".join(f"{p}: " + ", ".join(f"{k} {m[k]:.4g}" for k in keys)
                                                       for p, m in rows.items()))
     return rows
 
 
-@pytest.mark.parametrize("density", [600.0, 1000.0])
-def test_shipped_dqn_is_never_at_fault(density):
-    assert compare(density)["dqn"]["collisions_at_fault"] == 0
-
-
-@pytest.mark.parametrize("density", [
-    pytest.param(600.0, marks=pytest.mark.xfail(
-        reason="open in issue 6: at 600 veh/h/lane the shipped DQN is 0.7 % slower than the FSM (28.21 vs 28.42 m/s)",
-        strict=False)),
-    1000.0,
-])
-def test_shipped_dqn_is_at_least_as_fast_as_the_fsm(density):
+# one test per density, so that xdist can run the densities side by side and each episode runs once
+@pytest.mark.parametrize("density", DENSITIES)
+def test_shipped_dqn_is_never_at_fault_and_at_least_as_fast_as_the_fsm(density):
     rows = compare(density)
+    assert {p: m["collisions_at_fault"] for p, m in rows.items()} == {"dqn": 0, "fsm": 0}, rows
     assert rows["dqn"]["mean_speed_mps"] >= rows["fsm"]["mean_speed_mps"], rows

@@ -109,3 +109,13 @@ def test_ego_depart_lane_that_does_not_exist_is_named():
     scenario = load_scenario("highway", ego_depart_lane=5)
     with pytest.raises(ScenarioError, match="ego_depart_lane 5 does not exist on edge 'main_in'"):
         SumoWorld(scenario, ("main_in",), seed=0)
+
+
+@pytest.mark.parametrize("seed", [-1, 2 ** 31, 3_000_000_000, 1.5])
+def test_seed_sumo_cannot_take_is_named_before_sumo_starts(seed):
+    with pytest.raises(ValueError, match=rf"seed must be an integer in \[0, 2147483647\].*got {seed!r}"):
+        RunConfig(seed=seed)
+    scenario = load_scenario("highway")
+    with pytest.raises(ValueError, match="seed must be an integer"):
+        SumoWorld(scenario, scenario.ego_route, seed=seed)
+    no_sumo_left()

@@ -44,4 +44,8 @@ def test_resume_continues_from_the_last_state(tmp_path):
     summary = train(replace(config, steps=400), tmp_path, resume=True, progress=False)
     assert summary["steps"] >= 400
     with (tmp_path / "progress.csv").open() as f:
-        assert [float(row["step"]) for row in csv.DictReader(f)] == [200.0, 400.0]
+        rows = list(csv.DictReader(f))
+    assert [float(row["step"]) for row in rows] == [200.0, 400.0]
+    # the training wall time (no evaluation) carries on across the resume
+    assert 0 < float(rows[0]["train_wall_s"]) < float(rows[1]["train_wall_s"])
+    assert all(row["eval_score_mps"] not in ("", "None") for row in rows)
