@@ -52,7 +52,7 @@ def main(argv: list[str]) -> int:
     if argv[0] == "demo":
         return subprocess.run([str(BIN / "drivestack"), *DEMO, *argv[1:]], cwd=ROOT).returncode
     if argv[0] == "test":
-        workers = ["-n", "2"] if not any(a.startswith("-n") for a in argv[1:]) else []
+        workers = ["-n", "2", "--dist", "worksteal"] if not any(a.startswith("-n") for a in argv[1:]) else []
         return subprocess.run([str(BIN / "python"), "-m", "pytest", *workers, *argv[1:]], cwd=ROOT).returncode
     return 0
 

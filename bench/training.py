@@ -1,15 +1,22 @@
 """Training throughput and a side-by-side with Stable-Baselines3's DQN on the same environment and step budget.
 
-    python bench/training.py --json runs/bench/training.json [--budget 20000]
+    python bench/training.py --json runs/bench/training.json [--budget 20000] [--eval-every 2500]
 
 Figures: environment steps (tactical decisions) per second with 1 and 2 worker
 processes under random actions; learner updates per second; then our DQN and SB3's DQN
-(its defaults) each trained for ``--budget`` steps with 2 environments, and the greedy
-return each reaches on held-out seeds, with wall times.
+(its defaults) each trained for ``--budget`` steps with 2 environments: the greedy return
+each reaches on held-out seeds, the training wall time (evaluation excluded), and every
+``--eval-every`` steps how far each beats the FSM in mean speed at the worse of two densities
+on the training command's held-out evaluation (the rule that picks the shipped checkpoint).
+``*_at_fsm_level`` is the first evaluation at which a learner reached the FSM (steps and
+training seconds), ``*_late_margin_mps`` its mean margin over the FSM in the second half
+of training. The curves go to ``--out``/training_vs_sb3.png.
 """
 
 from __future__ import annotations
 
+import csv
+import json
 import sys
 import time
 from pathlib import Path
@@ -20,8 +27,11 @@ import numpy as np
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
 from bench.common import bench_parser, write_figures  # noqa: E402
+from hierarchy.episode import RunConfig, run_episode  # noqa: E402
 from hierarchy.gym_env import DriveStackEnv, EnvConfig  # noqa: E402
-from hierarchy.training import EVAL_SEED_START, TrainConfig, greedy_return, train  # noqa: E402
+from hierarchy.learned_policy import sb3_policy  # noqa: E402
+from hierarchy.metrics import summarize  # noqa: E402
+from hierarchy.training import EVAL_SEED_START, TrainConfig, greedy_return, selection_score, train  # noqa: E402
 from planners.dqn.checkpoint import load_checkpoint  # noqa: E402
 from planners.dqn.learner import DQNConfig, DQNLearner  # noqa: E402
 
@@ -59,19 +69,52 @@ def updates_per_s(count: int) -> float:
     return count / (time.perf_counter() - start)
 
 
-def sb3_return(budget: int, seeds: list[int]) -> tuple[float, float]:
+class _Sb3Evaluation:
+    """SB3 callback: every ``every`` steps, the greedy model against the FSM on our held-out evaluation."""
+
+    def __init__(self, config: TrainConfig, fsm: dict, every: int):
+        from stable_baselines3.common.callbacks import BaseCallback
+
+        outer = self
+        self.config, self.fsm, self.every, self.rows = config, fsm, every, []
+        self.eval_wall_s, self.started = 0.0, time.perf_counter()
+
+        class Callback(BaseCallback):
+            def _on_step(self) -> bool:
+                if self.num_timesteps // outer.every > len(outer.rows):
+                    outer.evaluate(self.model, self.num_timesteps)
+                return True
+
+        self.callback = Callback()
+
+    def evaluate(self, model, step: int) -> None:
+        began = time.perf_counter()
+        train_s = began - self.started - self.eval_wall_s
+        c = self.config
+        results = {}
+        for density in c.eval_densities_veh_h_lane:
+            runs = [run_episode(RunConfig(scenario=c.env.scenario, seed=EVAL_SEED_START + k, duration_s=c.eval_duration_s,
+                                          density_veh_h_lane=density), sb3_policy(model, c.env.observation)).summary
+                    for k in range(c.eval_episodes)]
+            results[density] = summarize(runs)
+        self.eval_wall_s += time.perf_counter() - began
+        self.rows.append({"step": step, "train_wall_s": train_s, "eval_score_mps": selection_score(results, self.fsm)})
+
+
+def sb3_run(config: TrainConfig, fsm: dict, seeds: list[int]) -> tuple[float, float, list[dict]]:
+    """SB3's DQN with its defaults on the same environment, step budget and evaluation: return, wall time, curve."""
     from stable_baselines3 import DQN
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import SubprocVecEnv
 
-    envs = make_vec_env(lambda: DriveStackEnv(ENV), n_envs=2, seed=0, vec_env_cls=SubprocVecEnv,
-                        vec_env_kwargs={"start_method": "spawn"})
-    start = time.perf_counter()
-    model = DQN("MlpPolicy", envs, seed=0, verbose=0)
-    model.learn(total_timesteps=budget)
-    wall = time.perf_counter() - start
+    envs = make_vec_env(lambda: DriveStackEnv(config.env), n_envs=config.workers, seed=config.seed,
+                        vec_env_cls=SubprocVecEnv, vec_env_kwargs={"start_method": "spawn"})
+    evaluation = _Sb3Evaluation(config, fsm, config.eval_every)
+    model = DQN("MlpPolicy", envs, seed=config.seed, verbose=0)
+    model.learn(total_timesteps=config.steps, callback=evaluation.callback)
+    wall = time.perf_counter() - evaluation.started - evaluation.eval_wall_s
     envs.close()
-    env, total = DriveStackEnv(ENV), 0.0
+    env, total = DriveStackEnv(config.env), 0.0
     try:
         for seed in seeds:
             obs, _ = env.reset(seed=seed)
@@ -82,31 +125,76 @@ def sb3_return(budget: int, seeds: list[int]) -> tuple[float, float]:
                 done = terminated or truncated
     finally:
         env.close()
-    return total / len(seeds), wall
+    return total / len(seeds), wall, evaluation.rows
 
 
-def ours_return(budget: int, seeds: list[int], out: Path) -> tuple[float, float]:
-    config = TrainConfig(steps=budget, workers=2, env=ENV, eval_every=budget, eval_episodes=1, eval_duration_s=10.0)
-    start = time.perf_counter()
+def ours_run(config: TrainConfig, seeds: list[int], out: Path) -> tuple[float, float, list[dict]]:
+    """Our learner (DQNConfig defaults) on the same budget: return, training wall time (no evaluation), curve."""
     train(config, out, progress=False)
-    wall = time.perf_counter() - start
+    with (out / "progress.csv").open() as f:
+        rows = [{k: float(row[k]) for k in ("step", "train_wall_s", "eval_score_mps")} for row in csv.DictReader(f)]
     checkpoint = load_checkpoint(out / "last")
-    learner = DQNLearner(ENV.observation.size, 3, config.dqn)
+    learner = DQNLearner(config.env.observation.size, 3, config.dqn)
     learner.online = checkpoint.network
-    return greedy_return(learner, checkpoint.normalizer, ENV, seeds), wall
+    return greedy_return(learner, checkpoint.normalizer, config.env, seeds), rows[-1]["train_wall_s"], rows
+
+
+def first_at_fsm_level(rows: list[dict]) -> dict:
+    """The first evaluation at which the learner is at least as fast as the FSM at every density, never at fault."""
+    for row in rows:
+        if row["eval_score_mps"] >= 0:
+            return {"steps": row["step"], "train_wall_s": row["train_wall_s"]}
+    return {"steps": None, "train_wall_s": None}
+
+
+def mean_score_late(rows: list[dict]) -> float:
+    """The mean margin over the FSM in the second half of training: whether a learner stays above it."""
+    late = [r["eval_score_mps"] for r in rows if r["step"] > rows[-1]["step"] / 2] or [rows[-1]["eval_score_mps"]]
+    return float(np.mean(late))
+
+
+def plot_curves(curves: dict[str, list[dict]], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for name, rows in curves.items():
+        ax.plot([r["step"] for r in rows], [max(r["eval_score_mps"], -5.0) for r in rows], "o-", label=name)
+    ax.axhline(0.0, color="k", lw=1, ls="--", label="FSM level")
+    ax.set_xlabel("environment steps (0.5 s tactical decisions)")
+    ax.set_ylabel("speed over the FSM at the worse density [m/s]\n(-5: an at-fault collision)")
+    ax.set_title("DQN learners against the FSM on held-out seeds")
+    ax.legend()
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def main() -> None:
     parser = bench_parser(__doc__.splitlines()[0])
     parser.add_argument("--budget", type=int, default=20_000, help="training steps for each learner")
+    parser.add_argument("--eval-every", type=int, default=2_500, help="steps between evaluations against the FSM")
+    parser.add_argument("--out", type=Path, default=Path("runs/bench"), help="our run and the curves' PNG go here")
     args = parser.parse_args()
-    steps, updates, budget, episodes = (20, 50, 300, 1) if args.smoke else (600, 2_000, args.budget, 4)
+    steps, updates = (20, 50) if args.smoke else (600, 2_000)
+    budget, every, episodes = (300, 300, 1) if args.smoke else (args.budget, args.eval_every, 4)
+    config = TrainConfig(steps=budget, workers=2, seed=args.seed, env=ENV, eval_every=every, eval_episodes=episodes,
+                         eval_duration_s=20.0 if args.smoke else 60.0)
     seeds = [EVAL_SEED_START + 500 + k for k in range(episodes)]
     figures = {"env_steps_per_s_1_worker": env_steps_per_s(1, steps),
                "env_steps_per_s_2_workers": env_steps_per_s(2, steps),
                "learner_updates_per_s": updates_per_s(updates), "budget_steps": budget}
-    figures["ours_return"], figures["ours_wall_s"] = ours_return(budget, seeds, Path("runs/bench/training_ours"))
-    figures["sb3_return"], figures["sb3_wall_s"] = sb3_return(budget, seeds)
+    figures["ours_return"], figures["ours_train_s"], ours = ours_run(config, seeds, args.out / "training_ours")
+    fsm = {float(d): m for d, m in json.loads((args.out / "training_ours" / "fsm.json").read_text()).items()}
+    figures["sb3_return"], figures["sb3_train_s"], sb3 = sb3_run(config, fsm, seeds)
+    for name, rows in (("ours", ours), ("sb3", sb3)):
+        figures[f"{name}_at_fsm_level"] = first_at_fsm_level(rows)
+        figures[f"{name}_late_margin_mps"] = mean_score_late(rows)
+    figures["curves"] = {"ours": ours, "sb3": sb3}
+    plot_curves(figures["curves"], args.out / "training_vs_sb3.png")
     write_figures(figures, args.json)
 
 

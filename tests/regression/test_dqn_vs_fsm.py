@@ -2,8 +2,8 @@
 
 import pytest
 
-from hierarchy.episode import RunConfig, run_episode
-from hierarchy.metrics import summarize
+from hierarchy.episode import RunConfig
+from hierarchy.evaluation import evaluate
 
 # training draws seeds below 10^9, its evaluation just above; 12 episodes because single
 # episodes differ by up to 4 m/s between the two policies either way (3 were too few to tell)
@@ -12,19 +12,16 @@ DENSITIES = (600.0, 1000.0)
 
 
 def compare(density):
-    """The metrics of each policy over all seeds together (one definition: hierarchy.metrics.summarize)."""
-    rows = {}
-    for policy in ("dqn", "fsm"):
-        runs = [run_episode(RunConfig(scenario="highway", policy=policy, duration_s=120.0, density_veh_h_lane=density,
-                                      seed=seed)) for seed in SEEDS]
-        rows[policy] = summarize([r.summary for r in runs])
+    """The metrics of each policy over all seeds together, episodes in 2 worker processes (one SUMO each)."""
+    base = RunConfig(scenario="highway", duration_s=120.0, density_veh_h_lane=density, seed=SEEDS[0])
+    rows = evaluate(base, ["dqn", "fsm"], len(SEEDS), workers=2, progress=False)["policies"]
     keys = ("collisions_at_fault", "mean_speed_mps", "lane_changes_per_km", "overrides_per_km")
     print(f"\ndensity {density} veh/h/lane: " + "; ".join(f"{p}: " + ", ".join(f"{k} {m[k]:.4g}" for k in keys)
                                                       for p, m in rows.items()))
     return rows
 
 
-# one test per density, so that xdist can run the densities side by side and each episode runs once
+# one test per density, each episode once; the worker pool keeps both cores busy when one test runs alone
 @pytest.mark.parametrize("density", DENSITIES)
 def test_shipped_dqn_is_never_at_fault_and_at_least_as_fast_as_the_fsm(density):
     rows = compare(density)
