@@ -48,25 +48,28 @@ class PerceptionEvaluator:
                 self._in_range_since.setdefault(gt.ids[i], gt.t)
             return
         means = np.array([t.mean for t in tracks])
-        velocity = gt.speed_mps[:, None] * np.stack([np.cos(gt.yaw), np.sin(gt.yaw)], axis=1)
+        d = np.hypot(gt.xy[in_range, None, 0] - means[None, :, 0], gt.xy[in_range, None, 1] - means[None, :, 1])
+        nearest = np.argmin(d, axis=1)
+        nearest_m = d[np.arange(len(in_range)), nearest]
+        matched = nearest_m <= self.match_m
+        rows, ks = in_range[matched], nearest[matched]
+        velocity = gt.speed_mps[rows, None] * np.stack([np.cos(gt.yaw[rows]), np.sin(gt.yaw[rows])], axis=1)
+        error = means[ks] - np.concatenate([gt.xy[rows], velocity], axis=1)
+        covariance = np.array([tracks[k].covariance for k in ks]).reshape(-1, 4, 4)
+        nees = np.einsum("ij,ij->i", error, np.linalg.solve(covariance, error[:, :, None])[:, :, 0])
         for i in in_range:
-            vid = gt.ids[i]
-            self._in_range_since.setdefault(vid, gt.t)
-            d = np.hypot(*(means[:, :2] - gt.xy[i]).T)
-            k = int(np.argmin(d))
-            if d[k] > self.match_m:
-                continue
-            track = tracks[k]
+            self._in_range_since.setdefault(gt.ids[i], gt.t)
+        for i, k, distance_m, vehicle_nees in zip(rows, ks, nearest_m[matched], nees):
+            vid, track_id = gt.ids[i], tracks[k].track_id
             self._ever_tracked.add(vid)
-            self._track_ever_matched[track.track_id] = True
+            self._track_ever_matched[track_id] = True
             previous = self._matched_track.get(vid)
-            if previous is not None and previous != track.track_id:
+            if previous is not None and previous != track_id:
                 self.switches_by_vehicle[vid] += 1
-            self._matched_track[vid] = track.track_id
-            self.squared_error_sum_m2 += float(d[k] ** 2)
+            self._matched_track[vid] = track_id
+            self.squared_error_sum_m2 += float(distance_m ** 2)
             self.error_samples += 1
-            error = track.mean - np.concatenate([gt.xy[i], velocity[i]])
-            self.nees_sum += float(error @ np.linalg.solve(track.covariance, error))
+            self.nees_sum += float(vehicle_nees)
             self.nees_samples += 1
 
     def on_raw(self, gt: GroundTruth, z: np.ndarray) -> None:
