@@ -10,7 +10,9 @@ each reaches on held-out seeds, the training wall time (evaluation excluded), an
 on the training command's held-out evaluation (the rule that picks the shipped checkpoint).
 ``*_at_fsm_level`` is the first evaluation at which a learner reached the FSM (steps and
 training seconds), ``*_late_margin_mps`` its mean margin over the FSM in the second half
-of training. The curves go to ``--out``/training_vs_sb3.png.
+of training, ``keep_lane_margin_mps`` that of keeping the lane (so that the bar is seen to need
+learning). Evaluation episodes last 120 s, as in the regression test: in 60 s ones the
+FSM's early lane changes have not paid off yet, and keeping the lane beat it. The curves go to ``--out``/training_vs_sb3.png.
 """
 
 from __future__ import annotations
@@ -31,7 +33,14 @@ from hierarchy.episode import RunConfig, run_episode  # noqa: E402
 from hierarchy.gym_env import DriveStackEnv, EnvConfig  # noqa: E402
 from hierarchy.learned_policy import sb3_policy  # noqa: E402
 from hierarchy.metrics import summarize  # noqa: E402
-from hierarchy.training import EVAL_SEED_START, TrainConfig, greedy_return, selection_score, train  # noqa: E402
+from hierarchy.training import (  # noqa: E402
+    EVAL_SEED_START,
+    TrainConfig,
+    evaluate_policies,
+    greedy_return,
+    selection_score,
+    train,
+)
 from planners.dqn.checkpoint import load_checkpoint  # noqa: E402
 from planners.dqn.learner import DQNConfig, DQNLearner  # noqa: E402
 
@@ -153,7 +162,7 @@ def mean_score_late(rows: list[dict]) -> float:
     return float(np.mean(late))
 
 
-def plot_curves(curves: dict[str, list[dict]], path: Path) -> None:
+def plot_curves(curves: dict[str, list[dict]], keep_lane_margin_mps: float, path: Path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -163,6 +172,7 @@ def plot_curves(curves: dict[str, list[dict]], path: Path) -> None:
     for name, rows in curves.items():
         ax.plot([r["step"] for r in rows], [max(r["eval_score_mps"], -5.0) for r in rows], "o-", label=name)
     ax.axhline(0.0, color="k", lw=1, ls="--", label="FSM level")
+    ax.axhline(max(keep_lane_margin_mps, -5.0), color="grey", lw=1, ls=":", label="keep lane (reference)")
     ax.set_xlabel("environment steps (0.5 s tactical decisions)")
     ax.set_ylabel("speed over the FSM at the worse density [m/s]\n(-5: an at-fault collision)")
     ax.set_title("DQN learners against the FSM on held-out seeds")
@@ -182,7 +192,7 @@ def main() -> None:
     steps, updates = (20, 50) if args.smoke else (600, 2_000)
     budget, every, episodes = (300, 300, 1) if args.smoke else (args.budget, args.eval_every, 4)
     config = TrainConfig(steps=budget, workers=2, seed=args.seed, env=ENV, eval_every=every, eval_episodes=episodes,
-                         eval_duration_s=20.0 if args.smoke else 60.0)
+                         eval_duration_s=20.0 if args.smoke else 120.0)
     seeds = [EVAL_SEED_START + 500 + k for k in range(episodes)]
     figures = {"env_steps_per_s_1_worker": env_steps_per_s(1, steps),
                "env_steps_per_s_2_workers": env_steps_per_s(2, steps),
@@ -193,8 +203,10 @@ def main() -> None:
     for name, rows in (("ours", ours), ("sb3", sb3)):
         figures[f"{name}_at_fsm_level"] = first_at_fsm_level(rows)
         figures[f"{name}_late_margin_mps"] = mean_score_late(rows)
+    # the bar must not be reachable without learning: keeping the lane, on the same evaluation
+    figures["keep_lane_margin_mps"] = selection_score(evaluate_policies(config, ["keep-lane"])["keep-lane"], fsm)
     figures["curves"] = {"ours": ours, "sb3": sb3}
-    plot_curves(figures["curves"], args.out / "training_vs_sb3.png")
+    plot_curves(figures["curves"], figures["keep_lane_margin_mps"], args.out / "training_vs_sb3.png")
     write_figures(figures, args.json)
 
 
