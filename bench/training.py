@@ -21,6 +21,7 @@ import csv
 import json
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -29,7 +30,7 @@ import numpy as np
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
 from bench.common import bench_parser, write_figures  # noqa: E402
-from hierarchy.episode import RunConfig, run_episode  # noqa: E402
+from hierarchy.episode import run_episode  # noqa: E402
 from hierarchy.gym_env import DriveStackEnv, EnvConfig  # noqa: E402
 from hierarchy.learned_policy import sb3_policy  # noqa: E402
 from hierarchy.metrics import summarize  # noqa: E402
@@ -37,6 +38,7 @@ from hierarchy.training import (  # noqa: E402
     EVAL_SEED_START,
     TrainConfig,
     evaluate_policies,
+    evaluation_base,
     greedy_return,
     selection_score,
     train,
@@ -99,13 +101,12 @@ class _Sb3Evaluation:
     def evaluate(self, model, step: int) -> None:
         began = time.perf_counter()
         train_s = began - self.started - self.eval_wall_s
-        c = self.config
+        c, policy = self.config, sb3_policy(model, self.config.env.observation)
         results = {}
-        for density in c.eval_densities_veh_h_lane:
-            runs = [run_episode(RunConfig(scenario=c.env.scenario, seed=EVAL_SEED_START + k, duration_s=c.eval_duration_s,
-                                          density_veh_h_lane=density), sb3_policy(model, c.env.observation)).summary
-                    for k in range(c.eval_episodes)]
-            results[density] = summarize(runs)
+        for density in c.eval_densities_veh_h_lane:  # evaluate_policies' episodes, in this process: SB3 is here
+            base = evaluation_base(c, density)
+            results[density] = summarize([run_episode(replace(base, seed=base.seed + k), policy).summary
+                                          for k in range(c.eval_episodes)])
         self.eval_wall_s += time.perf_counter() - began
         self.rows.append({"step": step, "train_wall_s": train_s, "eval_score_mps": selection_score(results, self.fsm)})
 

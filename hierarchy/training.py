@@ -127,12 +127,17 @@ def _save(out: Path, name: str, learner: DQNLearner, normalizer: RunningNormaliz
                                                  **extra})
 
 
+def evaluation_base(config: TrainConfig, density: float) -> RunConfig:
+    """The first held-out evaluation episode at ``density``; episode k runs seed ``EVAL_SEED_START + k``."""
+    return RunConfig(scenario=config.env.scenario, seed=EVAL_SEED_START, duration_s=config.eval_duration_s,
+                     density_veh_h_lane=density)
+
+
 def evaluate_policies(config: TrainConfig, policies: list[str]) -> dict[str, dict[float, dict]]:
     """Metrics of each policy at each evaluation density, on the held-out seeds."""
     results: dict[str, dict[float, dict]] = {p: {} for p in policies}
     for density in config.eval_densities_veh_h_lane:
-        base = RunConfig(scenario=config.env.scenario, seed=EVAL_SEED_START, duration_s=config.eval_duration_s,
-                         density_veh_h_lane=density)
+        base = evaluation_base(config, density)
         report = evaluate(base, policies, config.eval_episodes, workers=max(1, min(config.workers, 2)), progress=False)
         for p in policies:
             results[p][density] = report["policies"][p]
