@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -27,7 +27,7 @@ from perception.pipeline import PerceptionConfig, SensorTracker
 from planners.fsm import FsmPolicy
 from planners.route import ShortestPathRoutePlanner
 from planners.trajectory import FrenetPlanner, TrajectoryConfig
-from scenarios.errors import ScenarioError
+from scenarios.errors import ScenarioError, reject_unknown_keys
 from scenarios.road import Road
 from scenarios.scenario import Scenario, load_scenario
 from scenarios.world import EgoPose, SumoWorld, WorldConfig, check_seed
@@ -75,10 +75,7 @@ class RunConfig:
     @classmethod
     def from_mapping(cls, values: Mapping[str, Any]) -> RunConfig:
         """Build from a flat mapping (a parsed TOML/YAML file); unknown keys are an error."""
-        known = {f.name for f in fields(cls)}
-        unknown = set(values) - known
-        if unknown:
-            raise ValueError(f"unknown RunConfig key(s) {sorted(unknown)}; known keys: {sorted(known)}")
+        reject_unknown_keys(values, cls, noun="RunConfig key")
         return cls(**values)
 
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import gymnasium as gym
@@ -24,6 +24,7 @@ from hierarchy.episode import EpisodeRunner, RunConfig
 from hierarchy.observation import ObservationConfig, observe
 from hierarchy.stack import StackConfig
 from hierarchy.types import Maneuver, WorldModel
+from scenarios.errors import reject_unknown_keys
 
 
 @dataclass(frozen=True)
@@ -42,10 +43,7 @@ class RewardConfig:
     @classmethod
     def from_mapping(cls, values: Mapping[str, float]) -> RewardConfig:
         """Weights from a mapping; a key that names no term is an error (a typo must not become zero)."""
-        known = {f.name for f in fields(cls)}
-        unknown = set(values) - known
-        if unknown:
-            raise ValueError(f"unknown reward term(s) {sorted(unknown)}; known terms: {sorted(known)}")
+        reject_unknown_keys(values, cls, noun="reward term")
         return cls(**values)
 
 
@@ -89,9 +87,7 @@ class DriveStackEnv(gym.Env):
         base = config or EnvConfig()
         if "reward" in overrides and isinstance(overrides["reward"], Mapping):
             overrides["reward"] = RewardConfig.from_mapping(overrides["reward"])
-        unknown = set(overrides) - {f.name for f in fields(EnvConfig)}
-        if unknown:
-            raise ValueError(f"unknown environment option(s) {sorted(unknown)}")
+        reject_unknown_keys(overrides, EnvConfig, noun="environment option")
         self.config = replace(base, **overrides)
         size = self.config.observation.size
         self.observation_space = gym.spaces.Box(-1.0, 1.0, shape=(size,), dtype=np.float32)

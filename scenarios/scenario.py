@@ -5,11 +5,11 @@ from __future__ import annotations
 import math
 import tomllib
 from collections.abc import Mapping
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from scenarios.errors import ScenarioError
+from scenarios.errors import ScenarioError, reject_unknown_keys
 from scenarios.road import parse_xml
 
 SCENARIO_DIR = Path(__file__).resolve().parent
@@ -95,9 +95,7 @@ class Scenario:
 
     def with_options(self, **changes: Any) -> Scenario:
         """A copy with some fields changed (validated again)."""
-        unknown = set(changes) - {f.name for f in fields(self)}
-        if unknown:
-            raise ScenarioError(f"scenario '{self.name}': unknown field(s) {sorted(unknown)}")
+        reject_unknown_keys(changes, Scenario, noun="field", where=f"scenario '{self.name}'", error=ScenarioError)
         return replace(self, **changes)
 
     def validate_files(self) -> None:
@@ -180,10 +178,7 @@ def _from_toml(path: Path) -> Scenario:
         data: dict[str, Any] = tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as err:
         raise ScenarioError(f"scenario file {path} is not valid TOML: {err}") from err
-    known = {f.name for f in fields(Scenario)}
-    unknown = set(data) - known
-    if unknown:
-        raise ScenarioError(f"scenario file {path}: unknown key(s) {sorted(unknown)}; known keys: {sorted(known)}")
+    reject_unknown_keys(data, Scenario, where=f"scenario file {path}", error=ScenarioError)
     if "net_file" not in data:
         raise ScenarioError(f"scenario file {path}: missing key 'net_file'")
     kwargs: dict[str, Any] = {"name": data.pop("name", path.stem)}
@@ -204,10 +199,7 @@ def _from_toml(path: Path) -> Scenario:
 
 
 def _record(cls: type, value: Mapping[str, Any], path: Path, where: str) -> Any:
-    known = {f.name for f in fields(cls)}
-    unknown = set(value) - known
-    if unknown:
-        raise ScenarioError(f"scenario file {path}: {where} entry has unknown key(s) {sorted(unknown)}")
+    reject_unknown_keys(value, cls, where=f"scenario file {path}: {where} entry", error=ScenarioError)
     try:
         return cls(**value)
     except TypeError as err:
