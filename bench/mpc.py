@@ -23,9 +23,9 @@ from controllers.mpc_casadi import NonlinearMpcCasadi  # noqa: E402
 from controllers.mpc_common import MpcConfig  # noqa: E402
 from controllers.mpc_osqp import LtvMpcOsqp  # noqa: E402
 from controllers.pure_pursuit import PurePursuitController  # noqa: E402
-from hierarchy.closed_loop import LANE_WIDTH_M, SyntheticRoad, lane_change_schedule, run_closed_loop  # noqa: E402
+from hierarchy.run.closed_loop import LANE_WIDTH_M, SyntheticRoad, lane_change_schedule, run_closed_loop  # noqa: E402
 from hierarchy.types import EgoState  # noqa: E402
-from planners.trajectory import FrenetPlanner, TrajectoryConfig  # noqa: E402
+from planners.trajectory.planner import FrenetPlanner, TrajectoryConfig  # noqa: E402
 
 DOCS = Path(__file__).resolve().parents[1] / "docs"
 CONTROLLERS = {

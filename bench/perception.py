@@ -22,9 +22,9 @@ from filterpy.kalman import KalmanFilter
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
 from bench.common import bench_parser, write_figures  # noqa: E402
-from hierarchy.perception_metrics import PerceptionEvaluator  # noqa: E402
 from hierarchy.types import GroundTruth  # noqa: E402
 from perception import kalman  # noqa: E402
+from perception.metrics import PerceptionEvaluator  # noqa: E402
 from perception.pipeline import SensorTracker  # noqa: E402
 from scenarios.scenario import load_scenario  # noqa: E402
 from scenarios.world import SumoWorld, lane_following_pose  # noqa: E402

@@ -19,7 +19,9 @@ from pathlib import Path
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
 from bench.common import bench_parser, write_figures  # noqa: E402
-from hierarchy.episode import RunConfig, plan_ego_route, run_episode  # noqa: E402
+from hierarchy.run.assembly import plan_ego_route  # noqa: E402
+from hierarchy.run.config import RunConfig  # noqa: E402
+from hierarchy.run.episode import run_episode  # noqa: E402
 from scenarios.demand import write_demand  # noqa: E402
 from scenarios.road import Road  # noqa: E402
 from scenarios.scenario import load_scenario  # noqa: E402

@@ -30,11 +30,9 @@ import numpy as np
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
 from bench.common import bench_parser, write_figures  # noqa: E402
-from hierarchy.episode import run_episode  # noqa: E402
-from hierarchy.gym_env import DriveStackEnv, EnvConfig  # noqa: E402
-from hierarchy.learned_policy import sb3_policy  # noqa: E402
-from hierarchy.metrics import summarize  # noqa: E402
-from hierarchy.training import (  # noqa: E402
+from hierarchy.rl.env import DriveStackEnv, EnvConfig  # noqa: E402
+from hierarchy.rl.sb3 import sb3_policy  # noqa: E402
+from hierarchy.rl.training import (  # noqa: E402
     EVAL_SEED_START,
     TrainConfig,
     evaluate_policies,
@@ -43,8 +41,10 @@ from hierarchy.training import (  # noqa: E402
     selection_score,
     train,
 )
-from planners.dqn.checkpoint import load_checkpoint  # noqa: E402
-from planners.dqn.learner import DQNConfig, DQNLearner  # noqa: E402
+from hierarchy.run.episode import run_episode  # noqa: E402
+from hierarchy.run.metrics import summarize  # noqa: E402
+from planners.tactical.dqn.checkpoint import load_checkpoint  # noqa: E402
+from planners.tactical.dqn.learner import DQNConfig, DQNLearner  # noqa: E402
 
 ENV = EnvConfig(episode_s=60.0)
 

@@ -5,13 +5,14 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from controllers.pure_pursuit import PurePursuitController
 from controllers.vehicle import VehicleParams
 from hierarchy.types import Command, EgoState, Trajectory
+from hierarchy.validation import require_finite
 
 STATE_NAMES = ("x", "y", "yaw", "speed", "steer", "accel")
 
@@ -32,10 +33,7 @@ class MpcWeights:
     slack: float = 1000.0
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            value = getattr(self, f.name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
-                raise ValueError(f"MpcWeights.{f.name} must be a finite number >= 0, got {value!r}")
+        require_finite(self, strict=False)
 
     @classmethod
     def from_diagonals(cls, state: np.ndarray, inputs: np.ndarray, rates: np.ndarray, **rest: float) -> MpcWeights:
@@ -67,8 +65,7 @@ class MpcConfig:
     def __post_init__(self) -> None:
         if not (isinstance(self.horizon, int) and self.horizon >= 2):
             raise ValueError(f"MpcConfig.horizon must be an integer >= 2, got {self.horizon!r}")
-        if not (self.dt_s > 0 and self.max_lat_accel_mps2 > 0):
-            raise ValueError("MpcConfig: dt_s and max_lat_accel_mps2 must be > 0")
+        require_finite(self, ("dt_s", "max_lat_accel_mps2"))
         if self.time_budget_ms is not None and not self.time_budget_ms > 0:
             raise ValueError(f"MpcConfig.time_budget_ms must be > 0 or None, got {self.time_budget_ms}")
         if self.accel_bounds_mps2 is not None and not self.accel_bounds_mps2[0] < self.accel_bounds_mps2[1]:

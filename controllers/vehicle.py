@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass, replace
 
 from hierarchy.types import Command, EgoState
+from hierarchy.validation import require_finite
 
 
 @dataclass(frozen=True)
@@ -40,11 +41,9 @@ class VehicleParams:
         if self.min_accel_mps2 >= self.max_accel_mps2:
             raise ValueError(f"VehicleParams: min_accel_mps2 {self.min_accel_mps2} must be below "
                              f"max_accel_mps2 {self.max_accel_mps2}")
-        for name in ("max_steer_rad", "max_steer_rate_radps", "max_jerk_mps3", "steer_lag_s", "accel_lag_s",
-                     "mass_kg", "yaw_inertia_kgm2", "cornering_stiffness_front_npr", "cornering_stiffness_rear_npr"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise ValueError(f"VehicleParams.{name} must be a finite number > 0, got {value}")
+        require_finite(self, ("max_steer_rad", "max_steer_rate_radps", "max_jerk_mps3", "steer_lag_s", "accel_lag_s",
+                              "mass_kg", "yaw_inertia_kgm2", "cornering_stiffness_front_npr",
+                              "cornering_stiffness_rear_npr"))
 
     @property
     def cg_to_front_m(self) -> float:
@@ -114,14 +113,8 @@ class DynamicBicycle:
 
     def __init__(self, state: EgoState, params: VehicleParams = VehicleParams()):
         self.params = params
-        beta = 0.0
-        self._z = [state.x, state.y, state.yaw, state.speed_mps * math.cos(beta), state.speed_mps * math.sin(beta),
-                   0.0, state.steer_rad, state.accel_mps2]
+        self._z = [state.x, state.y, state.yaw, state.speed_mps, 0.0, 0.0, state.steer_rad, state.accel_mps2]
         self.state = state
-
-    @property
-    def yaw_rate_radps(self) -> float:
-        return self._z[5]
 
     def _derivatives(self, z: list[float], steer_rate: float, jerk: float) -> list[float]:
         p = self.params
@@ -130,7 +123,7 @@ class DynamicBicycle:
         lf, lr = p.cg_to_front_m, p.cg_to_rear_m
         if vx < self.blend_speed_mps:
             # kinematic bicycle at low speed, where the tyre model is singular
-            beta = math.atan(lr / p.wheelbase_m * math.tan(steer))
+            beta = slip_angle(steer, p)
             speed = math.hypot(vx, vy)
             r_kin = speed * math.cos(beta) * math.tan(steer) / p.wheelbase_m
             vy_target = speed * math.sin(beta)

@@ -1,7 +1,7 @@
-"""The stack: shared types, layer protocols, the Stack, supervisor, metrics, episodes, CLI, Gymnasium env."""
+"""The hierarchy: shared types, layer protocols, seeding, the Stack, the supervisor and the policy registry.
 
-import gymnasium as _gym
-
-for _id, _scenario in (("drivestack/Highway-v0", "highway"), ("drivestack/Intersection-v0", "intersection")):
-    if _id not in _gym.registry:
-        _gym.register(id=_id, entry_point="hierarchy.gym_env:DriveStackEnv", kwargs={"scenario": _scenario})
+Subpackages: ``hierarchy.run`` runs episodes (runner, metrics, evaluation, reports);
+``hierarchy.rl`` is the learning side (Gymnasium environment, reward terms, training);
+``hierarchy.cli`` is the ``drivestack`` command. Importing this package or
+``hierarchy.types`` imports neither gymnasium nor torch.
+"""

@@ -9,10 +9,10 @@ import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
 
-from hierarchy.episode import CONTROLLERS, PERCEPTIONS, SUPERVISORS, RunConfig, run_episode
-from hierarchy.metrics import METRIC_KEYS
+from hierarchy.run.config import CONTROLLERS, PERCEPTIONS, SUPERVISORS, RunConfig
+from hierarchy.run.episode import run_episode
+from hierarchy.run.report import format_metrics, write_atomic
 from scenarios.errors import ScenarioError, SumoStartError
 from scenarios.world import WorldConfig
 
@@ -64,8 +64,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def cmd_train(args: argparse.Namespace) -> int:
-    from hierarchy.gym_env import EnvConfig
-    from hierarchy.training import TrainConfig, train
+    from hierarchy.rl.env import EnvConfig
+    from hierarchy.rl.training import TrainConfig, train
 
     if args.resume and not (args.out / "state.pt").exists():
         raise ValueError(f"--resume: no training state in {args.out} (expected {args.out / 'state.pt'})")
@@ -78,8 +78,9 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 
 def cmd_eval(args: argparse.Namespace) -> int:
-    from hierarchy.evaluation import evaluate, format_table, write_report
     from hierarchy.policies import resolve_policy
+    from hierarchy.run.evaluation import evaluate
+    from hierarchy.run.report import format_table, write_report
 
     policies = [p.strip() for p in args.policies.split(",") if p.strip()]
     for name in policies:
@@ -95,27 +96,6 @@ def cmd_eval(args: argparse.Namespace) -> int:
     return 0
 
 
-def format_metrics(metrics: dict[str, Any]) -> str:
-    """An aligned two-column table of the metrics object."""
-    lines = []
-    for key in METRIC_KEYS:
-        value = metrics[key]
-        if isinstance(value, float):
-            value = f"{value:.4g}"
-        elif value is None:
-            value = "-"
-        lines.append(f"  {key:<24} {value}")
-    return "\n".join(lines)
-
-
-def _write_atomic(path: Path, text: str) -> None:
-    """Write a file whole or not at all."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    tmp.replace(path)
-
-
 def cmd_run(args: argparse.Namespace) -> int:
     config = RunConfig(scenario=args.scenario, policy=args.policy, controller=args.controller,
                        perception=args.perception, seed=args.seed,
@@ -127,7 +107,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"  collision at t={c.t:.1f} s with {c.other_id}: {c.kind}{' (ego at fault)' if c.ego_at_fault else ''}")
     print(format_metrics(result.metrics))
     if args.json is not None:
-        _write_atomic(args.json, json.dumps(result.metrics, indent=2) + "\n")
+        write_atomic(args.json, json.dumps(result.metrics, indent=2) + "\n")
     if args.record is not None:
         tr = result.trace
         rows = [("t_s", "x_m", "y_m", "yaw_rad", "speed_mps", "d_m", "lane_id")]
@@ -135,7 +115,7 @@ def cmd_run(args: argparse.Namespace) -> int:
                  for t, x, y, h, v, d, lane in zip(tr.t, tr.x, tr.y, tr.yaw, tr.speed_mps, tr.d_m, tr.lane_ids)]
         buffer = io.StringIO()
         csv.writer(buffer).writerows(rows)
-        _write_atomic(args.record, buffer.getvalue())
+        write_atomic(args.record, buffer.getvalue())
     return 0
 
 

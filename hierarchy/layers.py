@@ -1,8 +1,16 @@
-"""Protocols of the pluggable layers: any object with the right method plugs in."""
+"""Protocols of the pluggable layers: any object with the right methods plugs in.
+
+These are all the calls the Stack makes into its layers. The optional ones are separate
+protocols: a layer that has ``reset()`` is reset at the start of every episode, and a
+tactical policy that has ``attach_supervisor()`` is handed the run's supervisor (a
+learned policy masks its actions with it).
+"""
 
 from __future__ import annotations
 
 from typing import Protocol, runtime_checkable
+
+import numpy as np
 
 from hierarchy.types import (
     Command,
@@ -26,9 +34,23 @@ class TacticalPolicy(Protocol):
 
 @runtime_checkable
 class Supervisor(Protocol):
-    """Reviews a proposed maneuver and approves it or replaces it with a safe one."""
+    """Reviews proposed maneuvers, watches running lane changes and may brake in an emergency."""
 
-    def review(self, world: WorldModel, proposed: Maneuver) -> Decision: ...
+    def review(self, world: WorldModel, proposed: Maneuver) -> Decision:
+        """The proposal approved, or replaced by a safe maneuver (with the reason)."""
+        ...
+
+    def allowed(self, world: WorldModel) -> np.ndarray:
+        """Mask of the maneuvers ``review`` would approve now, in ``Maneuver`` order."""
+        ...
+
+    def should_abort(self, world: WorldModel, target_offset: int) -> bool:
+        """Asked every tick of a running lane change (``target_offset`` 0 once across): True aborts it."""
+        ...
+
+    def emergency_brake(self, world: WorldModel) -> bool:
+        """Asked every tick: True overrides the controller with full braking."""
+        ...
 
 
 @runtime_checkable
@@ -49,6 +71,11 @@ class Controller(Protocol):
 class Perception(Protocol):
     """Turns ground truth into tracks (a real perception adds noise, misses and ghosts)."""
 
+    @property
+    def degraded(self) -> bool:
+        """Whether perception knows itself unfit to rely on (the supervisor then forbids lane changes)."""
+        ...
+
     def update(self, ground_truth: GroundTruth, t: float) -> list[Track]: ...
 
 
@@ -59,8 +86,28 @@ class RoutePlanner(Protocol):
     def route(self, net: object, start: str, goal: str) -> Route: ...
 
 
+@runtime_checkable
+class Resettable(Protocol):
+    """A layer with state of its own, reset at the start of every episode."""
+
+    def reset(self) -> None: ...
+
+
+@runtime_checkable
+class SupervisedPolicy(Protocol):
+    """A tactical policy that wants the run's supervisor (to mask its choices with ``allowed``)."""
+
+    def attach_supervisor(self, supervisor: Supervisor) -> None: ...
+
+
 def reset_if_supported(layer: object) -> None:
-    """Call ``layer.reset()`` when the layer has one (the optional part of the protocols)."""
-    reset = getattr(layer, "reset", None)
-    if callable(reset):
-        reset()
+    """Call ``layer.reset()`` when the layer has one."""
+    if isinstance(layer, Resettable):
+        layer.reset()
+
+
+def require_layer(layer: object, protocol: type, role: str) -> None:
+    """Raise TypeError naming the methods ``layer`` lacks to serve as ``role``."""
+    if not isinstance(layer, protocol):
+        members = [m for m in vars(protocol) if not m.startswith("_") and not hasattr(layer, m)]
+        raise TypeError(f"{role} {layer!r} lacks {', '.join(members)} (see hierarchy.layers.{protocol.__name__})")

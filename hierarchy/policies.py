@@ -56,13 +56,13 @@ def resolve_policy(spec: str | TacticalPolicy | Callable, seed: int = 0) -> Tact
         if spec == "keep-lane":
             return KeepLanePolicy()
         if spec == "fsm":
-            from planners.fsm import FsmPolicy
+            from planners.tactical.fsm import FsmPolicy
 
             return FsmPolicy()
         if spec == "random":
             return RandomPolicy(derive_seed(seed, "policy"))
         if spec == "dqn" or spec.startswith("dqn:"):
-            from hierarchy.learned_policy import SHIPPED_WEIGHTS, DQNPolicy
+            from planners.tactical.dqn.policy import SHIPPED_WEIGHTS, DQNPolicy
 
             return DQNPolicy(spec[4:] or SHIPPED_WEIGHTS)
         raise ValueError(f"unknown policy '{spec}': registered policies are {', '.join(POLICY_NAMES)}")

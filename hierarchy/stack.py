@@ -7,7 +7,16 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from hierarchy.layers import Controller, Perception, Supervisor, TacticalPolicy, TrajectoryPlanner, reset_if_supported
+from hierarchy.layers import (
+    Controller,
+    Perception,
+    SupervisedPolicy,
+    Supervisor,
+    TacticalPolicy,
+    TrajectoryPlanner,
+    require_layer,
+    reset_if_supported,
+)
 from hierarchy.types import (
     Command,
     Decision,
@@ -72,18 +81,25 @@ def assign_lanes(tracks: list[Track], lanes: LaneGeometry, ego_s: float, max_hea
 class Stack:
     """Runs the layers at their rates; a lane change, once approved, runs until the ego is centred.
 
-    Optional supervisor hooks: ``should_abort(world, target_offset)`` is asked every tick
-    of a lane change (True keeps the ego in the lane it is still in, or, once it is across,
-    sends it back to its origin lane; a return is itself abandoned only before it is across) and
+    The supervisor's ``should_abort(world, target_offset)`` is asked every tick of a lane
+    change (True keeps the ego in the lane it is still in, or, once it is across, sends it
+    back to its origin lane; a return is itself abandoned only before it is across) and
     ``emergency_brake(world)`` every tick (True overrides the controller with full braking).
+    A policy that has ``attach_supervisor`` is handed this supervisor.
     """
 
     def __init__(self, policy: TacticalPolicy, supervisor: Supervisor, planner: TrajectoryPlanner,
                  controller: Controller, perception: Perception, config: StackConfig = StackConfig(),
                  max_decel_mps2: float = 8.0):
+        for layer, protocol, role in ((policy, TacticalPolicy, "tactical policy"), (supervisor, Supervisor, "supervisor"),
+                                      (planner, TrajectoryPlanner, "trajectory planner"),
+                                      (controller, Controller, "controller"), (perception, Perception, "perception")):
+            require_layer(layer, protocol, role)
         self.policy, self.supervisor, self.planner = policy, supervisor, planner
         self.controller, self.perception, self.config = controller, perception, config
         self.max_decel_mps2 = max_decel_mps2
+        if isinstance(policy, SupervisedPolicy):
+            policy.attach_supervisor(supervisor)
         self.reset()
 
     def reset(self) -> None:
@@ -112,7 +128,7 @@ class Stack:
         tracks = self.perception.update(ground_truth, t)
         return WorldModel(t, ego, assign_lanes(tracks, lanes, lanes.ego_lane.ego_s,
                                                self.config.lane_assignment_max_heading_rad),
-                          lanes, route, bool(getattr(self.perception, "degraded", False)), self.config.ego_length_m)
+                          lanes, route, bool(self.perception.degraded), self.config.ego_length_m)
 
     def tick(self, t: float, ego: EgoState, ground_truth: GroundTruth, lanes: LaneGeometry,
              route: RouteContext) -> TickOutput:
@@ -130,10 +146,9 @@ class Stack:
                 self._origin_lanes = frozenset(lanes.ego_lane.lane_ids)
         maneuver = self._maneuver_now(world)
         aborted = False
-        should_abort = getattr(self.supervisor, "should_abort", None)
         across = maneuver.lane_offset == 0
-        if self.changing_lanes and (not across or self._origin_lanes is not None) and callable(should_abort) \
-                and should_abort(world, maneuver.lane_offset):
+        if self.changing_lanes and (not across or self._origin_lanes is not None) \
+                and self.supervisor.should_abort(world, maneuver.lane_offset):
             aborted = True
             # not across yet: stay in the lane the ego is in (the origin, or on a return the lane it left);
             # across: go back to the origin lane, once
@@ -142,8 +157,7 @@ class Stack:
             maneuver = self._maneuver_now(world)
         trajectory = self.planner.plan(world, maneuver)
         command = self.controller.control(world.ego, trajectory)
-        emergency_brake = getattr(self.supervisor, "emergency_brake", None)
-        braking = bool(callable(emergency_brake) and emergency_brake(world))
+        braking = bool(self.supervisor.emergency_brake(world))
         if braking:
             command = replace(command, accel_mps2=-self.max_decel_mps2)
         return TickOutput(world, decision, maneuver, trajectory, command, aborted, braking)
@@ -158,7 +172,7 @@ class Stack:
                     break
                 if offset == 0:
                     return Maneuver.KEEP_LANE
-                return Maneuver.CHANGE_LEFT if offset > 0 else Maneuver.CHANGE_RIGHT
+                return Maneuver.toward(offset)
         self._target_lanes = self._origin_lanes = None
         self._next_decision_t = world.t
         return Maneuver.KEEP_LANE

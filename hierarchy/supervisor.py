@@ -18,19 +18,19 @@ vehicle, at most 8 m/s^2 by the front one.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from hierarchy.layers import TacticalPolicy
-from hierarchy.types import Decision, Maneuver, Neighbour, WorldModel
+from hierarchy.layers import TacticalPolicy, reset_if_supported
+from hierarchy.types import Decision, Maneuver, WorldModel
+from hierarchy.validation import require_finite
 
 MANEUVERS = tuple(Maneuver)
 
 
 class PassThroughSupervisor:
-    """Approves every maneuver whose target lane exists: the 'no supervisor' ablation."""
+    """Approves every maneuver whose target lane exists, never aborts or brakes: the 'no supervisor' ablation."""
 
     name = "none"
 
@@ -39,6 +39,15 @@ class PassThroughSupervisor:
             return Decision(proposed=proposed, approved=proposed)
         return Decision(proposed=proposed, approved=Maneuver.KEEP_LANE, decided_by="supervisor",
                         override_reason="no_lane")
+
+    def allowed(self, world: WorldModel) -> np.ndarray:
+        return np.array([world.lanes.has_lane(m.lane_offset) for m in MANEUVERS])
+
+    def should_abort(self, world: WorldModel, target_offset: int) -> bool:
+        return False
+
+    def emergency_brake(self, world: WorldModel) -> bool:
+        return False
 
 
 @dataclass(frozen=True)
@@ -59,9 +68,7 @@ class SupervisorConfig:
     merging_horizon_s: float = 2.0
 
     def __post_init__(self) -> None:
-        for name, value in vars(self).items():
-            if not (math.isfinite(value) and value > 0):
-                raise ValueError(f"SupervisorConfig.{name} must be a finite number > 0, got {value}")
+        require_finite(self)
 
 
 def rss_safe_distance(rear_speed_mps: float, front_speed_mps: float, response_s: float, accel_mps2: float,
@@ -76,15 +83,11 @@ def rss_safe_distance(rear_speed_mps: float, front_speed_mps: float, response_s:
 
 def lane_ends_sooner(world: WorldModel, offset: int, margin_m: float) -> bool:
     """Whether the lane ``offset`` ends before the goal and before the ego's own lane does (less a margin)."""
-    target, own = world.lanes.paths[offset], world.lanes.ego_lane
-    left_on_target, left_on_own = target.length_m - target.ego_s, own.length_m - own.ego_s
-    ends_before_goal = left_on_target + 1.0 < world.route.distance_to_goal_m
-    return ends_before_goal and (left_on_target < margin_m or left_on_target + margin_m < left_on_own)
+    left_on_target = world.lane_left_m(offset)
+    return world.lane_ends_before_goal(offset) and (left_on_target < margin_m
+                                                     or left_on_target + margin_m < world.lane_left_m(0))
 
 
-def position_sigma_m(neighbour: Neighbour) -> float:
-    """Standard deviation of a track's position along its largest axis."""
-    return float(math.sqrt(max(np.linalg.eigvalsh(neighbour.track.covariance[:2, :2])[-1], 0.0)))
 
 
 class SafetySupervisor:
@@ -99,9 +102,7 @@ class SafetySupervisor:
 
     def reset(self) -> None:
         self._braking = False
-        reset = getattr(self.fallback, "reset", None)
-        if callable(reset):
-            reset()
+        reset_if_supported(self.fallback)
 
     # --- checks --------------------------------------------------------------------------
 
@@ -111,7 +112,7 @@ class SafetySupervisor:
         ahead, behind = world.neighbours(offset, c.merging_horizon_s)
         v = world.ego.speed_mps
         if ahead is not None:
-            gap = ahead.gap_m - c.uncertainty_sigmas * position_sigma_m(ahead)
+            gap = ahead.gap_m - c.uncertainty_sigmas * ahead.track.position_sigma_m
             need = rss_safe_distance(v, ahead.track.speed_mps, c.ego_response_s, c.response_accel_mps2,
                                      c.rear_brake_min_mps2, c.front_brake_max_mps2)
             if gap < margin * need:
@@ -119,7 +120,7 @@ class SafetySupervisor:
             if ahead.closing_speed_mps > 0 and gap / ahead.closing_speed_mps < margin * c.min_time_to_collision_s:
                 return "low_ttc_ahead"
         if behind is not None:
-            gap = behind.gap_m - c.uncertainty_sigmas * position_sigma_m(behind)
+            gap = behind.gap_m - c.uncertainty_sigmas * behind.track.position_sigma_m
             need = rss_safe_distance(behind.track.speed_mps, v, c.other_response_s, c.response_accel_mps2,
                                      c.rear_brake_min_mps2, c.front_brake_max_mps2)
             if gap < margin * need:
@@ -144,7 +145,7 @@ class SafetySupervisor:
         if world.perception_degraded:
             return "perception_degraded"
         for neighbour in world.neighbours(offset):
-            if neighbour is not None and neighbour.gap_m < 60.0 and position_sigma_m(neighbour) > c.max_track_sigma_m:
+            if neighbour is not None and neighbour.gap_m < 60.0 and neighbour.track.position_sigma_m > c.max_track_sigma_m:
                 return "uncertain_track"
         return self.gap_is_safe(world, offset)
 

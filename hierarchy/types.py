@@ -27,6 +27,13 @@ class Maneuver(enum.IntEnum):
         """Target lane relative to the current one (SUMO counts lanes from the right)."""
         return _LANE_OFFSET[self]
 
+    @classmethod
+    def toward(cls, lane_offset: int) -> Maneuver:
+        """The maneuver that moves towards a lane ``lane_offset`` lanes to the left (negative: right; 0: keep)."""
+        if lane_offset == 0:
+            return cls.KEEP_LANE
+        return cls.CHANGE_LEFT if lane_offset > 0 else cls.CHANGE_RIGHT
+
 
 _LANE_OFFSET = {Maneuver.KEEP_LANE: 0, Maneuver.CHANGE_LEFT: 1, Maneuver.CHANGE_RIGHT: -1}
 
@@ -71,16 +78,6 @@ class GroundTruth:
 
 
 @dataclass(frozen=True)
-class Detection:
-    """One object-level measurement; carries no identity."""
-
-    position: np.ndarray
-    covariance: np.ndarray
-    t: float
-    velocity: np.ndarray | None = None
-
-
-@dataclass(frozen=True)
 class Track:
     """A tracked object: state mean [x, y, vx, vy] and covariance, lane and Frenet in the ego's lane frame.
 
@@ -111,6 +108,11 @@ class Track:
     @property
     def speed_mps(self) -> float:
         return float(np.hypot(self.mean[2], self.mean[3]))
+
+    @property
+    def position_sigma_m(self) -> float:
+        """Standard deviation of the position along its most uncertain axis (m)."""
+        return float(math.sqrt(max(np.linalg.eigvalsh(self.covariance[:2, :2])[-1], 0.0)))
 
 
 @dataclass(frozen=True)
@@ -224,6 +226,15 @@ class WorldModel:
     route: RouteContext
     perception_degraded: bool = False
     ego_length_m: float = 4.7
+
+    def lane_left_m(self, offset: int = 0) -> float:
+        """How far the lane ``offset`` lanes to the left runs on ahead of the ego along the route (m)."""
+        path = self.lanes.paths[offset]
+        return path.length_m - path.ego_s
+
+    def lane_ends_before_goal(self, offset: int = 0) -> bool:
+        """Whether the lane ``offset`` ends before the route's goal (an acceleration lane, a lane drop)."""
+        return self.lane_left_m(offset) + 1.0 < self.route.distance_to_goal_m
 
     def neighbours(self, offset: int, merging_horizon_s: float = 0.0) -> tuple[Neighbour | None, Neighbour | None]:
         """The nearest tracks ahead and behind in the lane ``offset`` lanes to the left (negative: right).

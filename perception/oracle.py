@@ -14,6 +14,7 @@ class GroundTruthOracle:
     """Exact tracks with zero covariance; SUMO ids become our own track ids, numbered as first seen."""
 
     name = "oracle"
+    degraded = False
 
     def __init__(self) -> None:
         self._ids: dict[str, int] = {}

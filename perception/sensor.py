@@ -17,7 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hierarchy.types import Detection, GroundTruth
+from hierarchy.types import GroundTruth
+from hierarchy.validation import require_finite
 
 
 @dataclass(frozen=True)
@@ -81,10 +82,7 @@ class SensorConfig:
     faults: tuple[Fault, ...] = ()
 
     def __post_init__(self) -> None:
-        for name in ("position_sigma_m", "velocity_sigma_mps", "size_sigma_m"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise ValueError(f"SensorConfig.{name} must be > 0, got {value}")
+        require_finite(self, ("position_sigma_m", "velocity_sigma_mps", "size_sigma_m"))
         if not 0 < self.detection_probability <= 1:
             raise ValueError(f"SensorConfig.detection_probability must lie in (0, 1], got {self.detection_probability}")
         if self.clutter_per_frame < 0 or self.latency_s < 0:
@@ -110,10 +108,6 @@ class DetectionFrame:
 
     def __len__(self) -> int:
         return len(self.z)
-
-    def detections(self) -> list[Detection]:
-        return [Detection(position=row[:2].copy(), velocity=row[2:].copy(), covariance=self.covariance, t=self.t)
-                for row in self.z]
 
 
 def visible(gt: GroundTruth, ego_xy: np.ndarray, ego_yaw: float, config: SensorConfig) -> np.ndarray:

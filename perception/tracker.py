@@ -17,6 +17,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from hierarchy.types import Track
+from hierarchy.validation import require_finite
 from perception import kalman
 from perception.sensor import DetectionFrame
 
@@ -36,8 +37,7 @@ class TrackerConfig:
         if not 1 <= self.confirm_hits <= self.confirm_window:
             raise ValueError(f"TrackerConfig: need 1 <= confirm_hits <= confirm_window, got "
                              f"{self.confirm_hits} of {self.confirm_window}")
-        if not (self.accel_variance_m2ps4 > 0 and self.gate_chi2 > 0 and self.coast_s > 0):
-            raise ValueError("TrackerConfig: accel_variance_m2ps4, gate_chi2 and coast_s must be > 0")
+        require_finite(self, ("accel_variance_m2ps4", "gate_chi2", "coast_s"))
 
 
 class MultiObjectTracker:

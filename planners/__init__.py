@@ -1,0 +1,1 @@
+"""Decisions: the strategic route planner, the tactical policies (FSM, learned, DQN) and the trajectory planner."""

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
@@ -32,8 +31,6 @@ def ego_vtype_xml(length_m: float, width_m: float) -> str:
 def trip_rows(scenario: Scenario, road: Road, seed: int, end_s: float) -> list[tuple[float, str, str, str]]:
     """Departures (time, type id, origin, destination) sorted by time; rate = density x origin lanes."""
     density = scenario.density_veh_h_lane
-    if not math.isfinite(density) or density < 0:
-        raise ScenarioError(f"density must be a finite number >= 0 veh/h/lane, got {density!r}")
     rng = np.random.default_rng(seed)
     types = scenario.vehicle_types
     type_p = np.array([v.share for v in types]) / sum(v.share for v in types)

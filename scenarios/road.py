@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import sumolib
 
-from hierarchy.types import LaneGeometry, LanePath, Route
+from hierarchy.types import LaneGeometry, LanePath
 from scenarios.errors import ScenarioError
 
 
@@ -120,10 +120,6 @@ class Road:
             if not self._net.getEdge(a).getConnections(self._net.getEdge(b)):
                 raise ScenarioError(
                     f"{where} is not connected: no connection from edge '{a}' to '{b}' in {self.net_file}")
-
-    def route(self, edges: tuple[str, ...]) -> Route:
-        self.check_route(edges)
-        return Route(edges=tuple(edges), length_m=sum(self.edge_length(e) for e in edges))
 
     def route_lanes(self, edges: tuple[str, ...]) -> RouteLanes:
         """Backward pass over the route: continuation distances and the lanes to be in on each edge."""

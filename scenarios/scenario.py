@@ -2,17 +2,24 @@
 
 from __future__ import annotations
 
-import math
 import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from scenarios.errors import ScenarioError, reject_unknown_keys
+from hierarchy.validation import is_finite_number, reject_unknown_keys, require_finite
+from scenarios.errors import ScenarioError
 from scenarios.road import parse_xml
 
 SCENARIO_DIR = Path(__file__).resolve().parent
+
+
+def check_density(density: object, where: str = "") -> None:
+    """Reject a traffic density that is not a finite number >= 0 veh/h/lane, naming it."""
+    if not is_finite_number(density, 0.0, strict=False):
+        prefix = f"{where}: " if where else ""
+        raise ScenarioError(f"{prefix}density must be a finite number >= 0 veh/h/lane, got {density!r}")
 
 
 @dataclass(frozen=True)
@@ -78,10 +85,9 @@ class Scenario:
     vehicle_types: tuple[VehicleType, ...] = field(default=DEFAULT_TRAFFIC_MIX)
 
     def __post_init__(self) -> None:
-        for name in ("density_veh_h_lane", "warmup_s", "duration_s", "ego_depart_pos_m", "ego_depart_speed_mps"):
-            value = getattr(self, name)
-            if not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
-                raise ScenarioError(f"scenario '{self.name}': {name} must be a finite number >= 0, got {value!r}")
+        check_density(self.density_veh_h_lane, where=f"scenario '{self.name}'")
+        require_finite(self, ("warmup_s", "duration_s", "ego_depart_pos_m", "ego_depart_speed_mps"), strict=False,
+                       error=ScenarioError, where=f"scenario '{self.name}'")
         if self.duration_s <= 0:
             raise ScenarioError(f"scenario '{self.name}': duration_s must be > 0, got {self.duration_s!r}")
         if self.ego_depart_lane < 0:

@@ -15,6 +15,7 @@ import numpy as np
 import traci.constants as tc
 
 from hierarchy.types import GroundTruth, LaneGeometry, RouteContext
+from hierarchy.validation import require_finite
 from scenarios.binaries import sumo_binary
 from scenarios.collision import CollisionEvent, box_corners, boxes_overlap, classify_collision
 from scenarios.demand import EGO_TYPE_ID, write_demand
@@ -50,10 +51,7 @@ class WorldConfig:
     end_on_collision: bool = True
 
     def __post_init__(self) -> None:
-        for name in ("step_length_s", "context_range_m", "ego_length_m", "ego_width_m", "insert_timeout_s"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise ValueError(f"WorldConfig.{name} must be a finite number > 0, got {value!r}")
+        require_finite(self, ("step_length_s", "context_range_m", "ego_length_m", "ego_width_m", "insert_timeout_s"))
         if self.lateral_resolution_m < 0:
             raise ValueError(f"WorldConfig.lateral_resolution_m must be >= 0, got {self.lateral_resolution_m!r}")
 
@@ -75,6 +73,13 @@ def yaw_from_sumo_angle(angle_deg: float | np.ndarray) -> float | np.ndarray:
 
 def sumo_angle_from_yaw(yaw: float) -> float:
     return (90.0 - math.degrees(yaw)) % 360.0
+
+
+def along_heading(x: float | np.ndarray, y: float | np.ndarray, yaw: float | np.ndarray,
+                  distance_m: float | np.ndarray) -> tuple:
+    """The point ``distance_m`` ahead of (x, y) along ``yaw``: from a box's centre to its front bumper (SUMO's
+    position of a vehicle) with half its length, back from the bumper to the centre with minus half."""
+    return x + distance_m * np.cos(yaw), y + distance_m * np.sin(yaw)
 
 
 MAX_SEED = 2 ** 31 - 1  # SUMO's --seed is a signed 32-bit integer
@@ -224,10 +229,9 @@ class SumoWorld:
         sumo.vehicle.setLaneChangeMode(EGO_ID, 0)
         sumo.vehicle.subscribe(EGO_ID, _EGO_VARS)
         sumo.vehicle.subscribeContext(EGO_ID, tc.CMD_GET_VEHICLE_VARIABLE, self.config.context_range_m, _OTHER_VARS)
-        fx, fy = sumo.vehicle.getPosition(EGO_ID)
         yaw = float(yaw_from_sumo_angle(sumo.vehicle.getAngle(EGO_ID)))
-        half = self.config.ego_length_m / 2
-        self._pose = EgoPose(fx - half * math.cos(yaw), fy - half * math.sin(yaw), yaw, sumo.vehicle.getSpeed(EGO_ID))
+        x, y = along_heading(*sumo.vehicle.getPosition(EGO_ID), yaw, -self.config.ego_length_m / 2)
+        self._pose = EgoPose(float(x), float(y), yaw, sumo.vehicle.getSpeed(EGO_ID))
         self._read_subscriptions()
         if self._has_signals:
             self._signal_ahead = self._next_signal()
@@ -238,9 +242,9 @@ class SumoWorld:
 
     def step(self, pose: EgoPose) -> None:
         """Place the ego at ``pose`` and advance SUMO by one step."""
-        sumo, half = self._sumo, self.config.ego_length_m / 2
+        sumo = self._sumo
         self._prev_pose, self._pose = self._pose, pose
-        front_x, front_y = pose.x + half * math.cos(pose.yaw), pose.y + half * math.sin(pose.yaw)
+        front_x, front_y = along_heading(pose.x, pose.y, pose.yaw, self.config.ego_length_m / 2)
         try:
             sumo.vehicle.moveToXY(EGO_ID, "", -1, front_x, front_y, sumo_angle_from_yaw(pose.yaw), keepRoute=1)
             sumo.vehicle.setSpeed(EGO_ID, max(pose.speed_mps, 0.0))
@@ -311,18 +315,12 @@ class SumoWorld:
     def _record_collision(self, other: str, source: str) -> None:
         values = self._context[other]
         yaw = float(yaw_from_sumo_angle(values[tc.VAR_ANGLE]))
-        half = values[tc.VAR_LENGTH] / 2
-        fx, fy = values[tc.VAR_POSITION]
-        other_xy = np.array([fx - half * math.cos(yaw), fy - half * math.sin(yaw)])
+        other_xy = np.array(along_heading(*values[tc.VAR_POSITION], yaw, -values[tc.VAR_LENGTH] / 2))
         kind, at_fault = classify_collision(np.array([self._pose.x, self._pose.y]), self._pose.yaw,
                                             self.ego_lateral_speed_mps(), other_xy)
         self.collisions.append(CollisionEvent(self.t, other, kind, at_fault, source))
 
     # --- queries -------------------------------------------------------------------------
-
-    @property
-    def ego_pose(self) -> EgoPose:
-        return self._pose
 
     @property
     def ego_lane_id(self) -> str:
@@ -353,7 +351,7 @@ class SumoWorld:
             angle[i], speed[i] = v[tc.VAR_ANGLE], v[tc.VAR_SPEED]
             length[i], width[i] = v[tc.VAR_LENGTH], v[tc.VAR_WIDTH]
         yaw = yaw_from_sumo_angle(angle)
-        xy -= (length / 2)[:, None] * np.stack([np.cos(yaw), np.sin(yaw)], axis=1)
+        xy = np.stack(along_heading(xy[:, 0], xy[:, 1], yaw, -length / 2), axis=1)
         return GroundTruth(t=self.t, ids=tuple(vid for vid, _ in items), xy=xy, yaw=yaw, speed_mps=speed,
                            length_m=length, width_m=width, lane_ids=tuple(v[tc.VAR_LANE_ID] for _, v in items),
                            ego_xy=np.array([self._pose.x, self._pose.y]), ego_yaw=self._pose.yaw)

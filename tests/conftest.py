@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from hierarchy.closed_loop import SyntheticRoad
+from hierarchy.run.closed_loop import SyntheticRoad
 from hierarchy.types import EgoState, RouteContext, WorldModel
 
 STRAIGHT = SyntheticRoad.straight(lane_count=3, length_m=2000.0, speed_limit_mps=30.0)

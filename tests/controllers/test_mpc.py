@@ -9,7 +9,7 @@ from controllers.mpc_casadi import NonlinearMpcCasadi
 from controllers.mpc_common import MpcConfig, MpcWeights, SolveResult
 from controllers.mpc_osqp import LtvMpcOsqp
 from controllers.vehicle import VehicleParams
-from hierarchy.closed_loop import (
+from hierarchy.run.closed_loop import (
     LANE_WIDTH_M,
     SyntheticRoad,
     abort_schedule,

@@ -4,7 +4,7 @@ import csv
 import json
 
 from hierarchy.cli import main
-from hierarchy.metrics import METRIC_KEYS
+from hierarchy.run.metrics import METRIC_KEYS
 
 
 def test_run_writes_every_metric_and_the_ego_trace(tmp_path, capsys):

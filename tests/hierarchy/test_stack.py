@@ -4,13 +4,13 @@ import numpy as np
 
 from controllers.pure_pursuit import PurePursuitController
 from controllers.vehicle import KinematicBicycle
-from hierarchy.closed_loop import LANE_WIDTH_M
 from hierarchy.policies import CallablePolicy, KeepLanePolicy, resolve_policy
+from hierarchy.run.closed_loop import LANE_WIDTH_M
 from hierarchy.stack import Stack, StackConfig, assign_lanes
 from hierarchy.supervisor import PassThroughSupervisor
 from hierarchy.types import EgoState, GroundTruth, Maneuver, RouteContext, Track
 from perception.oracle import GroundTruthOracle
-from planners.trajectory import FrenetPlanner
+from planners.trajectory.planner import FrenetPlanner
 from tests.conftest import STRAIGHT
 
 NO_TRAFFIC = GroundTruth(0.0, (), np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0), ())

@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from hierarchy.closed_loop import LANE_WIDTH_M
+from hierarchy.run.closed_loop import LANE_WIDTH_M
 from hierarchy.stack import assign_lanes
 from hierarchy.supervisor import SafetySupervisor, SupervisorConfig, rss_safe_distance
 from hierarchy.types import EgoState, Maneuver, Track
-from planners.fsm import FsmPolicy
+from planners.tactical.fsm import FsmPolicy
 
 EGO = EgoState(500.0, LANE_WIDTH_M, 0.0, 25.0)
 

@@ -5,8 +5,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from hierarchy.episode import RunConfig, run_episode
-from hierarchy.perception_metrics import PerceptionEvaluator
+from hierarchy.run.episode import RunConfig, run_episode
+from perception.metrics import PerceptionEvaluator
 from perception.pipeline import PerceptionConfig, SensorTracker
 from perception.sensor import Fault, SensorConfig, dropout_bursts
 from scenarios.scenario import load_scenario

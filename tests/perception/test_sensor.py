@@ -1,4 +1,5 @@
 import math
+from dataclasses import fields
 
 import numpy as np
 import pytest
@@ -36,8 +37,9 @@ def test_noise_has_the_configured_sigmas_and_detections_carry_no_identity():
     errors = np.concatenate(errors)
     assert np.std(errors[:, :2]) == pytest.approx(0.3, rel=0.05)
     assert np.std(errors[:, 2:]) == pytest.approx(0.3, rel=0.05)
-    detection = frame.detections()[0]
-    assert not any(isinstance(v, str) for v in vars(detection).values())
+    # a frame holds numbers only: no SUMO id reaches the tracker
+    assert [f.name for f in fields(frame)] == ["t", "z", "size", "covariance"]
+    assert all(np.issubdtype(np.asarray(getattr(frame, f.name)).dtype, np.floating) for f in fields(frame))
 
 
 def test_detection_probability_and_clutter_rates():
@@ -72,8 +74,8 @@ def test_dropout_bursts_cover_the_asked_fraction():
 
 
 @pytest.mark.parametrize("kwargs, message", [
-    ({"position_sigma_m": 0.0}, "position_sigma_m must be > 0"),
-    ({"velocity_sigma_mps": -1.0}, "velocity_sigma_mps must be > 0"),
+    ({"position_sigma_m": 0.0}, "SensorConfig.position_sigma_m must be a finite number > 0, got 0.0"),
+    ({"velocity_sigma_mps": -1.0}, "SensorConfig.velocity_sigma_mps must be a finite number > 0, got -1.0"),
     ({"detection_probability": 0.0}, r"detection_probability must lie in \(0, 1\]"),
     ({"detection_probability": 1.2}, r"detection_probability must lie in \(0, 1\]"),
 ])

@@ -2,8 +2,8 @@
 
 import pytest
 
-from hierarchy.episode import RunConfig
-from hierarchy.evaluation import evaluate
+from hierarchy.run.episode import RunConfig
+from hierarchy.run.evaluation import evaluate
 
 # training draws seeds below 10^9, its evaluation just above; 12 episodes because single
 # episodes differ by up to 4 m/s between the two policies either way (3 were too few to tell)

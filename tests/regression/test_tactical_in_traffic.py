@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from hierarchy.episode import RunConfig, run_episode
+from hierarchy.run.episode import RunConfig, run_episode
 
 SEEDS = (0, 1, 2)
 DENSITY = 800.0

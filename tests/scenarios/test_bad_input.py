@@ -5,7 +5,7 @@ import subprocess
 import libsumo
 import pytest
 
-from hierarchy.episode import RunConfig, run_episode
+from hierarchy.run.episode import RunConfig, run_episode
 from scenarios.errors import ScenarioError, SumoStartError
 from scenarios.scenario import SCENARIO_DIR, load_scenario
 from scenarios.world import SumoWorld, WorldConfig

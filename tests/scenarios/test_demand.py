@@ -49,5 +49,5 @@ def test_departures_are_sorted(setup):
 
 
 def test_negative_density_is_named(setup):
-    with pytest.raises(ScenarioError, match="density_veh_h_lane must be a finite number >= 0, got -5"):
+    with pytest.raises(ScenarioError, match="scenario 'highway': density must be a finite number >= 0 veh/h/lane, got -5"):
         load_scenario("highway", density_veh_h_lane=-5.0)

@@ -15,7 +15,7 @@ def highway():
 
 
 def test_highway_is_three_lanes_and_at_least_3_km(highway):
-    assert highway.route(THROUGH).length_m >= 3000.0
+    assert sum(highway.edge_length(e) for e in THROUGH) >= 3000.0
     assert [highway.lane_count(e) for e in THROUGH] == [3, 4, 3, 4, 3]
     assert highway.lane_count("onramp") == 1 and highway.lane_count("offramp") == 1
 

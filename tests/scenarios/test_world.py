@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from hierarchy.episode import RunConfig, run_episode
-from hierarchy.metrics import reproducible_part
+from hierarchy.run.episode import RunConfig, run_episode
+from hierarchy.run.metrics import reproducible_part
 from hierarchy.types import Maneuver
 from scenarios.scenario import SCENARIO_DIR, load_scenario
 from scenarios.world import EGO_ID, SumoWorld, WorldConfig, lane_following_pose

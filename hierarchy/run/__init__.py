@@ -1,0 +1,1 @@
+"""Running episodes: the run configuration, assembling the Stack, the episode runner, metrics, evaluation, reports."""

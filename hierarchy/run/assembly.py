@@ -1,0 +1,86 @@
+"""Assembling one episode's layers from a RunConfig: scenario, ego route, perception, supervisor, controller, Stack."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import Any
+
+from controllers.mpc_common import MpcConfig
+from controllers.pure_pursuit import PurePursuitController
+from controllers.vehicle import VehicleParams
+from hierarchy.layers import Controller, Perception, RoutePlanner, Supervisor, TacticalPolicy
+from hierarchy.run.config import CONTROLLERS, RunConfig
+from hierarchy.seeding import derive_seed
+from hierarchy.stack import Stack
+from hierarchy.supervisor import PassThroughSupervisor, SafetySupervisor
+from perception.oracle import GroundTruthOracle
+from perception.pipeline import SensorTracker
+from planners.route import ShortestPathRoutePlanner
+from planners.tactical.fsm import FsmPolicy
+from planners.trajectory.planner import FrenetPlanner
+from scenarios.errors import ScenarioError
+from scenarios.road import Road
+from scenarios.scenario import Scenario, load_scenario
+
+
+def resolve_scenario(config: RunConfig) -> Scenario:
+    """The scenario with the run's duration and density applied."""
+    overrides: dict[str, Any] = {}
+    if config.duration_s is not None:
+        overrides["duration_s"] = config.duration_s
+    if config.density_veh_h_lane is not None:
+        overrides["density_veh_h_lane"] = config.density_veh_h_lane
+    if config.warmup_s is not None:
+        overrides["warmup_s"] = config.warmup_s
+    return load_scenario(config.scenario, **overrides)
+
+
+def plan_ego_route(scenario: Scenario, road: Road, planner: RoutePlanner | None = None) -> tuple[str, ...]:
+    """The scenario's ego route, or the strategic layer's route from origin to destination (shortest by default)."""
+    if scenario.ego_route:
+        return tuple(scenario.ego_route)
+    if not (scenario.ego_origin and scenario.ego_destination):
+        raise ScenarioError(f"scenario '{scenario.name}' gives neither ego_route nor ego_origin and ego_destination")
+    try:
+        return (planner or ShortestPathRoutePlanner()).route(road.net, scenario.ego_origin, scenario.ego_destination).edges
+    except ValueError as err:
+        raise ScenarioError(f"scenario '{scenario.name}': {err} ({road.net_file})") from err
+
+
+def build_controller(name: str, params: VehicleParams, mpc: MpcConfig) -> Controller:
+    """A controller by name: the OSQP LTV-MPC (default), CasADi NMPC (ipopt or real-time iteration), pure pursuit."""
+    if name == "osqp":
+        from controllers.mpc_osqp import LtvMpcOsqp
+
+        return LtvMpcOsqp(params, mpc)
+    if name in ("casadi-ipopt", "casadi-rti"):
+        from controllers.mpc_casadi import NonlinearMpcCasadi
+
+        return NonlinearMpcCasadi(params, mpc, mode=name.split("-")[1])
+    if name == "pure-pursuit":
+        return PurePursuitController(params)
+    raise ValueError(f"unknown controller '{name}': available: {', '.join(CONTROLLERS)}")
+
+
+def build_perception(config: RunConfig) -> Perception:
+    """The sensor model and tracker (default), or the ground-truth oracle for ablations."""
+    if config.perception == "oracle":
+        return GroundTruthOracle()
+    return SensorTracker(config.sensing, seed=derive_seed(config.seed, "sensor"))
+
+
+def build_supervisor(config: RunConfig) -> Supervisor:
+    """The safety supervisor with the FSM as its fallback (default), or none (the ablation)."""
+    if config.supervisor == "none":
+        return PassThroughSupervisor()
+    return SafetySupervisor(config.safety, fallback=FsmPolicy())
+
+
+def build_stack(config: RunConfig, policy: TacticalPolicy) -> Stack:
+    """The Stack of one episode: ``policy`` behind the run's supervisor, planner, controller and perception."""
+    planner = FrenetPlanner(replace(config.planner, cg_to_rear_m=config.vehicle.cg_to_rear_m))
+    return Stack(policy=policy, supervisor=build_supervisor(config), planner=planner,
+                 controller=build_controller(config.controller, config.vehicle, config.mpc),
+                 perception=build_perception(config),
+                 config=replace(config.stack, ego_length_m=config.vehicle.length_m),
+                 max_decel_mps2=-config.vehicle.min_accel_mps2)

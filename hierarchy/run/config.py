@@ -1,0 +1,63 @@
+"""The run configuration: everything one episode needs, frozen and validated, with working defaults."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from controllers.mpc_common import MpcConfig
+from controllers.vehicle import VehicleParams
+from hierarchy.stack import StackConfig
+from hierarchy.supervisor import SupervisorConfig
+from hierarchy.validation import reject_unknown_keys
+from perception.pipeline import PerceptionConfig
+from planners.trajectory.planner import TrajectoryConfig
+from scenarios.scenario import check_density
+from scenarios.world import WorldConfig, check_seed
+
+CONTROLLERS = ("osqp", "casadi-ipopt", "casadi-rti", "pure-pursuit")
+PERCEPTIONS = ("tracker", "oracle")
+SUPERVISORS = ("safety", "none")
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    """Everything one episode needs; the defaults drive the highway with the keep-lane policy."""
+
+    scenario: str = "highway"
+    policy: str = "keep-lane"
+    seed: int = 0
+    duration_s: float | None = None
+    density_veh_h_lane: float | None = None
+    warmup_s: float | None = None
+    perception: str = "tracker"
+    sensing: PerceptionConfig = field(default_factory=PerceptionConfig)
+    world: WorldConfig = field(default_factory=WorldConfig)
+    vehicle: VehicleParams = field(default_factory=VehicleParams)
+    stack: StackConfig = field(default_factory=StackConfig)
+    planner: TrajectoryConfig = field(default_factory=TrajectoryConfig)
+    controller: str = "osqp"
+    supervisor: str = "safety"
+    safety: SupervisorConfig = field(default_factory=SupervisorConfig)
+    mpc: MpcConfig = field(default_factory=MpcConfig)
+
+    def __post_init__(self) -> None:
+        check_seed(self.seed)
+        if self.controller not in CONTROLLERS:
+            raise ValueError(f"unknown controller '{self.controller}': available: {', '.join(CONTROLLERS)}")
+        if self.supervisor not in SUPERVISORS:
+            raise ValueError(f"unknown supervisor '{self.supervisor}': available: {', '.join(SUPERVISORS)}")
+        if self.perception not in PERCEPTIONS:
+            raise ValueError(f"unknown perception '{self.perception}': available: {', '.join(PERCEPTIONS)}")
+        if self.duration_s is not None and not (math.isfinite(self.duration_s) and self.duration_s > 0):
+            raise ValueError(f"duration must be a finite number of seconds > 0, got {self.duration_s!r}")
+        if self.density_veh_h_lane is not None:
+            check_density(self.density_veh_h_lane)
+
+    @classmethod
+    def from_mapping(cls, values: Mapping[str, Any]) -> RunConfig:
+        """Build from a flat mapping (a parsed TOML/YAML file); unknown keys are an error."""
+        reject_unknown_keys(values, cls, noun="RunConfig key")
+        return cls(**values)

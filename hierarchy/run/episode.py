@@ -1,0 +1,165 @@
+"""Running one episode: the SUMO world, the vehicle plant and the Stack, tick by tick."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from typing import Any
+
+import numpy as np
+from tqdm import tqdm
+
+from controllers.vehicle import DynamicBicycle
+from hierarchy.layers import RoutePlanner, TacticalPolicy
+from hierarchy.policies import resolve_policy
+from hierarchy.run.assembly import build_stack, plan_ego_route, resolve_scenario
+from hierarchy.run.config import RunConfig
+from hierarchy.run.metrics import EpisodeSummary, MetricsRecorder, lateral_error_m, summarize
+from hierarchy.stack import TickOutput
+from hierarchy.types import EgoState, WorldModel
+from perception.metrics import PerceptionEvaluator
+from perception.pipeline import SensorTracker
+from scenarios.road import Road
+from scenarios.world import EgoPose, SumoWorld
+
+
+@dataclass(frozen=True)
+class EgoTrace:
+    """The ego's ground-truth trace, one row per tick (for determinism checks and --record)."""
+
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    yaw: np.ndarray
+    speed_mps: np.ndarray
+    d_m: np.ndarray
+    lane_ids: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    summary: EpisodeSummary
+    metrics: dict[str, Any]
+    outcome: str
+    collisions: tuple
+    trace: EgoTrace
+    loop_wall_s: float
+    traffic_mean_speed_mps: float | None = None
+
+
+class EpisodeRunner:
+    """One episode, tick by tick: the SUMO world, the vehicle plant, the Stack and the metrics.
+
+    ``run_episode`` drives it to the end; the Gymnasium environment drives it one
+    tactical decision at a time. Always ``close()`` it (or use it as a context manager).
+    """
+
+    def __init__(self, config: RunConfig, policy: TacticalPolicy | Callable | str | None = None,
+                 route_planner: RoutePlanner | None = None):
+        self.config = config
+        self.scenario = resolve_scenario(config)
+        self.road = Road(self.scenario.net_file)
+        self.route = plan_ego_route(self.scenario, self.road, route_planner)
+        self.world_config = replace(config.world, ego_length_m=config.vehicle.length_m,
+                                    ego_width_m=config.vehicle.width_m)
+        self.policy = resolve_policy(policy if policy is not None else config.policy, config.seed)
+        self.stack = build_stack(config, self.policy)
+        self.dt = self.world_config.step_length_s
+        self.steps = int(round(self.scenario.duration_s / self.dt))
+        self.recorder = MetricsRecorder(dt_s=self.dt)
+        self.evaluator = PerceptionEvaluator(range_m=config.sensing.sensor.max_range_m) \
+            if isinstance(self.stack.perception, SensorTracker) else None
+        self.world = SumoWorld(self.scenario, self.route, config.seed, self.world_config, self.road)
+        self.outcome: str | None = None
+        self.tick_count = 0
+        self.loop_wall_s = 0.0
+        self._rows: list[tuple] = []
+        self._lanes_seen: list[str] = []
+        self._traffic_speed_sum = 0.0
+        self._traffic_speed_samples = 0
+        self._pending: WorldModel | None = None
+        self._truth = None
+
+    def __enter__(self) -> EpisodeRunner:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def close(self) -> None:
+        self.world.close()
+
+    def start(self) -> WorldModel:
+        """Start SUMO, insert the ego; returns the first world model."""
+        pose = self.world.start()
+        self.plant = DynamicBicycle(EgoState(pose.x, pose.y, pose.yaw, pose.speed_mps), self.config.vehicle)
+        self.stack.reset()
+        return self.perceive()
+
+    def perceive(self) -> WorldModel:
+        """The world model of the current tick (perception runs here, once per tick)."""
+        world = self.world
+        lanes = world.lane_geometry()
+        ego = replace(self.plant.state, lane_id=world.ego_lane_id, lane_index=lanes.lane_index,
+                      s=lanes.ego_lane.ego_s, d=lanes.ego_lane.ego_d)
+        self._truth = world.ground_truth()
+        self._pending = self.stack.perceive(world.t, ego, self._truth, lanes, world.route_context())
+        return self._pending
+
+    @property
+    def world_model(self) -> WorldModel:
+        """The world model of the tick that runs next."""
+        return self._pending
+
+    @property
+    def done(self) -> bool:
+        return self.outcome is not None
+
+    def tick(self) -> TickOutput:
+        """Run the current tick: decide, plan, control, move the plant and SUMO; then perceive the next."""
+        began = time.perf_counter()
+        world_model, truth = self._pending, self._truth
+        out = self.stack.step(world_model)
+        ego = world_model.ego
+        self.recorder.on_tick(ego, lateral_error_m(ego, out.trajectory), out.decision, out.command, truth,
+                              aborted=out.aborted, emergency_braking=out.emergency_braking)
+        if self.evaluator is not None:
+            self.evaluator.on_tick(truth, list(world_model.tracks))
+        if len(truth):
+            self._traffic_speed_sum += float(np.sum(truth.speed_mps))
+            self._traffic_speed_samples += len(truth)
+        self._rows.append((self.world.t, ego.x, ego.y, ego.yaw, ego.speed_mps, ego.d))
+        self._lanes_seen.append(self.world.ego_lane_id)
+        state = self.plant.step(out.command, self.dt)
+        self.world.step(EgoPose(state.x, state.y, state.yaw, state.speed_mps))
+        self.tick_count += 1
+        self.outcome = self.world.outcome() or ("time_limit" if self.tick_count >= self.steps else None)
+        if not self.done:
+            self.perceive()
+        self.loop_wall_s += time.perf_counter() - began
+        return out
+
+    def result(self) -> EpisodeResult:
+        world = self.world
+        perception_stats = self.evaluator.stats(world.t) if self.evaluator is not None else None
+        summary = self.recorder.finish(self.outcome or "time_limit", world.collisions, world.red_light_violations,
+                                       perception_stats)
+        table = np.array(self._rows, dtype=float).reshape(-1, 6)
+        trace = EgoTrace(*table.T, lane_ids=tuple(self._lanes_seen))
+        traffic = self._traffic_speed_sum / self._traffic_speed_samples if self._traffic_speed_samples else None
+        return EpisodeResult(summary, summarize([summary]), summary.outcome, tuple(world.collisions), trace,
+                             self.loop_wall_s, traffic)
+
+
+def run_episode(config: RunConfig, policy: TacticalPolicy | Callable | str | None = None,
+                progress: bool = False, route_planner: RoutePlanner | None = None) -> EpisodeResult:
+    """Run one episode and return its metrics; SUMO is closed whatever happens."""
+    with EpisodeRunner(config, policy, route_planner) as runner:
+        runner.start()
+        name = f"{runner.scenario.name} seed {config.seed}"
+        with tqdm(total=runner.steps, desc=name, disable=not progress, leave=False) as bar:
+            while not runner.done:
+                runner.tick()
+                bar.update()
+        return runner.result()

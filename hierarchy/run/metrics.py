@@ -1,0 +1,206 @@
+"""Episode metrics: one definition (DESIGN.md) used by run, eval, tests and benchmarks.
+
+A ``MetricsRecorder`` accumulates raw sums during an episode into an ``EpisodeSummary``;
+``summarize`` turns one or more summaries into the metrics object, where a metric
+that does not apply is ``None`` (JSON null), never missing.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from hierarchy.types import EgoState, GroundTruth, Maneuver, Trajectory
+from perception.metrics import PerceptionStats
+
+METRIC_KEYS = (
+    "episodes", "distance_km", "duration_s", "goal_reached_rate", "collisions", "collisions_at_fault",
+    "collisions_per_100km", "mean_speed_mps", "lane_changes_per_km", "aborted_lane_changes", "overrides_per_km",
+    "overrides_by_reason", "aeb_activations", "red_light_violations", "rms_jerk_long_mps3", "rms_jerk_lat_mps3",
+    "peak_lat_accel_mps2", "tracking_rms_m", "mpc_solve_ms_p50", "mpc_solve_ms_p99", "controller_fallbacks",
+    "track_rmse_m", "nees_mean", "missed_objects", "false_tracks", "accuracy",
+)
+
+# measurements of the machine, not of the run: the only metrics that differ between two runs of one seed
+TIMING_KEYS = ("mpc_solve_ms_p50", "mpc_solve_ms_p99")
+
+
+def reproducible_part(metrics: dict[str, Any]) -> dict[str, Any]:
+    """The metrics without the timing figures: equal, bit for bit, for equal seeds."""
+    return {k: v for k, v in metrics.items() if k not in TIMING_KEYS}
+
+
+def lateral_error_m(ego: EgoState, trajectory: Trajectory) -> float:
+    """Signed lateral distance of the ego from the reference's first sample (the reference at this instant)."""
+    yaw0 = trajectory.yaw[0]
+    return float(-(ego.x - trajectory.x[0]) * math.sin(yaw0) + (ego.y - trajectory.y[0]) * math.cos(yaw0))
+
+
+@dataclass(frozen=True)
+class EpisodeSummary:
+    """Raw totals of one episode, enough to aggregate any number of episodes exactly."""
+
+    outcome: str
+    goal_reached: bool
+    distance_m: float
+    duration_s: float
+    collisions: int
+    collisions_at_fault: int
+    lane_changes: int
+    aborted_lane_changes: int
+    overrides_by_reason: dict[str, int]
+    aeb_activations: int
+    red_light_violations: int
+    jerk_long_sq_sum: float
+    jerk_lat_sq_sum: float
+    jerk_samples: int
+    peak_lat_accel_mps2: float
+    tracking_sq_sum_m2: float
+    tracking_samples: int
+    solve_ms: tuple[float, ...]
+    controller_fallbacks: int
+    overtaken: int
+    perception: PerceptionStats | None = None
+
+
+@dataclass
+class MetricsRecorder:
+    """Accumulates one episode, tick by tick."""
+
+    dt_s: float
+    distance_m: float = 0.0
+    duration_s: float = 0.0
+    lane_changes: int = 0
+    aborted_lane_changes: int = 0
+    aeb_activations: int = 0
+    overrides: Counter = field(default_factory=Counter)
+    jerk_long_sq_sum: float = 0.0
+    jerk_lat_sq_sum: float = 0.0
+    jerk_samples: int = 0
+    peak_lat_accel_mps2: float = 0.0
+    tracking_sq_sum_m2: float = 0.0
+    tracking_samples: int = 0
+    solve_ms: list = field(default_factory=list)
+    controller_fallbacks: int = 0
+    _prev: EgoState | None = None
+    _braking: bool = False
+    _prev_lat_accel: float | None = None
+    _first_side: dict = field(default_factory=dict)
+    _last_side: dict = field(default_factory=dict)
+
+    def on_tick(self, ego: EgoState, tracking_error_m: float, decision, command, ground_truth: GroundTruth,
+                aborted: bool = False, emergency_braking: bool = False) -> None:
+        """Record the ego's state before this tick's command, the tick's decision, command and overrides."""
+        dt = self.dt_s
+        self.duration_s += dt
+        self.distance_m += ego.speed_mps * dt
+        if self._prev is not None:
+            yaw_rate = math.remainder(ego.yaw - self._prev.yaw, math.tau) / dt
+            lat_accel = ego.speed_mps * yaw_rate
+            self.peak_lat_accel_mps2 = max(self.peak_lat_accel_mps2, abs(lat_accel))
+            if self._prev_lat_accel is not None:
+                self.jerk_long_sq_sum += ((ego.accel_mps2 - self._prev.accel_mps2) / dt) ** 2
+                self.jerk_lat_sq_sum += ((lat_accel - self._prev_lat_accel) / dt) ** 2
+                self.jerk_samples += 1
+            self._prev_lat_accel = lat_accel
+        self._prev = ego
+        self.tracking_sq_sum_m2 += tracking_error_m ** 2
+        self.tracking_samples += 1
+        if decision is not None:
+            if decision.approved is not Maneuver.KEEP_LANE:
+                self.lane_changes += 1
+            if decision.override_reason is not None:
+                self.overrides[decision.override_reason] += 1
+        if aborted:
+            self.aborted_lane_changes += 1
+            self.overrides["lane_change_abort"] += 1
+        if emergency_braking and not self._braking:
+            self.aeb_activations += 1
+            self.overrides["aeb"] += 1
+        self._braking = emergency_braking
+        if command.solve_ms is not None:
+            self.solve_ms.append(command.solve_ms)
+        self.controller_fallbacks += int(command.fallback)
+        self._record_sides(ego, ground_truth)
+
+    def _record_sides(self, ego: EgoState, gt: GroundTruth) -> None:
+        """Which vehicles are ahead of the ego (along its heading) and which behind, for overtakes."""
+        if not len(gt):
+            return
+        ahead = (gt.xy[:, 0] - ego.x) * math.cos(ego.yaw) + (gt.xy[:, 1] - ego.y) * math.sin(ego.yaw) > 0
+        for vid, is_ahead in zip(gt.ids, ahead):
+            self._first_side.setdefault(vid, bool(is_ahead))
+            self._last_side[vid] = bool(is_ahead)
+
+    def finish(self, outcome: str, collisions: Sequence, red_light_violations: int,
+               perception: PerceptionStats | None = None) -> EpisodeSummary:
+        overtaken = sum(1 for vid, first in self._first_side.items() if first and not self._last_side[vid])
+        return EpisodeSummary(
+            outcome=outcome, goal_reached=outcome == "goal", distance_m=self.distance_m, duration_s=self.duration_s,
+            collisions=len(collisions), collisions_at_fault=sum(1 for c in collisions if c.ego_at_fault),
+            lane_changes=self.lane_changes, aborted_lane_changes=self.aborted_lane_changes,
+            overrides_by_reason=dict(self.overrides), aeb_activations=self.aeb_activations,
+            red_light_violations=red_light_violations, jerk_long_sq_sum=self.jerk_long_sq_sum,
+            jerk_lat_sq_sum=self.jerk_lat_sq_sum, jerk_samples=self.jerk_samples,
+            peak_lat_accel_mps2=self.peak_lat_accel_mps2, tracking_sq_sum_m2=self.tracking_sq_sum_m2,
+            tracking_samples=self.tracking_samples, solve_ms=tuple(self.solve_ms),
+            controller_fallbacks=self.controller_fallbacks, overtaken=overtaken, perception=perception)
+
+
+def _per_km(count: float, km: float) -> float | None:
+    return count / km if km > 0 else None
+
+
+def _rms(sq_sum: float, n: int) -> float | None:
+    return math.sqrt(sq_sum / n) if n else None
+
+
+def summarize(episodes: Iterable[EpisodeSummary]) -> dict[str, Any]:
+    """The metrics object over one or more episodes (sums, then rates)."""
+    eps = list(episodes)
+    if not eps:
+        raise ValueError("summarize needs at least one episode")
+    km = sum(e.distance_m for e in eps) / 1000.0
+    duration = sum(e.duration_s for e in eps)
+    collisions = sum(e.collisions for e in eps)
+    overrides: Counter = Counter()
+    for e in eps:
+        overrides.update(e.overrides_by_reason)
+    solve = np.concatenate([np.asarray(e.solve_ms, dtype=float) for e in eps])
+    overtaken = sum(e.overtaken for e in eps)
+    stats = [e.perception for e in eps if e.perception is not None]
+    metrics = {
+        "episodes": len(eps),
+        "distance_km": km,
+        "duration_s": duration,
+        "goal_reached_rate": sum(e.goal_reached for e in eps) / len(eps),
+        "collisions": collisions,
+        "collisions_at_fault": sum(e.collisions_at_fault for e in eps),
+        "collisions_per_100km": _per_km(100.0 * collisions, km),
+        "mean_speed_mps": km * 1000.0 / duration if duration > 0 else None,
+        "lane_changes_per_km": _per_km(sum(e.lane_changes for e in eps), km),
+        "aborted_lane_changes": sum(e.aborted_lane_changes for e in eps),
+        "overrides_per_km": _per_km(sum(overrides.values()), km),
+        "overrides_by_reason": dict(sorted(overrides.items())),
+        "aeb_activations": sum(e.aeb_activations for e in eps),
+        "red_light_violations": sum(e.red_light_violations for e in eps),
+        "rms_jerk_long_mps3": _rms(sum(e.jerk_long_sq_sum for e in eps), sum(e.jerk_samples for e in eps)),
+        "rms_jerk_lat_mps3": _rms(sum(e.jerk_lat_sq_sum for e in eps), sum(e.jerk_samples for e in eps)),
+        "peak_lat_accel_mps2": max(e.peak_lat_accel_mps2 for e in eps),
+        "tracking_rms_m": _rms(sum(e.tracking_sq_sum_m2 for e in eps), sum(e.tracking_samples for e in eps)),
+        "mpc_solve_ms_p50": float(np.percentile(solve, 50)) if solve.size else None,
+        "mpc_solve_ms_p99": float(np.percentile(solve, 99)) if solve.size else None,
+        "controller_fallbacks": sum(e.controller_fallbacks for e in eps),
+        "track_rmse_m": _rms(sum(s.squared_error_sum_m2 for s in stats), sum(s.error_samples for s in stats)),
+        "nees_mean": (sum(s.nees_sum for s in stats) / n) if (n := sum(s.nees_samples for s in stats)) else None,
+        "missed_objects": sum(s.missed_objects for s in stats) if stats else None,
+        "false_tracks": sum(s.false_tracks for s in stats) if stats else None,
+        "accuracy": overtaken / (overtaken + collisions) if overtaken + collisions else None,
+    }
+    assert tuple(metrics) == METRIC_KEYS
+    return metrics

@@ -1,0 +1,89 @@
+"""Reports of episodes and evaluations: aligned tables for the terminal, JSON, CSV and a bar chart."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+from typing import Any
+
+from hierarchy.run.metrics import METRIC_KEYS
+
+PLOTTED = ("mean_speed_mps", "collisions_at_fault", "lane_changes_per_km", "overrides_per_km", "rms_jerk_lat_mps3",
+           "track_rmse_m")
+
+
+def format_metrics(metrics: dict[str, Any]) -> str:
+    """An aligned two-column table of the metrics object."""
+    lines = []
+    for key in METRIC_KEYS:
+        value = metrics[key]
+        if isinstance(value, float):
+            value = f"{value:.4g}"
+        elif value is None:
+            value = "-"
+        lines.append(f"  {key:<24} {value}")
+    return "\n".join(lines)
+
+
+def write_atomic(path: Path, text: str) -> None:
+    """Write a file whole or not at all."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
+
+
+def format_table(report: dict[str, Any]) -> str:
+    """The policies side by side, one metric per row."""
+    names = list(report["policies"])
+    width = max(12, *(len(n) + 2 for n in names))
+    lines = [f"{'metric':<26}" + "".join(f"{n:>{width}}" for n in names)]
+    for key in METRIC_KEYS:
+        if key == "overrides_by_reason":
+            continue
+        cells = []
+        for n in names:
+            value = report["policies"][n][key]
+            cells.append(f"{'-' if value is None else (f'{value:.4g}' if isinstance(value, float) else value):>{width}}")
+        lines.append(f"{key:<26}" + "".join(cells))
+    return "\n".join(lines)
+
+
+def write_report(report: dict[str, Any], out: Path) -> None:
+    """metrics.json, metrics.csv (one row per policy), episodes.csv and metrics.png in ``out``."""
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "metrics.json").write_text(json.dumps(report, indent=2) + "\n")
+    scalar = [k for k in METRIC_KEYS if k != "overrides_by_reason"]
+    with (out / "metrics.csv").open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["policy", *scalar])
+        for name, metrics in report["policies"].items():
+            writer.writerow([name, *(metrics[k] for k in scalar)])
+    with (out / "episodes.csv").open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["policy", "seed", "outcome", *scalar])
+        for row in report["episodes"]:
+            writer.writerow([row["policy"], row["seed"], row["outcome"], *(row[k] for k in scalar)])
+    _plot(report, out / "metrics.png")
+
+
+def _plot(report: dict[str, Any], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = list(report["policies"])
+    fig, axes = plt.subplots(2, 3, figsize=(12, 6.5))
+    for ax, key in zip(axes.ravel(), PLOTTED):
+        values = [report["policies"][n][key] for n in names]
+        ax.bar(names, [0.0 if v is None else v for v in values], color=plt.cm.tab10.colors[:len(names)])
+        ax.set_title(key, fontsize=10)
+        ax.tick_params(axis="x", labelrotation=20)
+        ax.grid(axis="y", alpha=0.3)
+    fig.suptitle(f"{report['scenario']}: {len(report['seeds'])} episodes per policy, seeds {report['seeds'][0]}.."
+                 f"{report['seeds'][-1]}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)

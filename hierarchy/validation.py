@@ -1,0 +1,35 @@
+"""Checks shared by the frozen configuration dataclasses of every package: unknown keys, finite positive numbers."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from dataclasses import fields
+
+
+def reject_unknown_keys(keys: Iterable[str], cls: type, noun: str = "key", where: str = "",
+                        error: type[Exception] = ValueError) -> None:
+    """Raise ``error`` naming every key that is no field of the dataclass ``cls``: a typo must not pass silently."""
+    known = sorted(f.name for f in fields(cls))
+    unknown = sorted(set(keys) - set(known))
+    if unknown:
+        prefix = f"{where}: " if where else ""
+        raise error(f"{prefix}unknown {noun}(s) {unknown}; known {noun}s: {known}")
+
+
+def is_finite_number(value: object, minimum: float = 0.0, strict: bool = True) -> bool:
+    """Whether ``value`` is a real, finite number above ``minimum`` (or at least it, when not ``strict``)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        return False
+    return value > minimum if strict else value >= minimum
+
+
+def require_finite(config: object, names: Iterable[str] | None = None, minimum: float = 0.0, strict: bool = True,
+                   error: type[Exception] = ValueError, where: str | None = None) -> None:
+    """Raise ``error`` naming the first field of ``config`` (all fields by default) that is not a finite number
+    above ``minimum`` (at least ``minimum`` when not ``strict``); ``where`` replaces the class name in the message."""
+    for name in names if names is not None else (f.name for f in fields(config)):
+        value = getattr(config, name)
+        if not is_finite_number(value, minimum, strict):
+            field = f"{where}: {name}" if where else f"{type(config).__name__}.{name}"
+            raise error(f"{field} must be a finite number {'>' if strict else '>='} {minimum:g}, got {value!r}")

@@ -1,0 +1,1 @@
+"""The tactical layer: the rule-based FSM baseline, observation features, learned policies and the DQN."""

@@ -1,0 +1,1 @@
+"""The DQN tactical policy: Q-network, replay, learner, normaliser, checkpoints, the policy and its shipped weights."""

@@ -1,0 +1,81 @@
+"""Observations for learned tactical policies: a fixed-size, normalised feature vector built from the WorldModel.
+
+Only tracks enter it, never ground truth. Feature groups (in this order; each value
+roughly in [-1, 1]):
+
+- ``ego`` (2): speed / speed scale, lateral offset in the lane / lane width;
+- ``lanes`` (2): whether a lane exists to the left, to the right;
+- ``gaps`` (12): for the left, current and right lane, the gap to the nearest vehicle
+  ahead and behind (bumper to bumper, clipped at the sensor range, / range) and its
+  closing speed (/ speed scale; positive when the gap shrinks);
+- ``route`` (2): the lane offset the route requires (/ 2, clipped) and the distance left
+  to make it (/ 1000 m, clipped; 1 when none is needed);
+- ``uncertainty`` (6): position standard deviation of those six neighbours (/ 2 m, clipped; 0 when absent);
+- ``perception`` (1): 1 when perception is degraded.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from hierarchy.types import WorldModel
+
+FEATURE_SIZES = {"ego": 2, "lanes": 2, "gaps": 12, "route": 2, "uncertainty": 6, "perception": 1}
+LANE_ORDER = (1, 0, -1)  # left, current, right
+
+
+@dataclass(frozen=True)
+class ObservationConfig:
+    features: tuple[str, ...] = tuple(FEATURE_SIZES)
+    sensor_range_m: float = 150.0
+    speed_scale_mps: float = 33.3
+
+    def __post_init__(self) -> None:
+        unknown = [f for f in self.features if f not in FEATURE_SIZES]
+        if unknown:
+            raise ValueError(f"unknown observation feature(s) {unknown}; known features: {list(FEATURE_SIZES)}")
+        if len(set(self.features)) != len(self.features):
+            raise ValueError(f"observation features repeat: {list(self.features)}")
+
+    @property
+    def size(self) -> int:
+        return sum(FEATURE_SIZES[f] for f in self.features)
+
+    def names(self) -> list[str]:
+        """One name per element of the vector, for checkpoints and debugging."""
+        return [f"{f}[{i}]" for f in self.features for i in range(FEATURE_SIZES[f])]
+
+
+def observe(world: WorldModel, config: ObservationConfig = ObservationConfig()) -> np.ndarray:
+    """The feature vector of ``world`` (float32, length ``config.size``)."""
+    r, v_scale = config.sensor_range_m, config.speed_scale_mps
+    parts: list[list[float]] = []
+    neighbours = {offset: world.neighbours(offset) if world.lanes.has_lane(offset) else (None, None)
+                  for offset in LANE_ORDER}
+    for feature in config.features:
+        if feature == "ego":
+            path = world.lanes.ego_lane
+            parts.append([world.ego.speed_mps / v_scale, world.ego.d / path.width_m])
+        elif feature == "lanes":
+            parts.append([float(world.lanes.has_lane(1)), float(world.lanes.has_lane(-1))])
+        elif feature == "gaps":
+            values = []
+            for offset in LANE_ORDER:
+                for n in neighbours[offset]:
+                    if n is None:
+                        values += [1.0, 0.0]
+                    else:
+                        values += [min(max(n.gap_m, -r), r) / r, float(np.clip(n.closing_speed_mps / v_scale, -1, 1))]
+            parts.append(values)
+        elif feature == "route":
+            route = world.route
+            distance = 1.0 if route.required_lane_offset == 0 else min(route.distance_to_mandatory_change_m, 1000.0) / 1000
+            parts.append([float(np.clip(route.required_lane_offset / 2, -1, 1)), distance])
+        elif feature == "uncertainty":
+            parts.append([0.0 if n is None else min(n.track.position_sigma_m / 2.0, 1.0)
+                          for offset in LANE_ORDER for n in neighbours[offset]])
+        elif feature == "perception":
+            parts.append([float(world.perception_degraded)])
+    return np.asarray([x for part in parts for x in part], dtype=np.float32)

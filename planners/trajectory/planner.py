@@ -1,0 +1,153 @@
+"""Trajectory planner: a maneuver becomes a time-stamped reference in the Frenet frame of the target lane.
+
+Laterally a quintic moves the ego from where it is to the target lane's centre in a
+time set by comfort limits on lateral acceleration and jerk; the plan is kept while the
+target lane stays the same (across edges and junctions), and re-planned from the
+current lateral state when the target changes (a new lane change, or an abort back to
+the origin lane). Longitudinally IDM runs over the horizon behind the nearest leader in
+the origin and target lanes, under the speed limit, a curve speed and a stop line.
+The reference yaw is sideslip-consistent, for a model referenced at the centre of gravity.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from hierarchy.types import LanePath, Maneuver, Trajectory, WorldModel
+from hierarchy.validation import require_finite
+from planners.trajectory.frenet import FrenetFrame
+from planners.trajectory.idm import IDMParams, idm_accel
+from planners.trajectory.quintic import Quintic, lane_change_duration_s
+
+
+@dataclass(frozen=True)
+class TrajectoryConfig:
+    horizon_s: float = 3.0
+    dt_s: float = 0.1
+    cg_to_rear_m: float = 1.5
+    max_speed_mps: float = 33.4
+    max_lat_accel_mps2: float = 2.0
+    lane_change_lat_accel_mps2: float = 1.0
+    lane_change_lat_jerk_mps3: float = 1.0
+    min_lane_change_s: float = 3.0
+    curve_preview_m: float = 150.0
+    max_stop_decel_mps2: float = 4.0
+    max_decel_mps2: float = 8.0
+    max_curvature_1pm: float = 0.2
+    idm: IDMParams = field(default_factory=IDMParams)
+
+    def __post_init__(self) -> None:
+        if not (self.dt_s > 0 and self.horizon_s >= 2 * self.dt_s):
+            raise ValueError(f"TrajectoryConfig: need dt_s > 0 and horizon_s >= 2 dt_s, got {self.dt_s}, {self.horizon_s}")
+        require_finite(self, ("max_lat_accel_mps2", "lane_change_lat_accel_mps2", "lane_change_lat_jerk_mps3",
+                              "max_stop_decel_mps2"))
+
+
+def curve_speed_limit(frame: FrenetFrame, ego_s: float, preview_m: float, max_lat_accel_mps2: float,
+                      decel_mps2: float) -> float:
+    """Highest speed now from which every curve within ``preview_m`` ahead is met at comfortable braking."""
+    ahead = (frame.s >= ego_s) & (frame.s <= ego_s + preview_m)
+    if not np.any(ahead):
+        return math.inf
+    v_curve_sq = max_lat_accel_mps2 / np.maximum(np.abs(frame.kappa[ahead]), 1e-9)
+    return float(np.sqrt(np.min(v_curve_sq + 2.0 * decel_mps2 * (frame.s[ahead] - ego_s))))
+
+
+@dataclass(frozen=True)
+class LateralPlan:
+    """The running lateral motion: a quintic in the target lane's frame, started at ``t0``."""
+
+    t0: float
+    quintic: Quintic
+    lane_ids: frozenset[str]
+
+
+class FrenetPlanner:
+    """The default trajectory planner (see the module docstring)."""
+
+    def __init__(self, config: TrajectoryConfig = TrajectoryConfig()):
+        self.config = config
+        self._frames: dict[tuple[str, ...], FrenetFrame] = {}
+        self._plan: LateralPlan | None = None
+
+    def reset(self) -> None:
+        self._plan = None
+
+    def frame(self, path: LanePath) -> FrenetFrame:
+        """The (cached) Frenet frame of a lane path."""
+        frame = self._frames.get(path.lane_ids)
+        if frame is None:
+            frame = self._frames[path.lane_ids] = FrenetFrame(path)
+        return frame
+
+    def _lateral_plan(self, world: WorldModel, path: LanePath) -> LateralPlan:
+        c, plan = self.config, self._plan
+        if plan is not None and path.lane_id in plan.lane_ids:
+            if path.lane_ids[-1] not in plan.lane_ids:
+                plan = LateralPlan(plan.t0, plan.quintic, plan.lane_ids | frozenset(path.lane_ids))
+            return plan
+        if plan is not None:
+            _, v0, a0 = plan.quintic.evaluate(world.t - plan.t0)
+        else:  # from the ego's heading relative to the lane
+            _, _, lane_heading = path.pose_at(path.ego_s)
+            v0 = world.ego.speed_mps * math.sin(math.remainder(world.ego.yaw - float(lane_heading), math.tau))
+            a0 = 0.0
+        d0 = path.ego_d
+        duration = lane_change_duration_s(d0, c.lane_change_lat_accel_mps2, c.lane_change_lat_jerk_mps3,
+                                          c.min_lane_change_s if abs(d0) > 0.5 else 1.0)
+        return LateralPlan(world.t, Quintic.between(d0, float(v0), float(a0), 0.0, duration), frozenset(path.lane_ids))
+
+    def _speed_profile(self, world: WorldModel, path: LanePath, offset: int, frame: FrenetFrame):
+        c = self.config
+        # during a lane change, mind the leader in the origin lane too
+        leaders = [n for n in (world.neighbours(offset)[0], world.neighbours(0)[0] if offset else None) if n is not None]
+        nearest = min(leaders, key=lambda n: n.gap_m, default=None)
+        gap, leader_speed = (nearest.gap_m, nearest.track.speed_mps) if nearest is not None else (np.inf, 0.0)
+        to_path_end = world.lane_left_m(offset)
+        if world.lane_ends_before_goal(offset) and to_path_end < gap:
+            gap, leader_speed = to_path_end, 0.0  # the lane ends before the goal
+        speed0 = world.ego.speed_mps
+        to_stop = world.route.distance_to_stop_m
+        if to_stop < gap and speed0 ** 2 / (2.0 * max(to_stop, 0.1)) <= c.max_stop_decel_mps2:
+            gap, leader_speed = to_stop, 0.0
+        desired = min(path.speed_limit_mps, c.max_speed_mps,
+                      curve_speed_limit(frame, path.ego_s, c.curve_preview_m, c.max_lat_accel_mps2,
+                                        c.idm.comfort_decel_mps2))
+        n = int(round(c.horizon_s / c.dt_s)) + 1
+        speed, travelled, accel = np.empty(n), np.empty(n), np.empty(n)
+        speed[0], travelled[0] = speed0, 0.0
+        for k in range(1, n):
+            v = float(speed[k - 1])
+            wanted = idm_accel(v, desired, gap, v - leader_speed, c.idm)
+            speed[k] = max(v + min(max(wanted, -c.max_decel_mps2), c.idm.max_accel_mps2) * c.dt_s, 0.0)
+            accel[k - 1] = (speed[k] - v) / c.dt_s
+            step = 0.5 * (v + speed[k]) * c.dt_s
+            travelled[k] = travelled[k - 1] + step
+            gap += leader_speed * c.dt_s - step
+        accel[-1] = accel[-2]
+        return speed, travelled, accel
+
+    def plan(self, world: WorldModel, maneuver: Maneuver) -> Trajectory:
+        c = self.config
+        lanes = world.lanes
+        offset = maneuver.lane_offset if lanes.has_lane(maneuver.lane_offset) else 0
+        path = lanes.paths[offset]
+        frame = self.frame(path)
+        self._plan = plan = self._lateral_plan(world, path)
+        speed, travelled, accel = self._speed_profile(world, path, offset, frame)
+        times = np.arange(len(speed)) * c.dt_s
+        d, d_dot, d_ddot = plan.quintic.evaluate(world.t - plan.t0 + times)
+        # lateral derivatives in time become derivatives along the path; slower than 3 m/s they would blow up
+        s_dot = np.maximum(speed, 3.0)
+        d_prime = d_dot / s_dot
+        d_second = (d_ddot - d_prime * np.where(speed > 3.0, accel, 0.0)) / s_dot ** 2
+        # a minimum spacing keeps headings defined at standstill
+        s = path.ego_s + np.maximum(travelled, times * 0.05)
+        x, y, heading, curvature = frame.to_cartesian(s, d, d_prime, d_second)
+        curvature = np.clip(curvature, -c.max_curvature_1pm, c.max_curvature_1pm)
+        sideslip = np.arcsin(np.clip(c.cg_to_rear_m * curvature, -0.9, 0.9))
+        return Trajectory(t=world.t + times, x=x, y=y, yaw=heading - sideslip, speed_mps=speed,
+                          curvature=curvature, maneuver=maneuver)

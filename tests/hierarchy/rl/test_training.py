@@ -1,0 +1,52 @@
+"""A short real training run in SUMO: the greedy policy's return rises clearly above the untrained one's."""
+
+import csv
+from dataclasses import replace
+
+from hierarchy.rl.env import EnvConfig
+from hierarchy.rl.reward import RewardConfig
+from hierarchy.rl.training import EVAL_SEED_START, TrainConfig, greedy_return, train
+from hierarchy.seeding import derive_seed
+from planners.tactical.dqn.checkpoint import load_checkpoint
+from planners.tactical.dqn.learner import DQNConfig, DQNLearner, ExplorationSchedule
+from planners.tactical.dqn.normalizer import RunningNormalizer
+
+# A small task with a clear answer: lane changes are expensive, so the best policy keeps its lane.
+# With seed 17 the untrained network asks for a change to the left in every state (the supervisor's mask then
+# turns it into changes to the right from the leftmost lane).
+ENV = EnvConfig(episode_s=15.0, warmup_s=15.0, density_range=(300.0, 600.0), controller="pure-pursuit",
+                reward=RewardConfig(speed=0.0, progress=0.0, lane_change=-0.3, override=-0.3, oscillation=0.0))
+DQN = DQNConfig(hidden=(64, 64), learning_starts=200, buffer_size=5_000, batch_size=64, learning_rate=1e-3,
+                exploration=ExplorationSchedule(start=1.0, end=0.05, decay_steps=600))
+SEED = 17
+HELD_OUT = [EVAL_SEED_START + k for k in range(2)]
+
+
+def test_short_training_run_learns(tmp_path):
+    untrained = DQNLearner(ENV.observation.size, 3, DQN, seed=derive_seed(SEED, "exploration"))  # as train() starts
+    before = greedy_return(untrained, RunningNormalizer(ENV.observation.size), ENV, HELD_OUT)
+    config = TrainConfig(steps=1_200, workers=2, seed=SEED, env=ENV, dqn=DQN, eval_every=1_200, eval_episodes=1,
+                         eval_duration_s=10.0)
+    summary = train(config, tmp_path, progress=False)
+    assert summary["steps"] >= 1_200 and (tmp_path / "learning_curve.png").exists()
+    trained = load_checkpoint(tmp_path / "last")
+    learner = DQNLearner(ENV.observation.size, 3, DQN, seed=0)
+    learner.online = trained.network
+    after = greedy_return(learner, trained.normalizer, ENV, HELD_OUT)
+    # untrained: a lane change every few seconds (-0.3 each); trained: it learned to keep its lane
+    assert before <= -0.5, f"untrained return {before:.2f}: pick a seed whose untrained policy changes lanes"
+    assert after >= before + 0.5 and after >= -0.3, (before, after)
+
+
+def test_resume_continues_from_the_last_state(tmp_path):
+    config = TrainConfig(steps=200, workers=2, seed=1, env=replace(ENV, episode_s=5.0, warmup_s=5.0),
+                         dqn=replace(DQN, learning_starts=50), eval_every=200, eval_episodes=1, eval_duration_s=5.0)
+    train(config, tmp_path, progress=False)
+    summary = train(replace(config, steps=400), tmp_path, resume=True, progress=False)
+    assert summary["steps"] >= 400
+    with (tmp_path / "progress.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert [float(row["step"]) for row in rows] == [200.0, 400.0]
+    # the training wall time (no evaluation) carries on across the resume
+    assert 0 < float(rows[0]["train_wall_s"]) < float(rows[1]["train_wall_s"])
+    assert all(row["eval_score_mps"] not in ("", "None") for row in rows)

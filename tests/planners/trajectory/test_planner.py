@@ -1,0 +1,87 @@
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from hierarchy.run.closed_loop import LANE_WIDTH_M, SyntheticRoad
+from hierarchy.stack import assign_lanes
+from hierarchy.types import EgoState, Maneuver, RouteContext, Track, WorldModel
+from planners.trajectory.frenet import FrenetFrame
+from planners.trajectory.planner import FrenetPlanner, TrajectoryConfig
+from planners.trajectory.quintic import Quintic, lane_change_duration_s
+
+
+def track_at(track_id, x, y, speed):
+    return Track(track_id, np.array([x, y, speed, 0.0]), np.zeros((4, 4)))
+
+
+def test_quintic_meets_its_boundary_conditions():
+    q = Quintic.between(1.0, 0.5, -0.2, 3.5, 4.0)
+    d, v, a = q.evaluate(np.array([0.0, 4.0, 9.0]))
+    assert d == pytest.approx([1.0, 3.5, 3.5]) and v == pytest.approx([0.5, 0.0, 0.0], abs=1e-12)
+    assert a == pytest.approx([-0.2, 0.0, 0.0], abs=1e-12)
+
+
+def test_lane_change_duration_respects_both_comfort_limits():
+    duration = lane_change_duration_s(3.5, 1.0, 1.0, 3.0)
+    q = Quintic.between(0.0, 0.0, 0.0, 3.5, duration)
+    t = np.linspace(0, duration, 2001)
+    _, _, a = q.evaluate(t)
+    assert np.max(np.abs(a)) <= 1.0 + 1e-6
+    assert np.max(np.abs(np.gradient(a, t))) <= 1.0 + 1e-2
+
+
+def test_frenet_frame_of_a_turn_has_the_curvature_of_the_arc():
+    frame = FrenetFrame(SyntheticRoad.turn(12.0).lanes[0])
+    middle = (frame.s > 80.0 + 4.0) & (frame.s < 80.0 + 12 * math.pi / 2 - 4.0)
+    assert np.allclose(frame.kappa[middle], 1 / 12, rtol=0.03)
+    assert abs(frame.theta[-1] - math.pi / 2) < 1e-3
+
+
+def test_keep_lane_on_a_straight_lane_is_the_centre_line(straight_world):
+    ref = FrenetPlanner().plan(straight_world(EgoState(0.0, LANE_WIDTH_M, 0.0, 20.0)), Maneuver.KEEP_LANE)
+    assert np.allclose(ref.y, LANE_WIDTH_M, atol=1e-9) and np.allclose(ref.yaw, 0.0, atol=1e-9)
+    assert ref.t[1] - ref.t[0] == pytest.approx(0.1) and len(ref) == 31
+
+
+def test_lane_change_reference_moves_one_lane_over_within_comfort_limits(straight_world):
+    planner = FrenetPlanner(TrajectoryConfig(horizon_s=12.0))
+    ref = planner.plan(straight_world(EgoState(0.0, LANE_WIDTH_M, 0.0, 25.0)), Maneuver.CHANGE_LEFT)
+    assert ref.y[0] == pytest.approx(LANE_WIDTH_M) and ref.y[-1] == pytest.approx(2 * LANE_WIDTH_M, abs=1e-6)
+    lateral_accel = np.gradient(np.gradient(ref.y, ref.t), ref.t)
+    assert np.max(np.abs(lateral_accel)) < 1.1
+    # the sideslip-consistent yaw lags the path heading where the path curves left
+    heading = np.arctan2(np.gradient(ref.y), np.gradient(ref.x))
+    k = int(np.argmax(ref.curvature))
+    assert ref.yaw[k] < heading[k]
+
+
+def test_no_lane_to_the_left_keeps_the_lane(straight_world):
+    ref = FrenetPlanner().plan(straight_world(EgoState(0.0, 2 * LANE_WIDTH_M, 0.0, 20.0)), Maneuver.CHANGE_LEFT)
+    assert np.allclose(ref.y, 2 * LANE_WIDTH_M)
+
+
+def test_stops_behind_a_stopped_leader_without_reaching_it(straight_world):
+    ego = EgoState(0.0, LANE_WIDTH_M, 0.0, 15.0)
+    world = straight_world(ego)
+    tracks = assign_lanes([track_at(0, 40.0, LANE_WIDTH_M, 0.0)], world.lanes, world.lanes.ego_lane.ego_s, 1.0)
+    ref = FrenetPlanner(TrajectoryConfig(horizon_s=8.0)).plan(straight_world(ego, tracks), Maneuver.KEEP_LANE)
+    assert np.all(np.diff(ref.speed_mps) <= 1e-9) and ref.speed_mps[-1] < 0.5
+    assert ref.x[-1] < 40.0 - 0.5 * (4.5 + 4.7)
+
+
+def test_stops_at_a_red_signal_it_can_stop_for(straight_world):
+    world = straight_world(EgoState(0.0, LANE_WIDTH_M, 0.0, 14.0))
+    world = replace(world, route=RouteContext(("e",), distance_to_stop_m=40.0))
+    ref = FrenetPlanner(TrajectoryConfig(horizon_s=10.0)).plan(world, Maneuver.KEEP_LANE)
+    assert ref.speed_mps[-1] < 0.5 and ref.x[-1] < 40.0 + 0.1
+
+
+def test_slows_down_before_a_tight_turn():
+    road = SyntheticRoad.turn(12.0, speed_limit_mps=14.0)
+    lanes = road.geometry(-25.0, 0.0)
+    ego = EgoState(-25.0, 0.0, 0.0, 14.0, s=lanes.ego_lane.ego_s)
+    ref = FrenetPlanner().plan(WorldModel(0.0, ego, (), lanes, RouteContext(("e",))), Maneuver.KEEP_LANE)
+    assert ref.speed_mps[-1] < ref.speed_mps[0] - 1.0
+    assert ref.speed_mps[-1] ** 2 * (1 / 12) < 2.0 + 2 * 2.0 * 25.0  # heading for the curve speed
