@@ -2,7 +2,7 @@
 """Set up the virtual environment (idempotent) and run the demo or the tests.
 
     python3 dev.py demo    # the highway demo with the best policy available, prints metrics
-    python3 dev.py test    # the test suite on both cores
+    python3 dev.py test    # the layering contract (lint-imports), then the test suite on both cores
 """
 
 from __future__ import annotations
@@ -52,6 +52,11 @@ def main(argv: list[str]) -> int:
     if argv[0] == "demo":
         return subprocess.run([str(BIN / "drivestack"), *DEMO, *argv[1:]], cwd=ROOT).returncode
     if argv[0] == "test":
+        layering = subprocess.run([str(BIN / "lint-imports"), "--no-cache"], cwd=ROOT, capture_output=True, text=True)
+        print(layering.stdout[layering.stdout.find("Contracts:"):].strip() or layering.stdout, flush=True)
+        if layering.returncode != 0:
+            print(layering.stdout + layering.stderr, file=sys.stderr)
+            return layering.returncode
         workers = ["-n", "2", "--dist", "worksteal"] if not any(a.startswith("-n") for a in argv[1:]) else []
         return subprocess.run([str(BIN / "python"), "-m", "pytest", *workers, *argv[1:]], cwd=ROOT).returncode
     return 0
