@@ -31,16 +31,15 @@ sys.path[0] = str(Path(__file__).resolve().parents[1])
 
 from bench.common import bench_parser, write_figures  # noqa: E402
 from hierarchy.rl.env import DriveStackEnv, EnvConfig  # noqa: E402
-from hierarchy.rl.sb3 import sb3_policy  # noqa: E402
-from hierarchy.rl.training import (  # noqa: E402
+from hierarchy.rl.evaluation import (  # noqa: E402
     EVAL_SEED_START,
-    TrainConfig,
     evaluate_policies,
     evaluation_base,
     greedy_return,
     selection_score,
-    train,
 )
+from hierarchy.rl.sb3 import sb3_policy  # noqa: E402
+from hierarchy.rl.training import TrainConfig, train  # noqa: E402
 from hierarchy.run.episode import run_episode  # noqa: E402
 from hierarchy.run.metrics import summarize  # noqa: E402
 from planners.tactical.dqn.checkpoint import load_checkpoint  # noqa: E402

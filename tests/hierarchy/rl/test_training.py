@@ -4,8 +4,9 @@ import csv
 from dataclasses import replace
 
 from hierarchy.rl.env import EnvConfig
+from hierarchy.rl.evaluation import EVAL_SEED_START, greedy_return
 from hierarchy.rl.reward import RewardConfig
-from hierarchy.rl.training import EVAL_SEED_START, TrainConfig, greedy_return, train
+from hierarchy.rl.training import TrainConfig, train
 from hierarchy.seeding import derive_seed
 from planners.tactical.dqn.checkpoint import load_checkpoint
 from planners.tactical.dqn.learner import DQNConfig, DQNLearner, ExplorationSchedule
@@ -50,3 +51,15 @@ def test_resume_continues_from_the_last_state(tmp_path):
     # the training wall time (no evaluation) carries on across the resume
     assert 0 < float(rows[0]["train_wall_s"]) < float(rows[1]["train_wall_s"])
     assert all(row["eval_score_mps"] not in ("", "None") for row in rows)
+
+
+def test_callbacks_fire_when_a_step_crosses_their_period_and_at_the_end():
+    from types import SimpleNamespace
+
+    from hierarchy.rl.training import due
+
+    def at(step, workers=3, steps=100):
+        return due(SimpleNamespace(step=step, config=SimpleNamespace(workers=workers, steps=steps)), every=10)
+
+    assert [s for s in range(3, 100, 3) if at(s)] == [12, 21, 30, 42, 51, 60, 72, 81, 90]
+    assert at(102) and not at(9)

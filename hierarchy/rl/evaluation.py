@@ -1,0 +1,64 @@
+"""Evaluating learned policies during training: held-out episodes beside the FSM, the selection rule, greedy returns.
+
+Training episodes draw their seeds below ``TRAINING_SEED_LIMIT``; evaluation episode k
+runs seed ``EVAL_SEED_START + k``, so no evaluation episode was ever trained on.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+from hierarchy.rl.env import DriveStackEnv, EnvConfig
+from hierarchy.run.config import RunConfig
+from hierarchy.run.evaluation import evaluate
+
+if TYPE_CHECKING:  # the training configuration and the learner, for annotations only
+    from hierarchy.rl.training import TrainConfig
+    from planners.tactical.dqn.learner import DQNLearner
+    from planners.tactical.dqn.normalizer import RunningNormalizer
+
+TRAINING_SEED_LIMIT = 10 ** 9  # training episodes draw seeds below this; evaluation uses seeds above it
+EVAL_SEED_START = TRAINING_SEED_LIMIT + 1
+
+
+def evaluation_base(config: TrainConfig, density: float) -> RunConfig:
+    """The first held-out evaluation episode at ``density``; episode k runs seed ``EVAL_SEED_START + k``."""
+    return RunConfig(scenario=config.env.scenario, seed=EVAL_SEED_START, duration_s=config.eval_duration_s,
+                     density_veh_h_lane=density)
+
+
+def evaluate_policies(config: TrainConfig, policies: list[str]) -> dict[str, dict[float, dict]]:
+    """Metrics of each policy at each evaluation density, on the held-out seeds."""
+    results: dict[str, dict[float, dict]] = {p: {} for p in policies}
+    for density in config.eval_densities_veh_h_lane:
+        base = evaluation_base(config, density)
+        report = evaluate(base, policies, config.eval_episodes, workers=max(1, min(config.workers, 2)), progress=False)
+        for p in policies:
+            results[p][density] = report["policies"][p]
+    return results
+
+
+def selection_score(dqn: dict[float, dict], fsm: dict[float, dict]) -> float:
+    """How far the DQN beats the FSM in mean speed at its worst density; -inf after any at-fault collision."""
+    if any(m["collisions_at_fault"] for m in dqn.values()):
+        return -math.inf
+    return min(dqn[d]["mean_speed_mps"] - fsm[d]["mean_speed_mps"] for d in dqn)
+
+
+def greedy_return(learner: DQNLearner, normalizer: RunningNormalizer, env: EnvConfig, seeds: list[int]) -> float:
+    """Mean undiscounted return of the greedy, masked policy over episodes with the given seeds (in this process)."""
+    total = 0.0
+    environment = DriveStackEnv(env)
+    try:
+        for seed in seeds:
+            obs, info = environment.reset(seed=seed)
+            done = False
+            while not done:
+                action = learner.act(normalizer(obs[None]), info["action_mask"][None], 0, greedy=True)[0]
+                obs, reward, terminated, truncated, info = environment.step(int(action))
+                total += reward
+                done = terminated or truncated
+    finally:
+        environment.close()
+    return total / len(seeds)
