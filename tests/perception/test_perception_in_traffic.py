@@ -4,6 +4,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from scipy.stats import chi2
 
 from hierarchy.run.episode import RunConfig, run_episode
 from perception.metrics import PerceptionEvaluator
@@ -51,10 +52,17 @@ def test_confirmed_tracks_are_clearly_more_accurate_than_raw_detections(nominal)
     assert ratio <= 0.6, f"track/raw RMSE ratio {ratio:.2f}"
 
 
-def test_the_filter_is_consistent(nominal):
+def test_the_filter_is_never_over_confident_and_at_most_1_5_times_conservative_in_traffic(nominal):
+    # The time average of N NEES draws, times N, is chi-square with 4 N degrees of freedom when the
+    # draws are independent; one vehicle's NEES stays correlated over about a second, so N counts
+    # one draw per track-second. Traffic does not follow the filter's white-acceleration model (the
+    # model's 4 m^2/s^4 is more than highway traffic needs): the filter may be conservative, by at
+    # most 1.5 times in covariance, but never over-confident (the supervisor's gaps rely on it).
     evaluator, _, _ = nominal
     nees = evaluator.nees_sum / evaluator.nees_samples
-    assert 0.484 <= nees <= 11.14  # 95 % chi-square interval for 4 degrees of freedom
+    draws = evaluator.nees_samples * 0.1  # ticks of 0.1 s
+    low, high = chi2.ppf([0.025, 0.975], 4 * draws) / draws
+    assert low / 1.5 <= nees <= high, (nees, low, high)
 
 
 def test_no_false_tracks_and_few_identity_switches(nominal):

@@ -1,4 +1,5 @@
 import numpy as np
+from scipy.stats import chi2
 
 from perception.sensor import DetectionFrame
 from perception.tracker import MultiObjectTracker, TrackerConfig
@@ -70,3 +71,37 @@ def test_tracks_are_predicted_to_the_asked_time():
     (now,) = tracker.confirmed_tracks(0.4 + 0.1)
     assert abs(now.position[0] - (28.0 + 2.0)) < 0.2
     assert now.covariance[0, 0] > tracker.P[0, 0, 0]
+
+
+def nees_at_the_end(targets: int, steps: int, covariance_scale: float = 1.0, seed: int = 5) -> float:
+    """Mean NEES over independent targets whose motion is the tracker's own model (CV, white acceleration)."""
+    config = TrackerConfig()
+    rng = np.random.default_rng(seed)
+    dt, accel_sigma = 0.1, np.sqrt(config.accel_variance_m2ps4)
+    truth = np.zeros((targets, 4))
+    truth[:, 1] = 50.0 * np.arange(targets)  # far apart: association is never in doubt
+    truth[:, 2] = 20.0
+    tracker = MultiObjectTracker(config)
+    for k in range(steps):
+        if k:
+            accel = rng.normal(0.0, accel_sigma, (targets, 2))  # held over the step, as the filter's Q assumes
+            truth[:, :2] += truth[:, 2:] * dt + 0.5 * accel * dt ** 2
+            truth[:, 2:] += accel * dt
+        z = truth + rng.multivariate_normal(np.zeros(4), R, size=targets)
+        tracker.step(DetectionFrame(k * dt, z, np.tile([4.5, 1.8], (targets, 1)), R))
+    tracks = tracker.confirmed_tracks((steps - 1) * dt)
+    assert len(tracks) == targets
+    nees = []
+    for track in tracks:
+        error = track.mean - truth[int(round(track.mean[1] / 50.0))]
+        nees.append(error @ np.linalg.solve(track.covariance * covariance_scale, error))
+    return float(np.mean(nees))
+
+
+def test_the_filter_is_consistent_where_its_model_is_true():
+    # the mean of N independent NEES draws, times N, is chi-square with 4 N degrees of freedom
+    targets = 400
+    low, high = chi2.ppf([0.025, 0.975], 4 * targets) / targets
+    assert low <= nees_at_the_end(targets, steps=60) <= high
+    # the test has power: the same filter 2.5 times over-confident is far outside the interval
+    assert nees_at_the_end(targets, steps=60, covariance_scale=1 / 2.5) > 2 * high
