@@ -1,6 +1,7 @@
 """The Stack on synthetic straight lanes (a unit test of the tick logic; SUMO runs in tests/scenarios)."""
 
 import numpy as np
+import pytest
 
 from controllers.pure_pursuit import PurePursuitController
 from controllers.vehicle import KinematicBicycle
@@ -119,3 +120,31 @@ def test_policy_registry_names_the_known_policies():
     with pytest.raises(ValueError, match="unknown policy 'bogus': registered policies are keep-lane"):
         resolve_policy("bogus")
     assert resolve_policy(lambda w: 0).act(None) is Maneuver.KEEP_LANE
+
+
+class OnlyKeepLane(PassThroughSupervisor):
+    """A supervisor that allows nothing but keeping the lane."""
+
+    def allowed(self, world):
+        return np.array([True, False, False])
+
+
+def test_a_learned_policy_masks_its_actions_with_the_stacks_own_supervisor(straight_world):
+    from planners.tactical.learned import ObservationPolicy
+
+    world = straight_world(EgoState(0.0, LANE_WIDTH_M, 0.0, 25.0))  # the middle of three free lanes
+    always_left = ObservationPolicy(lambda obs: 1)
+    assert always_left.act(world) is Maneuver.CHANGE_LEFT  # no supervisor yet: the lane exists
+    Stack(always_left, OnlyKeepLane(), FrenetPlanner(), PurePursuitController(), GroundTruthOracle())
+    assert always_left.act(world) is Maneuver.KEEP_LANE and always_left.masked_actions == 1
+
+
+def test_a_layer_without_a_hook_the_stack_calls_is_named_when_the_stack_is_built():
+    class ReviewOnly:
+        def review(self, world, proposed):
+            return None
+
+    with pytest.raises(TypeError, match=r"supervisor .*ReviewOnly.* lacks allowed, should_abort, emergency_brake"):
+        Stack(KeepLanePolicy(), ReviewOnly(), FrenetPlanner(), PurePursuitController(), GroundTruthOracle())
+    with pytest.raises(TypeError, match="perception .* lacks degraded"):
+        Stack(KeepLanePolicy(), PassThroughSupervisor(), FrenetPlanner(), PurePursuitController(), object())
