@@ -1,7 +1,8 @@
 """Supervisors that review the tactical layer's proposals.
 
 The ``SafetySupervisor`` checks every proposed maneuver for legality (the lane exists,
-the route allows it), safety (gap acceptance on tracks inflated by their uncertainty:
+the route allows it; in a queue, slower than ``min_lane_change_speed_mps``, only the route may
+ask for a lane change: there it means metres of creeping sideways across two lanes), safety (gap acceptance on tracks inflated by their uncertainty:
 an RSS safe longitudinal distance to the new leader and follower, and a floor on the
 time to collision) and certainty (no lane change on degraded perception or on too
 uncertain tracks in the target lane). A rejected maneuver is replaced by the fallback
@@ -66,6 +67,7 @@ class SupervisorConfig:
     aeb_release_time_to_collision_s: float = 3.0
     abort_gap_factor: float = 0.5
     merging_horizon_s: float = 2.0
+    min_lane_change_speed_mps: float = 5.0
 
     def __post_init__(self) -> None:
         require_finite(self)
@@ -142,6 +144,9 @@ class SafetySupervisor:
             return "route_requires_other_side"
         if lane_ends_sooner(world, offset, c.lane_end_margin_m) and route.required_lane_offset * offset <= 0:
             return "target_lane_ends"
+        if world.ego.speed_mps < c.min_lane_change_speed_mps and route.required_lane_offset * offset <= 0:
+            # in a queue a lane change takes many metres of sideways creeping, straddling two lanes: only for the route
+            return "too_slow_for_lane_change"
         if world.perception_degraded:
             return "perception_degraded"
         for neighbour in world.neighbours(offset):

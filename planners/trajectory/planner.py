@@ -89,12 +89,11 @@ class FrenetPlanner:
             if path.lane_ids[-1] not in plan.lane_ids:
                 plan = LateralPlan(plan.t0, plan.quintic, plan.lane_ids | frozenset(path.lane_ids))
             return plan
-        if plan is not None:
-            _, v0, a0 = plan.quintic.evaluate(world.t - plan.t0)
-        else:  # from the ego's heading relative to the lane
-            _, _, lane_heading = path.pose_at(path.ego_s)
-            v0 = world.ego.speed_mps * math.sin(math.remainder(world.ego.yaw - float(lane_heading), math.tau))
-            a0 = 0.0
+        # from where the ego is and how it moves sideways now, not from where the old plan wanted it: after an
+        # abort at low speed the two can point in opposite directions, and the old one would steer into the lane left
+        _, _, lane_heading = path.pose_at(path.ego_s)
+        v0 = world.ego.speed_mps * math.sin(math.remainder(world.ego.yaw - float(lane_heading), math.tau))
+        a0 = float(plan.quintic.evaluate(world.t - plan.t0)[2]) if plan is not None else 0.0
         d0 = path.ego_d
         duration = lane_change_duration_s(d0, c.lane_change_lat_accel_mps2, c.lane_change_lat_jerk_mps3,
                                           c.min_lane_change_s if abs(d0) > 0.5 else 1.0)

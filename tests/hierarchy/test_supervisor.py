@@ -104,3 +104,15 @@ def test_emergency_braking_on_a_low_time_to_collision_with_hysteresis(straight_w
 def test_bad_config_is_named():
     with pytest.raises(ValueError, match="SupervisorConfig.ego_response_s must be a finite number > 0"):
         SupervisorConfig(ego_response_s=0.0)
+
+
+def test_in_a_queue_only_the_route_may_ask_for_a_lane_change(straight_world):
+    from hierarchy.types import RouteContext
+
+    supervisor = SafetySupervisor()
+    crawling = EgoState(500.0, LANE_WIDTH_M, 0.0, 2.0)
+    queue = staged(straight_world, [], ego=crawling)
+    assert supervisor.rejection(queue, Maneuver.CHANGE_LEFT) == "too_slow_for_lane_change"
+    exit_right = staged(straight_world, [], ego=crawling, route=RouteContext(("e",), -1, 200.0))
+    assert supervisor.rejection(exit_right, Maneuver.CHANGE_RIGHT) is None
+    assert supervisor.rejection(exit_right, Maneuver.CHANGE_LEFT) == "route_requires_other_side"

@@ -85,3 +85,14 @@ def test_slows_down_before_a_tight_turn():
     ref = FrenetPlanner().plan(WorldModel(0.0, ego, (), lanes, RouteContext(("e",))), Maneuver.KEEP_LANE)
     assert ref.speed_mps[-1] < ref.speed_mps[0] - 1.0
     assert ref.speed_mps[-1] ** 2 * (1 / 12) < 2.0 + 2 * 2.0 * 25.0  # heading for the curve speed
+
+
+def test_a_replanned_lane_change_starts_from_how_the_ego_moves_not_from_the_old_plan(straight_world):
+    # The seed-88000 merge case, on straight lanes: a slow ego returning right is told to stay in the lane it is
+    # in; it still heads left from the first change. The new reference must carry on left, not swing right first.
+    planner = FrenetPlanner()
+    planner.plan(straight_world(EgoState(0.0, LANE_WIDTH_M, -0.1, 5.0)), Maneuver.CHANGE_RIGHT)
+    ego = EgoState(1.0, LANE_WIDTH_M - 1.6, 0.45, 1.0)  # 1.6 m right of lane 1's centre, heading 26 degrees left
+    reference = planner.plan(straight_world(ego, t=0.1), Maneuver.KEEP_LANE)
+    assert np.all(np.diff(reference.y) >= -1e-9)  # never to the right
+    assert reference.yaw[0] > 0.0
