@@ -52,6 +52,11 @@ class Supervisor(Protocol):
         """Asked every tick: True overrides the controller with full braking."""
         ...
 
+    def minimal_risk_decel_mps2(self, world: WorldModel) -> float | None:
+        """Asked every tick: a deceleration (m/s^2, > 0) the ego must brake with at least, while perception
+        cannot be trusted (the minimal-risk maneuver), or None."""
+        ...
+
 
 @runtime_checkable
 class TrajectoryPlanner(Protocol):

@@ -54,6 +54,7 @@ class TickOutput:
     command: Command
     aborted: bool = False
     emergency_braking: bool = False
+    minimal_risk: bool = False
 
 
 def assign_lanes(tracks: list[Track], lanes: LaneGeometry, ego_s: float, max_heading_rad: float) -> tuple[Track, ...]:
@@ -84,7 +85,8 @@ class Stack:
     The supervisor's ``should_abort(world, target_offset)`` is asked every tick of a lane
     change (True keeps the ego in the lane it is still in, or, once it is across, sends it
     back to its origin lane; a return is itself abandoned only before it is across) and
-    ``emergency_brake(world)`` every tick (True overrides the controller with full braking).
+    ``emergency_brake(world)`` every tick (True overrides the controller with full braking), as is
+    ``minimal_risk_decel_mps2(world)`` (the least braking while perception cannot be trusted).
     A policy that has ``attach_supervisor`` is handed this supervisor.
     """
 
@@ -157,10 +159,14 @@ class Stack:
             maneuver = self._maneuver_now(world)
         trajectory = self.planner.plan(world, maneuver)
         command = self.controller.control(world.ego, trajectory)
+        minimal_risk_decel = self.supervisor.minimal_risk_decel_mps2(world)
+        if minimal_risk_decel is not None:
+            command = replace(command, accel_mps2=min(command.accel_mps2, -min(minimal_risk_decel, self.max_decel_mps2)))
         braking = bool(self.supervisor.emergency_brake(world))
         if braking:
             command = replace(command, accel_mps2=-self.max_decel_mps2)
-        return TickOutput(world, decision, maneuver, trajectory, command, aborted, braking)
+        return TickOutput(world, decision, maneuver, trajectory, command, aborted, braking,
+                          minimal_risk_decel is not None)
 
     def _maneuver_now(self, world: WorldModel) -> Maneuver:
         """The running lane change seen from the current lane: change until across, then centre, then done."""

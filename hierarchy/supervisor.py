@@ -2,14 +2,21 @@
 
 The ``SafetySupervisor`` checks every proposed maneuver for legality (the lane exists,
 the route allows it; in a queue, slower than ``min_lane_change_speed_mps``, only the route may
-ask for a lane change: there it means metres of creeping sideways across two lanes), safety (gap acceptance on tracks inflated by their uncertainty:
-an RSS safe longitudinal distance to the new leader and follower, and a floor on the
-time to collision) and certainty (no lane change on degraded perception or on too
-uncertain tracks in the target lane). A rejected maneuver is replaced by the fallback
-policy's choice when that one passes, else by keeping the lane. While a lane change
-runs it is watched every tick and aborted back to the origin lane when its gap closes;
+ask for a lane change: there it means metres of creeping sideways across two lanes), safety
+(gap acceptance on tracks inflated by their uncertainty: an RSS safe longitudinal distance to
+the new leader and follower, and a floor on the time to collision) and certainty (no lane
+change on degraded perception or on too uncertain tracks in the target lane). A rejected
+maneuver is replaced by the fallback policy's choice when that one passes, else by keeping the
+lane. While a lane change runs it is watched every tick and aborted when its gap closes or,
+before the ego is across, when it slows into a queue;
 automatic emergency braking overrides the controller when the time to collision with
 the leader falls below its threshold. Every override carries its reason.
+
+While perception is degraded the tracks cannot be trusted: the ego brakes as hard as it
+must to stop short of where the last leader seen before the fault could at worst have
+stopped (braking at ``front_brake_max_mps2`` from its last speed; with no leader, short of
+``clear_ahead_m``), and once the fault has lasted ``minimal_risk_after_s`` it stops in its
+lane at ``controlled_stop_decel_mps2`` or harder (the minimal-risk maneuver).
 
 RSS parameters (Shalev-Shwartz et al. 2017, "On a formal model of safe and scalable
 self-driving cars"): response time 0.5 s for the ego and 1.0 s for others, at most
@@ -50,6 +57,9 @@ class PassThroughSupervisor:
     def emergency_brake(self, world: WorldModel) -> bool:
         return False
 
+    def minimal_risk_decel_mps2(self, world: WorldModel) -> float | None:
+        return None
+
 
 @dataclass(frozen=True)
 class SupervisorConfig:
@@ -68,6 +78,10 @@ class SupervisorConfig:
     abort_gap_factor: float = 0.5
     merging_horizon_s: float = 2.0
     min_lane_change_speed_mps: float = 5.0
+    minimal_risk_after_s: float = 1.0
+    controlled_stop_decel_mps2: float = 2.0
+    clear_ahead_m: float = 100.0
+    standstill_gap_m: float = 3.0
 
     def __post_init__(self) -> None:
         require_finite(self)
@@ -100,10 +114,13 @@ class SafetySupervisor:
     def __init__(self, config: SupervisorConfig = SupervisorConfig(), fallback: TacticalPolicy | None = None):
         self.config = config
         self.fallback = fallback
-        self._braking = False
+        self.reset()
 
     def reset(self) -> None:
         self._braking = False
+        self._odometer_m, self._last_t = 0.0, None
+        self._last_healthy: tuple[float, float] | None = None  # (odometer, worst-case stop of the leader ahead)
+        self._degraded_since: float | None = None
         reset_if_supported(self.fallback)
 
     # --- checks --------------------------------------------------------------------------
@@ -173,9 +190,15 @@ class SafetySupervisor:
     def should_abort(self, world: WorldModel, target_offset: int) -> bool:
         """A running lane change whose target-lane gap has closed to under half the safe distance.
 
-        Asked until the ego is centred, so ``target_offset`` is 0 once it is across.
+        Asked until the ego is centred, so ``target_offset`` is 0 once it is across. A change not yet across is
+        also aborted when the ego has slowed into a queue (unless the route needs it): creeping sideways at walking
+        pace cannot be steered cleanly.
         """
-        return self.gap_is_safe(world, target_offset, margin=self.config.abort_gap_factor) is not None
+        c, route = self.config, world.route
+        if target_offset != 0 and world.ego.speed_mps < c.min_lane_change_speed_mps \
+                and route.required_lane_offset * target_offset <= 0:
+            return True
+        return self.gap_is_safe(world, target_offset, margin=c.abort_gap_factor) is not None
 
     def emergency_brake(self, world: WorldModel) -> bool:
         """AEB: brake fully while the time to collision with the leader is short (with hysteresis)."""
@@ -187,3 +210,26 @@ class SafetySupervisor:
         threshold = self.config.aeb_release_time_to_collision_s if self._braking else self.config.aeb_time_to_collision_s
         self._braking = ttc < threshold
         return self._braking
+
+    def minimal_risk_decel_mps2(self, world: WorldModel) -> float | None:
+        """The braking the degraded-perception response needs now (see the module docstring), or None."""
+        c, v = self.config, world.ego.speed_mps
+        if self._last_t is not None:
+            self._odometer_m += v * (world.t - self._last_t)
+        self._last_t = world.t
+        if not world.perception_degraded:
+            self._degraded_since = None
+            ahead, _ = world.neighbours(0)
+            worst_stop_m = c.clear_ahead_m if ahead is None else \
+                ahead.gap_m + ahead.track.speed_mps ** 2 / (2.0 * c.front_brake_max_mps2)
+            self._last_healthy = (self._odometer_m, worst_stop_m)
+            return None
+        if self._degraded_since is None:
+            self._degraded_since = world.t
+        odometer, worst_stop_m = self._last_healthy or (self._odometer_m, 0.0)
+        room_m = worst_stop_m - (self._odometer_m - odometer) - c.standstill_gap_m
+        needed = v ** 2 / (2.0 * max(room_m, 0.1))
+        if world.t - self._degraded_since >= c.minimal_risk_after_s - 1e-9:
+            needed = max(needed, c.controlled_stop_decel_mps2)
+        return needed if needed > 0.0 else None  # at a standstill after the delay: holds the brake
+

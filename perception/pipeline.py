@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from hierarchy.types import GroundTruth, Track
-from perception.sensor import DetectionFrame, ObjectSensor, SensorConfig
+from perception.sensor import DetectionFrame, ObjectSensor, SensorConfig, in_view
 from perception.tracker import MultiObjectTracker, TrackerConfig
 
 
@@ -36,7 +36,9 @@ class SensorTracker:
         return self.tracker.degraded
 
     def update(self, ground_truth: GroundTruth, t: float) -> list[Track]:
-        frame = self.sensor.frame(ground_truth, ground_truth.ego_xy, ground_truth.ego_yaw, t)
+        ego_xy, ego_yaw = ground_truth.ego_xy, ground_truth.ego_yaw
+        frame = self.sensor.frame(ground_truth, ego_xy, ego_yaw, t)
         self.last_frame = frame
-        self.tracker.step(frame)
+        self.tracker.step(frame, lambda xy, width: in_view(xy, width, ego_xy, ego_yaw, self.config.sensor,
+                                                           range_factor=0.9, angle_margin_rad=0.1))
         return self.tracker.confirmed_tracks(t)

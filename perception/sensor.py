@@ -5,8 +5,8 @@ extent lies wholly behind a nearer vehicle's is occluded. Seen vehicles are dete
 with a probability below one, with Gaussian noise on position, velocity and box size;
 clutter adds false detections; every frame reaches the tracker after a latency.
 Detections carry no identity. Faults can be switched on for an interval: dropout
-(extra miss probability), noise (sigmas multiplied) and a frozen sensor (the last frame
-again and again, timestamp included).
+(extra miss probability), noise (sigmas multiplied, while the frames still report the nominal
+covariance) and a frozen sensor (the last frame again and again, timestamp included).
 """
 
 from __future__ import annotations
@@ -112,18 +112,25 @@ class DetectionFrame:
 
 def visible(gt: GroundTruth, ego_xy: np.ndarray, ego_yaw: float, config: SensorConfig) -> np.ndarray:
     """Mask of the vehicles inside some field of view and, with occlusion on, not hidden behind a nearer one."""
-    if not len(gt):
+    return in_view(gt.xy, gt.width_m, ego_xy, ego_yaw, config)
+
+
+def in_view(xy: np.ndarray, width_m: np.ndarray, ego_xy: np.ndarray, ego_yaw: float, config: SensorConfig,
+            range_factor: float = 1.0, angle_margin_rad: float = 0.0) -> np.ndarray:
+    """``visible`` for objects at ``xy`` of widths ``width_m``; fields of view shrunk by a range factor and an angle
+    margin (what a healthy sensor must see for sure, for the health monitors)."""
+    if not len(xy):
         return np.zeros(0, dtype=bool)
-    rel = gt.xy - ego_xy
+    rel = xy - ego_xy
     distance = np.hypot(rel[:, 0], rel[:, 1])
     bearing = np.arctan2(rel[:, 1], rel[:, 0]) - ego_yaw
-    inside = np.zeros(len(gt), dtype=bool)
+    inside = np.zeros(len(xy), dtype=bool)
     for fov in config.fields_of_view:
         off_axis = np.abs(np.angle(np.exp(1j * (bearing - fov.mount_yaw_rad))))
-        inside |= (distance <= fov.range_m) & (off_axis <= fov.half_angle_rad)
+        inside |= (distance <= range_factor * fov.range_m) & (off_axis <= fov.half_angle_rad - angle_margin_rad)
     if not config.occlusion or inside.sum() < 2:
         return inside
-    half_width = np.arctan2(0.5 * np.maximum(gt.width_m, 1.0), np.maximum(distance, 1.0))
+    half_width = np.arctan2(0.5 * np.maximum(width_m, 1.0), np.maximum(distance, 1.0))
     # i is hidden when a nearer j covers i's whole angular extent (bearings taken relative to i's)
     centred = np.angle(np.exp(1j * (bearing[None, :] - bearing[:, None])))
     covers = (centred - half_width[None, :] <= -half_width[:, None]) & \
@@ -158,11 +165,11 @@ class ObjectSensor:
         detected = seen & (rng.random(len(gt)) < p_detect)
         noise = self._fault("noise", t)
         factor = noise.magnitude if noise else 1.0
-        covariance = c.measurement_covariance(factor)
+        covariance = c.measurement_covariance()  # what the sensor reports: a noise fault does not announce itself
         idx = np.flatnonzero(detected)
         velocity = gt.speed_mps[idx, None] * np.stack([np.cos(gt.yaw[idx]), np.sin(gt.yaw[idx])], axis=1)
         truth = np.hstack([gt.xy[idx], velocity])
-        z = truth + rng.standard_normal(truth.shape) * np.sqrt(np.diag(covariance))
+        z = truth + rng.standard_normal(truth.shape) * np.sqrt(np.diag(c.measurement_covariance(factor)))
         size = np.stack([gt.length_m[idx], gt.width_m[idx]], axis=1) + rng.standard_normal((len(idx), 2)) * c.size_sigma_m
         clutter = rng.poisson(c.clutter_per_frame * (0.0 if dropout and dropout.magnitude >= 1.0 else 1.0))
         if clutter:

@@ -5,13 +5,14 @@ among pairs inside the chi-square gate. A new track is tentative until it has be
 updated in M of its last N frames; a confirmed track coasts on predictions through
 missed frames up to ``coast_s`` and is then deleted. Frames whose measurements are not
 finite are dropped row by row and counted; a frame that is no newer than the last one
-(a frozen sensor) is not used, and after a few such frames perception reports itself
-degraded.
+(a frozen sensor) is not used. ``perception.health`` watches every frame and says when
+perception is degraded (frozen, blind or noisy sensor).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
@@ -19,6 +20,7 @@ from scipy.optimize import linear_sum_assignment
 from hierarchy.types import Track
 from hierarchy.validation import require_finite
 from perception import kalman
+from perception.health import HealthConfig, PerceptionHealth
 from perception.sensor import DetectionFrame
 
 
@@ -30,8 +32,8 @@ class TrackerConfig:
     confirm_hits: int = 3
     confirm_window: int = 4
     coast_s: float = 1.5
-    stale_frames_degraded: int = 3
     size_smoothing: float = 0.2
+    health: HealthConfig = field(default_factory=HealthConfig)
 
     def __post_init__(self) -> None:
         if not 1 <= self.confirm_hits <= self.confirm_window:
@@ -45,6 +47,7 @@ class MultiObjectTracker:
 
     def __init__(self, config: TrackerConfig = TrackerConfig()):
         self.config = config
+        self.health = PerceptionHealth(config.health)
         self.reset()
 
     def reset(self) -> None:
@@ -60,25 +63,28 @@ class MultiObjectTracker:
         self.t: float | None = None
         self._next_id = 0
         self.rejected_measurements = 0
-        self.stale_frames = 0
+        self.health.reset()
 
     @property
     def degraded(self) -> bool:
-        """True while the sensor delivers no fresh frames (a frozen or dead sensor)."""
-        return self.stale_frames >= self.config.stale_frames_degraded
+        """True while the health monitors distrust the sensor (see ``perception.health``)."""
+        return self.health.degraded
 
     def _keep(self, mask: np.ndarray) -> None:
         for name in ("x", "P", "size", "ids", "born", "updated", "hits", "frames", "confirmed"):
             setattr(self, name, getattr(self, name)[mask])
 
-    def step(self, frame: DetectionFrame | None) -> None:
-        """Use one frame: predict to its time, associate, update, confirm, delete, start new tracks."""
+    def step(self, frame: DetectionFrame | None,
+             in_view: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None) -> None:
+        """Use one frame: predict to its time, associate, update, confirm, delete, start new tracks.
+
+        ``in_view(positions, widths)`` tells which predicted tracks the sensor must have seen (for the
+        health monitors); without it, every confirmed track updated within ``expected_within_s`` is expected."""
         if frame is None:
             return
         if self.t is not None and frame.t <= self.t:
-            self.stale_frames += 1
+            self.health.on_stale_frame()
             return
-        self.stale_frames = 0
         finite = np.all(np.isfinite(frame.z), axis=1) & np.all(np.isfinite(frame.size), axis=1)
         self.rejected_measurements += int(np.count_nonzero(~finite))
         z, size, R = frame.z[finite], frame.size[finite], frame.covariance
@@ -86,7 +92,10 @@ class MultiObjectTracker:
         if self.t is not None and len(self.x):
             self.x, self.P = kalman.predict(self.x, self.P, frame.t - self.t, c.accel_variance_m2ps4)
         self.t = frame.t
-        assigned_tracks, assigned_dets, near_a_track = self._associate(z, R)
+        expected = self.confirmed & (frame.t - self.updated <= c.health.expected_within_s + 1e-9)
+        if in_view is not None and expected.any():
+            expected &= in_view(self.x[:, :2], self.size[:, 1])
+        assigned_tracks, assigned_dets, near_a_track, nis = self._associate(z, R)
         hit = np.zeros(len(self.x), dtype=bool)
         if len(assigned_tracks):
             n = len(assigned_tracks)
@@ -96,6 +105,7 @@ class MultiObjectTracker:
             self.size[assigned_tracks] += c.size_smoothing * (size[assigned_dets] - self.size[assigned_tracks])
             self.updated[assigned_tracks] = frame.t
             hit[assigned_tracks] = True
+        self.health.on_frame(frame.t, len(z), int(expected.sum()), int((expected & ~hit).sum()), nis)
         self.hits = np.hstack([self.hits[:, 1:], hit[:, None]])
         self.frames += 1
         hits = self.hits.sum(axis=1)
@@ -108,16 +118,17 @@ class MultiObjectTracker:
         fresh = np.setdiff1d(np.flatnonzero(~near_a_track & ~self._near_confirmed(z)), assigned_dets)
         self._start_tracks(fresh, z, size, R, frame.t)
 
-    def _associate(self, z: np.ndarray, R: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Assigned (track, detection) index pairs, and which detections lie inside any track's gate."""
+    def _associate(self, z: np.ndarray, R: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Assigned (track, detection) index pairs, which detections lie inside any track's gate, and the
+        normalised innovation squared of each assigned pair."""
         none = np.zeros(0, dtype=int)
         if not len(self.x) or not len(z):
-            return none, none, np.zeros(len(z), dtype=bool)
+            return none, none, np.zeros(len(z), dtype=bool), np.zeros(0)
         d2 = kalman.mahalanobis_sq(self.x, self.P, z, R)
         gated = d2 <= self.config.gate_chi2
         rows, cols = linear_sum_assignment(np.where(gated, d2, 1e6))
         keep = gated[rows, cols]
-        return rows[keep], cols[keep], gated.any(axis=0)
+        return rows[keep], cols[keep], gated.any(axis=0), d2[rows[keep], cols[keep]]
 
     def _near_confirmed(self, z: np.ndarray) -> np.ndarray:
         if not len(z) or not self.confirmed.any():

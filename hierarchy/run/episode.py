@@ -123,7 +123,8 @@ class EpisodeRunner:
         out = self.stack.step(world_model)
         ego = world_model.ego
         self.recorder.on_tick(ego, lateral_error_m(ego, out.trajectory), out.decision, out.command, truth,
-                              aborted=out.aborted, emergency_braking=out.emergency_braking)
+                              aborted=out.aborted, emergency_braking=out.emergency_braking,
+                              degraded=world_model.perception_degraded, minimal_risk=out.minimal_risk)
         if self.evaluator is not None:
             self.evaluator.on_tick(truth, list(world_model.tracks))
         if len(truth):

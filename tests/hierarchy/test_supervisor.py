@@ -116,3 +116,17 @@ def test_in_a_queue_only_the_route_may_ask_for_a_lane_change(straight_world):
     exit_right = staged(straight_world, [], ego=crawling, route=RouteContext(("e",), -1, 200.0))
     assert supervisor.rejection(exit_right, Maneuver.CHANGE_RIGHT) is None
     assert supervisor.rejection(exit_right, Maneuver.CHANGE_LEFT) == "route_requires_other_side"
+
+
+def test_blind_the_ego_brakes_for_where_the_last_leader_could_have_stopped_then_stops_in_lane(straight_world):
+    from dataclasses import replace
+
+    supervisor = SafetySupervisor()
+    leader_ahead = staged(straight_world, [(540.0, LANE_WIDTH_M, 25.0)])  # 35 m bumper to bumper, as fast as the ego
+    assert supervisor.minimal_risk_decel_mps2(leader_ahead) is None  # seeing: nothing to do
+    blind = replace(staged(straight_world, [], t=0.1), perception_degraded=True)
+    # the leader could have braked to a stop within 25^2 / 16 = 39 m: the ego must stop within 35 + 39 - 3 m
+    needed = supervisor.minimal_risk_decel_mps2(blind)
+    assert needed == pytest.approx(25.0 ** 2 / (2 * (35.0 + 25.0 ** 2 / 16 - 3.0 - 2.5)), rel=0.05)
+    still_blind = replace(blind, t=1.2)
+    assert supervisor.minimal_risk_decel_mps2(still_blind) >= SupervisorConfig().controlled_stop_decel_mps2

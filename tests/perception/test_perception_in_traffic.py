@@ -87,7 +87,7 @@ def test_a_frozen_sensor_is_reported_as_degraded_perception():
     flags = {round(t, 1): flag for t, flag in degraded}
     assert not any(flag for t, flag in flags.items() if t < 80.0)
     assert all(flag for t, flag in flags.items() if 80.5 <= t < 85.0)
-    assert not any(flag for t, flag in flags.items() if t >= 85.5)
+    assert not any(flag for t, flag in flags.items() if t >= 86.5)  # trusted again after a second of fresh frames
 
 
 def test_perception_never_reads_sumo_ids(nominal):

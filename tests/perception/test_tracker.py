@@ -56,13 +56,40 @@ def test_non_finite_measurements_are_rejected_and_counted():
     assert len(out[-1]) == 1 and np.all(np.isfinite(out[-1][0].mean))
 
 
-def test_stale_frames_mark_perception_degraded_and_fresh_ones_clear_it():
+def test_stale_frames_mark_perception_degraded_until_fresh_ones_flowed_for_a_second():
     tracker = MultiObjectTracker()
     frozen = frame(0.0, [[20.0, 0.0]])
     drive(tracker, [frozen] * 4)
-    assert tracker.degraded
-    drive(tracker, [frame(0.5, [[30.0, 0.0]])])
+    assert tracker.degraded and tracker.health.fault == "frozen"
+    drive(tracker, [frame(0.1 * k, [[20.0 + 2.0 * k, 0.0]]) for k in range(1, 10)])
+    assert tracker.degraded  # 0.8 s of fresh frames: not yet trusted again
+    drive(tracker, [frame(0.1 * k, [[20.0 + 2.0 * k, 0.0]]) for k in range(10, 13)])
+    assert not tracker.degraded and tracker.health.detected["frozen"] == 1
+
+
+def test_a_blind_sensor_is_a_dropout_and_stays_one_while_nothing_is_seen():
+    tracker = MultiObjectTracker()
+    drive(tracker, [frame(0.1 * k, [[20.0 + 2.0 * k, 0.0], [40.0 + 2.0 * k, 3.5]]) for k in range(10)])
     assert not tracker.degraded
+    blind = [frame(0.1 * k, np.zeros((0, 2))) for k in range(10, 60)]  # 5 s: the tracks coast, then go
+    drive(tracker, blind[:2])
+    assert not tracker.degraded  # two missed frames are a glitch
+    drive(tracker, blind[2:])
+    assert tracker.health.fault == "dropout" and not tracker.confirmed_tracks(6.0)
+    # seeing again: trusted once detections have flowed for a second
+    drive(tracker, [frame(0.1 * k, [[20.0 + 2.0 * k, 0.0]]) for k in range(60, 80)])
+    assert not tracker.degraded
+
+
+def test_a_sensor_noisier_than_it_says_is_flagged_by_its_innovations():
+    rng = np.random.default_rng(1)
+    tracker = MultiObjectTracker()
+    truth = [[20.0 + 2.0 * k, 3.5 * i] for k in range(80) for i in range(8)]
+    positions = np.array(truth).reshape(80, 8, 2)
+    drive(tracker, [frame(0.1 * k, positions[k] + rng.normal(0.0, 0.3, (8, 2))) for k in range(40)])
+    assert not tracker.degraded
+    drive(tracker, [frame(0.1 * k, positions[k] + rng.normal(0.0, 3.0, (8, 2))) for k in range(40, 80)])
+    assert tracker.health.fault == "noise"
 
 
 def test_tracks_are_predicted_to_the_asked_time():

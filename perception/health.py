@@ -1,0 +1,106 @@
+"""Perception health: tells the stack when its tracks can no longer be trusted, and why.
+
+Three monitors watch what reaches the tracker, frame by frame:
+
+- ``frozen``: frames that are no newer than the last one (a frozen or replaying sensor);
+- ``dropout``: most of the confirmed tracks the sensor must see get no detection, frame after
+  frame (a blind sensor); a confirmed track is expected when it was updated within
+  ``expected_within_s`` and its prediction lies well inside a field of view, unoccluded;
+- ``noise``: the mean normalised innovation squared (NIS) of the associated detections over
+  a window exceeds ``nis_mean_limit`` (a consistent filter's mean is 4, the degrees of freedom),
+  or, frame after frame, most detections fit no track at all (a sensor noisier than it says).
+
+Degradation latches: it ends only once the sensor has looked healthy for ``recover_s``
+(detections flowing, tracks updated again, NIS back in bounds), so that a sensor that went
+blind and then sees an empty road does not pass for a healthy one before it delivers again.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from hierarchy.validation import require_finite
+
+KINDS = ("frozen", "dropout", "noise")
+
+
+@dataclass(frozen=True)
+class HealthConfig:
+    stale_frames: int = 3  # frames no newer than the last one before ``frozen``
+    dropout_miss_share: float = 0.8  # share of the expected tracks missed in one frame that counts as blind
+    dropout_frames: int = 5  # consecutive blind (or scattered) frames before ``dropout`` (or ``noise``)
+    scattered_share: float = 0.5  # share of a frame's detections that fit no track that counts as scattered
+    expected_within_s: float = 1.0
+    nis_window: int = 200  # associated detections the NIS is averaged over
+    nis_mean_limit: float = 8.0  # twice the 4 of a consistent filter: turning traffic alone reaches about 6
+    recover_s: float = 1.0
+
+    def __post_init__(self) -> None:
+        require_finite(self, ("dropout_miss_share", "scattered_share", "expected_within_s", "nis_mean_limit",
+                              "recover_s"))
+        if not (self.dropout_miss_share <= 1 and self.scattered_share <= 1):
+            raise ValueError("HealthConfig: dropout_miss_share and scattered_share must lie in (0, 1]")
+        if min(self.stale_frames, self.dropout_frames, self.nis_window) < 1:
+            raise ValueError("HealthConfig: stale_frames, dropout_frames and nis_window must be at least 1")
+
+
+class PerceptionHealth:
+    """The monitors of the module docstring; ``fault`` is the kind that made perception degraded, or None."""
+
+    def __init__(self, config: HealthConfig = HealthConfig()):
+        self.config = config
+        self.reset()
+
+    def reset(self) -> None:
+        self.fault: str | None = None
+        self.stale_frames = 0
+        self._blind_frames = self._scattered_frames = 0
+        self._nis: deque[float] = deque(maxlen=self.config.nis_window)
+        self._healthy_since: float | None = None
+        self.detected: dict[str, int] = dict.fromkeys(KINDS, 0)
+
+    @property
+    def degraded(self) -> bool:
+        return self.fault is not None
+
+    def on_stale_frame(self) -> None:
+        """A frame no newer than the last one arrived."""
+        self.stale_frames += 1
+        self._healthy_since = None
+        if self.stale_frames >= self.config.stale_frames:
+            self._declare("frozen")
+
+    def on_frame(self, t: float, detections: int, expected: int, missed: int, nis: np.ndarray) -> None:
+        """A fresh frame: its detection count, the confirmed tracks expected in it and how many got none, the
+        NIS of its associated detections (one per detection that fits a track)."""
+        c = self.config
+        self.stale_frames = 0
+        blind = expected > 0 and missed >= c.dropout_miss_share * expected
+        self._blind_frames = self._blind_frames + 1 if blind else 0
+        # one or two unseen tracks may just have turned away from their prediction: give them twice as long
+        blind_frames_needed = c.dropout_frames * (1 if expected >= 3 else 2)
+        scattered = detections - len(nis) > max(2.0, c.scattered_share * detections)  # clutter and newcomers aside
+        self._scattered_frames = self._scattered_frames + 1 if scattered else 0
+        self._nis.extend(float(x) for x in nis)
+        noisy = len(self._nis) == c.nis_window and float(np.mean(self._nis)) > c.nis_mean_limit
+        if self._blind_frames >= blind_frames_needed:
+            self._declare("dropout")
+        elif noisy or self._scattered_frames >= c.dropout_frames:
+            self._declare("noise")
+        healthy = not (blind or scattered or noisy) and (detections > 0 if expected == 0 else missed < expected)
+        if not healthy:
+            self._healthy_since = None
+            return
+        if self._healthy_since is None:
+            self._healthy_since = t
+        if self.fault is not None and t - self._healthy_since >= c.recover_s - 1e-9:
+            self.fault = None
+
+    def _declare(self, kind: str) -> None:
+        if self.fault is None:
+            self.detected[kind] += 1
+        self.fault = kind
+        self._healthy_since = None
