@@ -33,6 +33,7 @@ class TrajectoryConfig:
     lane_change_lat_accel_mps2: float = 1.0
     lane_change_lat_jerk_mps3: float = 1.0
     min_lane_change_s: float = 3.0
+    replan_lateral_speed_tolerance_mps: float = 0.3
     curve_preview_m: float = 150.0
     max_stop_decel_mps2: float = 4.0
     max_decel_mps2: float = 8.0
@@ -89,11 +90,16 @@ class FrenetPlanner:
             if path.lane_ids[-1] not in plan.lane_ids:
                 plan = LateralPlan(plan.t0, plan.quintic, plan.lane_ids | frozenset(path.lane_ids))
             return plan
-        # from where the ego is and how it moves sideways now, not from where the old plan wanted it: after an
-        # abort at low speed the two can point in opposite directions, and the old one would steer into the lane left
+        # from the old plan's lateral motion while the ego follows it (a smooth reference), else from the ego's own:
+        # after an abort at low speed the two can point in opposite directions, and the old one steered into the
+        # lane the ego was leaving
         _, _, lane_heading = path.pose_at(path.ego_s)
         v0 = world.ego.speed_mps * math.sin(math.remainder(world.ego.yaw - float(lane_heading), math.tau))
-        a0 = float(plan.quintic.evaluate(world.t - plan.t0)[2]) if plan is not None else 0.0
+        a0 = 0.0
+        if plan is not None:
+            _, v_plan, a_plan = plan.quintic.evaluate(world.t - plan.t0)
+            if abs(float(v_plan) - v0) <= c.replan_lateral_speed_tolerance_mps:
+                v0, a0 = float(v_plan), float(a_plan)
         d0 = path.ego_d
         duration = lane_change_duration_s(d0, c.lane_change_lat_accel_mps2, c.lane_change_lat_jerk_mps3,
                                           c.min_lane_change_s if abs(d0) > 0.5 else 1.0)
