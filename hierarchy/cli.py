@@ -12,7 +12,8 @@ from pathlib import Path
 
 from hierarchy.run.config import CONTROLLERS, PERCEPTIONS, SUPERVISORS, RunConfig
 from hierarchy.run.episode import run_episode
-from hierarchy.run.report import format_metrics, write_atomic
+from hierarchy.run.report import check_writable, format_metrics, write_atomic
+from perception.sensor import Fault
 from scenarios.errors import ScenarioError, SumoStartError
 from scenarios.world import WorldConfig
 
@@ -22,6 +23,20 @@ def _positive_float(text: str) -> float:
     if not value > 0:
         raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
     return value
+
+
+def _fault(text: str) -> Fault:
+    try:
+        return Fault.parse(text)
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
+
+
+def _add_fault_options(command: argparse.ArgumentParser) -> None:
+    command.add_argument("--fault", type=_fault, action="append", default=[], metavar="KIND[:START_S:END_S[:MAGNITUDE]]",
+                         help="a sensor fault (dropout, noise, frozen), times from the episode start; repeatable")
+    command.add_argument("--faults", choices=["random"], default=None,
+                         help="random: one fault per episode drawn from its seed (kind, time, magnitude)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -41,6 +56,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--gui", action="store_true", help="watch in sumo-gui (through traci)")
     run.add_argument("--record", type=Path, default=None, help="write the ego trace as CSV")
     run.add_argument("--json", type=Path, default=None, help="write the metrics object as JSON")
+    _add_fault_options(run)
     evaluate = commands.add_parser("eval", help="compare policies over the same seeds")
     evaluate.add_argument("--scenario", default="highway")
     evaluate.add_argument("--policies", default="fsm,random,keep-lane", help="comma-separated policy names")
@@ -51,6 +67,7 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate.add_argument("--workers", type=int, default=1, help="worker processes (one SUMO each)")
     evaluate.add_argument("--supervisor", default="safety", choices=SUPERVISORS)
     evaluate.add_argument("--out", type=Path, default=Path("runs/eval"))
+    _add_fault_options(evaluate)
     training = commands.add_parser("train", help="train the DQN tactical policy")
     training.add_argument("--scenario", default="highway")
     training.add_argument("--steps", type=int, default=30_000, help="environment steps (tactical decisions)")
@@ -60,6 +77,7 @@ def build_parser() -> argparse.ArgumentParser:
     training.add_argument("--eval-episodes", type=int, default=4)
     training.add_argument("--resume", action="store_true", help="continue from OUT/last")
     training.add_argument("--out", type=Path, default=Path("runs/train"))
+    _add_fault_options(training)
     return parser
 
 
@@ -69,7 +87,8 @@ def cmd_train(args: argparse.Namespace) -> int:
 
     if args.resume and not (args.out / "state.pt").exists():
         raise ValueError(f"--resume: no training state in {args.out} (expected {args.out / 'state.pt'})")
-    config = TrainConfig(steps=args.steps, workers=args.workers, seed=args.seed, env=EnvConfig(scenario=args.scenario),
+    env = EnvConfig(scenario=args.scenario, faults=tuple(args.fault), random_faults=args.faults == "random")
+    config = TrainConfig(steps=args.steps, workers=args.workers, seed=args.seed, env=env,
                          eval_every=args.eval_every, eval_episodes=args.eval_episodes)
     summary = train(config, args.out, resume=args.resume, progress=sys.stderr.isatty())
     print(json.dumps(summary, indent=2))
@@ -80,15 +99,20 @@ def cmd_train(args: argparse.Namespace) -> int:
 def cmd_eval(args: argparse.Namespace) -> int:
     from hierarchy.policies import resolve_policy
     from hierarchy.run.evaluation import evaluate
-    from hierarchy.run.report import format_table, write_report
+    from hierarchy.run.report import check_writable, format_table, write_report
 
     policies = [p.strip() for p in args.policies.split(",") if p.strip()]
+    repeated = sorted({p for p in policies if policies.count(p) > 1})
+    if repeated:
+        raise ValueError(f"--policies names {', '.join(repeated)} more than once (their episodes would be pooled)")
     for name in policies:
         resolve_policy(name)  # an unknown name fails here, before any SUMO runs
+    check_writable(args.out / "metrics.json", "--out")
     if args.episodes < 1 or args.workers < 1:
         raise ValueError("--episodes and --workers must be at least 1")
     base = RunConfig(scenario=args.scenario, seed=args.seed, duration_s=args.duration,
-                     density_veh_h_lane=args.density, supervisor=args.supervisor)
+                     density_veh_h_lane=args.density, supervisor=args.supervisor, faults=tuple(args.fault),
+                     random_faults=args.faults == "random")
     report = evaluate(base, policies, args.episodes, args.workers, progress=sys.stderr.isatty())
     print(format_table(report))
     write_report(report, args.out)
@@ -100,7 +124,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     config = RunConfig(scenario=args.scenario, policy=args.policy, controller=args.controller,
                        perception=args.perception, seed=args.seed,
                        duration_s=args.duration,
-                       density_veh_h_lane=args.density, world=WorldConfig(gui=args.gui))
+                       density_veh_h_lane=args.density, world=WorldConfig(gui=args.gui), faults=tuple(args.fault),
+                       random_faults=args.faults == "random")
+    for option, path in (("--json", args.json), ("--record", args.record)):
+        if path is not None:
+            check_writable(path, option)
     result = run_episode(config, progress=sys.stderr.isatty())
     print(f"scenario {args.scenario}, policy {args.policy}, seed {args.seed}: {result.outcome}")
     for c in result.collisions:

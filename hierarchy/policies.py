@@ -28,7 +28,9 @@ class CallablePolicy:
         self.name = name or getattr(fn, "__name__", "callable")
 
     def act(self, world: WorldModel) -> Maneuver:
-        return Maneuver(self._fn(world))
+        value = self._fn(world)
+        valid = not isinstance(value, bool) and isinstance(value, (int, np.integer)) and 0 <= value < len(Maneuver)
+        return Maneuver(value) if valid else value  # the Stack names the policy that returned something else
 
 
 class RandomPolicy:

@@ -141,7 +141,7 @@ class Stack:
         decision = None
         if self.decision_due(world.t):
             self._next_decision_t = world.t + self.config.tactical_period_s
-            decision = self.supervisor.review(world, self.policy.act(world))
+            decision = self.supervisor.review(world, self._proposal(world))
             lanes = world.lanes
             if decision.approved is not Maneuver.KEEP_LANE and lanes.has_lane(decision.approved.lane_offset):
                 self._target_lanes = frozenset(lanes.paths[decision.approved.lane_offset].lane_ids)
@@ -167,6 +167,15 @@ class Stack:
             command = replace(command, accel_mps2=-self.max_decel_mps2)
         return TickOutput(world, decision, maneuver, trajectory, command, aborted, braking,
                           minimal_risk_decel is not None)
+
+    def _proposal(self, world: WorldModel) -> Maneuver:
+        """The tactical policy's maneuver; anything else is an error that names the policy."""
+        proposed = self.policy.act(world)
+        if not isinstance(proposed, Maneuver):
+            name = getattr(self.policy, "name", type(self.policy).__name__)
+            raise TypeError(f"tactical policy '{name}' returned {proposed!r}; act(world) must return a Maneuver "
+                            f"({', '.join(f'{m.name} = {m.value}' for m in Maneuver)})")
+        return proposed
 
     def _maneuver_now(self, world: WorldModel) -> Maneuver:
         """The running lane change seen from the current lane: change until across, then centre, then done."""

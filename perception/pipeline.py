@@ -31,6 +31,10 @@ class SensorTracker:
         self.tracker.reset()
         self.last_frame = None
 
+    def set_time_origin(self, t_s: float) -> None:
+        """Count the sensor faults' times from ``t_s`` (the episode's start)."""
+        self.sensor.time_origin_s = t_s
+
     @property
     def degraded(self) -> bool:
         return self.tracker.degraded

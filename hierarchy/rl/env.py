@@ -26,6 +26,7 @@ from hierarchy.run.episode import EpisodeRunner
 from hierarchy.stack import StackConfig, TickOutput
 from hierarchy.types import Decision, Maneuver, WorldModel
 from hierarchy.validation import reject_unknown_keys
+from perception.sensor import Fault
 from planners.tactical.observation import ObservationConfig, observe
 
 
@@ -41,6 +42,8 @@ class EnvConfig:
     warmup_s: float = 30.0
     observation: ObservationConfig = field(default_factory=ObservationConfig)
     reward: RewardConfig = field(default_factory=RewardConfig)
+    faults: tuple[Fault, ...] = ()  # sensor faults of every episode, times from its start
+    random_faults: bool = False  # one fault per episode drawn from its seed
 
     def __post_init__(self) -> None:
         low, high = self.density_range
@@ -84,13 +87,17 @@ class DriveStackEnv(gym.Env):
         c = self.config
         return RunConfig(scenario=c.scenario, seed=seed, duration_s=c.episode_s, density_veh_h_lane=density,
                          warmup_s=c.warmup_s, controller=c.controller, perception=c.perception,
-                         supervisor="safety" if c.supervisor else "none",
+                         supervisor="safety" if c.supervisor else "none", faults=c.faults,
+                         random_faults=c.random_faults,
                          stack=StackConfig(tactical_period_s=1e9))  # the environment sets the decision rate
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
         self.close()
         options = options or {}
+        unknown = sorted(set(options) - {"density", "density_range"})
+        if unknown:
+            raise ValueError(f"unknown reset option(s) {unknown}; known options: ['density', 'density_range']")
         episode_seed = int(self.np_random.integers(2 ** 31 - 1))
         low, high = options.get("density_range", self.config.density_range)
         density = float(options.get("density", self.np_random.uniform(low, high) if high > low else low))
@@ -103,6 +110,8 @@ class DriveStackEnv(gym.Env):
         """One tactical decision: simulate its period, observe, reward terms, terminated / truncated, info."""
         if self._runner is None:
             raise RuntimeError("call reset() before step()")
+        if self._runner.done:
+            raise RuntimeError(f"the episode ended ({self._runner.outcome}): call reset() before step()")
         if not self.action_space.contains(action):
             raise ValueError(f"action {action!r} is outside the action space {self.action_space}")
         runner = self._runner

@@ -15,6 +15,7 @@ from hierarchy.stack import Stack
 from hierarchy.supervisor import PassThroughSupervisor, SafetySupervisor
 from perception.oracle import GroundTruthOracle
 from perception.pipeline import SensorTracker
+from perception.sensor import random_faults
 from planners.route import ShortestPathRoutePlanner
 from planners.tactical.fsm import FsmPolicy
 from planners.trajectory.planner import FrenetPlanner
@@ -62,11 +63,15 @@ def build_controller(name: str, params: VehicleParams, mpc: MpcConfig) -> Contro
     raise ValueError(f"unknown controller '{name}': available: {', '.join(CONTROLLERS)}")
 
 
-def build_perception(config: RunConfig) -> Perception:
-    """The sensor model and tracker (default), or the ground-truth oracle for ablations."""
+def build_perception(config: RunConfig, duration_s: float) -> Perception:
+    """The sensor model (with the run's faults) and tracker (default), or the ground-truth oracle for ablations."""
     if config.perception == "oracle":
         return GroundTruthOracle()
-    return SensorTracker(config.sensing, seed=derive_seed(config.seed, "sensor"))
+    faults = config.sensing.sensor.faults + config.faults
+    if config.random_faults:
+        faults += random_faults(derive_seed(config.seed, "faults"), duration_s)
+    sensing = replace(config.sensing, sensor=replace(config.sensing.sensor, faults=faults))
+    return SensorTracker(sensing, seed=derive_seed(config.seed, "sensor"))
 
 
 def build_supervisor(config: RunConfig) -> Supervisor:
@@ -76,11 +81,11 @@ def build_supervisor(config: RunConfig) -> Supervisor:
     return SafetySupervisor(config.safety, fallback=FsmPolicy())
 
 
-def build_stack(config: RunConfig, policy: TacticalPolicy) -> Stack:
+def build_stack(config: RunConfig, policy: TacticalPolicy, duration_s: float) -> Stack:
     """The Stack of one episode: ``policy`` behind the run's supervisor, planner, controller and perception."""
     planner = FrenetPlanner(replace(config.planner, cg_to_rear_m=config.vehicle.cg_to_rear_m))
     return Stack(policy=policy, supervisor=build_supervisor(config), planner=planner,
                  controller=build_controller(config.controller, config.vehicle, config.mpc),
-                 perception=build_perception(config),
+                 perception=build_perception(config, duration_s),
                  config=replace(config.stack, ego_length_m=config.vehicle.length_m),
                  max_decel_mps2=-config.vehicle.min_accel_mps2)

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -11,8 +10,9 @@ from controllers.mpc_common import MpcConfig
 from controllers.vehicle import VehicleParams
 from hierarchy.stack import StackConfig
 from hierarchy.supervisor import SupervisorConfig
-from hierarchy.validation import reject_unknown_keys
+from hierarchy.validation import is_finite_number, reject_unknown_keys
 from perception.pipeline import PerceptionConfig
+from perception.sensor import Fault
 from planners.trajectory.planner import TrajectoryConfig
 from scenarios.scenario import check_density
 from scenarios.world import WorldConfig, check_seed
@@ -34,6 +34,8 @@ class RunConfig:
     warmup_s: float | None = None
     perception: str = "tracker"
     sensing: PerceptionConfig = field(default_factory=PerceptionConfig)
+    faults: tuple[Fault, ...] = ()  # sensor faults, times from the episode's start (added to sensing's)
+    random_faults: bool = False  # and one fault drawn from the run seed
     world: WorldConfig = field(default_factory=WorldConfig)
     vehicle: VehicleParams = field(default_factory=VehicleParams)
     stack: StackConfig = field(default_factory=StackConfig)
@@ -44,6 +46,8 @@ class RunConfig:
     mpc: MpcConfig = field(default_factory=MpcConfig)
 
     def __post_init__(self) -> None:
+        if not all(isinstance(f, Fault) for f in self.faults):
+            raise ValueError(f"RunConfig.faults must be perception.sensor.Fault objects, got {self.faults!r}")
         check_seed(self.seed)
         if self.controller not in CONTROLLERS:
             raise ValueError(f"unknown controller '{self.controller}': available: {', '.join(CONTROLLERS)}")
@@ -51,7 +55,7 @@ class RunConfig:
             raise ValueError(f"unknown supervisor '{self.supervisor}': available: {', '.join(SUPERVISORS)}")
         if self.perception not in PERCEPTIONS:
             raise ValueError(f"unknown perception '{self.perception}': available: {', '.join(PERCEPTIONS)}")
-        if self.duration_s is not None and not (math.isfinite(self.duration_s) and self.duration_s > 0):
+        if self.duration_s is not None and not is_finite_number(self.duration_s):
             raise ValueError(f"duration must be a finite number of seconds > 0, got {self.duration_s!r}")
         if self.density_veh_h_lane is not None:
             check_density(self.density_veh_h_lane)

@@ -64,7 +64,7 @@ class EpisodeRunner:
         self.world_config = replace(config.world, ego_length_m=config.vehicle.length_m,
                                     ego_width_m=config.vehicle.width_m)
         self.policy = resolve_policy(policy if policy is not None else config.policy, config.seed)
-        self.stack = build_stack(config, self.policy)
+        self.stack = build_stack(config, self.policy, self.scenario.duration_s)
         self.dt = self.world_config.step_length_s
         self.steps = int(round(self.scenario.duration_s / self.dt))
         self.recorder = MetricsRecorder(dt_s=self.dt)
@@ -95,6 +95,8 @@ class EpisodeRunner:
         pose = self.world.start()
         self.plant = DynamicBicycle(EgoState(pose.x, pose.y, pose.yaw, pose.speed_mps), self.config.vehicle)
         self.stack.reset()
+        if isinstance(self.stack.perception, SensorTracker):
+            self.stack.perception.set_time_origin(self.world.t)  # fault times count from the episode's start
         return self.perceive()
 
     def perceive(self) -> WorldModel:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import json
+import os
 from pathlib import Path
 from typing import Any
 
@@ -24,6 +25,17 @@ def format_metrics(metrics: dict[str, Any]) -> str:
             value = "-"
         lines.append(f"  {key:<24} {value}")
     return "\n".join(lines)
+
+
+def check_writable(path: Path, what: str) -> None:
+    """Raise ValueError naming ``path`` when a file could not be written there (checked before any episode runs)."""
+    if path.is_dir():
+        raise ValueError(f"{what} {path} is a directory, not a file")
+    parent = path.parent
+    while not parent.exists():
+        parent = parent.parent
+    if not parent.is_dir() or not os.access(parent, os.W_OK):
+        raise ValueError(f"{what} {path} cannot be written: {parent} is not a writable directory")
 
 
 def write_atomic(path: Path, text: str) -> None:

@@ -59,3 +59,56 @@ def test_eval_rejects_an_unknown_policy_before_running(capsys):
 def test_eval_rejects_seeds_beyond_sumos_range_before_running(capsys):
     assert main(["eval", "--policies", "fsm", "--episodes", "2", "--seed", str(2 ** 31 - 1)]) == 2
     assert "got 2147483648" in capsys.readouterr().err
+
+
+def test_a_fault_from_the_command_line_counts_from_the_episode_start(tmp_path):
+    out = tmp_path / "m.json"
+    code = main(["run", "--duration", "12", "--density", "600", "--seed", "2", "--fault", "dropout:3:8:1",
+                 "--json", str(out)])
+    assert code == 0
+    metrics = json.loads(out.read_text())
+    assert 4.0 <= metrics["degraded_s"] <= 6.5 and metrics["minimal_risk_maneuvers"] == 1
+
+
+def test_bad_faults_are_one_line_errors_with_exit_code_2(capsys):
+    import pytest
+
+    for spec, message in (("blind", "unknown sensor fault 'blind'"), ("dropout:5", "expected KIND[:START_S:END_S"),
+                          ("dropout:5:2", "must start at a finite time >= 0 s and end after it"),
+                          ("dropout:1:5:2.0", "magnitude must lie in (0, 1], got 2.0"),
+                          ("noise:1:5:nan", "magnitude must lie in (1, 100], got nan"),
+                          ("dropout:1:5:-1", "magnitude must lie in (0, 1], got -1.0")):
+        with pytest.raises(SystemExit) as exit_code:
+            main(["run", "--fault", spec])
+        assert exit_code.value.code == 2
+        assert message in capsys.readouterr().err, spec
+
+
+def test_random_faults_follow_the_run_seed():
+    from perception.sensor import random_faults
+
+    assert random_faults(5, 60.0) == random_faults(5, 60.0) != random_faults(6, 60.0)
+    (fault,) = random_faults(5, 60.0)
+    assert 0.0 <= fault.start_s <= 30.0 and 5.0 <= fault.end_s - fault.start_s <= 30.0
+
+
+def test_repeated_policies_and_unwritable_outputs_are_named_before_any_episode(tmp_path, capsys):
+    assert main(["eval", "--policies", "keep-lane,fsm,keep-lane", "--out", str(tmp_path / "e")]) == 2
+    assert "--policies names keep-lane more than once" in capsys.readouterr().err
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    assert main(["run", "--duration", "5", "--json", str(blocker / "m.json")]) == 2
+    assert f"--json {blocker / 'm.json'} cannot be written: {blocker} is not a writable directory" in capsys.readouterr().err
+    assert main(["run", "--duration", "5", "--record", str(tmp_path)]) == 2
+    assert f"--record {tmp_path} is a directory, not a file" in capsys.readouterr().err
+    assert main(["eval", "--out", str(blocker), "--episodes", "1"]) == 2
+    assert "cannot be written" in capsys.readouterr().err
+
+
+def test_a_duration_of_true_is_no_number():
+    import pytest
+
+    from hierarchy.run.config import RunConfig
+
+    with pytest.raises(ValueError, match="duration must be a finite number of seconds > 0, got True"):
+        RunConfig(duration_s=True)

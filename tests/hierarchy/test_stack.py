@@ -148,3 +148,10 @@ def test_a_layer_without_a_hook_the_stack_calls_is_named_when_the_stack_is_built
         Stack(KeepLanePolicy(), ReviewOnly(), FrenetPlanner(), PurePursuitController(), GroundTruthOracle())
     with pytest.raises(TypeError, match="perception .* lacks degraded"):
         Stack(KeepLanePolicy(), PassThroughSupervisor(), FrenetPlanner(), PurePursuitController(), object())
+
+
+@pytest.mark.parametrize("returned", [7, None, "left"])
+def test_a_policy_that_returns_no_maneuver_is_named(returned):
+    expected = rf"tactical policy 'bad' returned {returned!r}; act\(world\) must return a Maneuver"
+    with pytest.raises(TypeError, match=expected):
+        drive(CallablePolicy(lambda world: returned, name="bad"), 0.2)

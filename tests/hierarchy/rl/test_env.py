@@ -90,3 +90,18 @@ def test_parallel_copies_run_in_worker_processes():
         assert observations.shape == (2, 25) and not np.array_equal(observations[0], observations[1])
     finally:
         envs.close()
+
+
+def test_stepping_past_the_end_and_unknown_reset_options_are_errors():
+    env = DriveStackEnv(episode_s=1.0, warmup_s=5.0)
+    try:
+        with pytest.raises(ValueError, match=r"unknown reset option\(s\) \['densty'\]"):
+            env.reset(seed=0, options={"densty": 500.0})
+        env.reset(seed=0)
+        truncated = False
+        while not truncated:
+            _, _, _, truncated, _ = env.step(0)
+        with pytest.raises(RuntimeError, match=r"the episode ended \(time_limit\): call reset\(\) before step\(\)"):
+            env.step(0)
+    finally:
+        env.close()
