@@ -15,18 +15,22 @@ BENCH = Path(__file__).resolve().parents[2] / "bench"
     ("sumo_throughput.py", ("bare_sumo_steps_per_s", "world_steps_per_s", "stack_ticks_per_s", "stack_over_bare")),
     ("mpc.py", ("osqp_ltv", "casadi_ipopt", "casadi_rti", "pure_pursuit")),
     ("perception.py", ("per_tick_ms", "track_rmse_m", "raw_rmse_m", "nees_mean")),
+    ("soak.py", ("episodes", "collisions_at_fault", "at_fault_per_1000_episodes")),
     ("training.py", ("env_steps_per_s_1_worker", "env_steps_per_s_2_workers", "learner_updates_per_s", "ours_train_s",
                      "sb3_train_s")),
 ])
 def test_benchmark_smoke(tmp_path, script, keys):
     out = tmp_path / "figures.json"
-    extra = ["--out", str(tmp_path)] if script == "training.py" else []
+    extra = ["--out", str(tmp_path)] if script in ("training.py", "soak.py") else []
     subprocess.run([sys.executable, str(BENCH / script), "--smoke", "--json", str(out), *extra], check=True,
                    capture_output=True, timeout=300)
     figures = json.loads(out.read_text())
     for key in keys:
         values = figures[key].values() if isinstance(figures[key], dict) else [figures[key]]
         assert all(math.isfinite(v) and v >= 0 for v in values), key
+    if script == "soak.py":
+        assert figures["episodes"] == 3 and (tmp_path / "soak_by_policy.png").stat().st_size > 1000
+        assert all(e["command"].startswith(".venv/bin/drivestack run") for e in figures["at_fault_episodes"])
     if script == "training.py":
         assert (tmp_path / "training_vs_sb3.png").stat().st_size > 1000
         assert [len(figures["curves"][name]) for name in ("ours", "sb3")] == [1, 1]

@@ -1,0 +1,122 @@
+"""Fault soak: many episodes over scenarios x densities x random sensor faults x policies; at-fault collisions.
+
+    python bench/soak.py --episodes 1000 --workers 2 --json runs/bench/soak.json [--out runs/bench/soak]
+
+Episode i runs seed ``--seed + i`` with one random sensor fault drawn from that seed (kind,
+start, length, magnitude: ``perception.sensor.random_faults``), on a scenario, density and
+policy taken in turn from the grids below, in worker processes (one SUMO each). Figures:
+at-fault collisions per 1,000 episodes and per 100,000 km, all collisions, time with
+perception degraded, minimal-risk maneuvers, by policy; every episode with an at-fault
+collision is listed with a one-line command that reproduces it. ``soak_by_policy.png``
+(in ``--out``) shows the per-policy figures.
+"""
+
+from __future__ import annotations
+
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from multiprocessing import get_context
+from pathlib import Path
+
+from tqdm import tqdm
+
+sys.path[0] = str(Path(__file__).resolve().parents[1])
+
+from bench.common import bench_parser, write_figures  # noqa: E402
+from hierarchy.run.config import RunConfig  # noqa: E402
+from hierarchy.run.episode import run_episode  # noqa: E402
+from hierarchy.run.metrics import summarize  # noqa: E402
+
+SCENARIOS = (("highway", 600.0), ("highway", 1200.0), ("highway", 1600.0), ("highway-exit", 1000.0),
+             ("intersection", 300.0))
+POLICIES = ("fsm", "dqn", "random")
+
+
+@dataclass(frozen=True)
+class SoakEpisode:
+    scenario: str
+    density: float
+    policy: str
+    seed: int
+    duration_s: float
+
+    def config(self) -> RunConfig:
+        return RunConfig(scenario=self.scenario, policy=self.policy, seed=self.seed, duration_s=self.duration_s,
+                         density_veh_h_lane=self.density, random_faults=True)
+
+    def command(self) -> str:
+        return (f".venv/bin/drivestack run --scenario {self.scenario} --policy {self.policy} --seed {self.seed} "
+                f"--density {self.density:g} --duration {self.duration_s:g} --faults random")
+
+
+def plan(episodes: int, first_seed: int, duration_s: float) -> list[SoakEpisode]:
+    """Episode i: seed first_seed + i, the i-th scenario and density and policy of the grids in turn."""
+    return [SoakEpisode(*SCENARIOS[i % len(SCENARIOS)], POLICIES[(i // len(SCENARIOS)) % len(POLICIES)],
+                        first_seed + i, duration_s) for i in range(episodes)]
+
+
+def run(episode: SoakEpisode):
+    result = run_episode(episode.config())
+    return episode, result.summary, [(c.t, c.other_id, c.kind) for c in result.collisions if c.ego_at_fault]
+
+
+def plot(by_policy: dict, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = list(by_policy)
+    keys = ("at_fault_per_1000_episodes", "collisions_per_1000_episodes", "degraded_share", "minimal_risk_per_episode")
+    fig, axes = plt.subplots(1, len(keys), figsize=(13, 3.6))
+    for ax, key in zip(axes, keys):
+        values = [by_policy[n][key] for n in names]
+        bars = ax.bar(names, values, color=plt.cm.tab10.colors[:len(names)])
+        ax.bar_label(bars, fmt="%.3g")
+        ax.set_title(key.replace("_", " "), fontsize=9)
+        ax.grid(axis="y", alpha=0.3)
+    fig.suptitle("fault soak: one random sensor fault per episode (lower is better in the first two panels)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def main() -> None:
+    parser = bench_parser(__doc__.splitlines()[0])
+    parser.add_argument("--episodes", type=int, default=300)
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--duration", type=float, default=60.0, help="episode length in seconds")
+    parser.add_argument("--out", type=Path, default=Path("runs/bench/soak"))
+    args = parser.parse_args()
+    episodes = plan(3 if args.smoke else args.episodes, 3_000_000 + args.seed, 15.0 if args.smoke else args.duration)
+    results = []
+    with ProcessPoolExecutor(max_workers=args.workers, mp_context=get_context("spawn")) as pool, \
+            tqdm(total=len(episodes), desc="soak", disable=not sys.stderr.isatty()) as bar:
+        for done in pool.map(run, episodes):
+            results.append(done)
+            bar.update()
+    by_policy = {}
+    for policy in dict.fromkeys(e.policy for e in episodes):
+        runs = [(e, s) for e, s, _ in results if e.policy == policy]
+        m = summarize([s for _, s in runs])
+        n, km = len(runs), m["distance_km"]
+        by_policy[policy] = {
+            "episodes": n, "distance_km": km, "collisions": m["collisions"],
+            "collisions_at_fault": m["collisions_at_fault"],
+            "at_fault_per_1000_episodes": 1000.0 * m["collisions_at_fault"] / n,
+            "at_fault_per_100000_km": 1e5 * m["collisions_at_fault"] / km if km else None,
+            "collisions_per_1000_episodes": 1000.0 * m["collisions"] / n,
+            "degraded_share": m["degraded_s"] / m["duration_s"], "minimal_risk_per_episode": m["minimal_risk_maneuvers"] / n,
+            "mean_speed_mps": m["mean_speed_mps"]}
+    at_fault = [{"command": e.command(), "collisions": hits} for e, _, hits in results if hits]
+    args.out.mkdir(parents=True, exist_ok=True)
+    plot(by_policy, args.out / "soak_by_policy.png")
+    total = sum(p["collisions_at_fault"] for p in by_policy.values())
+    write_figures({"episodes": len(results), "collisions_at_fault": total,
+                   "at_fault_per_1000_episodes": 1000.0 * total / len(results), "by_policy": by_policy,
+                   "at_fault_episodes": at_fault}, args.json)
+
+
+if __name__ == "__main__":
+    main()
