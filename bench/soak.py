@@ -7,16 +7,15 @@ start, length, magnitude: ``perception.sensor.random_faults``), on a scenario, d
 policy taken in turn from the grids below, in worker processes (one SUMO each). Figures:
 at-fault collisions per 1,000 episodes and per 100,000 km, all collisions, time with
 perception degraded, minimal-risk maneuvers, by policy; every episode with an at-fault
-collision is listed with a one-line command that reproduces it. ``soak_by_policy.png``
+collision is listed with a one-line command that reproduces it, and so is every episode whose
+ego SUMO could not insert (traffic too dense at its departure), which is not counted. ``soak_by_policy.png``
 (in ``--out``) shows the per-policy figures.
 """
 
 from __future__ import annotations
 
 import sys
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
-from multiprocessing import get_context
 from pathlib import Path
 
 from tqdm import tqdm
@@ -27,6 +26,8 @@ from bench.common import bench_parser, write_figures  # noqa: E402
 from hierarchy.run.config import RunConfig  # noqa: E402
 from hierarchy.run.episode import run_episode  # noqa: E402
 from hierarchy.run.metrics import summarize  # noqa: E402
+from hierarchy.run.workers import run_in_workers  # noqa: E402
+from scenarios.errors import ScenarioError  # noqa: E402
 
 SCENARIOS = (("highway", 600.0), ("highway", 1200.0), ("highway", 1600.0), ("highway-exit", 1000.0),
              ("intersection", 300.0))
@@ -57,7 +58,11 @@ def plan(episodes: int, first_seed: int, duration_s: float) -> list[SoakEpisode]
 
 
 def run(episode: SoakEpisode):
-    result = run_episode(episode.config())
+    """The episode's summary and its at-fault collisions; no summary when the ego could not even be inserted."""
+    try:
+        result = run_episode(episode.config())
+    except ScenarioError as err:  # traffic too dense at the ego's departure: no episode, counted apart
+        return episode, None, str(err)
     return episode, result.summary, [(c.t, c.other_id, c.kind) for c in result.collisions if c.ego_at_fault]
 
 
@@ -91,12 +96,13 @@ def main() -> None:
     args = parser.parse_args()
     episodes = plan(3 if args.smoke else args.episodes, 3_000_000 + args.seed, 15.0 if args.smoke else args.duration)
     results = []
-    with ProcessPoolExecutor(max_workers=args.workers, mp_context=get_context("spawn")) as pool, \
-            tqdm(total=len(episodes), desc="soak", disable=not sys.stderr.isatty()) as bar:
-        for done in pool.map(run, episodes):
+    with tqdm(total=len(episodes), desc="soak", disable=not sys.stderr.isatty()) as bar:
+        for done in run_in_workers(run, episodes, args.workers):
             results.append(done)
             bar.update()
     by_policy = {}
+    not_started = [{"command": e.command(), "error": why} for e, s, why in results if s is None]
+    results = [r for r in results if r[1] is not None]
     for policy in dict.fromkeys(e.policy for e in episodes):
         runs = [(e, s) for e, s, _ in results if e.policy == policy]
         m = summarize([s for _, s in runs])
@@ -115,7 +121,7 @@ def main() -> None:
     total = sum(p["collisions_at_fault"] for p in by_policy.values())
     write_figures({"episodes": len(results), "collisions_at_fault": total,
                    "at_fault_per_1000_episodes": 1000.0 * total / len(results), "by_policy": by_policy,
-                   "at_fault_episodes": at_fault}, args.json)
+                   "at_fault_episodes": at_fault, "not_started": not_started}, args.json)
 
 
 if __name__ == "__main__":

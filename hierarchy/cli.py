@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import csv
-import io
 import json
 import sys
 from collections.abc import Sequence
@@ -12,7 +10,8 @@ from pathlib import Path
 
 from hierarchy.run.config import CONTROLLERS, PERCEPTIONS, SUPERVISORS, RunConfig
 from hierarchy.run.episode import run_episode
-from hierarchy.run.report import check_writable, format_metrics, write_atomic
+from hierarchy.run.report import check_writable, csv_text, format_metrics, write_atomic
+from hierarchy.run.workers import exit_on_sigterm
 from perception.sensor import Fault
 from scenarios.errors import ScenarioError, SumoStartError
 from scenarios.world import WorldConfig
@@ -75,7 +74,9 @@ def build_parser() -> argparse.ArgumentParser:
     training.add_argument("--seed", type=int, default=0)
     training.add_argument("--eval-every", type=int, default=5_000)
     training.add_argument("--eval-episodes", type=int, default=4)
-    training.add_argument("--resume", action="store_true", help="continue from OUT/last")
+    training.add_argument("--checkpoint-every", type=int, default=None,
+                          help="steps between saves of the training state (default: at every evaluation)")
+    training.add_argument("--resume", action="store_true", help="continue from OUT/state.pt")
     training.add_argument("--out", type=Path, default=Path("runs/train"))
     _add_fault_options(training)
     return parser
@@ -89,7 +90,8 @@ def cmd_train(args: argparse.Namespace) -> int:
         raise ValueError(f"--resume: no training state in {args.out} (expected {args.out / 'state.pt'})")
     env = EnvConfig(scenario=args.scenario, faults=tuple(args.fault), random_faults=args.faults == "random")
     config = TrainConfig(steps=args.steps, workers=args.workers, seed=args.seed, env=env,
-                         eval_every=args.eval_every, eval_episodes=args.eval_episodes)
+                         eval_every=args.eval_every, eval_episodes=args.eval_episodes,
+                         checkpoint_every=args.checkpoint_every)
     summary = train(config, args.out, resume=args.resume, progress=sys.stderr.isatty())
     print(json.dumps(summary, indent=2))
     print(f"checkpoints {args.out / 'best.pt'} and {args.out / 'last.pt'}; curve {args.out / 'learning_curve.png'}")
@@ -141,14 +143,13 @@ def cmd_run(args: argparse.Namespace) -> int:
         rows = [("t_s", "x_m", "y_m", "yaw_rad", "speed_mps", "d_m", "lane_id")]
         rows += [(f"{t:.1f}", f"{x:.3f}", f"{y:.3f}", f"{h:.5f}", f"{v:.3f}", f"{d:.3f}", lane)
                  for t, x, y, h, v, d, lane in zip(tr.t, tr.x, tr.y, tr.yaw, tr.speed_mps, tr.d_m, tr.lane_ids)]
-        buffer = io.StringIO()
-        csv.writer(buffer).writerows(rows)
-        write_atomic(args.record, buffer.getvalue())
+        write_atomic(args.record, csv_text(rows))
     return 0
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    exit_on_sigterm()  # a SIGTERM ends the command like Ctrl-C: SUMO closed, workers ended, temp files removed
     try:
         return {"run": cmd_run, "eval": cmd_eval, "train": cmd_train}[args.command](args)
     except (ScenarioError, SumoStartError, ValueError) as err:

@@ -6,7 +6,8 @@ gradient steps due), then hands the trainer to its callbacks. The default callba
 ``eval_every`` steps and at the end: ``EvaluationCallback`` saves ``last``, drives it and
 the FSM baseline on held-out seeds, keeps ``best`` (the checkpoint that beats the FSM by
 the most at its worst evaluation density, with no at-fault collision) and writes a row of
-``progress.csv`` and the learning curve; ``StateCallback`` then writes ``state.pt``, all that
+``progress.csv`` and the learning curve; ``StateCallback`` writes ``state.pt`` (every ``checkpoint_every`` steps,
+by default after each evaluation; write-then-rename, so a kill mid-write keeps the last one), all that
 ``resume=True`` needs to continue (weights, optimiser, replay, counters).
 
 Collection uses same-step autoreset, so that a transition that ends an episode keeps its
@@ -39,6 +40,7 @@ from planners.tactical.dqn.normalizer import RunningNormalizer
 from planners.tactical.dqn.policy import observation_spec
 from planners.tactical.dqn.replay import NStepAccumulator, PrioritizedReplayBuffer, ReplayBuffer
 from planners.tactical.learned import ACTIONS
+from scenarios.world import check_seed
 
 
 @dataclass(frozen=True)
@@ -52,10 +54,14 @@ class TrainConfig:
     eval_episodes: int = 4
     eval_densities_veh_h_lane: tuple[float, ...] = (600.0, 1000.0)
     eval_duration_s: float = 90.0
+    checkpoint_every: int | None = None  # steps between saves of state.pt; None: at every evaluation
 
     def __post_init__(self) -> None:
-        if self.steps < 1 or self.workers < 1 or self.eval_every < 1 or self.eval_episodes < 1:
-            raise ValueError("TrainConfig: steps, workers, eval_every and eval_episodes must be at least 1")
+        if self.steps < 1 or self.workers < 1 or self.eval_every < 1 or self.eval_episodes < 1 \
+                or (self.checkpoint_every is not None and self.checkpoint_every < 1):
+            raise ValueError("TrainConfig: steps, workers, eval_every, eval_episodes and checkpoint_every must be at "
+                             "least 1")
+        check_seed(self.seed)
 
 
 class TrainingCallback(Protocol):
@@ -81,10 +87,12 @@ class DQNTrainer:
         self.buffer = buffer_cls(c.buffer_size, size, len(ACTIONS), **({"alpha": c.priority_alpha} if c.prioritized else {}))
         self.normalizer = RunningNormalizer(size)
         self.step, self.episodes, self.best_score, self.returns = 0, 0, -math.inf, []
+        self._resumed_wall_s = None
         if resume:
             self._load_state(out / "state.pt")
         self.log = TrainingLog(out, resume)
-        self.train_wall_s = (self.log.rows[-1].get("train_wall_s") or 0.0) if self.log.rows else 0.0
+        logged_wall_s = (self.log.rows[-1].get("train_wall_s") or 0.0) if self.log.rows else 0.0
+        self.train_wall_s = self._resumed_wall_s if self._resumed_wall_s is not None else logged_wall_s
         (out / "config.json").write_text(json.dumps(asdict(config), indent=2, default=str) + "\n")
         self.fsm = self._fsm_reference(resume)
         self.losses: list[float] = []
@@ -94,7 +102,10 @@ class DQNTrainer:
     # --- state ---------------------------------------------------------------------------------
 
     def _load_state(self, path: Path) -> None:
-        state = torch.load(path, weights_only=False)
+        try:
+            state = torch.load(path, weights_only=False)
+        except Exception as err:  # noqa: BLE001 - torch raises many kinds for a damaged file
+            raise ValueError(f"training state {path} is truncated or corrupt ({err}); remove it to start afresh") from err
         learner = self.learner
         learner.online.load_state_dict(state["online"])
         learner.target.load_state_dict(state["target"])
@@ -104,15 +115,21 @@ class DQNTrainer:
         self.buffer.load_state(state["buffer"])
         self.step, self.episodes = state["step"], state["episodes"]
         self.best_score, self.returns = state["best_score"], state["returns"]
+        self._resumed_wall_s = state.get("train_wall_s")
 
     def save_state(self) -> None:
-        """``state.pt``: everything ``resume=True`` continues from."""
+        """``state.pt``: everything ``resume=True`` continues from, written whole or not at all (a kill while it is
+        written leaves the previous one)."""
         learner = self.learner
+        path = self.out / "state.pt"
+        tmp = path.with_name("state.pt.tmp")
+        elapsed = time.perf_counter() - self._since  # training time since the clock last paused
         torch.save({"online": learner.online.state_dict(), "target": learner.target.state_dict(),
                     "optimizer": learner.optimizer.state_dict(), "rng": learner.rng, "updates": learner.updates,
                     "normalizer": self.normalizer.state(), "buffer": self.buffer.state(), "step": self.step,
-                    "episodes": self.episodes, "best_score": self.best_score, "returns": self.returns},
-                   self.out / "state.pt")
+                    "episodes": self.episodes, "best_score": self.best_score, "returns": self.returns,
+                    "train_wall_s": self.train_wall_s + elapsed}, tmp)
+        tmp.replace(path)
 
     def save_checkpoint(self, name: str, extra: dict | None = None) -> Path:
         """The greedy policy as a checkpoint ``out/name`` (``dqn:out/name`` runs it)."""
@@ -278,4 +295,5 @@ class StateCallback:
 def train(config: TrainConfig, out: Path, resume: bool = False, progress: bool = True) -> dict:
     """Train with the default callbacks; returns a summary (steps, wall time, final and best evaluation)."""
     trainer = DQNTrainer(config, out, resume)
-    return trainer.learn([EvaluationCallback(config.eval_every), StateCallback(config.eval_every)], progress)
+    return trainer.learn([EvaluationCallback(config.eval_every),
+                          StateCallback(config.checkpoint_every or config.eval_every)], progress)

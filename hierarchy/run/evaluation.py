@@ -3,15 +3,14 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, replace
-from multiprocessing import get_context
 from typing import Any
 
 from tqdm import tqdm
 
 from hierarchy.run.episode import RunConfig, run_episode
 from hierarchy.run.metrics import EpisodeSummary, summarize
+from hierarchy.run.workers import run_in_workers
 
 
 def _episode(config: RunConfig) -> tuple[str, int, EpisodeSummary, float | None]:
@@ -31,10 +30,9 @@ def evaluate(base: RunConfig, policies: Sequence[str], episodes: int, workers: i
                 results.append(_episode(job))
                 bar.update()
         else:  # libsumo runs one simulation per process
-            with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
-                for done in pool.map(_episode, jobs):
-                    results.append(done)
-                    bar.update()
+            for done in run_in_workers(_episode, jobs, workers):
+                results.append(done)
+                bar.update()
     by_policy = {p: [r for r in results if r[0] == p] for p in policies}
     return {
         "policies": {p: summarize([r[2] for r in runs]) for p, runs in by_policy.items()},

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import io
 import json
 import os
 from pathlib import Path
@@ -38,6 +39,13 @@ def check_writable(path: Path, what: str) -> None:
         raise ValueError(f"{what} {path} cannot be written: {parent} is not a writable directory")
 
 
+def csv_text(rows: list) -> str:
+    """Rows as the text of a CSV file."""
+    buffer = io.StringIO()
+    csv.writer(buffer).writerows(rows)
+    return buffer.getvalue()
+
+
 def write_atomic(path: Path, text: str) -> None:
     """Write a file whole or not at all."""
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -64,19 +72,12 @@ def format_table(report: dict[str, Any]) -> str:
 
 def write_report(report: dict[str, Any], out: Path) -> None:
     """metrics.json, metrics.csv (one row per policy), episodes.csv and metrics.png in ``out``."""
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "metrics.json").write_text(json.dumps(report, indent=2) + "\n")
     scalar = [k for k in METRIC_KEYS if k != "overrides_by_reason"]
-    with (out / "metrics.csv").open("w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(["policy", *scalar])
-        for name, metrics in report["policies"].items():
-            writer.writerow([name, *(metrics[k] for k in scalar)])
-    with (out / "episodes.csv").open("w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(["policy", "seed", "outcome", *scalar])
-        for row in report["episodes"]:
-            writer.writerow([row["policy"], row["seed"], row["outcome"], *(row[k] for k in scalar)])
+    write_atomic(out / "metrics.json", json.dumps(report, indent=2) + "\n")
+    write_atomic(out / "metrics.csv", csv_text([["policy", *scalar]] + [[name, *(metrics[k] for k in scalar)]
+                                                                        for name, metrics in report["policies"].items()]))
+    write_atomic(out / "episodes.csv", csv_text([["policy", "seed", "outcome", *scalar]] + [
+        [row["policy"], row["seed"], row["outcome"], *(row[k] for k in scalar)] for row in report["episodes"]]))
     _plot(report, out / "metrics.png")
 
 
@@ -97,5 +98,7 @@ def _plot(report: dict[str, Any], path: Path) -> None:
     fig.suptitle(f"{report['scenario']}: {len(report['seeds'])} episodes per policy, seeds {report['seeds'][0]}.."
                  f"{report['seeds'][-1]}")
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    tmp = path.with_name(f"{path.stem}.tmp{path.suffix}")  # whole or not at all, like the other files
+    fig.savefig(tmp, dpi=100)
+    tmp.replace(path)
     plt.close(fig)

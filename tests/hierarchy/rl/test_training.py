@@ -48,6 +48,7 @@ def test_resume_continues_from_the_last_state(tmp_path):
     with (tmp_path / "progress.csv").open() as f:
         rows = list(csv.DictReader(f))
     assert [float(row["step"]) for row in rows] == [200.0, 400.0]
+    assert not (tmp_path / "state.pt.tmp").exists()  # written, then renamed
     # the training wall time (no evaluation) carries on across the resume
     assert 0 < float(rows[0]["train_wall_s"]) < float(rows[1]["train_wall_s"])
     assert all(row["eval_score_mps"] not in ("", "None") for row in rows)
@@ -63,3 +64,17 @@ def test_callbacks_fire_when_a_step_crosses_their_period_and_at_the_end():
 
     assert [s for s in range(3, 100, 3) if at(s)] == [12, 21, 30, 42, 51, 60, 72, 81, 90]
     assert at(102) and not at(9)
+
+
+def test_a_truncated_training_state_is_named_and_nothing_is_overwritten(tmp_path):
+    import pytest
+
+    from hierarchy.rl.training import DQNTrainer
+
+    config = TrainConfig(steps=200, workers=1, seed=1, env=ENV, dqn=DQN)
+    (tmp_path / "state.pt").write_bytes(b"PK\x03\x04 truncated")
+    with pytest.raises(ValueError, match=rf"training state {tmp_path / 'state.pt'} is truncated or corrupt"):
+        DQNTrainer(config, tmp_path, resume=True)
+    assert (tmp_path / "state.pt").read_bytes() == b"PK\x03\x04 truncated"
+    with pytest.raises(ValueError, match="seed must be an integer"):
+        TrainConfig(seed=-1)

@@ -1,0 +1,30 @@
+"""Worker processes for episodes (libsumo runs one simulation per process) that end cleanly on any exit."""
+
+from __future__ import annotations
+
+import signal
+from collections.abc import Callable, Iterable, Iterator
+from multiprocessing import get_context
+from typing import TypeVar
+
+Job = TypeVar("Job")
+Result = TypeVar("Result")
+
+
+def _raise_system_exit(signum: int, frame: object) -> None:
+    raise SystemExit(128 + signum)
+
+
+def exit_on_sigterm() -> None:
+    """Turn SIGTERM into SystemExit, so that ``finally`` blocks run: SUMO closed, its temporary files removed."""
+    signal.signal(signal.SIGTERM, _raise_system_exit)
+
+
+def run_in_workers(fn: Callable[[Job], Result], jobs: Iterable[Job], workers: int) -> Iterator[Result]:
+    """``fn`` of every job, in order, in ``workers`` spawned processes.
+
+    However the caller stops (done, an error, SIGTERM or Ctrl-C in this process), the workers
+    are ended at once, and each closes its SUMO and removes its files on the way out.
+    """
+    with get_context("spawn").Pool(workers, initializer=exit_on_sigterm) as pool:
+        yield from pool.imap(fn, jobs)
