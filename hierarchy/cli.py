@@ -14,6 +14,7 @@ from hierarchy.run.report import check_writable, csv_text, format_metrics, write
 from hierarchy.run.workers import exit_on_sigterm
 from perception.sensor import Fault
 from scenarios.errors import ScenarioError, SumoStartError
+from scenarios.scenario import load_scenario
 from scenarios.world import WorldConfig
 
 
@@ -38,6 +39,29 @@ def _add_fault_options(command: argparse.ArgumentParser) -> None:
                          help="random: one fault per episode drawn from its seed (kind, time, magnitude)")
 
 
+def _add_route_options(command: argparse.ArgumentParser) -> None:
+    command.add_argument("--ego-route", default=None, metavar="E1,E2,...",
+                         help="the ego's edges (a .sumocfg scenario names none)")
+    command.add_argument("--origin", default=None, help="the ego's first edge (the route planner finds the rest)")
+    command.add_argument("--destination", default=None, help="the ego's last edge")
+
+
+def scenario_of(args: argparse.Namespace):
+    """The scenario named on the command line, with the ego's route options applied (a name when there are none)."""
+    changes = {}
+    if args.ego_route:
+        changes["ego_route"] = tuple(e.strip() for e in args.ego_route.split(",") if e.strip())
+    if args.origin:
+        changes["ego_origin"] = args.origin
+    if args.destination:
+        changes["ego_destination"] = args.destination
+    if not changes:
+        return args.scenario
+    if "ego_route" not in changes:
+        changes["ego_route"] = ()  # the planner's route between the given ends
+    return load_scenario(args.scenario).with_options(**changes)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="drivestack", description="Hierarchical decision making and control in SUMO.")
     commands = parser.add_subparsers(dest="command", required=True)
@@ -56,6 +80,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--record", type=Path, default=None, help="write the ego trace as CSV")
     run.add_argument("--json", type=Path, default=None, help="write the metrics object as JSON")
     _add_fault_options(run)
+    _add_route_options(run)
     evaluate = commands.add_parser("eval", help="compare policies over the same seeds")
     evaluate.add_argument("--scenario", default="highway")
     evaluate.add_argument("--policies", default="fsm,random,keep-lane", help="comma-separated policy names")
@@ -67,6 +92,7 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate.add_argument("--supervisor", default="safety", choices=SUPERVISORS)
     evaluate.add_argument("--out", type=Path, default=Path("runs/eval"))
     _add_fault_options(evaluate)
+    _add_route_options(evaluate)
     training = commands.add_parser("train", help="train the DQN tactical policy")
     training.add_argument("--scenario", default="highway")
     training.add_argument("--steps", type=int, default=30_000, help="environment steps (tactical decisions)")
@@ -112,7 +138,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
     check_writable(args.out / "metrics.json", "--out")
     if args.episodes < 1 or args.workers < 1:
         raise ValueError("--episodes and --workers must be at least 1")
-    base = RunConfig(scenario=args.scenario, seed=args.seed, duration_s=args.duration,
+    base = RunConfig(scenario=scenario_of(args), seed=args.seed, duration_s=args.duration,
                      density_veh_h_lane=args.density, supervisor=args.supervisor, faults=tuple(args.fault),
                      random_faults=args.faults == "random")
     report = evaluate(base, policies, args.episodes, args.workers, progress=sys.stderr.isatty())
@@ -123,7 +149,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    config = RunConfig(scenario=args.scenario, policy=args.policy, controller=args.controller,
+    config = RunConfig(scenario=scenario_of(args), policy=args.policy, controller=args.controller,
                        perception=args.perception, seed=args.seed,
                        duration_s=args.duration,
                        density_veh_h_lane=args.density, world=WorldConfig(gui=args.gui), faults=tuple(args.fault),

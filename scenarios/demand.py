@@ -39,6 +39,9 @@ def trip_rows(scenario: Scenario, road: Road, seed: int, end_s: float) -> list[t
         for edge in (flow.origin, flow.destination):
             if not road.has_edge(edge):
                 raise ScenarioError(f"scenario '{scenario.name}': flow edge '{edge}' is not in net {road.net_file}")
+        if not road.reachable(flow.origin, flow.destination):
+            raise ScenarioError(f"scenario '{scenario.name}': flow {flow.origin} -> {flow.destination} has no route "
+                                f"in net {road.net_file}")
         by_origin.setdefault(flow.origin, []).append(flow)
     rows: list[tuple[float, str, str, str]] = []
     for origin, flows in by_origin.items():

@@ -121,6 +121,11 @@ class Road:
                 raise ScenarioError(
                     f"{where} is not connected: no connection from edge '{a}' to '{b}' in {self.net_file}")
 
+    def reachable(self, origin: str, destination: str) -> bool:
+        """Whether some route leads from edge ``origin`` to edge ``destination``."""
+        path, _ = self._net.getShortestPath(self._net.getEdge(origin), self._net.getEdge(destination))
+        return path is not None
+
     def route_lanes(self, edges: tuple[str, ...]) -> RouteLanes:
         """Backward pass over the route: continuation distances and the lanes to be in on each edge."""
         n = len(edges)

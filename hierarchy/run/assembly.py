@@ -33,6 +33,8 @@ def resolve_scenario(config: RunConfig) -> Scenario:
         overrides["density_veh_h_lane"] = config.density_veh_h_lane
     if config.warmup_s is not None:
         overrides["warmup_s"] = config.warmup_s
+    if isinstance(config.scenario, Scenario):
+        return config.scenario.with_options(**overrides) if overrides else config.scenario
     return load_scenario(config.scenario, **overrides)
 
 
@@ -41,7 +43,8 @@ def plan_ego_route(scenario: Scenario, road: Road, planner: RoutePlanner | None 
     if scenario.ego_route:
         return tuple(scenario.ego_route)
     if not (scenario.ego_origin and scenario.ego_destination):
-        raise ScenarioError(f"scenario '{scenario.name}' gives neither ego_route nor ego_origin and ego_destination")
+        raise ScenarioError(f"scenario '{scenario.name}' gives neither ego_route nor ego_origin and ego_destination "
+                            "(on the command line: --ego-route E1,E2,... or --origin and --destination)")
     try:
         return (planner or ShortestPathRoutePlanner()).route(road.net, scenario.ego_origin, scenario.ego_destination).edges
     except ValueError as err:

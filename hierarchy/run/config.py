@@ -14,7 +14,7 @@ from hierarchy.validation import is_finite_number, reject_unknown_keys
 from perception.pipeline import PerceptionConfig
 from perception.sensor import Fault
 from planners.trajectory.planner import TrajectoryConfig
-from scenarios.scenario import check_density
+from scenarios.scenario import Scenario, check_density
 from scenarios.world import WorldConfig, check_seed
 
 CONTROLLERS = ("osqp", "casadi-ipopt", "casadi-rti", "pure-pursuit")
@@ -26,7 +26,7 @@ SUPERVISORS = ("safety", "none")
 class RunConfig:
     """Everything one episode needs; the defaults drive the highway with the keep-lane policy."""
 
-    scenario: str = "highway"
+    scenario: str | Scenario = "highway"  # a built-in name, a .toml / .sumocfg path, or a Scenario
     policy: str = "keep-lane"
     seed: int = 0
     duration_s: float | None = None
@@ -46,6 +46,8 @@ class RunConfig:
     mpc: MpcConfig = field(default_factory=MpcConfig)
 
     def __post_init__(self) -> None:
+        if not isinstance(self.scenario, (str, Scenario)):
+            raise ValueError(f"RunConfig.scenario must be a name, a path or a Scenario, got {self.scenario!r}")
         if not all(isinstance(f, Fault) for f in self.faults):
             raise ValueError(f"RunConfig.faults must be perception.sensor.Fault objects, got {self.faults!r}")
         check_seed(self.seed)

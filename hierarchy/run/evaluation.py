@@ -11,6 +11,7 @@ from tqdm import tqdm
 from hierarchy.run.episode import RunConfig, run_episode
 from hierarchy.run.metrics import EpisodeSummary, summarize
 from hierarchy.run.workers import run_in_workers
+from scenarios.scenario import Scenario
 
 
 def _episode(config: RunConfig) -> tuple[str, int, EpisodeSummary, float | None]:
@@ -40,7 +41,7 @@ def evaluate(base: RunConfig, policies: Sequence[str], episodes: int, workers: i
         "episodes": [{"policy": p, "seed": s, "outcome": summary.outcome, **summarize([summary])}
                      for p, s, summary, _ in results],
         "seeds": seeds,
-        "scenario": base.scenario,
+        "scenario": base.scenario.name if isinstance(base.scenario, Scenario) else base.scenario,
         "config": _jsonable(asdict(base)),
     }
 

@@ -112,3 +112,28 @@ def test_a_duration_of_true_is_no_number():
 
     with pytest.raises(ValueError, match="duration must be a finite number of seconds > 0, got True"):
         RunConfig(duration_s=True)
+
+
+def test_a_sumocfg_scenario_runs_with_the_egos_route_from_the_command_line(tmp_path, capsys):
+    from scenarios.scenario import SCENARIO_DIR
+
+    sumocfg = str(SCENARIO_DIR / "highway" / "highway.sumocfg")
+    assert main(["run", "--scenario", sumocfg, "--duration", "5"]) == 2
+    assert "--ego-route E1,E2,... or --origin and --destination" in capsys.readouterr().err
+    out = tmp_path / "m.json"
+    assert main(["run", "--scenario", sumocfg, "--origin", "main_in", "--destination", "offramp", "--duration", "5",
+                 "--json", str(out)]) == 0
+    assert json.loads(out.read_text())["distance_km"] > 0.05
+    assert main(["run", "--scenario", sumocfg, "--ego-route", "main_in,offramp", "--duration", "5"]) == 2
+    assert "no connection from edge 'main_in' to 'offramp'" in capsys.readouterr().err
+
+
+def test_a_flow_that_cannot_reach_its_destination_is_named(tmp_path, capsys):
+    from scenarios.scenario import SCENARIO_DIR
+
+    scenario = tmp_path / "backwards.toml"
+    scenario.write_text(f'net_file = "{SCENARIO_DIR / "highway" / "highway.net.xml"}"\n'
+                        'ego_origin = "main_in"\nego_destination = "main_out"\n'
+                        'flows = [{ origin = "main_out", destination = "main_in", share = 1.0 }]\n')
+    assert main(["run", "--scenario", str(scenario), "--duration", "5"]) == 2
+    assert "flow main_out -> main_in has no route in net" in capsys.readouterr().err
