@@ -34,6 +34,7 @@ class TrajectoryConfig:
     lane_change_lat_jerk_mps3: float = 1.0
     min_lane_change_s: float = 3.0
     replan_lateral_speed_tolerance_mps: float = 0.3
+    abort_margin_m: float = 0.3
     curve_preview_m: float = 150.0
     max_stop_decel_mps2: float = 4.0
     max_decel_mps2: float = 8.0
@@ -55,6 +56,16 @@ def curve_speed_limit(frame: FrenetFrame, ego_s: float, preview_m: float, max_la
         return math.inf
     v_curve_sq = max_lat_accel_mps2 / np.maximum(np.abs(frame.kappa[ahead]), 1e-9)
     return float(np.sqrt(np.min(v_curve_sq + 2.0 * decel_mps2 * (frame.s[ahead] - ego_s))))
+
+
+def staying_in_lane(comfortable: Quintic, d0: float, v0: float, a0: float, half_width_m: float) -> Quintic:
+    """The slowest return to the lane centre, no slower than ``comfortable``, whose reference never leaves the lane
+    (|d| <= ``half_width_m``); the one that strays least when none stays inside."""
+    candidates = [comfortable] + [Quintic.between(d0, v0, a0, 0.0, T) for T in np.arange(comfortable.duration_s, 0.9, -0.25)]
+    def excursion(q: Quintic) -> float:
+        return float(np.max(np.abs(q.evaluate(np.linspace(0.0, q.duration_s, 41))[0])))
+    inside = [q for q in candidates if excursion(q) <= half_width_m]
+    return inside[0] if inside else min(candidates, key=excursion)
 
 
 @dataclass(frozen=True)
@@ -84,7 +95,7 @@ class FrenetPlanner:
             frame = self._frames[path.lane_ids] = FrenetFrame(path)
         return frame
 
-    def _lateral_plan(self, world: WorldModel, path: LanePath) -> LateralPlan:
+    def _lateral_plan(self, world: WorldModel, path: LanePath, offset: int) -> LateralPlan:
         c, plan = self.config, self._plan
         if plan is not None and path.lane_id in plan.lane_ids:
             if path.lane_ids[-1] not in plan.lane_ids:
@@ -103,7 +114,10 @@ class FrenetPlanner:
         d0 = path.ego_d
         duration = lane_change_duration_s(d0, c.lane_change_lat_accel_mps2, c.lane_change_lat_jerk_mps3,
                                           c.min_lane_change_s if abs(d0) > 0.5 else 1.0)
-        return LateralPlan(world.t, Quintic.between(d0, float(v0), float(a0), 0.0, duration), frozenset(path.lane_ids))
+        quintic = Quintic.between(d0, float(v0), float(a0), 0.0, duration)
+        if offset == 0 and abs(d0) > 0.5:  # back to the centre of the lane the ego is in: an abort
+            quintic = staying_in_lane(quintic, d0, float(v0), float(a0), 0.5 * path.width_m - c.abort_margin_m)
+        return LateralPlan(world.t, quintic, frozenset(path.lane_ids))
 
     def _speed_profile(self, world: WorldModel, path: LanePath, offset: int, frame: FrenetFrame):
         c = self.config
@@ -141,7 +155,7 @@ class FrenetPlanner:
         offset = maneuver.lane_offset if lanes.has_lane(maneuver.lane_offset) else 0
         path = lanes.paths[offset]
         frame = self.frame(path)
-        self._plan = plan = self._lateral_plan(world, path)
+        self._plan = plan = self._lateral_plan(world, path, offset)
         speed, travelled, accel = self._speed_profile(world, path, offset, frame)
         times = np.arange(len(speed)) * c.dt_s
         d, d_dot, d_ddot = plan.quintic.evaluate(world.t - plan.t0 + times)

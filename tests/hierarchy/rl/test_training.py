@@ -43,6 +43,7 @@ def test_resume_continues_from_the_last_state(tmp_path):
     config = TrainConfig(steps=200, workers=2, seed=1, env=replace(ENV, episode_s=5.0, warmup_s=5.0),
                          dqn=replace(DQN, learning_starts=50), eval_every=200, eval_episodes=1, eval_duration_s=5.0)
     train(config, tmp_path, progress=False)
+    (tmp_path / "state.pt.tmp").write_bytes(b"half a state")  # what a kill while the next state was written leaves
     summary = train(replace(config, steps=400), tmp_path, resume=True, progress=False)
     assert summary["steps"] >= 400
     with (tmp_path / "progress.csv").open() as f:
