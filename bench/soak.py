@@ -79,6 +79,7 @@ def plot(by_policy: dict, path: Path) -> None:
         values = [by_policy[n][key] for n in names]
         bars = ax.bar(names, values, color=plt.cm.tab10.colors[:len(names)])
         ax.bar_label(bars, fmt="%.3g")
+        ax.set_ylim(0.0, 1.25 * max(values) if max(values) > 0 else 1.0)
         ax.set_title(key.replace("_", " "), fontsize=9)
         ax.grid(axis="y", alpha=0.3)
     fig.suptitle("fault soak: one random sensor fault per episode (lower is better in the first two panels)")

@@ -12,6 +12,7 @@ Result = TypeVar("Result")
 
 
 def _raise_system_exit(signum: int, frame: object) -> None:
+    signal.signal(signum, signal.SIG_DFL)  # once: a second SIGTERM during the clean-up ends the process plainly
     raise SystemExit(128 + signum)
 
 
