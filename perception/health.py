@@ -4,11 +4,14 @@ Three monitors watch what reaches the tracker, frame by frame:
 
 - ``frozen``: frames that are no newer than the last one (a frozen or replaying sensor);
 - ``dropout``: most of the confirmed tracks the sensor must see get no detection, frame after
-  frame (a blind sensor); a confirmed track is expected when it was updated within
-  ``expected_within_s`` and its prediction lies well inside a field of view, unoccluded;
+  frame (a blind sensor), or ``window_miss_rate`` of them over ``window_frames`` with three or
+  more tracks expected on average (a partly blind one); a confirmed track is expected when it
+  was updated within ``expected_within_s`` and its prediction lies well inside a field of view,
+  unoccluded;
 - ``noise``: the mean normalised innovation squared (NIS) of the associated detections over
   a window exceeds ``nis_mean_limit`` (a consistent filter's mean is 4, the degrees of freedom),
-  or, frame after frame, most detections fit no track at all (a sensor noisier than it says).
+  or, frame after frame, most detections fit no track at all, or ``window_scatter_rate`` of them
+  over the window (a sensor noisier than it says).
 
 Degradation latches: it ends only once the sensor has looked healthy for ``recover_s``
 (detections flowing, tracks updated again, NIS back in bounds), so that a sensor that went
@@ -37,6 +40,9 @@ class HealthConfig:
     nis_window: int = 200  # associated detections the NIS is averaged over
     nis_mean_limit: float = 8.0  # twice the 4 of a consistent filter: turning traffic alone reaches about 6
     recover_s: float = 1.0
+    window_frames: int = 20  # frames of the miss and scatter rates (partial faults)
+    window_miss_rate: float = 0.55  # missed / expected over the window that counts as a partial dropout
+    window_scatter_rate: float = 0.35  # unassociated / detections over the window that counts as noise
 
     def __post_init__(self) -> None:
         require_finite(self, ("dropout_miss_share", "scattered_share", "expected_within_s", "nis_mean_limit",
@@ -58,6 +64,7 @@ class PerceptionHealth:
         self.fault: str | None = None
         self.stale_frames = 0
         self._blind_frames = self._scattered_frames = 0
+        self._window: deque[tuple[int, int, int, int]] = deque(maxlen=self.config.window_frames)
         self._nis: deque[float] = deque(maxlen=self.config.nis_window)
         self._healthy_since: float | None = None
         self.detected: dict[str, int] = dict.fromkeys(KINDS, 0)
@@ -86,11 +93,18 @@ class PerceptionHealth:
         self._scattered_frames = self._scattered_frames + 1 if scattered else 0
         self._nis.extend(float(x) for x in nis)
         noisy = len(self._nis) == c.nis_window and float(np.mean(self._nis)) > c.nis_mean_limit
-        if self._blind_frames >= blind_frames_needed:
-            self._declare("dropout")
-        elif noisy or self._scattered_frames >= c.dropout_frames:
+        self._window.append((expected, missed, detections, detections - len(nis)))
+        expected_n, missed_n, detections_n, unassociated_n = (sum(column) for column in zip(*self._window))
+        miss_rate = missed_n / expected_n if expected_n >= 3 * c.window_frames else 0.0  # a few tracks may turn away
+        scatter_rate = unassociated_n / detections_n if detections_n >= 2 * c.window_frames else 0.0
+        # a noisy sensor also makes tracks miss, but its detections still come, scattered: noise first
+        if noisy or self._scattered_frames >= c.dropout_frames or scatter_rate >= c.window_scatter_rate:
             self._declare("noise")
-        healthy = not (blind or scattered or noisy) and (detections > 0 if expected == 0 else missed < expected)
+        elif self._blind_frames >= blind_frames_needed or miss_rate >= c.window_miss_rate:
+            self._declare("dropout")
+        # trusted again only once the rates are well below their limits, not just under them
+        calm = miss_rate < 0.5 * c.window_miss_rate and scatter_rate < 0.5 * c.window_scatter_rate
+        healthy = not (blind or scattered or noisy) and calm and (detections > 0 if expected == 0 else missed < expected)
         if not healthy:
             self._healthy_since = None
             return

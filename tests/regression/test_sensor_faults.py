@@ -24,7 +24,8 @@ def test_a_sensor_fault_is_detected_and_the_ego_stops_in_its_lane_without_fault(
                                        faults=(FAULTS[kind],)))
         assert [c for c in result.collisions if c.ego_at_fault] == [], (kind, policy, seed)
         m, trace = result.metrics, result.trace
-        assert 29.0 <= m["degraded_s"] <= 32.0 and m["minimal_risk_maneuvers"] == 1, (seed, m["degraded_s"])
+        # the 30 s fault, then up to 2 s for the monitors' window to calm and 1 s of healthy frames
+        assert 29.0 <= m["degraded_s"] <= 33.5 and m["minimal_risk_maneuvers"] == 1, (seed, m["degraded_s"])
         t = trace.t - trace.t[0]
         stopped = (t >= 32.0) & (t < 45.0)  # a controlled stop from highway speed takes about 14 s
         assert np.all(trace.speed_mps[stopped] < 0.5) and np.all(np.abs(trace.d_m[stopped]) < 1.0), seed
