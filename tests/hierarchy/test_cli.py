@@ -67,7 +67,8 @@ def test_a_fault_from_the_command_line_counts_from_the_episode_start(tmp_path):
                  "--json", str(out)])
     assert code == 0
     metrics = json.loads(out.read_text())
-    assert 4.0 <= metrics["degraded_s"] <= 6.5 and metrics["minimal_risk_maneuvers"] == 1
+    # 5 s of fault, then up to 2 s for the monitors' window to calm and 1 s of healthy frames
+    assert 4.0 <= metrics["degraded_s"] <= 8.5 and metrics["minimal_risk_maneuvers"] == 1
 
 
 def test_bad_faults_are_one_line_errors_with_exit_code_2(capsys):
