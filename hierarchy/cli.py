@@ -39,6 +39,11 @@ def _add_fault_options(command: argparse.ArgumentParser) -> None:
                          help="random: one fault per episode drawn from its seed (kind, time, magnitude)")
 
 
+def _faults_of(args: argparse.Namespace) -> dict:
+    """The fault options as ``RunConfig`` / ``EnvConfig`` fields."""
+    return {"faults": tuple(args.fault), "random_faults": args.faults == "random"}
+
+
 def _add_route_options(command: argparse.ArgumentParser) -> None:
     command.add_argument("--ego-route", default=None, metavar="E1,E2,...",
                          help="the ego's edges (a .sumocfg scenario names none)")
@@ -114,7 +119,7 @@ def cmd_train(args: argparse.Namespace) -> int:
 
     if args.resume and not (args.out / "state.pt").exists():
         raise ValueError(f"--resume: no training state in {args.out} (expected {args.out / 'state.pt'})")
-    env = EnvConfig(scenario=args.scenario, faults=tuple(args.fault), random_faults=args.faults == "random")
+    env = EnvConfig(scenario=args.scenario, **_faults_of(args))
     config = TrainConfig(steps=args.steps, workers=args.workers, seed=args.seed, env=env,
                          eval_every=args.eval_every, eval_episodes=args.eval_episodes,
                          checkpoint_every=args.checkpoint_every)
@@ -139,8 +144,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
     if args.episodes < 1 or args.workers < 1:
         raise ValueError("--episodes and --workers must be at least 1")
     base = RunConfig(scenario=scenario_of(args), seed=args.seed, duration_s=args.duration,
-                     density_veh_h_lane=args.density, supervisor=args.supervisor, faults=tuple(args.fault),
-                     random_faults=args.faults == "random")
+                     density_veh_h_lane=args.density, supervisor=args.supervisor, **_faults_of(args))
     report = evaluate(base, policies, args.episodes, args.workers, progress=sys.stderr.isatty())
     print(format_table(report))
     write_report(report, args.out)
@@ -152,8 +156,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     config = RunConfig(scenario=scenario_of(args), policy=args.policy, controller=args.controller,
                        perception=args.perception, seed=args.seed,
                        duration_s=args.duration,
-                       density_veh_h_lane=args.density, world=WorldConfig(gui=args.gui), faults=tuple(args.fault),
-                       random_faults=args.faults == "random")
+                       density_veh_h_lane=args.density, world=WorldConfig(gui=args.gui), **_faults_of(args))
     for option, path in (("--json", args.json), ("--record", args.record)):
         if path is not None:
             check_writable(path, option)

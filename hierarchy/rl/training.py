@@ -87,12 +87,12 @@ class DQNTrainer:
         self.buffer = buffer_cls(c.buffer_size, size, len(ACTIONS), **({"alpha": c.priority_alpha} if c.prioritized else {}))
         self.normalizer = RunningNormalizer(size)
         self.step, self.episodes, self.best_score, self.returns = 0, 0, -math.inf, []
-        self._resumed_wall_s = None
+        self.train_wall_s: float | None = None  # collection and updates only; from state.pt on a resume
         if resume:
             self._load_state(out / "state.pt")
         self.log = TrainingLog(out, resume)
-        logged_wall_s = (self.log.rows[-1].get("train_wall_s") or 0.0) if self.log.rows else 0.0
-        self.train_wall_s = self._resumed_wall_s if self._resumed_wall_s is not None else logged_wall_s
+        if self.train_wall_s is None:  # a fresh run, or a state written before it kept the training time
+            self.train_wall_s = (self.log.rows[-1].get("train_wall_s") or 0.0) if self.log.rows else 0.0
         (out / "config.json").write_text(json.dumps(asdict(config), indent=2, default=str) + "\n")
         self.fsm = self._fsm_reference(resume)
         self.losses: list[float] = []
@@ -115,7 +115,7 @@ class DQNTrainer:
         self.buffer.load_state(state["buffer"])
         self.step, self.episodes = state["step"], state["episodes"]
         self.best_score, self.returns = state["best_score"], state["returns"]
-        self._resumed_wall_s = state.get("train_wall_s")
+        self.train_wall_s = state.get("train_wall_s")
 
     def save_state(self) -> None:
         """``state.pt``: everything ``resume=True`` continues from, written whole or not at all (a kill while it is
