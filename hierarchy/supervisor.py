@@ -192,9 +192,12 @@ class SafetySupervisor:
 
         Asked until the ego is centred, so ``target_offset`` is 0 once it is across. A change not yet across is
         also aborted when the ego has slowed into a queue (unless the route needs it): creeping sideways at walking
-        pace cannot be steered cleanly.
+        pace cannot be steered cleanly. On degraded perception the ego stays in the lane it is in: a change not
+        across is aborted, one across is finished there, never taken back over the boundary.
         """
         c, route = self.config, world.route
+        if world.perception_degraded:  # on untrusted tracks cross no boundary: stay in the lane the ego is in
+            return target_offset != 0
         if target_offset != 0 and world.ego.speed_mps < c.min_lane_change_speed_mps \
                 and route.required_lane_offset * target_offset <= 0:
             return True

@@ -37,19 +37,51 @@ def boxes_overlap(a: np.ndarray, b: np.ndarray) -> bool:
     return True
 
 
+@dataclass(frozen=True)
+class EgoInLane:
+    """Where the ego's box lies in its lane when it collides: for who cut in on whom."""
+
+    d_m: float
+    lane_heading_rad: float
+    lane_width_m: float
+    length_m: float
+    width_m: float
+
+    def clearance_m(self, yaw: float) -> tuple[float, float]:
+        """Room (left, right) between the box and the lane's edges; negative where it sticks out."""
+        turned = math.remainder(yaw - self.lane_heading_rad, math.tau)
+        half_extent = 0.5 * self.width_m * abs(math.cos(turned)) + 0.5 * self.length_m * abs(math.sin(turned))
+        half_lane = 0.5 * self.lane_width_m
+        return half_lane - (self.d_m + half_extent), half_lane + (self.d_m - half_extent)
+
+    def d_of(self, rel_xy: np.ndarray) -> float:
+        """Lateral offset from the lane's centre of a point at ``rel_xy`` from the ego."""
+        h = self.lane_heading_rad
+        return self.d_m - float(rel_xy[0]) * math.sin(h) + float(rel_xy[1]) * math.cos(h)
+
+
 def classify_collision(ego_xy: np.ndarray, ego_yaw: float, ego_lateral_speed_mps: float,
-                       other_xy: np.ndarray) -> tuple[str, bool]:
+                       other_xy: np.ndarray, ego_in_lane: EgoInLane | None = None) -> tuple[str, bool]:
     """Kind of a collision and whether the ego is at fault.
 
     The ego is at fault when it hit something in its front quadrant (``front``), or
-    when it moved sideways into the other vehicle (``cut_in``, lateral speed towards
-    it above 0.3 m/s). Otherwise it was hit (``hit_from_behind`` or ``hit_from_side``).
+    when it moved sideways into the other vehicle (``cut_in``, lateral speed towards it
+    above 0.3 m/s) - unless the other was the one coming into the ego's lane: its centre
+    beyond the lane's edge on its side while the ego's body kept inside that edge.
+    Otherwise the ego was hit (``hit_from_behind`` or ``hit_from_side``).
     """
     rel = np.asarray(other_xy, dtype=float) - np.asarray(ego_xy, dtype=float)
     forward = rel[0] * math.cos(ego_yaw) + rel[1] * math.sin(ego_yaw)
     left = -rel[0] * math.sin(ego_yaw) + rel[1] * math.cos(ego_yaw)
     if forward > abs(left):
         return "front", True
-    if ego_lateral_speed_mps * math.copysign(1.0, left) > 0.3:
+    towards = ego_lateral_speed_mps * math.copysign(1.0, left) > 0.3
+    if towards and not (ego_in_lane is not None and _other_came_into_the_lane(ego_in_lane, ego_yaw, rel, left > 0)):
         return "cut_in", True
     return ("hit_from_behind", False) if forward < -abs(left) else ("hit_from_side", False)
+
+
+def _other_came_into_the_lane(ego: EgoInLane, ego_yaw: float, rel: np.ndarray, on_left: bool) -> bool:
+    clearance = ego.clearance_m(ego_yaw)[0 if on_left else 1]
+    other_d, edge = ego.d_of(rel), 0.5 * ego.lane_width_m
+    return clearance >= 0.0 and (other_d > edge if on_left else other_d < -edge)

@@ -17,7 +17,7 @@ import traci.constants as tc
 from hierarchy.types import GroundTruth, LaneGeometry, RouteContext
 from hierarchy.validation import require_finite
 from scenarios.binaries import sumo_binary
-from scenarios.collision import CollisionEvent, box_corners, boxes_overlap, classify_collision
+from scenarios.collision import CollisionEvent, EgoInLane, box_corners, boxes_overlap, classify_collision
 from scenarios.demand import EGO_TYPE_ID, write_demand
 from scenarios.errors import ScenarioError, SumoStartError
 from scenarios.road import Road
@@ -316,8 +316,11 @@ class SumoWorld:
         values = self._context[other]
         yaw = float(yaw_from_sumo_angle(values[tc.VAR_ANGLE]))
         other_xy = np.array(along_heading(*values[tc.VAR_POSITION], yaw, -values[tc.VAR_LENGTH] / 2))
+        path = self.lane_geometry().ego_lane
+        in_lane = EgoInLane(path.ego_d, float(path.pose_at(path.ego_s)[2]), path.width_m, self.config.ego_length_m,
+                            self.config.ego_width_m)
         kind, at_fault = classify_collision(np.array([self._pose.x, self._pose.y]), self._pose.yaw,
-                                            self.ego_lateral_speed_mps(), other_xy)
+                                            self.ego_lateral_speed_mps(), other_xy, in_lane)
         self.collisions.append(CollisionEvent(self.t, other, kind, at_fault, source))
 
     # --- queries -------------------------------------------------------------------------

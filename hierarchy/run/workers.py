@@ -25,7 +25,11 @@ def run_in_workers(fn: Callable[[Job], Result], jobs: Iterable[Job], workers: in
     """``fn`` of every job, in order, in ``workers`` spawned processes.
 
     However the caller stops (done, an error, SIGTERM or Ctrl-C in this process), the workers
-    are ended at once, and each closes its SUMO and removes its files on the way out.
+    are ended at once, and each closes its SUMO and removes its files on the way out. When all
+    jobs are done they are let finish on their own instead (a SIGTERM then would land in their
+    interpreter's shutdown).
     """
     with get_context("spawn").Pool(workers, initializer=exit_on_sigterm) as pool:
         yield from pool.imap(fn, jobs)
+        pool.close()
+        pool.join()

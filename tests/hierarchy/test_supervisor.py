@@ -90,6 +90,16 @@ def test_a_lane_change_whose_gap_closes_is_aborted(straight_world):
     assert not supervisor.should_abort(cut_off, 0)
 
 
+def test_on_degraded_perception_a_lane_change_stays_in_the_lane_the_ego_is_in(straight_world):
+    # Soak seed 3,001,412: across into the new lane under a noise fault, the ego was sent back over the
+    # boundary on tracks it could not trust, in front of a car closing at 20 m/s that it no longer tracked.
+    supervisor = SafetySupervisor()
+    closing_behind = staged(straight_world, [(470.0, LANE_WIDTH_M, 35.0)], perception_degraded=True)
+    assert not supervisor.should_abort(closing_behind, 0)  # across: finish the change in this lane
+    empty = staged(straight_world, [], perception_degraded=True)
+    assert supervisor.should_abort(empty, 1)  # not across: keep to the lane it is still in
+
+
 def test_emergency_braking_on_a_low_time_to_collision_with_hysteresis(straight_world):
     supervisor = SafetySupervisor(SupervisorConfig(aeb_time_to_collision_s=1.5, aeb_release_time_to_collision_s=3.0))
     far = staged(straight_world, [(600.0, LANE_WIDTH_M, 20.0)])

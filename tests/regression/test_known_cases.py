@@ -6,6 +6,15 @@ re-planned reference swung right (from the old plan's lateral velocity, not the 
 v85 at t = 115.3 s: a cut-in at fault. The unit tests of the two fixes are in
 tests/planners/trajectory/test_planner.py (re-planning from the ego's own lateral motion) and
 tests/hierarchy/test_supervisor.py (no discretionary lane change in a queue).
+
+The fault soak's highway episodes that ended at fault (`bench/soak.py --episodes 1000 --seed 1000`,
+each a 60-s episode with its random sensor fault): two (3,001,703 and 3,001,815) were a lane change
+met by a car merging into the same lane from the far side, where the ego, inside the new lane, was
+classed at fault for moving towards it (scenarios/collision.py: a car whose centre is beyond the
+ego's lane edge while the ego's body keeps inside it is the one that came in); the others were
+noisy or missing detections around a lane change, where the ego aborted back over the boundary on
+untrusted tracks, in front of a car it no longer tracked (3,001,412; now a change under way on
+degraded perception is finished in, or kept to, the lane the ego is in).
 """
 
 import pytest
@@ -13,6 +22,12 @@ import pytest
 from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import run_episode
 
+SOAK_CASES = [("highway", "dqn", 3001412, 1600.0), ("highway", "random", 3001625, 600.0),
+              pytest.param("highway-exit", "dqn", 3001638, 1000.0, marks=pytest.mark.xfail(
+                  strict=True, reason="open: a car from the on-ramp merges into the lane the ego is changing into; "
+                                      "the ramp lies outside the ego's lane frame, so the gap check sees it too late")),
+              ("highway-exit", "random", 3001703, 1000.0),
+              ("highway", "dqn", 3001815, 600.0)]
 MERGE_QUEUE = dict(scenario="highway", seed=88000, density_veh_h_lane=1600.0, duration_s=120.0)
 
 
@@ -21,3 +36,11 @@ def test_stop_and_go_at_the_merge_ends_without_an_at_fault_collision(policy):
     result = run_episode(RunConfig(policy=policy, **MERGE_QUEUE))
     assert [c for c in result.collisions if c.ego_at_fault] == []
     assert result.metrics["distance_km"] > 0.8  # it drove on through the queue
+
+
+@pytest.mark.parametrize("scenario,policy,seed,density", SOAK_CASES)
+def test_the_soaks_highway_cases_end_without_an_at_fault_collision(scenario, policy, seed, density):
+    result = run_episode(RunConfig(scenario=scenario, policy=policy, seed=seed, density_veh_h_lane=density,
+                                   duration_s=60.0, random_faults=True))
+    assert [c for c in result.collisions if c.ego_at_fault] == []
+    assert result.metrics["degraded_s"] > 0.0  # its fault was there and seen

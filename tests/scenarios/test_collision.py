@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from scenarios.collision import box_corners, boxes_overlap, classify_collision
+from scenarios.collision import EgoInLane, box_corners, boxes_overlap, classify_collision
 
 HEADINGS = [0.0, 0.7, math.pi / 2, -2.5, math.pi]
 
@@ -29,6 +29,34 @@ def test_moving_sideways_into_a_vehicle_beside_is_a_cut_in_at_fault(yaw):
     # moving sideways below 0.3 m/s, or away from the other vehicle, is no cut-in
     assert classify_collision(np.zeros(2), yaw, 0.2, place(yaw, 1.0, 2.0)) == ("hit_from_side", False)
     assert classify_collision(np.zeros(2), yaw, -0.8, place(yaw, 1.0, 2.0)) == ("hit_from_side", False)
+
+
+@pytest.mark.parametrize("yaw", HEADINGS)
+def test_a_car_coming_into_the_egos_lane_cut_in_not_the_ego(yaw):
+    # Soak seeds 3,001,703 and 3,001,815: the ego, just across into a lane and moving on towards its centre, is
+    # met by a car merging into the same lane from the far side, its centre still in its own lane.
+    in_lane = EgoInLane(0.8, yaw, 3.5, 4.7, 1.85)  # 0.8 m left of its lane's centre: inside on the right
+    merging = place(yaw, -1.5, -2.7)  # centre 1.9 m right of the ego's lane centre: beyond the edge
+    assert classify_collision(np.zeros(2), yaw, -0.9, merging, in_lane) == ("hit_from_side", False)
+    assert classify_collision(np.zeros(2), yaw, -0.9, merging) == ("cut_in", True)  # no lane known: as before
+
+
+@pytest.mark.parametrize("yaw", HEADINGS)
+def test_changing_into_a_lane_in_front_of_a_car_in_it_is_a_cut_in(yaw):
+    # The recorded no-supervisor episode: the ego, its centre just across into the new lane and its body still
+    # over the edge it came from, is hit by the car already in that lane.
+    in_lane = EgoInLane(-1.6, yaw, 3.5, 4.7, 1.85)
+    assert classify_collision(np.zeros(2), yaw, 1.1, place(yaw, -4.0, 1.5), in_lane) == ("cut_in", True)
+    # over its left edge, inside its right one: a car coming in from the right cut in; moving left, the ego did
+    wide = EgoInLane(1.2, yaw, 3.5, 4.7, 1.85)
+    assert classify_collision(np.zeros(2), yaw, -0.9, place(yaw, -1.5, -3.2), wide) == ("hit_from_side", False)
+    assert classify_collision(np.zeros(2), yaw, 0.9, place(yaw, -1.5, 2.4), wide) == ("cut_in", True)
+
+
+def test_lane_clearance_counts_the_corners_of_a_box_turned_to_its_lane():
+    assert EgoInLane(0.0, 0.0, 3.5, 4.7, 1.85).clearance_m(0.0) == pytest.approx((0.825, 0.825))
+    left, right = EgoInLane(0.0, 0.0, 3.5, 4.7, 1.85).clearance_m(0.2)
+    assert left == pytest.approx(right) and left < 0.4
 
 
 @pytest.mark.parametrize("yaw", HEADINGS)
