@@ -6,6 +6,16 @@ import csv
 from pathlib import Path
 
 
+COUNT_COLUMNS = ("step", "episodes")
+
+
+def _parse(column: str, text: str) -> int | float | None:
+    """A progress.csv cell as it was written: counts as integers, empty cells as None."""
+    if text in ("", "None"):
+        return None
+    return int(text) if column in COUNT_COLUMNS else float(text)
+
+
 class TrainingLog:
     """progress.csv, optional TensorBoard, and the learning-curve figure."""
 
@@ -18,8 +28,7 @@ class TrainingLog:
         self.rows: list[dict] = []
         if resume and self.path.exists():
             with self.path.open() as f:
-                self.rows = [{k: float(v) if v not in ("", "None") else None for k, v in row.items()}
-                             for row in csv.DictReader(f)]
+                self.rows = [{k: _parse(k, v) for k, v in row.items()} for row in csv.DictReader(f)]
         try:
             from torch.utils.tensorboard import SummaryWriter
 

@@ -8,7 +8,10 @@ the FSM baseline on held-out seeds, keeps ``best`` (the checkpoint that beats th
 the most at its worst evaluation density, with no at-fault collision) and writes a row of
 ``progress.csv`` and the learning curve; ``StateCallback`` writes ``state.pt`` (every ``checkpoint_every`` steps,
 by default after each evaluation; write-then-rename, so a kill mid-write keeps the last one), all that
-``resume=True`` needs to continue (weights, optimiser, replay, counters).
+``resume=True`` needs to continue (weights, optimiser, replay, random states, counters). A SUMO episode in
+progress cannot be saved, so at every save the running episodes end as truncations (bootstrapped from
+where they stand) and new ones start from seeds of the run seed and the step: a resumed run starts the
+very same episodes, and continues bit for bit as the uninterrupted run does.
 
 Collection uses same-step autoreset, so that a transition that ends an episode keeps its
 true final observation: a time-limit truncation bootstraps from it, a termination does not.
@@ -87,6 +90,7 @@ class DQNTrainer:
         self.buffer = buffer_cls(c.buffer_size, size, len(ACTIONS), **({"alpha": c.priority_alpha} if c.prioritized else {}))
         self.normalizer = RunningNormalizer(size)
         self.step, self.episodes, self.best_score, self.returns = 0, 0, -math.inf, []
+        self.losses: list[float] = []  # since the last evaluation
         self.train_wall_s: float | None = None  # collection and updates only; from state.pt on a resume
         if resume:
             self._load_state(out / "state.pt")
@@ -95,7 +99,6 @@ class DQNTrainer:
             self.train_wall_s = (self.log.rows[-1].get("train_wall_s") or 0.0) if self.log.rows else 0.0
         (out / "config.json").write_text(json.dumps(asdict(config), indent=2, default=str) + "\n")
         self.fsm = self._fsm_reference(resume)
-        self.losses: list[float] = []
         self.env_steps_since = self.updates_since = 0
         self._since = time.perf_counter()  # start of the training time not yet added to train_wall_s
 
@@ -116,6 +119,7 @@ class DQNTrainer:
         self.step, self.episodes = state["step"], state["episodes"]
         self.best_score, self.returns = state["best_score"], state["returns"]
         self.train_wall_s = state.get("train_wall_s")
+        self.losses = state.get("losses", [])
 
     def save_state(self) -> None:
         """``state.pt``: everything ``resume=True`` continues from, written whole or not at all (a kill while it is
@@ -128,7 +132,7 @@ class DQNTrainer:
                     "optimizer": learner.optimizer.state_dict(), "rng": learner.rng, "updates": learner.updates,
                     "normalizer": self.normalizer.state(), "buffer": self.buffer.state(), "step": self.step,
                     "episodes": self.episodes, "best_score": self.best_score, "returns": self.returns,
-                    "train_wall_s": self.train_wall_s + elapsed}, tmp)
+                    "losses": self.losses, "train_wall_s": self.train_wall_s + elapsed}, tmp)
         tmp.replace(path)
 
     def save_checkpoint(self, name: str, extra: dict | None = None) -> Path:
@@ -152,16 +156,26 @@ class DQNTrainer:
     # --- collect and update --------------------------------------------------------------------
 
     def open_environments(self) -> None:
-        """Start the worker processes and the first episodes (seeds from the run seed and the step reached)."""
+        """Start the worker processes and their first episodes."""
+        self.envs = gym.vector.AsyncVectorEnv([partial(DriveStackEnv, self.config.env)] * self.config.workers,
+                                              context="spawn", autoreset_mode=gym.vector.AutoresetMode.SAME_STEP)
+        self.start_episodes()
+
+    def start_episodes(self) -> None:
+        """New episodes in every environment, their seeds drawn from the run seed and the step reached."""
         config = self.config
-        self.envs = gym.vector.AsyncVectorEnv([partial(DriveStackEnv, config.env)] * config.workers, context="spawn",
-                                              autoreset_mode=gym.vector.AutoresetMode.SAME_STEP)
         rng = np.random.default_rng(derive_seed(config.seed + self.step, "traffic"))
         first_seeds = [int(s) for s in rng.integers(TRAINING_SEED_LIMIT, size=config.workers)]
         self.obs, infos = self.envs.reset(seed=first_seeds)
         self.masks = infos["action_mask"]
         self.accumulators = [NStepAccumulator(config.dqn.n_step, config.dqn.gamma) for _ in range(config.workers)]
         self.episode_return = np.zeros(config.workers)
+
+    def end_episodes(self) -> None:
+        """End the running episodes as truncations: their pending n-step transitions into the buffer."""
+        for i, accumulator in enumerate(self.accumulators):
+            for t in accumulator.flush(self.normalizer(self.obs[i]), self.masks[i]):
+                self.buffer.add(t)
 
     def collect(self) -> None:
         """One step of every environment with the exploring policy; n-step transitions into the replay buffer."""
@@ -208,9 +222,11 @@ class DQNTrainer:
         self.train_wall_s += elapsed
         return elapsed
 
-    def resume_clock(self) -> None:
-        """Restart the training clock and the throughput counters (after an evaluation)."""
-        self.losses, self.env_steps_since, self.updates_since = [], 0, 0
+    def resume_clock(self, after_evaluation: bool = True) -> None:
+        """Restart the training clock and the throughput counters (and the losses, after an evaluation)."""
+        if after_evaluation:
+            self.losses = []
+        self.env_steps_since, self.updates_since = 0, 0
         self._since = time.perf_counter()
 
     def evaluate(self) -> dict[float, dict]:
@@ -225,7 +241,7 @@ class DQNTrainer:
         """Collect, update and call back until ``config.steps``; returns the run's summary."""
         wall_start = time.perf_counter()
         self.open_environments()
-        self.resume_clock()
+        self.resume_clock(after_evaluation=False)
         try:
             with tqdm(total=self.config.steps, initial=self.step, desc="training", disable=not progress) as bar:
                 self.bar = bar
@@ -282,14 +298,18 @@ class EvaluationCallback:
 
 
 class StateCallback:
-    """Every ``every`` steps: write ``state.pt`` (after the evaluation of the same step, so it holds its best score)."""
+    """Every ``every`` steps: end the episodes, write ``state.pt`` and start new ones (after the evaluation of the
+    same step, so the state holds its best score)."""
 
     def __init__(self, every: int):
         self.every = every
 
     def on_step(self, trainer: DQNTrainer) -> None:
         if due(trainer, self.every):
+            trainer.end_episodes()
             trainer.save_state()
+            if trainer.step < trainer.config.steps:
+                trainer.start_episodes()
 
 
 def train(config: TrainConfig, out: Path, resume: bool = False, progress: bool = True) -> dict:

@@ -48,6 +48,14 @@ class NStepAccumulator:
                 self._pending.popleft()
         return out
 
+    def flush(self, next_observation, next_mask) -> list[Transition]:
+        """End the episode here as a truncation: every pending start, bootstrapped from ``next_observation``."""
+        out = []
+        while self._pending:
+            out.append(self._emit(next_observation, next_mask, False))
+            self._pending.popleft()
+        return out
+
     def _emit(self, next_observation, next_mask, terminated: bool) -> Transition:
         observation, action, _ = self._pending[0]
         ret = sum(self.gamma ** k * r for k, (_, _, r) in enumerate(self._pending))

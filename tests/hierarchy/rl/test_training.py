@@ -3,10 +3,13 @@
 import csv
 from dataclasses import replace
 
+import numpy as np
+import pytest
+
 from hierarchy.rl.env import EnvConfig
 from hierarchy.rl.evaluation import EVAL_SEED_START, greedy_return
 from hierarchy.rl.reward import RewardConfig
-from hierarchy.rl.training import TrainConfig, train
+from hierarchy.rl.training import DQNTrainer, EvaluationCallback, StateCallback, TrainConfig, train
 from hierarchy.seeding import derive_seed
 from planners.tactical.dqn.checkpoint import load_checkpoint
 from planners.tactical.dqn.learner import DQNConfig, DQNLearner, ExplorationSchedule
@@ -39,20 +42,45 @@ def test_short_training_run_learns(tmp_path):
     assert after >= before + 0.5 and after >= -0.3, (before, after)
 
 
-def test_resume_continues_from_the_last_state(tmp_path):
-    config = TrainConfig(steps=200, workers=2, seed=1, env=replace(ENV, episode_s=5.0, warmup_s=5.0),
+TIMING_COLUMNS = ("train_wall_s", "env_steps_per_s", "updates_per_s")
+
+
+def test_a_resumed_run_continues_as_the_uninterrupted_one_bit_for_bit(tmp_path):
+    import torch
+
+    config = TrainConfig(steps=400, workers=2, seed=1, env=replace(ENV, episode_s=5.0, warmup_s=5.0),
                          dqn=replace(DQN, learning_starts=50), eval_every=200, eval_episodes=1, eval_duration_s=5.0)
-    train(config, tmp_path, progress=False)
-    (tmp_path / "state.pt.tmp").write_bytes(b"half a state")  # what a kill while the next state was written leaves
-    summary = train(replace(config, steps=400), tmp_path, resume=True, progress=False)
+    train(config, tmp_path / "whole", progress=False)
+    resumed = tmp_path / "resumed"
+
+    class KilledAfterTheFirstState:
+        def on_step(self, trainer):
+            if trainer.step >= 200:
+                raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        DQNTrainer(config, resumed).learn([EvaluationCallback(200), StateCallback(200), KilledAfterTheFirstState()],
+                                          progress=False)
+    (resumed / "state.pt.tmp").write_bytes(b"half a state")  # what a kill while the next state was written leaves
+    summary = train(config, resumed, resume=True, progress=False)
     assert summary["steps"] >= 400
-    with (tmp_path / "progress.csv").open() as f:
-        rows = list(csv.DictReader(f))
-    assert [float(row["step"]) for row in rows] == [200.0, 400.0]
-    assert not (tmp_path / "state.pt.tmp").exists()  # written, then renamed
+    assert not (resumed / "state.pt.tmp").exists()  # written, then renamed
+
+    def rows(run):
+        with (tmp_path / run / "progress.csv").open() as f:
+            return list(csv.DictReader(f))
+
+    whole, again = rows("whole"), rows("resumed")
+    assert [row["step"] for row in again] == ["200", "400"]  # counts stay integers when the log is rewritten
+    assert [{k: v for k, v in row.items() if k not in TIMING_COLUMNS} for row in again] == \
+        [{k: v for k, v in row.items() if k not in TIMING_COLUMNS} for row in whole]
+    states = [torch.load(tmp_path / run / "state.pt", weights_only=False) for run in ("whole", "resumed")]
+    for name, tensor in states[0]["online"].items():
+        assert torch.equal(tensor, states[1]["online"][name]), name
+    assert np.array_equal(states[0]["buffer"]["observations"], states[1]["buffer"]["observations"])
+    assert states[0]["returns"] == states[1]["returns"]
     # the training wall time (no evaluation) carries on across the resume
-    assert 0 < float(rows[0]["train_wall_s"]) < float(rows[1]["train_wall_s"])
-    assert all(row["eval_score_mps"] not in ("", "None") for row in rows)
+    assert 0 < float(again[0]["train_wall_s"]) < float(again[1]["train_wall_s"])
 
 
 def test_callbacks_fire_when_a_step_crosses_their_period_and_at_the_end():
@@ -68,10 +96,6 @@ def test_callbacks_fire_when_a_step_crosses_their_period_and_at_the_end():
 
 
 def test_a_truncated_training_state_is_named_and_nothing_is_overwritten(tmp_path):
-    import pytest
-
-    from hierarchy.rl.training import DQNTrainer
-
     config = TrainConfig(steps=200, workers=1, seed=1, env=ENV, dqn=DQN)
     (tmp_path / "state.pt").write_bytes(b"PK\x03\x04 truncated")
     with pytest.raises(ValueError, match=rf"training state {tmp_path / 'state.pt'} is truncated or corrupt"):
