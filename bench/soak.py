@@ -1,12 +1,14 @@
-"""Fault soak: many episodes over scenarios x densities x random sensor faults x policies; at-fault collisions.
+"""Fault soak: many episodes over scenarios x densities x random faults x policies; at-fault collisions.
 
     python bench/soak.py --episodes 1000 --workers 2 --json runs/bench/soak.json [--out runs/bench/soak]
+                         [--faults random-all]
 
-Episode i runs seed ``--seed + i`` with one random sensor fault drawn from that seed (kind,
-start, length, magnitude: ``perception.sensor.random_faults``), on a scenario, density and
+Episode i runs seed ``--seed + i`` with one random fault drawn from that seed (kind, start, length,
+magnitude: ``hierarchy.faults.random_faults``; of the sensor, or with ``--faults random-all`` also of
+the MPC solver and the actuators), on a scenario, density and
 policy taken in turn from the grids below, in worker processes (one SUMO each). Figures:
 at-fault collisions per 1,000 episodes and per 100,000 km, all collisions, time with
-perception degraded, minimal-risk maneuvers, by policy; every episode with an at-fault
+perception degraded, with an actuator fault declared, minimal-risk maneuvers, by policy; every episode with an at-fault
 collision is listed with a one-line command that reproduces it, and so is every episode whose
 ego SUMO could not insert (traffic too dense at its departure), which is not counted. ``soak_by_policy.png``
 (in ``--out``) shows the per-policy figures.
@@ -23,6 +25,7 @@ from tqdm import tqdm
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
 from bench.common import bench_parser, write_figures  # noqa: E402
+from hierarchy.faults import FAULT_KINDS, SENSOR_FAULT_KINDS  # noqa: E402
 from hierarchy.run.config import RunConfig  # noqa: E402
 from hierarchy.run.episode import run_episode  # noqa: E402
 from hierarchy.run.metrics import summarize  # noqa: E402
@@ -41,20 +44,22 @@ class SoakEpisode:
     policy: str
     seed: int
     duration_s: float
+    faults: str = "random"
 
     def config(self) -> RunConfig:
         return RunConfig(scenario=self.scenario, policy=self.policy, seed=self.seed, duration_s=self.duration_s,
-                         density_veh_h_lane=self.density, random_faults=True)
+                         density_veh_h_lane=self.density, random_faults=True,
+                         random_fault_kinds=FAULT_KINDS if self.faults == "random-all" else SENSOR_FAULT_KINDS)
 
     def command(self) -> str:
         return (f".venv/bin/drivestack run --scenario {self.scenario} --policy {self.policy} --seed {self.seed} "
-                f"--density {self.density:g} --duration {self.duration_s:g} --faults random")
+                f"--density {self.density:g} --duration {self.duration_s:g} --faults {self.faults}")
 
 
-def plan(episodes: int, first_seed: int, duration_s: float) -> list[SoakEpisode]:
+def plan(episodes: int, first_seed: int, duration_s: float, faults: str = "random") -> list[SoakEpisode]:
     """Episode i: seed first_seed + i, the i-th scenario and density and policy of the grids in turn."""
     return [SoakEpisode(*SCENARIOS[i % len(SCENARIOS)], POLICIES[(i // len(SCENARIOS)) % len(POLICIES)],
-                        first_seed + i, duration_s) for i in range(episodes)]
+                        first_seed + i, duration_s, faults) for i in range(episodes)]
 
 
 def run(episode: SoakEpisode):
@@ -94,8 +99,11 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--duration", type=float, default=60.0, help="episode length in seconds")
     parser.add_argument("--out", type=Path, default=Path("runs/bench/soak"))
+    parser.add_argument("--faults", choices=["random", "random-all"], default="random",
+                        help="random: sensor faults; random-all: sensor, solver and actuator faults")
     args = parser.parse_args()
-    episodes = plan(3 if args.smoke else args.episodes, 3_000_000 + args.seed, 15.0 if args.smoke else args.duration)
+    episodes = plan(3 if args.smoke else args.episodes, 3_000_000 + args.seed, 15.0 if args.smoke else args.duration,
+                    args.faults)
     results = []
     with tqdm(total=len(episodes), desc="soak", disable=not sys.stderr.isatty()) as bar:
         for done in run_in_workers(run, episodes, args.workers):
@@ -114,7 +122,9 @@ def main() -> None:
             "at_fault_per_1000_episodes": 1000.0 * m["collisions_at_fault"] / n,
             "at_fault_per_100000_km": 1e5 * m["collisions_at_fault"] / km if km else None,
             "collisions_per_1000_episodes": 1000.0 * m["collisions"] / n,
-            "degraded_share": m["degraded_s"] / m["duration_s"], "minimal_risk_per_episode": m["minimal_risk_maneuvers"] / n,
+            "degraded_share": m["degraded_s"] / m["duration_s"],
+            "actuator_fault_share": m["actuator_fault_s"] / m["duration_s"],
+            "minimal_risk_per_episode": m["minimal_risk_maneuvers"] / n,
             "mean_speed_mps": m["mean_speed_mps"]}
     at_fault = [{"command": e.command(), "collisions": hits} for e, _, hits in results if hits]
     args.out.mkdir(parents=True, exist_ok=True)

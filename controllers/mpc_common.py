@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -200,6 +201,7 @@ class GuardedMpc:
         self._previous_inputs: np.ndarray | None = None
         self._previous_age = 0
         self._last_command = np.zeros(2)
+        self.fail_solve: Callable[[float], bool] | None = None  # fault injection: whether the solve at time t fails
 
     def reset(self) -> None:
         self._previous_inputs, self._previous_age = None, 0
@@ -227,7 +229,9 @@ class GuardedMpc:
                              np.clip(self._last_command[1], self.limits.accel_min_mps2, self.limits.accel_max_mps2)])
         start = time.perf_counter()
         try:
-            result = self._solve(z0, ref, previous)
+            injected = self.fail_solve is not None and self.fail_solve(float(trajectory.t[0]))
+            result = SolveResult(False, np.zeros((0, 2)), 0, "injected failure") if injected \
+                else self._solve(z0, ref, previous)
         except (RuntimeError, ArithmeticError) as err:  # a solver that raised instead of reporting
             result = SolveResult(False, np.zeros((0, 2)), 0, f"exception: {err}")
         solve_ms = (time.perf_counter() - start) * 1e3

@@ -73,6 +73,17 @@ def _actuator_rates(state_steer: float, state_accel: float, command: Command, p:
     return steer_rate, jerk
 
 
+def actuator_states_after(steer_rad: float, accel_mps2: float, command: Command, params: VehicleParams, dt: float,
+                          substeps: int = 4) -> tuple[float, float]:
+    """Steering angle and acceleration of healthy actuators ``dt`` after ``command`` (as the bicycles integrate them)."""
+    h = dt / substeps
+    for _ in range(substeps):
+        steer_rate, jerk = _actuator_rates(steer_rad, accel_mps2, command, params)
+        steer_rad = _clip(steer_rad + h * steer_rate, -params.max_steer_rad, params.max_steer_rad)
+        accel_mps2 = _clip(accel_mps2 + h * jerk, params.min_accel_mps2, params.max_accel_mps2)
+    return steer_rad, accel_mps2
+
+
 class KinematicBicycle:
     """Kinematic bicycle; the actuators follow the command with a first-order lag, rate- and jerk-limited."""
 

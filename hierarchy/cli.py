@@ -8,11 +8,11 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from hierarchy.faults import FAULT_KINDS, SENSOR_FAULT_KINDS, Fault
 from hierarchy.run.config import CONTROLLERS, PERCEPTIONS, SUPERVISORS, RunConfig
 from hierarchy.run.episode import run_episode
 from hierarchy.run.report import check_writable, csv_text, format_metrics, write_atomic
 from hierarchy.run.workers import exit_on_sigterm
-from perception.sensor import Fault
 from scenarios.errors import ScenarioError, SumoStartError
 from scenarios.scenario import load_scenario
 from scenarios.world import WorldConfig
@@ -34,14 +34,17 @@ def _fault(text: str) -> Fault:
 
 def _add_fault_options(command: argparse.ArgumentParser) -> None:
     command.add_argument("--fault", type=_fault, action="append", default=[], metavar="KIND[:START_S:END_S[:MAGNITUDE]]",
-                         help="a sensor fault (dropout, noise, frozen), times from the episode start; repeatable")
-    command.add_argument("--faults", choices=["random"], default=None,
-                         help="random: one fault per episode drawn from its seed (kind, time, magnitude)")
+                         help="a fault: of the sensor (dropout, noise, frozen), the MPC solver (solver) or the "
+                              "actuators (steering_stuck, weak_brakes); times from the episode start; repeatable")
+    command.add_argument("--faults", choices=["random", "random-all"], default=None,
+                         help="random: one sensor fault per episode drawn from its seed (kind, time, magnitude); "
+                              "random-all: one fault of any kind, sensor, solver or actuators")
 
 
 def _faults_of(args: argparse.Namespace) -> dict:
     """The fault options as ``RunConfig`` / ``EnvConfig`` fields."""
-    return {"faults": tuple(args.fault), "random_faults": args.faults == "random"}
+    return {"faults": tuple(args.fault), "random_faults": args.faults is not None,
+            "random_fault_kinds": FAULT_KINDS if args.faults == "random-all" else SENSOR_FAULT_KINDS}
 
 
 def _add_route_options(command: argparse.ArgumentParser) -> None:

@@ -73,6 +73,17 @@ class Controller(Protocol):
 
 
 @runtime_checkable
+class ActuatorHealth(Protocol):
+    """Watches the actuators' measured response to the commands sent; names a fault once it sees one."""
+
+    def update(self, ego: EgoState, last_command: Command | None) -> str | None: ...
+
+    def compensate(self, command: Command) -> Command:
+        """The command to send for ``command``'s effect on the actuators as they are now (weak brakes: more)."""
+        ...
+
+
+@runtime_checkable
 class Perception(Protocol):
     """Turns ground truth into tracks (a real perception adds noise, misses and ghosts)."""
 

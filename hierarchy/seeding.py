@@ -6,7 +6,7 @@ import zlib
 
 import numpy as np
 
-STREAMS = ("sumo", "traffic", "sensor", "exploration", "policy", "faults")
+STREAMS = ("sumo", "traffic", "sensor", "exploration", "policy", "faults", "control_faults")
 
 
 def derive_seed(run_seed: int, stream: str) -> int:

@@ -8,6 +8,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from hierarchy.layers import (
+    ActuatorHealth,
     Controller,
     Perception,
     SupervisedPolicy,
@@ -92,11 +93,14 @@ class Stack:
 
     def __init__(self, policy: TacticalPolicy, supervisor: Supervisor, planner: TrajectoryPlanner,
                  controller: Controller, perception: Perception, config: StackConfig = StackConfig(),
-                 max_decel_mps2: float = 8.0):
+                 max_decel_mps2: float = 8.0, actuator_health: ActuatorHealth | None = None):
         for layer, protocol, role in ((policy, TacticalPolicy, "tactical policy"), (supervisor, Supervisor, "supervisor"),
                                       (planner, TrajectoryPlanner, "trajectory planner"),
                                       (controller, Controller, "controller"), (perception, Perception, "perception")):
             require_layer(layer, protocol, role)
+        if actuator_health is not None:
+            require_layer(actuator_health, ActuatorHealth, "actuator health monitor")
+        self.actuator_health = actuator_health
         self.policy, self.supervisor, self.planner = policy, supervisor, planner
         self.controller, self.perception, self.config = controller, perception, config
         self.max_decel_mps2 = max_decel_mps2
@@ -105,8 +109,10 @@ class Stack:
         self.reset()
 
     def reset(self) -> None:
-        for layer in (self.policy, self.supervisor, self.planner, self.controller, self.perception):
+        for layer in (self.policy, self.supervisor, self.planner, self.controller, self.perception,
+                      self.actuator_health):
             reset_if_supported(layer)
+        self._last_command: Command | None = None
         self._next_decision_t = -math.inf
         self._target_lanes: frozenset[str] | None = None
         self._origin_lanes: frozenset[str] | None = None
@@ -128,9 +134,10 @@ class Stack:
                  route: RouteContext) -> WorldModel:
         """Perception and the world model of this tick (call once per tick)."""
         tracks = self.perception.update(ground_truth, t)
+        actuator_fault = None if self.actuator_health is None else self.actuator_health.update(ego, self._last_command)
         return WorldModel(t, ego, assign_lanes(tracks, lanes, lanes.ego_lane.ego_s,
                                                self.config.lane_assignment_max_heading_rad),
-                          lanes, route, bool(self.perception.degraded), self.config.ego_length_m)
+                          lanes, route, bool(self.perception.degraded), self.config.ego_length_m, actuator_fault)
 
     def tick(self, t: float, ego: EgoState, ground_truth: GroundTruth, lanes: LaneGeometry,
              route: RouteContext) -> TickOutput:
@@ -165,6 +172,9 @@ class Stack:
         braking = bool(self.supervisor.emergency_brake(world))
         if braking:
             command = replace(command, accel_mps2=-self.max_decel_mps2)
+        if self.actuator_health is not None:
+            command = self.actuator_health.compensate(command)
+        self._last_command = command
         return TickOutput(world, decision, maneuver, trajectory, command, aborted, braking,
                           minimal_risk_decel is not None)
 

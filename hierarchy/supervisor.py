@@ -16,7 +16,9 @@ While perception is degraded the tracks cannot be trusted: the ego brakes as har
 must to stop short of where the last leader seen before the fault could at worst have
 stopped (braking at ``front_brake_max_mps2`` from its last speed; with no leader, short of
 ``clear_ahead_m``), and once the fault has lasted ``minimal_risk_after_s`` it stops in its
-lane at ``controlled_stop_decel_mps2`` or harder (the minimal-risk maneuver).
+lane at ``controlled_stop_decel_mps2`` or harder (the minimal-risk maneuver). An actuator fault
+forbids lane changes and starts that stop at once; with the steering stuck, at
+``stuck_steering_stop_decel_mps2``, for the ego drifts sideways until it stands.
 
 RSS parameters (Shalev-Shwartz et al. 2017, "On a formal model of safe and scalable
 self-driving cars"): response time 0.5 s for the ego and 1.0 s for others, at most
@@ -80,6 +82,7 @@ class SupervisorConfig:
     min_lane_change_speed_mps: float = 5.0
     minimal_risk_after_s: float = 1.0
     controlled_stop_decel_mps2: float = 2.0
+    stuck_steering_stop_decel_mps2: float = 6.0
     clear_ahead_m: float = 100.0
     standstill_gap_m: float = 3.0
 
@@ -166,6 +169,8 @@ class SafetySupervisor:
             return "too_slow_for_lane_change"
         if world.perception_degraded:
             return "perception_degraded"
+        if world.actuator_fault is not None:
+            return "actuator_fault"
         for neighbour in world.neighbours(offset):
             if neighbour is not None and neighbour.gap_m < 60.0 and neighbour.track.position_sigma_m > c.max_track_sigma_m:
                 return "uncertain_track"
@@ -196,8 +201,8 @@ class SafetySupervisor:
         across is aborted, one across is finished there, never taken back over the boundary.
         """
         c, route = self.config, world.route
-        if world.perception_degraded:  # on untrusted tracks cross no boundary: stay in the lane the ego is in
-            return target_offset != 0
+        if world.perception_degraded or world.actuator_fault is not None:
+            return target_offset != 0  # cross no boundary on untrusted tracks or actuators: stay in this lane
         if target_offset != 0 and world.ego.speed_mps < c.min_lane_change_speed_mps \
                 and route.required_lane_offset * target_offset <= 0:
             return True
@@ -215,23 +220,25 @@ class SafetySupervisor:
         return self._braking
 
     def minimal_risk_decel_mps2(self, world: WorldModel) -> float | None:
-        """The braking the degraded-perception response needs now (see the module docstring), or None."""
+        """The braking the degraded-perception or actuator-fault response needs now (see the module docstring), or None."""
         c, v = self.config, world.ego.speed_mps
         if self._last_t is not None:
             self._odometer_m += v * (world.t - self._last_t)
         self._last_t = world.t
+        actuator_stop = None if world.actuator_fault is None else \
+            c.stuck_steering_stop_decel_mps2 if world.actuator_fault == "steering" else c.controlled_stop_decel_mps2
         if not world.perception_degraded:
             self._degraded_since = None
             ahead, _ = world.neighbours(0)
             worst_stop_m = c.clear_ahead_m if ahead is None else \
                 ahead.gap_m + ahead.track.speed_mps ** 2 / (2.0 * c.front_brake_max_mps2)
             self._last_healthy = (self._odometer_m, worst_stop_m)
-            return None
+            return actuator_stop
         if self._degraded_since is None:
             self._degraded_since = world.t
         odometer, worst_stop_m = self._last_healthy or (self._odometer_m, 0.0)
         room_m = worst_stop_m - (self._odometer_m - odometer) - c.standstill_gap_m
-        needed = v ** 2 / (2.0 * max(room_m, 0.1))
+        needed = max(v ** 2 / (2.0 * max(room_m, 0.1)), actuator_stop or 0.0)
         if world.t - self._degraded_since >= c.minimal_risk_after_s - 1e-9:
             needed = max(needed, c.controlled_stop_decel_mps2)
         return needed if needed > 0.0 else None  # at a standstill after the delay: holds the brake

@@ -226,6 +226,7 @@ class WorldModel:
     route: RouteContext
     perception_degraded: bool = False
     ego_length_m: float = 4.7
+    actuator_fault: str | None = None  # 'steering' or 'braking' once the actuator monitor has declared one
 
     def lane_left_m(self, offset: int = 0) -> float:
         """How far the lane ``offset`` lanes to the left runs on ahead of the ego along the route (m)."""

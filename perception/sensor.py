@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from hierarchy.faults import Fault, active_fault
 from hierarchy.types import GroundTruth
 from hierarchy.validation import require_finite
 
@@ -39,58 +40,6 @@ DEFAULT_FIELDS_OF_VIEW = (
     FieldOfView("left", math.pi / 2, math.radians(60), 25.0),
     FieldOfView("right", -math.pi / 2, math.radians(60), 25.0),
 )
-
-
-@dataclass(frozen=True)
-class Fault:
-    """A sensor fault from ``start_s`` to ``end_s`` after the sensor's time origin (in an episode: its start, after
-    the warm-up): 'dropout' (extra miss probability, in (0, 1]), 'noise' (sigma factor, >= 1), 'frozen' (magnitude 1).
-    """
-
-    kind: str
-    start_s: float
-    end_s: float = math.inf
-    magnitude: float = 1.0
-
-    def __post_init__(self) -> None:
-        if self.kind not in FAULT_KINDS:
-            raise ValueError(f"unknown sensor fault '{self.kind}': use {', '.join(FAULT_KINDS)}")
-        if not (math.isfinite(self.start_s) and self.start_s >= 0 and self.start_s < self.end_s):
-            raise ValueError(f"sensor fault '{self.kind}' must start at a finite time >= 0 s and end after it, "
-                             f"got {self.start_s} to {self.end_s}")
-        low, high = {"dropout": (0.0, 1.0), "noise": (1.0, 100.0), "frozen": (1.0, 1.0)}[self.kind]
-        if not (math.isfinite(self.magnitude) and (low < self.magnitude <= high or self.magnitude == low == high)):
-            raise ValueError(f"sensor fault '{self.kind}': magnitude must lie in ({low:g}, {high:g}], got {self.magnitude}"
-                             if low < high else f"sensor fault '{self.kind}' takes no magnitude, got {self.magnitude}")
-
-    def active(self, t: float) -> bool:
-        return self.start_s <= t < self.end_s
-
-    @classmethod
-    def parse(cls, spec: str) -> Fault:
-        """``KIND[:START_S:END_S[:MAGNITUDE]]`` (the command line's ``--fault``); KIND alone lasts the whole episode."""
-        parts = spec.split(":")
-        if len(parts) not in (1, 3, 4):
-            raise ValueError(f"fault '{spec}': expected KIND[:START_S:END_S[:MAGNITUDE]], e.g. dropout:20:50:1")
-        try:
-            numbers = [float(p) for p in parts[1:]]
-        except ValueError:
-            raise ValueError(f"fault '{spec}': START_S, END_S and MAGNITUDE must be numbers") from None
-        return cls(parts[0], *numbers) if numbers else cls(parts[0], 0.0)
-
-
-FAULT_KINDS = ("dropout", "noise", "frozen")
-
-
-def random_faults(seed: int, duration_s: float) -> tuple[Fault, ...]:
-    """One fault drawn from ``seed``: its kind, a start in the first half of the episode, 5-30 s long, a magnitude
-    (dropout 0.5-1, noise x3-x10)."""
-    rng = np.random.default_rng(seed)
-    kind = FAULT_KINDS[int(rng.integers(len(FAULT_KINDS)))]
-    start = float(rng.uniform(0.0, 0.5 * duration_s))
-    length = float(rng.uniform(5.0, 30.0))
-    magnitude = {"dropout": float(rng.uniform(0.5, 1.0)), "noise": float(rng.uniform(3.0, 10.0)), "frozen": 1.0}[kind]
-    return (Fault(kind, start, start + length, magnitude),)
 
 
 def dropout_bursts(start_s: float, end_s: float, fraction: float, burst_s: float = 0.5) -> tuple[Fault, ...]:
@@ -188,7 +137,7 @@ class ObjectSensor:
         self._last_delivered: DetectionFrame | None = None
 
     def _fault(self, kind: str, t: float) -> Fault | None:
-        return next((f for f in self.config.faults if f.kind == kind and f.active(t - self.time_origin_s)), None)
+        return active_fault(self.config.faults, kind, t - self.time_origin_s)
 
     def measure(self, gt: GroundTruth, ego_xy: np.ndarray, ego_yaw: float, t: float) -> DetectionFrame:
         """The frame measured now (before latency)."""

@@ -20,13 +20,13 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
+from hierarchy.faults import SENSOR_FAULT_KINDS, Fault
 from hierarchy.rl.reward import RewardConfig, StepEvents, reward_terms, total_reward
 from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import EpisodeRunner
 from hierarchy.stack import StackConfig, TickOutput
 from hierarchy.types import Decision, Maneuver, WorldModel
 from hierarchy.validation import reject_unknown_keys
-from perception.sensor import Fault
 from planners.tactical.observation import ObservationConfig, observe
 
 
@@ -42,8 +42,9 @@ class EnvConfig:
     warmup_s: float = 30.0
     observation: ObservationConfig = field(default_factory=ObservationConfig)
     reward: RewardConfig = field(default_factory=RewardConfig)
-    faults: tuple[Fault, ...] = ()  # sensor faults of every episode, times from its start
-    random_faults: bool = False  # one fault per episode drawn from its seed
+    faults: tuple[Fault, ...] = ()  # sensor, solver and actuator faults of every episode, times from its start
+    random_faults: bool = False  # one fault per episode drawn from its seed,
+    random_fault_kinds: tuple[str, ...] = SENSOR_FAULT_KINDS  # of these kinds
 
     def __post_init__(self) -> None:
         low, high = self.density_range
@@ -88,7 +89,7 @@ class DriveStackEnv(gym.Env):
         return RunConfig(scenario=c.scenario, seed=seed, duration_s=c.episode_s, density_veh_h_lane=density,
                          warmup_s=c.warmup_s, controller=c.controller, perception=c.perception,
                          supervisor="safety" if c.supervisor else "none", faults=c.faults,
-                         random_faults=c.random_faults,
+                         random_faults=c.random_faults, random_fault_kinds=c.random_fault_kinds,
                          stack=StackConfig(tactical_period_s=1e9))  # the environment sets the decision rate
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):

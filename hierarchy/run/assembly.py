@@ -5,9 +5,12 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any
 
-from controllers.mpc_common import MpcConfig
+from controllers.faults import ControlFaults
+from controllers.health import ActuatorMonitor
+from controllers.mpc_common import GuardedMpc, MpcConfig
 from controllers.pure_pursuit import PurePursuitController
 from controllers.vehicle import VehicleParams
+from hierarchy.faults import Fault, random_faults
 from hierarchy.layers import Controller, Perception, RoutePlanner, Supervisor, TacticalPolicy
 from hierarchy.run.config import CONTROLLERS, RunConfig
 from hierarchy.seeding import derive_seed
@@ -15,7 +18,6 @@ from hierarchy.stack import Stack
 from hierarchy.supervisor import PassThroughSupervisor, SafetySupervisor
 from perception.oracle import GroundTruthOracle
 from perception.pipeline import SensorTracker
-from perception.sensor import random_faults
 from planners.route import ShortestPathRoutePlanner
 from planners.tactical.fsm import FsmPolicy
 from planners.trajectory.planner import FrenetPlanner
@@ -70,9 +72,7 @@ def build_perception(config: RunConfig, duration_s: float) -> Perception:
     """The sensor model (with the run's faults) and tracker (default), or the ground-truth oracle for ablations."""
     if config.perception == "oracle":
         return GroundTruthOracle()
-    faults = config.sensing.sensor.faults + config.faults
-    if config.random_faults:
-        faults += random_faults(derive_seed(config.seed, "faults"), duration_s)
+    faults = config.sensing.sensor.faults + run_faults(config, duration_s)
     sensing = replace(config.sensing, sensor=replace(config.sensing.sensor, faults=faults))
     return SensorTracker(sensing, seed=derive_seed(config.seed, "sensor"))
 
@@ -84,11 +84,27 @@ def build_supervisor(config: RunConfig) -> Supervisor:
     return SafetySupervisor(config.safety, fallback=FsmPolicy())
 
 
-def build_stack(config: RunConfig, policy: TacticalPolicy, duration_s: float) -> Stack:
+def run_faults(config: RunConfig, duration_s: float) -> tuple[Fault, ...]:
+    """The run's faults: those it names and, with ``random_faults``, one drawn from its seed."""
+    drawn = random_faults(derive_seed(config.seed, "faults"), duration_s, config.random_fault_kinds) \
+        if config.random_faults else ()
+    return config.faults + drawn
+
+
+def build_control_faults(config: RunConfig, duration_s: float) -> ControlFaults:
+    """The run's solver and actuator faults (times from the episode's start)."""
+    return ControlFaults(run_faults(config, duration_s), seed=derive_seed(config.seed, "control_faults"))
+
+
+def build_stack(config: RunConfig, policy: TacticalPolicy, duration_s: float,
+                control_faults: ControlFaults | None = None) -> Stack:
     """The Stack of one episode: ``policy`` behind the run's supervisor, planner, controller and perception."""
     planner = FrenetPlanner(replace(config.planner, cg_to_rear_m=config.vehicle.cg_to_rear_m))
-    return Stack(policy=policy, supervisor=build_supervisor(config), planner=planner,
-                 controller=build_controller(config.controller, config.vehicle, config.mpc),
+    controller = build_controller(config.controller, config.vehicle, config.mpc)
+    if control_faults is not None and isinstance(controller, GuardedMpc):
+        controller.fail_solve = control_faults.solve_fails
+    return Stack(policy=policy, supervisor=build_supervisor(config), planner=planner, controller=controller,
                  perception=build_perception(config, duration_s),
                  config=replace(config.stack, ego_length_m=config.vehicle.length_m),
-                 max_decel_mps2=-config.vehicle.min_accel_mps2)
+                 max_decel_mps2=-config.vehicle.min_accel_mps2,
+                 actuator_health=ActuatorMonitor(config.vehicle, config.world.step_length_s))

@@ -8,11 +8,11 @@ from typing import Any
 
 from controllers.mpc_common import MpcConfig
 from controllers.vehicle import VehicleParams
+from hierarchy.faults import FAULT_KINDS, SENSOR_FAULT_KINDS, Fault
 from hierarchy.stack import StackConfig
 from hierarchy.supervisor import SupervisorConfig
 from hierarchy.validation import is_finite_number, reject_unknown_keys
 from perception.pipeline import PerceptionConfig
-from perception.sensor import Fault
 from planners.trajectory.planner import TrajectoryConfig
 from scenarios.scenario import Scenario, check_density
 from scenarios.world import WorldConfig, check_seed
@@ -34,8 +34,9 @@ class RunConfig:
     warmup_s: float | None = None
     perception: str = "tracker"
     sensing: PerceptionConfig = field(default_factory=PerceptionConfig)
-    faults: tuple[Fault, ...] = ()  # sensor faults, times from the episode's start (added to sensing's)
-    random_faults: bool = False  # and one fault drawn from the run seed
+    faults: tuple[Fault, ...] = ()  # sensor, solver and actuator faults, times from the episode's start
+    random_faults: bool = False  # and one fault drawn from the run seed,
+    random_fault_kinds: tuple[str, ...] = SENSOR_FAULT_KINDS  # of these kinds
     world: WorldConfig = field(default_factory=WorldConfig)
     vehicle: VehicleParams = field(default_factory=VehicleParams)
     stack: StackConfig = field(default_factory=StackConfig)
@@ -49,10 +50,15 @@ class RunConfig:
         if not isinstance(self.scenario, (str, Scenario)):
             raise ValueError(f"RunConfig.scenario must be a name, a path or a Scenario, got {self.scenario!r}")
         if not all(isinstance(f, Fault) for f in self.faults):
-            raise ValueError(f"RunConfig.faults must be perception.sensor.Fault objects, got {self.faults!r}")
+            raise ValueError(f"RunConfig.faults must be hierarchy.faults.Fault objects, got {self.faults!r}")
         check_seed(self.seed)
         if self.controller not in CONTROLLERS:
             raise ValueError(f"unknown controller '{self.controller}': available: {', '.join(CONTROLLERS)}")
+        if not self.random_fault_kinds or set(self.random_fault_kinds) - set(FAULT_KINDS):
+            raise ValueError(f"RunConfig.random_fault_kinds must be some of {', '.join(FAULT_KINDS)}, "
+                             f"got {self.random_fault_kinds!r}")
+        if self.controller == "pure-pursuit" and any(f.kind == "solver" for f in self.faults):
+            raise ValueError("a 'solver' fault needs an MPC controller (osqp, casadi-ipopt, casadi-rti), not pure-pursuit")
         if self.supervisor not in SUPERVISORS:
             raise ValueError(f"unknown supervisor '{self.supervisor}': available: {', '.join(SUPERVISORS)}")
         if self.perception not in PERCEPTIONS:

@@ -13,7 +13,7 @@ from tqdm import tqdm
 from controllers.vehicle import DynamicBicycle
 from hierarchy.layers import RoutePlanner, TacticalPolicy
 from hierarchy.policies import resolve_policy
-from hierarchy.run.assembly import build_stack, plan_ego_route, resolve_scenario
+from hierarchy.run.assembly import build_control_faults, build_stack, plan_ego_route, resolve_scenario
 from hierarchy.run.config import RunConfig
 from hierarchy.run.metrics import EpisodeSummary, MetricsRecorder, lateral_error_m, summarize
 from hierarchy.stack import TickOutput
@@ -64,7 +64,8 @@ class EpisodeRunner:
         self.world_config = replace(config.world, ego_length_m=config.vehicle.length_m,
                                     ego_width_m=config.vehicle.width_m)
         self.policy = resolve_policy(policy if policy is not None else config.policy, config.seed)
-        self.stack = build_stack(config, self.policy, self.scenario.duration_s)
+        self.control_faults = build_control_faults(config, self.scenario.duration_s)
+        self.stack = build_stack(config, self.policy, self.scenario.duration_s, self.control_faults)
         self.dt = self.world_config.step_length_s
         self.steps = int(round(self.scenario.duration_s / self.dt))
         self.recorder = MetricsRecorder(dt_s=self.dt)
@@ -97,6 +98,7 @@ class EpisodeRunner:
         self.stack.reset()
         if isinstance(self.stack.perception, SensorTracker):
             self.stack.perception.set_time_origin(self.world.t)  # fault times count from the episode's start
+        self.control_faults.reset(self.world.t)
         return self.perceive()
 
     def perceive(self) -> WorldModel:
@@ -126,7 +128,8 @@ class EpisodeRunner:
         ego = world_model.ego
         self.recorder.on_tick(ego, lateral_error_m(ego, out.trajectory), out.decision, out.command, truth,
                               aborted=out.aborted, emergency_braking=out.emergency_braking,
-                              degraded=world_model.perception_degraded, minimal_risk=out.minimal_risk)
+                              degraded=world_model.perception_degraded, minimal_risk=out.minimal_risk,
+                              actuator_fault=world_model.actuator_fault is not None)
         if self.evaluator is not None:
             self.evaluator.on_tick(truth, list(world_model.tracks))
         if len(truth):
@@ -134,7 +137,7 @@ class EpisodeRunner:
             self._traffic_speed_samples += len(truth)
         self._rows.append((self.world.t, ego.x, ego.y, ego.yaw, ego.speed_mps, ego.d))
         self._lanes_seen.append(self.world.ego_lane_id)
-        state = self.plant.step(out.command, self.dt)
+        state = self.plant.step(self.control_faults.actuate(out.command, self.plant.state, self.world.t), self.dt)
         self.world.step(EgoPose(state.x, state.y, state.yaw, state.speed_mps))
         self.tick_count += 1
         self.outcome = self.world.outcome() or ("time_limit" if self.tick_count >= self.steps else None)

@@ -21,7 +21,8 @@ from perception.metrics import PerceptionStats
 METRIC_KEYS = (
     "episodes", "distance_km", "duration_s", "goal_reached_rate", "collisions", "collisions_at_fault",
     "collisions_per_100km", "mean_speed_mps", "lane_changes_per_km", "aborted_lane_changes", "overrides_per_km",
-    "overrides_by_reason", "aeb_activations", "degraded_s", "minimal_risk_maneuvers", "red_light_violations",
+    "overrides_by_reason", "aeb_activations", "degraded_s", "actuator_fault_s", "minimal_risk_maneuvers",
+    "red_light_violations",
     "rms_jerk_long_mps3", "rms_jerk_lat_mps3",
     "peak_lat_accel_mps2", "tracking_rms_m", "mpc_solve_ms_p50", "mpc_solve_ms_p99", "controller_fallbacks",
     "track_rmse_m", "nees_mean", "missed_objects", "false_tracks", "accuracy",
@@ -57,6 +58,7 @@ class EpisodeSummary:
     overrides_by_reason: dict[str, int]
     aeb_activations: int
     degraded_s: float
+    actuator_fault_s: float
     minimal_risk_maneuvers: int
     red_light_violations: int
     jerk_long_sq_sum: float
@@ -82,6 +84,7 @@ class MetricsRecorder:
     aborted_lane_changes: int = 0
     aeb_activations: int = 0
     degraded_s: float = 0.0
+    actuator_fault_s: float = 0.0
     minimal_risk_maneuvers: int = 0
     overrides: Counter = field(default_factory=Counter)
     jerk_long_sq_sum: float = 0.0
@@ -101,7 +104,7 @@ class MetricsRecorder:
 
     def on_tick(self, ego: EgoState, tracking_error_m: float, decision, command, ground_truth: GroundTruth,
                 aborted: bool = False, emergency_braking: bool = False, degraded: bool = False,
-                minimal_risk: bool = False) -> None:
+                minimal_risk: bool = False, actuator_fault: bool = False) -> None:
         """Record the ego's state before this tick's command, the tick's decision, command and overrides."""
         dt = self.dt_s
         self.duration_s += dt
@@ -131,6 +134,7 @@ class MetricsRecorder:
             self.overrides["aeb"] += 1
         self._braking = emergency_braking
         self.degraded_s += dt if degraded else 0.0
+        self.actuator_fault_s += dt if actuator_fault else 0.0
         if minimal_risk and not self._minimal_risk:
             self.minimal_risk_maneuvers += 1
             self.overrides["minimal_risk"] += 1
@@ -157,7 +161,8 @@ class MetricsRecorder:
             collisions=len(collisions), collisions_at_fault=sum(1 for c in collisions if c.ego_at_fault),
             lane_changes=self.lane_changes, aborted_lane_changes=self.aborted_lane_changes,
             overrides_by_reason=dict(self.overrides), aeb_activations=self.aeb_activations,
-            degraded_s=self.degraded_s, minimal_risk_maneuvers=self.minimal_risk_maneuvers,
+            degraded_s=self.degraded_s, actuator_fault_s=self.actuator_fault_s,
+            minimal_risk_maneuvers=self.minimal_risk_maneuvers,
             red_light_violations=red_light_violations, jerk_long_sq_sum=self.jerk_long_sq_sum,
             jerk_lat_sq_sum=self.jerk_lat_sq_sum, jerk_samples=self.jerk_samples,
             peak_lat_accel_mps2=self.peak_lat_accel_mps2, tracking_sq_sum_m2=self.tracking_sq_sum_m2,
@@ -202,6 +207,7 @@ def summarize(episodes: Iterable[EpisodeSummary]) -> dict[str, Any]:
         "overrides_by_reason": dict(sorted(overrides.items())),
         "aeb_activations": sum(e.aeb_activations for e in eps),
         "degraded_s": sum(e.degraded_s for e in eps),
+        "actuator_fault_s": sum(e.actuator_fault_s for e in eps),
         "minimal_risk_maneuvers": sum(e.minimal_risk_maneuvers for e in eps),
         "red_light_violations": sum(e.red_light_violations for e in eps),
         "rms_jerk_long_mps3": _rms(sum(e.jerk_long_sq_sum for e in eps), sum(e.jerk_samples for e in eps)),

@@ -74,7 +74,7 @@ def test_a_fault_from_the_command_line_counts_from_the_episode_start(tmp_path):
 def test_bad_faults_are_one_line_errors_with_exit_code_2(capsys):
     import pytest
 
-    for spec, message in (("blind", "unknown sensor fault 'blind'"), ("dropout:5", "expected KIND[:START_S:END_S"),
+    for spec, message in (("blind", "unknown fault 'blind'"), ("dropout:5", "expected KIND[:START_S:END_S"),
                           ("dropout:5:2", "must start at a finite time >= 0 s and end after it"),
                           ("dropout:1:5:2.0", "magnitude must lie in (0, 1], got 2.0"),
                           ("noise:1:5:nan", "magnitude must lie in (1, 100], got nan"),
@@ -86,7 +86,7 @@ def test_bad_faults_are_one_line_errors_with_exit_code_2(capsys):
 
 
 def test_random_faults_follow_the_run_seed():
-    from perception.sensor import random_faults
+    from hierarchy.faults import random_faults
 
     assert random_faults(5, 60.0) == random_faults(5, 60.0) != random_faults(6, 60.0)
     (fault,) = random_faults(5, 60.0)

@@ -85,7 +85,7 @@ def test_bad_sensor_config_is_named(kwargs, message):
 
 
 def test_bad_fault_is_named():
-    with pytest.raises(ValueError, match="unknown sensor fault 'blind'"):
+    with pytest.raises(ValueError, match="unknown fault 'blind'"):
         Fault("blind", 0.0, 1.0)
     with pytest.raises(ValueError, match="must start at a finite time >= 0 s and end after it"):
         Fault("dropout", 2.0, 1.0)
