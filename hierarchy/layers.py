@@ -57,6 +57,10 @@ class Supervisor(Protocol):
         cannot be trusted (the minimal-risk maneuver), or None."""
         ...
 
+    def give_way(self, world: WorldModel) -> str | None:
+        """Asked every tick: why the ego must wait at the stop line of the junction ahead (right of way), or None."""
+        ...
+
 
 @runtime_checkable
 class TrajectoryPlanner(Protocol):

@@ -56,6 +56,8 @@ class TickOutput:
     aborted: bool = False
     emergency_braking: bool = False
     minimal_risk: bool = False
+    giving_way: str | None = None  # why the ego waits at the junction ahead
+
 
 
 def assign_lanes(tracks: list[Track], lanes: LaneGeometry, ego_s: float, max_heading_rad: float) -> tuple[Track, ...]:
@@ -164,7 +166,12 @@ class Stack:
             self._target_lanes = frozenset(world.lanes.ego_lane.lane_ids) if not across else self._origin_lanes
             self._origin_lanes = None
             maneuver = self._maneuver_now(world)
-        trajectory = self.planner.plan(world, maneuver)
+        giving_way = self.supervisor.give_way(world)
+        planned = world
+        if giving_way is not None:  # the junction's stop line is a stop line for the planner too
+            stop_m = min(world.route.distance_to_stop_m, world.route.junction.distance_m)
+            planned = replace(world, route=replace(world.route, distance_to_stop_m=stop_m))
+        trajectory = self.planner.plan(planned, maneuver)
         command = self.controller.control(world.ego, trajectory)
         minimal_risk_decel = self.supervisor.minimal_risk_decel_mps2(world)
         if minimal_risk_decel is not None:
@@ -176,7 +183,7 @@ class Stack:
             command = self.actuator_health.compensate(command)
         self._last_command = command
         return TickOutput(world, decision, maneuver, trajectory, command, aborted, braking,
-                          minimal_risk_decel is not None)
+                          minimal_risk_decel is not None, giving_way)
 
     def _proposal(self, world: WorldModel) -> Maneuver:
         """The tactical policy's maneuver; anything else is an error that names the policy."""

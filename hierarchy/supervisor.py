@@ -28,13 +28,14 @@ vehicle, at most 8 m/s^2 by the front one.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
 from hierarchy.layers import TacticalPolicy, reset_if_supported
 from hierarchy.types import Decision, Maneuver, WorldModel
 from hierarchy.validation import require_finite
+from planners.right_of_way import GapAcceptance, reason_to_wait
 
 MANEUVERS = tuple(Maneuver)
 
@@ -58,6 +59,9 @@ class PassThroughSupervisor:
 
     def emergency_brake(self, world: WorldModel) -> bool:
         return False
+
+    def give_way(self, world: WorldModel) -> str | None:
+        return None
 
     def minimal_risk_decel_mps2(self, world: WorldModel) -> float | None:
         return None
@@ -83,11 +87,12 @@ class SupervisorConfig:
     minimal_risk_after_s: float = 1.0
     controlled_stop_decel_mps2: float = 2.0
     stuck_steering_stop_decel_mps2: float = 6.0
+    gap_acceptance: GapAcceptance = field(default_factory=GapAcceptance)
     clear_ahead_m: float = 100.0
     standstill_gap_m: float = 3.0
 
     def __post_init__(self) -> None:
-        require_finite(self)
+        require_finite(self, (f.name for f in fields(self) if f.name != "gap_acceptance"))
 
 
 def rss_safe_distance(rear_speed_mps: float, front_speed_mps: float, response_s: float, accel_mps2: float,
@@ -218,6 +223,13 @@ class SafetySupervisor:
         threshold = self.config.aeb_release_time_to_collision_s if self._braking else self.config.aeb_time_to_collision_s
         self._braking = ttc < threshold
         return self._braking
+
+    def give_way(self, world: WorldModel) -> str | None:
+        """Why the ego must wait at the junction ahead (planners/right_of_way.py), or None; never once inside it."""
+        junction = world.route.junction
+        if junction is None or junction.distance_m < 0.0:
+            return None
+        return reason_to_wait(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, self.config.gap_acceptance)
 
     def minimal_risk_decel_mps2(self, world: WorldModel) -> float | None:
         """The braking the degraded-perception or actuator-fault response needs now (see the module docstring), or None."""

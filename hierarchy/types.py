@@ -138,6 +138,13 @@ class LanePath:
     def length_m(self) -> float:
         return float(self.s[-1])
 
+    @classmethod
+    def of_polyline(cls, lane_id: str, xy: np.ndarray, width_m: float, speed_limit_mps: float,
+                    lane_index: int = 0) -> LanePath:
+        """The path along one lane's centre line."""
+        s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
+        return cls(lane_id, (lane_id,), xy, s, width_m, speed_limit_mps, lane_index)
+
     def segment_headings(self) -> np.ndarray:
         """Heading of each polyline segment (rad)."""
         delta = np.diff(self.xy, axis=0)
@@ -187,15 +194,43 @@ class LaneGeometry:
         return offset in self.paths
 
 
+YIELD_LINK_STATES = "gmo=swZ"  # SUMO link states that give way: green without priority, minor road, blinking
+# off, all-way stop, stop sign, right before left, zipper
+
+
+@dataclass(frozen=True, eq=False)
+class JunctionAhead:
+    """The junction at the end of the ego's lane, from the net and its signal (map and V2I data, not sensed).
+
+    ``foe_approaches`` are the lanes (polylines ending at the junction) whose traffic the ego's connection must
+    yield to when ``link_state`` gives way; ``foe_crossings`` the foes' paths inside the junction; ``exit_lane``
+    the lane the ego leaves it by.
+    """
+
+    distance_m: float
+    link_state: str
+    crossing_m: float
+    foe_approaches: tuple[LanePath, ...] = ()
+    foe_crossings: tuple[LanePath, ...] = ()
+    exit_lane: LanePath | None = None
+    foe_lane_ids: frozenset[str] = frozenset()
+
+    @property
+    def gives_way(self) -> bool:
+        return self.link_state in YIELD_LINK_STATES
+
+
 @dataclass(frozen=True)
 class RouteContext:
-    """What the route asks of the ego: lane choice, the goal, and a stop line at a red or amber signal ahead."""
+    """What the route asks of the ego: lane choice, the goal, a stop line at a red or amber signal ahead, and the
+    junction at the end of its lane."""
 
     edges: tuple[str, ...]
     required_lane_offset: int = 0
     distance_to_mandatory_change_m: float = float("inf")
     distance_to_goal_m: float = float("inf")
     distance_to_stop_m: float = float("inf")
+    junction: JunctionAhead | None = None
 
 
 @dataclass(frozen=True)

@@ -17,6 +17,15 @@ class CollisionEvent:
     kind: str
     ego_at_fault: bool
     source: str
+    rule: str = ""  # the rule that decided the kind and the fault
+
+
+COLLISION_RULES = {
+    "front": "the other vehicle was in the ego's front quadrant",
+    "cut_in": "the ego moved sideways into it, its body past its lane's edge or the other inside the lane",
+    "hit_from_behind": "hit from behind",
+    "hit_from_side": "hit from the side (the other came into the ego's lane, or the ego kept still sideways)",
+}
 
 
 def box_corners(x: float, y: float, yaw: float, length_m: float, width_m: float) -> np.ndarray:

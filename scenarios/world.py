@@ -14,10 +14,10 @@ from pathlib import Path
 import numpy as np
 import traci.constants as tc
 
-from hierarchy.types import GroundTruth, LaneGeometry, RouteContext
+from hierarchy.types import GroundTruth, JunctionAhead, LaneGeometry, LanePath, RouteContext
 from hierarchy.validation import require_finite
 from scenarios.binaries import sumo_binary
-from scenarios.collision import CollisionEvent, EgoInLane, box_corners, boxes_overlap, classify_collision
+from scenarios.collision import COLLISION_RULES, CollisionEvent, EgoInLane, box_corners, boxes_overlap, classify_collision
 from scenarios.demand import EGO_TYPE_ID, write_demand
 from scenarios.errors import ScenarioError, SumoStartError
 from scenarios.road import Road
@@ -122,6 +122,10 @@ class SumoWorld:
         self._lanes: LaneGeometry | None = None
         self._truth: GroundTruth | None = None
         self._signal_ahead: tuple | None = None
+        self._junction_maps: dict[tuple[str, str], tuple] = {}
+        self._has_junctions = any(j.getType() not in ("dead_end", "internal") for j in self.road.net.getNodes())
+        self._junction: JunctionAhead | None = None  # the junction ahead as of the last step on a normal lane
+        self._in_junction_giving_way: JunctionAhead | None = None  # the junction the ego is in, entered giving way
         self.collisions: list[CollisionEvent] = []
         self.red_light_violations = 0
         self.left_road = False
@@ -235,6 +239,7 @@ class SumoWorld:
         self._read_subscriptions()
         if self._has_signals:
             self._signal_ahead = self._next_signal()
+        self._junction = self.junction_ahead()
         self.t = sumo.simulation.getTime()
         return self._pose
 
@@ -257,9 +262,22 @@ class SumoWorld:
         if not sumo.vehicle.getSubscriptionResults(EGO_ID):  # SUMO removed the ego
             self.left_road = True
             return
+        before = self._ego_lane
         self._read_subscriptions()
+        self._note_junction(before)
         self._check_red_light()
         self._check_collisions()
+
+    def _note_junction(self, lane_before: str) -> None:
+        """Remember the junction the ego enters on a link that gives way, until it leaves it."""
+        inside = self._ego_lane.startswith(":")
+        if inside and not lane_before.startswith(":"):
+            entered = self._junction
+            self._in_junction_giving_way = entered if entered is not None and entered.gives_way else None
+        elif not inside:
+            self._in_junction_giving_way = None
+        if not inside:
+            self._junction = self.junction_ahead()
 
     def _read_subscriptions(self) -> None:
         ego = self._sumo.vehicle.getSubscriptionResults(EGO_ID)
@@ -319,9 +337,15 @@ class SumoWorld:
         path = self.lane_geometry().ego_lane
         in_lane = EgoInLane(path.ego_d, float(path.pose_at(path.ego_s)[2]), path.width_m, self.config.ego_length_m,
                             self.config.ego_width_m)
-        kind, at_fault = classify_collision(np.array([self._pose.x, self._pose.y]), self._pose.yaw,
-                                            self.ego_lateral_speed_mps(), other_xy, in_lane)
-        self.collisions.append(CollisionEvent(self.t, other, kind, at_fault, source))
+        junction = self._in_junction_giving_way
+        if junction is not None and values[tc.VAR_LANE_ID] in junction.foe_lane_ids:
+            kind, at_fault = "right_of_way", True
+            rule = f"entered the junction on a link that gives way ('{junction.link_state}') to {values[tc.VAR_LANE_ID]}"
+        else:
+            kind, at_fault = classify_collision(np.array([self._pose.x, self._pose.y]), self._pose.yaw,
+                                                self.ego_lateral_speed_mps(), other_xy, in_lane)
+            rule = COLLISION_RULES[kind]
+        self.collisions.append(CollisionEvent(self.t, other, kind, at_fault, source, rule))
 
     # --- queries -------------------------------------------------------------------------
 
@@ -378,7 +402,45 @@ class SumoWorld:
         to_goal = rl.length_m - rl.edge_start_m[i] - on_lane_m
         signal = self._signal_ahead
         to_stop = signal[2] if signal is not None and signal[3] in "rRyY" else math.inf
-        return RouteContext(self.route, offset, to_change, to_goal, to_stop)
+        junction = None if self._ego_lane.startswith(":") else self._junction
+        return RouteContext(self.route, offset, to_change, to_goal, to_stop, junction)
+
+    def junction_ahead(self, lookahead_m: float = 120.0) -> JunctionAhead | None:
+        """The junction at the end of the ego's lane within ``lookahead_m``: its link state and the foes' lanes."""
+        if not self._has_junctions or self._ego_lane.startswith(":"):
+            return None
+        distance = self.road.net.getLane(self._ego_lane).getLength() - self._ego_lane_pos
+        if distance > lookahead_m:
+            return None
+        links = self._sumo.vehicle.getNextLinks(EGO_ID)
+        if not links:
+            return None
+        to_lane, _, _, _, via, state = links[0][:6]
+        key = (self._ego_lane, to_lane)
+        if key not in self._junction_maps:
+            self._junction_maps[key] = self._junction_map(self._ego_lane, to_lane, via)
+        return JunctionAhead(distance, state, *self._junction_maps[key])
+
+    def _junction_map(self, lane: str, to_lane: str, via: str) -> tuple:
+        """The connection's length through the junction, its foes' approach and internal lanes, its exit lane."""
+        sumo, road = self._sumo, self.road
+        through = [via] if via else []
+        while through and through[-1].startswith(":") and len(through) < 8:
+            onward = [link[0] for link in sumo.lane.getLinks(through[-1])]
+            if not onward:
+                break
+            through.append(onward[0])
+        through = [p for p in through if p.startswith(":")]
+        crossing = sum(sumo.lane.getLength(p) for p in through)
+        foes = tuple(dict.fromkeys(sumo.lane.getFoes(lane, to_lane)))  # the net's foes, whatever the signal shows
+        internal = tuple(dict.fromkeys([f for f in foes if f.startswith(":")] +
+                                       [f for p in through for f in sumo.lane.getInternalFoes(p)]))
+        def path(lane_id: str) -> LanePath:
+            return LanePath.of_polyline(lane_id, road.lane_shape(lane_id), road.lane_width(lane_id),
+                                        road.speed_limit(lane_id))
+
+        return (crossing, tuple(path(f) for f in foes if not f.startswith(":")), tuple(path(f) for f in internal),
+                path(to_lane), frozenset(foes + internal))
 
     def outcome(self) -> str | None:
         """Why the episode ends now: 'collision', 'off_road', 'goal', or None to go on."""

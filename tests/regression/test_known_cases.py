@@ -15,12 +15,21 @@ ego's lane edge while the ego's body keeps inside it is the one that came in); t
 noisy or missing detections around a lane change, where the ego aborted back over the boundary on
 untrusted tracks, in front of a car it no longer tracked (3,001,412; now a change under way on
 degraded perception is finished in, or kept to, the lane the ego is in).
+
+The four at the intersection (fsm 3,001,964, dqn 3,001,144 and 3,001,744, random 3,001,149) were all the
+same: a left turn on a green without priority, straight into an oncoming car, once the fault had
+changed the timing. The ego now gives way (planners/right_of_way.py); with gap acceptance switched
+off the same episodes still end in those collisions, now classed by right of way.
 """
+
+from dataclasses import replace
 
 import pytest
 
 from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import run_episode
+from hierarchy.supervisor import SupervisorConfig
+from planners.right_of_way import GapAcceptance
 
 SOAK_CASES = [("highway", "dqn", 3001412, 1600.0), ("highway", "random", 3001625, 600.0),
               pytest.param("highway-exit", "dqn", 3001638, 1000.0, marks=pytest.mark.xfail(
@@ -28,6 +37,7 @@ SOAK_CASES = [("highway", "dqn", 3001412, 1600.0), ("highway", "random", 3001625
                                       "the ramp lies outside the ego's lane frame, so the gap check sees it too late")),
               ("highway-exit", "random", 3001703, 1000.0),
               ("highway", "dqn", 3001815, 600.0)]
+LEFT_TURNS = [("fsm", 3001964), ("dqn", 3001144), ("dqn", 3001744), ("random", 3001149)]
 MERGE_QUEUE = dict(scenario="highway", seed=88000, density_veh_h_lane=1600.0, duration_s=120.0)
 
 
@@ -44,3 +54,14 @@ def test_the_soaks_highway_cases_end_without_an_at_fault_collision(scenario, pol
                                    duration_s=60.0, random_faults=True))
     assert [c for c in result.collisions if c.ego_at_fault] == []
     assert result.metrics["degraded_s"] > 0.0  # its fault was there and seen
+
+
+@pytest.mark.parametrize("policy,seed", LEFT_TURNS)
+def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
+    config = RunConfig(scenario="intersection", policy=policy, seed=seed, density_veh_h_lane=300.0, duration_s=60.0,
+                       random_faults=True)
+    assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
+    blind_to_right_of_way = SupervisorConfig(gap_acceptance=GapAcceptance(lane_match_m=1e-6))  # matches no track
+    (collision,) = run_episode(replace(config, safety=blind_to_right_of_way)).collisions
+    assert collision.kind == "right_of_way" and collision.ego_at_fault
+    assert "gives way ('g')" in collision.rule
