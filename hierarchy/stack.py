@@ -59,7 +59,6 @@ class TickOutput:
     giving_way: str | None = None  # why the ego waits at the junction ahead
 
 
-
 def assign_lanes(tracks: list[Track], lanes: LaneGeometry, ego_s: float, max_heading_rad: float) -> tuple[Track, ...]:
     """Tracks with lane index and Frenet (s relative to the ego, d) in the ego's lane frame.
 

@@ -38,6 +38,7 @@ from hierarchy.validation import require_finite
 from planners.right_of_way import GapAcceptance, reason_to_wait
 
 MANEUVERS = tuple(Maneuver)
+FULL_STOP_LINK_STATES = "s="  # a stop sign, an all-way stop
 
 
 class PassThroughSupervisor:
@@ -89,6 +90,7 @@ class SupervisorConfig:
     stuck_steering_stop_decel_mps2: float = 6.0
     gap_acceptance: GapAcceptance = field(default_factory=GapAcceptance)
     clear_ahead_m: float = 100.0
+    stop_line_reach_m: float = 3.0  # a stop this close to the line counts as the full stop a stop sign asks for
     standstill_gap_m: float = 3.0
 
     def __post_init__(self) -> None:
@@ -129,6 +131,7 @@ class SafetySupervisor:
         self._odometer_m, self._last_t = 0.0, None
         self._last_healthy: tuple[float, float] | None = None  # (odometer, worst-case stop of the leader ahead)
         self._degraded_since: float | None = None
+        self._stopped_at_line = False  # at the stop sign or all-way stop ahead
         reset_if_supported(self.fallback)
 
     # --- checks --------------------------------------------------------------------------
@@ -225,11 +228,19 @@ class SafetySupervisor:
         return self._braking
 
     def give_way(self, world: WorldModel) -> str | None:
-        """Why the ego must wait at the junction ahead (planners/right_of_way.py), or None; never once inside it."""
-        junction = world.route.junction
+        """Why the ego must wait at the junction ahead (planners/right_of_way.py), or None; never once inside it.
+
+        At a stop sign or an all-way stop the ego first comes to a full stop at the line.
+        """
+        junction, c = world.route.junction, self.config
         if junction is None or junction.distance_m < 0.0:
+            self._stopped_at_line = False
             return None
-        return reason_to_wait(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, self.config.gap_acceptance)
+        if junction.link_state in FULL_STOP_LINK_STATES and not self._stopped_at_line:
+            self._stopped_at_line = world.ego.speed_mps < 0.1 and junction.distance_m <= c.stop_line_reach_m
+            if not self._stopped_at_line:
+                return "stop_sign"
+        return reason_to_wait(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, c.gap_acceptance)
 
     def minimal_risk_decel_mps2(self, world: WorldModel) -> float | None:
         """The braking the degraded-perception or actuator-fault response needs now (see the module docstring), or None."""

@@ -129,7 +129,8 @@ class EpisodeRunner:
         self.recorder.on_tick(ego, lateral_error_m(ego, out.trajectory), out.decision, out.command, truth,
                               aborted=out.aborted, emergency_braking=out.emergency_braking,
                               degraded=world_model.perception_degraded, minimal_risk=out.minimal_risk,
-                              actuator_fault=world_model.actuator_fault is not None)
+                              actuator_fault=world_model.actuator_fault is not None,
+                              giving_way=out.giving_way is not None)
         if self.evaluator is not None:
             self.evaluator.on_tick(truth, list(world_model.tracks))
         if len(truth):

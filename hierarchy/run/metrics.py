@@ -98,13 +98,14 @@ class MetricsRecorder:
     _prev: EgoState | None = None
     _braking: bool = False
     _minimal_risk: bool = False
+    _giving_way: bool = False
     _prev_lat_accel: float | None = None
     _first_side: dict = field(default_factory=dict)
     _last_side: dict = field(default_factory=dict)
 
     def on_tick(self, ego: EgoState, tracking_error_m: float, decision, command, ground_truth: GroundTruth,
                 aborted: bool = False, emergency_braking: bool = False, degraded: bool = False,
-                minimal_risk: bool = False, actuator_fault: bool = False) -> None:
+                minimal_risk: bool = False, actuator_fault: bool = False, giving_way: bool = False) -> None:
         """Record the ego's state before this tick's command, the tick's decision, command and overrides."""
         dt = self.dt_s
         self.duration_s += dt
@@ -139,6 +140,9 @@ class MetricsRecorder:
             self.minimal_risk_maneuvers += 1
             self.overrides["minimal_risk"] += 1
         self._minimal_risk = minimal_risk
+        if giving_way and not self._giving_way:
+            self.overrides["give_way"] += 1
+        self._giving_way = giving_way
         if command.solve_ms is not None:
             self.solve_ms.append(command.solve_ms)
         self.controller_fallbacks += int(command.fallback)

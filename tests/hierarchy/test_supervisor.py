@@ -140,3 +140,22 @@ def test_blind_the_ego_brakes_for_where_the_last_leader_could_have_stopped_then_
     assert needed == pytest.approx(25.0 ** 2 / (2 * (35.0 + 25.0 ** 2 / 16 - 3.0 - 2.5)), rel=0.05)
     still_blind = replace(blind, t=1.2)
     assert supervisor.minimal_risk_decel_mps2(still_blind) >= SupervisorConfig().controlled_stop_decel_mps2
+
+
+def test_at_a_stop_sign_the_ego_stops_at_the_line_before_it_goes(straight_world):
+    from dataclasses import replace
+
+    from hierarchy.types import JunctionAhead
+
+    supervisor = SafetySupervisor()
+
+    def at(distance_m, speed_mps, state="s"):
+        world = staged(straight_world, [], ego=EgoState(500.0, LANE_WIDTH_M, 0.0, speed_mps))
+        return replace(world, route=replace(world.route, junction=JunctionAhead(distance_m, state, 12.0)))
+
+    assert supervisor.give_way(at(30.0, 8.0)) == "stop_sign"
+    assert supervisor.give_way(at(2.0, 0.0)) is None  # stopped at the line: the empty junction may be crossed
+    assert supervisor.give_way(at(1.0, 2.0)) is None  # pulling away
+    assert supervisor.give_way(at(-1.0, 3.0)) is None  # inside: never stops there
+    assert supervisor.give_way(at(40.0, 8.0)) == "stop_sign"  # the next one asks again
+    assert supervisor.give_way(at(40.0, 8.0, state="G")) is None  # priority: nothing to wait for on an empty road

@@ -60,7 +60,9 @@ def test_the_soaks_highway_cases_end_without_an_at_fault_collision(scenario, pol
 def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
     config = RunConfig(scenario="intersection", policy=policy, seed=seed, density_veh_h_lane=300.0, duration_s=60.0,
                        random_faults=True)
-    assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
+    result = run_episode(config)
+    assert [c for c in result.collisions if c.ego_at_fault] == []
+    assert result.metrics["overrides_by_reason"].get("give_way", 0) >= 1  # it waited for the oncoming car
     blind_to_right_of_way = SupervisorConfig(gap_acceptance=GapAcceptance(lane_match_m=1e-6))  # matches no track
     (collision,) = run_episode(replace(config, safety=blind_to_right_of_way)).collisions
     assert collision.kind == "right_of_way" and collision.ego_at_fault
