@@ -33,3 +33,51 @@ def test_no_route_against_the_direction_of_travel(highway_net):
 def test_unknown_edge_is_named(highway_net):
     with pytest.raises(RouteNotFoundError, match="'nowhere'"):
         ShortestPathRoutePlanner().route(highway_net, "main_in", "nowhere")
+
+
+@pytest.mark.parametrize("name", ["highway", "intersection"])
+def test_routes_equal_sumos_own_router_on_every_pair_of_edges(name):
+    import itertools
+
+    import libsumo
+
+    from scenarios.binaries import sumo_binary
+
+    path = SCENARIO_DIR / name / f"{name}.net.xml"
+    net = sumolib.net.readNet(str(path))
+    planners = (ShortestPathRoutePlanner(), ShortestPathRoutePlanner("astar"))
+    libsumo.start([str(sumo_binary("sumo")), "-n", str(path), "--no-step-log", "true", "--no-warnings", "true"])
+    try:
+        routed = 0
+        for start, goal in itertools.permutations([e.getID() for e in net.getEdges(withInternal=False)], 2):
+            sumo = tuple(libsumo.simulation.findRoute(start, goal).edges)
+            for planner in planners:
+                try:
+                    ours = planner.route(net, start, goal).edges
+                except RouteNotFoundError:
+                    ours = ()
+                assert ours == sumo, (planner.algorithm, start, goal)
+            routed += bool(sumo)
+        assert routed >= 12
+    finally:
+        libsumo.close()
+
+
+def test_lanes_closed_to_cars_are_not_routed_through(tmp_path):
+    import xml.etree.ElementTree as ET
+
+    tree = ET.parse(SCENARIO_DIR / "highway" / "highway.net.xml")
+    for lane in tree.getroot().iter("lane"):
+        if lane.get("id", "").startswith("onramp_"):
+            lane.set("disallow", "passenger")
+    closed = tmp_path / "closed.net.xml"
+    tree.write(closed)
+    net = sumolib.net.readNet(str(closed))
+    with pytest.raises(RouteNotFoundError, match="'onramp' is not in the net"):
+        ShortestPathRoutePlanner().route(net, "onramp", "main_out")
+    assert ShortestPathRoutePlanner().route(net, "main_in", "main_out").edges[0] == "main_in"
+
+
+def test_an_unknown_routing_algorithm_is_named():
+    with pytest.raises(ValueError, match="unknown routing algorithm 'bfs'"):
+        ShortestPathRoutePlanner("bfs")
