@@ -51,7 +51,9 @@ def _add_route_options(command: argparse.ArgumentParser) -> None:
     command.add_argument("--ego-route", default=None, metavar="E1,E2,...",
                          help="the ego's edges (a .sumocfg scenario names none)")
     command.add_argument("--origin", default=None, help="the ego's first edge (the route planner finds the rest)")
-    command.add_argument("--destination", default=None, help="the ego's last edge")
+    command.add_argument("--destination", default=None, metavar="EDGE|random",
+                         help="the ego's last edge; random: an exit of the net reachable from the origin, drawn from "
+                              "each episode's seed")
 
 
 def scenario_of(args: argparse.Namespace):

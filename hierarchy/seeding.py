@@ -6,7 +6,7 @@ import zlib
 
 import numpy as np
 
-STREAMS = ("sumo", "traffic", "sensor", "exploration", "policy", "faults", "control_faults")
+STREAMS = ("sumo", "traffic", "sensor", "exploration", "policy", "faults", "control_faults", "destination")
 
 
 def derive_seed(run_seed: int, stream: str) -> int:

@@ -61,6 +61,13 @@ class ShortestPathRoutePlanner:
             graph = self._graphs[id(net)] = edge_graph(net, self.vclass)
         return graph
 
+    def exits(self, net, origin: str) -> list[str]:
+        """The edges that lead out of the net (no onward edge) and can be reached from ``origin``, sorted."""
+        graph = self.graph(net)
+        if origin not in graph:
+            raise RouteNotFoundError(f"route start edge '{origin}' is not in the net (or not open to {self.vclass})")
+        return sorted(e for e in nx.descendants(graph, origin) if graph.out_degree(e) == 0)
+
     def route(self, net, start: str, goal: str) -> Route:
         graph = self.graph(net)
         for name, edge in (("start", start), ("goal", goal)):

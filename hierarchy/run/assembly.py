@@ -5,6 +5,8 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any
 
+import numpy as np
+
 from controllers.faults import ControlFaults
 from controllers.health import ActuatorMonitor
 from controllers.mpc_common import GuardedMpc, MpcConfig
@@ -40,15 +42,27 @@ def resolve_scenario(config: RunConfig) -> Scenario:
     return load_scenario(config.scenario, **overrides)
 
 
-def plan_ego_route(scenario: Scenario, road: Road, planner: RoutePlanner | None = None) -> tuple[str, ...]:
-    """The scenario's ego route, or the strategic layer's route from origin to destination (shortest by default)."""
+RANDOM_DESTINATION = "random"
+
+
+def plan_ego_route(scenario: Scenario, road: Road, planner: RoutePlanner | None = None,
+                   seed: int = 0) -> tuple[str, ...]:
+    """The scenario's ego route, or the strategic layer's route from origin to destination (fastest by default);
+    destination ``random``: an exit of the net reachable from the origin, drawn from the run seed."""
     if scenario.ego_route:
         return tuple(scenario.ego_route)
     if not (scenario.ego_origin and scenario.ego_destination):
         raise ScenarioError(f"scenario '{scenario.name}' gives neither ego_route nor ego_origin and ego_destination "
                             "(on the command line: --ego-route E1,E2,... or --origin and --destination)")
+    planner = planner or ShortestPathRoutePlanner()
     try:
-        return (planner or ShortestPathRoutePlanner()).route(road.net, scenario.ego_origin, scenario.ego_destination).edges
+        destination = scenario.ego_destination
+        if destination == RANDOM_DESTINATION:
+            exits = ShortestPathRoutePlanner().exits(road.net, scenario.ego_origin)
+            if not exits:
+                raise ValueError(f"no exit of the net can be reached from edge '{scenario.ego_origin}'")
+            destination = exits[int(np.random.default_rng(derive_seed(seed, "destination")).integers(len(exits)))]
+        return planner.route(road.net, scenario.ego_origin, destination).edges
     except ValueError as err:
         raise ScenarioError(f"scenario '{scenario.name}': {err} ({road.net_file})") from err
 

@@ -60,7 +60,7 @@ class EpisodeRunner:
         self.config = config
         self.scenario = resolve_scenario(config)
         self.road = Road(self.scenario.net_file)
-        self.route = plan_ego_route(self.scenario, self.road, route_planner)
+        self.route = plan_ego_route(self.scenario, self.road, route_planner, config.seed)
         self.world_config = replace(config.world, ego_length_m=config.vehicle.length_m,
                                     ego_width_m=config.vehicle.width_m)
         self.policy = resolve_policy(policy if policy is not None else config.policy, config.seed)

@@ -19,7 +19,7 @@ from hierarchy.types import EgoState, GroundTruth, Maneuver, Trajectory
 from perception.metrics import PerceptionStats
 
 METRIC_KEYS = (
-    "episodes", "distance_km", "duration_s", "goal_reached_rate", "collisions", "collisions_at_fault",
+    "episodes", "distance_km", "duration_s", "goal_reached_rate", "time_to_goal_s", "collisions", "collisions_at_fault",
     "collisions_per_100km", "mean_speed_mps", "lane_changes_per_km", "aborted_lane_changes", "overrides_per_km",
     "overrides_by_reason", "aeb_activations", "degraded_s", "actuator_fault_s", "minimal_risk_maneuvers",
     "red_light_violations",
@@ -201,6 +201,7 @@ def summarize(episodes: Iterable[EpisodeSummary]) -> dict[str, Any]:
         "distance_km": km,
         "duration_s": duration,
         "goal_reached_rate": sum(e.goal_reached for e in eps) / len(eps),
+        "time_to_goal_s": float(np.mean(arrived)) if (arrived := [e.duration_s for e in eps if e.goal_reached]) else None,
         "collisions": collisions,
         "collisions_at_fault": sum(e.collisions_at_fault for e in eps),
         "collisions_per_100km": _per_km(100.0 * collisions, km),
