@@ -56,7 +56,7 @@ class TickOutput:
     aborted: bool = False
     emergency_braking: bool = False
     minimal_risk: bool = False
-    giving_way: str | None = None  # why the ego waits at the junction ahead
+    giving_way: str | None = None  # why the ego waits at the junction ahead where no red light stops it
 
 
 def assign_lanes(tracks: list[Track], lanes: LaneGeometry, ego_s: float, max_heading_rad: float) -> tuple[Track, ...]:
@@ -167,9 +167,11 @@ class Stack:
             maneuver = self._maneuver_now(world)
         giving_way = self.supervisor.give_way(world)
         planned = world
-        if giving_way is not None:  # the junction's stop line is a stop line for the planner too
-            stop_m = min(world.route.distance_to_stop_m, world.route.junction.distance_m)
-            planned = replace(world, route=replace(world.route, distance_to_stop_m=stop_m))
+        if giving_way is not None and world.route.junction.distance_m < world.route.distance_to_stop_m:
+            # the junction's stop line becomes the planner's (a red light there already stops the ego)
+            planned = replace(world, route=replace(world.route, distance_to_stop_m=world.route.junction.distance_m))
+        else:
+            giving_way = None
         trajectory = self.planner.plan(planned, maneuver)
         command = self.controller.control(world.ego, trajectory)
         minimal_risk_decel = self.supervisor.minimal_risk_decel_mps2(world)
