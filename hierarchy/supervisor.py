@@ -240,7 +240,8 @@ class SafetySupervisor:
             self._stopped_at_line = world.ego.speed_mps < 0.1 and junction.distance_m <= c.stop_line_reach_m
             if not self._stopped_at_line:
                 return "stop_sign"
-        return reason_to_wait(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, c.gap_acceptance)
+        return reason_to_wait(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, c.gap_acceptance,
+                              np.array([world.ego.x, world.ego.y]))
 
     def minimal_risk_decel_mps2(self, world: WorldModel) -> float | None:
         """The braking the degraded-perception or actuator-fault response needs now (see the module docstring), or None."""

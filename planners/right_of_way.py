@@ -14,6 +14,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from hierarchy.types import JunctionAhead, LanePath, Track
 from hierarchy.validation import require_finite
 
@@ -63,10 +65,16 @@ def arrival_time_s(track: Track, approach: LanePath, config: GapAcceptance) -> f
     return to_go / track.speed_mps
 
 
+def _closing_in(track: Track, ego_xy: np.ndarray) -> bool:
+    """Whether the track moves towards the ego (one that has passed the ego's path moves away from it)."""
+    return float(np.dot(track.mean[2:4], np.asarray(ego_xy) - track.mean[:2])) > 0.0
+
+
 def reason_to_wait(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_mps: float, ego_length_m: float,
-                   config: GapAcceptance = GapAcceptance()) -> str | None:
+                   config: GapAcceptance = GapAcceptance(), ego_xy: np.ndarray | None = None) -> str | None:
     """Why the ego must wait at the junction's stop line now ('foe_approaching', 'foe_in_junction',
-    'exit_blocked'), or None when it may go."""
+    'exit_blocked'), or None when it may go. With ``ego_xy``, a foe inside the junction that moves away from the
+    ego has passed its path and no longer counts."""
     if junction.exit_lane is not None:
         for track in tracks:
             on, s = _on_path(track, junction.exit_lane, config)
@@ -77,8 +85,8 @@ def reason_to_wait(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed
     clear_s = time_to_cover_s(junction.distance_m + junction.crossing_m + ego_length_m, ego_speed_mps,
                               config.start_accel_mps2)
     for track in tracks:
-        if any(_on_path(track, crossing, config)[0] and track.speed_mps > config.moving_mps
-               for crossing in junction.foe_crossings):
+        if track.speed_mps > config.moving_mps and (ego_xy is None or _closing_in(track, ego_xy)) \
+                and any(_on_path(track, crossing, config)[0] for crossing in junction.foe_crossings):
             return "foe_in_junction"
         arrivals = [a for a in (arrival_time_s(track, p, config) for p in junction.foe_approaches) if a is not None]
         if arrivals and min(arrivals) < clear_s + config.margin_s:

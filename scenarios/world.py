@@ -49,11 +49,11 @@ class WorldConfig:
     lateral_resolution_m: float = 0.0
     lane_change_duration_s: float = 3.0
     end_on_collision: bool = True
+    contact_margin_m: float = 0.25  # SUMO's collision is confirmed when the ground-truth boxes come this close
 
     def __post_init__(self) -> None:
         require_finite(self, ("step_length_s", "context_range_m", "ego_length_m", "ego_width_m", "insert_timeout_s"))
-        if self.lateral_resolution_m < 0:
-            raise ValueError(f"WorldConfig.lateral_resolution_m must be >= 0, got {self.lateral_resolution_m!r}")
+        require_finite(self, ("lateral_resolution_m", "contact_margin_m"), strict=False)
 
 
 @dataclass(frozen=True)
@@ -127,6 +127,7 @@ class SumoWorld:
         self._junction: JunctionAhead | None = None  # the junction ahead as of the last step on a normal lane
         self._in_junction_giving_way: JunctionAhead | None = None  # the junction the ego is in, entered giving way
         self.collisions: list[CollisionEvent] = []
+        self.sumo_lane_contacts: set[str] = set()  # vehicles SUMO's lane check had touch the ego while they did not
         self.red_light_violations = 0
         self.left_road = False
         self.t = 0.0
@@ -307,28 +308,38 @@ class SumoWorld:
             self.red_light_violations += 1
 
     def _check_collisions(self) -> None:
+        """Collisions are bodies that touch: our box check on ground truth, and SUMO's own check where the boxes
+        confirm it. SUMO's check is by lane: a car changing lanes fills both, so two cars merging into one lane
+        from both sides 'collide' metres apart; those contacts are counted apart (``sumo_lane_contacts``)."""
         seen = {c.other_id for c in self.collisions}
+        truth = self.ground_truth()
+        pose, c = self._pose, self.config
+        ego_box = box_corners(pose.x, pose.y, pose.yaw, c.ego_length_m, c.ego_width_m)
+        touching_box = box_corners(pose.x, pose.y, pose.yaw, c.ego_length_m + 2 * c.contact_margin_m,
+                                   c.ego_width_m + 2 * c.contact_margin_m)
+        boxes = {truth.ids[i]: box_corners(*truth.xy[i], truth.yaw[i], truth.length_m[i], truth.width_m[i])
+                 for i in self._near(truth)}
         for hit in self._sumo.simulation.getCollisions():
             if EGO_ID in (hit.collider, hit.victim):
                 other = hit.victim if hit.collider == EGO_ID else hit.collider
-                if other not in seen and other in self._context:
+                if other in seen or other not in self._context:
+                    continue
+                if other in boxes and boxes_overlap(touching_box, boxes[other]):
                     self._record_collision(other, "sumo")
                     seen.add(other)
-        truth = self.ground_truth()
-        if not len(truth):
-            return
-        pose = self._pose
-        reach = (self.config.ego_length_m + truth.length_m) / 2 + 1.0
-        near = np.flatnonzero(np.hypot(*(truth.xy - [pose.x, pose.y]).T) < reach)
-        ego_box = box_corners(pose.x, pose.y, pose.yaw, self.config.ego_length_m, self.config.ego_width_m)
-        for i in near:
-            other = truth.ids[i]
-            if other in seen:
-                continue
-            box = box_corners(*truth.xy[i], truth.yaw[i], truth.length_m[i], truth.width_m[i])
-            if boxes_overlap(ego_box, box):
+                else:
+                    self.sumo_lane_contacts.add(other)
+        for other, box in boxes.items():
+            if other not in seen and boxes_overlap(ego_box, box):
                 self._record_collision(other, "box")
                 seen.add(other)
+
+    def _near(self, truth: GroundTruth) -> np.ndarray:
+        """Indices of the vehicles close enough to the ego to touch it."""
+        if not len(truth):
+            return np.zeros(0, dtype=int)
+        reach = (self.config.ego_length_m + truth.length_m) / 2 + 2.0
+        return np.flatnonzero(np.hypot(*(truth.xy - [self._pose.x, self._pose.y]).T) < reach)
 
     def _record_collision(self, other: str, source: str) -> None:
         values = self._context[other]

@@ -151,7 +151,7 @@ class EpisodeRunner:
         world = self.world
         perception_stats = self.evaluator.stats(world.t) if self.evaluator is not None else None
         summary = self.recorder.finish(self.outcome or "time_limit", world.collisions, world.red_light_violations,
-                                       perception_stats)
+                                       perception_stats, len(world.sumo_lane_contacts))
         table = np.array(self._rows, dtype=float).reshape(-1, 6)
         trace = EgoTrace(*table.T, lane_ids=tuple(self._lanes_seen))
         traffic = self._traffic_speed_sum / self._traffic_speed_samples if self._traffic_speed_samples else None

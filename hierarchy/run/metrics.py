@@ -20,6 +20,7 @@ from perception.metrics import PerceptionStats
 
 METRIC_KEYS = (
     "episodes", "distance_km", "duration_s", "goal_reached_rate", "time_to_goal_s", "collisions", "collisions_at_fault",
+    "sumo_lane_contacts",
     "collisions_per_100km", "mean_speed_mps", "lane_changes_per_km", "aborted_lane_changes", "overrides_per_km",
     "overrides_by_reason", "aeb_activations", "degraded_s", "actuator_fault_s", "minimal_risk_maneuvers",
     "red_light_violations",
@@ -53,6 +54,7 @@ class EpisodeSummary:
     duration_s: float
     collisions: int
     collisions_at_fault: int
+    sumo_lane_contacts: int
     lane_changes: int
     aborted_lane_changes: int
     overrides_by_reason: dict[str, int]
@@ -158,11 +160,12 @@ class MetricsRecorder:
             self._last_side[vid] = bool(is_ahead)
 
     def finish(self, outcome: str, collisions: Sequence, red_light_violations: int,
-               perception: PerceptionStats | None = None) -> EpisodeSummary:
+               perception: PerceptionStats | None = None, sumo_lane_contacts: int = 0) -> EpisodeSummary:
         overtaken = sum(1 for vid, first in self._first_side.items() if first and not self._last_side[vid])
         return EpisodeSummary(
             outcome=outcome, goal_reached=outcome == "goal", distance_m=self.distance_m, duration_s=self.duration_s,
             collisions=len(collisions), collisions_at_fault=sum(1 for c in collisions if c.ego_at_fault),
+            sumo_lane_contacts=sumo_lane_contacts,
             lane_changes=self.lane_changes, aborted_lane_changes=self.aborted_lane_changes,
             overrides_by_reason=dict(self.overrides), aeb_activations=self.aeb_activations,
             degraded_s=self.degraded_s, actuator_fault_s=self.actuator_fault_s,
@@ -204,6 +207,7 @@ def summarize(episodes: Iterable[EpisodeSummary]) -> dict[str, Any]:
         "time_to_goal_s": float(np.mean(arrived)) if (arrived := [e.duration_s for e in eps if e.goal_reached]) else None,
         "collisions": collisions,
         "collisions_at_fault": sum(e.collisions_at_fault for e in eps),
+        "sumo_lane_contacts": sum(e.sumo_lane_contacts for e in eps),
         "collisions_per_100km": _per_km(100.0 * collisions, km),
         "mean_speed_mps": km * 1000.0 / duration if duration > 0 else None,
         "lane_changes_per_km": _per_km(sum(e.lane_changes for e in eps), km),

@@ -58,3 +58,11 @@ def test_with_priority_only_the_exit_counts():
 def test_bad_gap_acceptance_is_named():
     with pytest.raises(ValueError, match="start_accel_mps2"):
         GapAcceptance(start_accel_mps2=0.0)
+
+
+def test_a_foe_that_has_passed_the_egos_path_no_longer_counts():
+    ego_xy = np.array([-2.0, -1.75])  # waiting 2 m short of the junction, heading east
+    coming = car(3.0, 3.5, -10.0)
+    gone = car(-6.0, 3.5, -10.0)  # the oncoming car is past the ego, driving away from it
+    assert reason_to_wait(junction(), (coming,), 0.0, 4.7, ego_xy=ego_xy) == "foe_in_junction"
+    assert reason_to_wait(junction(), (gone,), 0.0, 4.7, ego_xy=ego_xy) is None

@@ -7,7 +7,8 @@ from hierarchy.run.metrics import METRIC_KEYS, EpisodeSummary, PerceptionStats, 
 
 def summary(**changes):
     base = dict(outcome="time_limit", goal_reached=False, distance_m=2000.0, duration_s=100.0, collisions=0,
-                collisions_at_fault=0, lane_changes=4, aborted_lane_changes=1, overrides_by_reason={"unsafe_gap": 2},
+                collisions_at_fault=0, sumo_lane_contacts=0, lane_changes=4, aborted_lane_changes=1,
+                overrides_by_reason={"unsafe_gap": 2},
                 aeb_activations=0, degraded_s=0.0, actuator_fault_s=0.0, minimal_risk_maneuvers=0, red_light_violations=0,
                 jerk_long_sq_sum=9.0, jerk_lat_sq_sum=4.0, jerk_samples=1,
                 peak_lat_accel_mps2=1.5, tracking_sq_sum_m2=0.01, tracking_samples=1, solve_ms=(), controller_fallbacks=0,
