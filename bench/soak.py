@@ -118,7 +118,7 @@ def main() -> None:
         n, km = len(runs), m["distance_km"]
         by_policy[policy] = {
             "episodes": n, "distance_km": km, "collisions": m["collisions"],
-            "collisions_at_fault": m["collisions_at_fault"],
+            "collisions_at_fault": m["collisions_at_fault"], "sumo_lane_contacts": m["sumo_lane_contacts"],
             "at_fault_per_1000_episodes": 1000.0 * m["collisions_at_fault"] / n,
             "at_fault_per_100000_km": 1e5 * m["collisions_at_fault"] / km if km else None,
             "collisions_per_1000_episodes": 1000.0 * m["collisions"] / n,
