@@ -25,7 +25,7 @@ CASES = {
 @pytest.mark.parametrize("kind", list(CASES))
 def test_a_control_fault_never_ends_in_an_at_fault_collision(kind, policy):
     detected = 0
-    for seed in range(2):
+    for seed in range(5):
         result = run_episode(RunConfig(policy=policy, seed=seed, duration_s=60.0, **CASES[kind]))
         assert [c for c in result.collisions if c.ego_at_fault] == [], (kind, policy, seed)
         m, trace = result.metrics, result.trace
