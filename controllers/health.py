@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -39,12 +40,12 @@ class ActuatorMonitor:
         self.fault: str | None = None
         self._previous: EgoState | None = None
         self._misses = {"steering": 0, "braking": 0}
-        self._effectiveness: list[float] = []
+        self._effectiveness: deque[float] = deque(maxlen=5)  # the last braking ticks
 
     @property
     def braking_effectiveness(self) -> float:
         """The share of the commanded braking the brakes give (1 while no braking fault is seen)."""
-        return float(np.median(self._effectiveness[-5:])) if self.fault == "braking" and self._effectiveness else 1.0
+        return float(np.median(self._effectiveness)) if self.fault == "braking" and self._effectiveness else 1.0
 
     def compensate(self, command: Command) -> Command:
         """``command`` with its braking scaled up for weak brakes (the limit of the brakes still applies)."""
@@ -62,7 +63,7 @@ class ActuatorMonitor:
         steer, accel = actuator_states_after(previous.steer_rad, previous.accel_mps2, last_command, self.params, self.dt_s)
         braking = last_command.accel_mps2 < -c.min_braking_command_mps2
         if braking:
-            self._effectiveness.append(self._effectiveness_of(previous, ego, last_command))
+            self._effectiveness.append(self._effectiveness_of(previous, ego, last_command, accel))
         if self.fault is not None:
             return self.fault
         missed = {"steering": abs(ego.steer_rad - steer) > c.steer_mismatch_rad,
@@ -73,12 +74,11 @@ class ActuatorMonitor:
                 self.fault = kind
         return self.fault
 
-    def _effectiveness_of(self, previous: EgoState, ego: EgoState, command: Command) -> float:
-        """The share of ``command``'s braking that produced ``ego``'s measured acceleration (the actuator is linear
-        in its target between its limits)."""
+    def _effectiveness_of(self, previous: EgoState, ego: EgoState, command: Command, full: float) -> float:
+        """The share of ``command``'s braking that produced ``ego``'s measured acceleration, ``full`` being what the
+        healthy brakes give (the actuator is linear in its target between its limits)."""
         free = actuator_states_after(previous.steer_rad, previous.accel_mps2, replace(command, accel_mps2=0.0),
                                      self.params, self.dt_s)[1]
-        full = actuator_states_after(previous.steer_rad, previous.accel_mps2, command, self.params, self.dt_s)[1]
         if abs(full - free) < 1e-6:
             return 1.0
         return float(np.clip((ego.accel_mps2 - free) / (full - free), 0.05, 1.0))

@@ -31,10 +31,7 @@ class GapAcceptance:
     exit_room_m: float = 2.0
 
     def __post_init__(self) -> None:
-        require_finite(self, ("margin_s", "start_accel_mps2", "lane_match_m", "heading_match_rad", "lookahead_m",
-                              "moving_mps", "exit_room_m"))
-        if self.start_accel_mps2 <= 0:
-            raise ValueError(f"GapAcceptance.start_accel_mps2 must be > 0, got {self.start_accel_mps2}")
+        require_finite(self)
 
 
 def time_to_cover_s(distance_m: float, speed_mps: float, accel_mps2: float) -> float:
@@ -58,11 +55,11 @@ def _on_path(track: Track, path: LanePath, config: GapAcceptance) -> tuple[bool,
 
 def arrival_time_s(track: Track, approach: LanePath, config: GapAcceptance) -> float | None:
     """When a track on a foe's approach reaches the junction (None: not on it, too far, or standing)."""
+    if track.speed_mps <= config.moving_mps:
+        return None
     on, s = _on_path(track, approach, config)
     to_go = approach.length_m - s
-    if not on or to_go > config.lookahead_m or track.speed_mps <= config.moving_mps:
-        return None
-    return to_go / track.speed_mps
+    return to_go / track.speed_mps if on and to_go <= config.lookahead_m else None
 
 
 def _closing_in(track: Track, ego_xy: np.ndarray) -> bool:
@@ -76,9 +73,9 @@ def reason_to_wait(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed
     'exit_blocked'), or None when it may go. With ``ego_xy``, a foe inside the junction that moves away from the
     ego has passed its path and no longer counts."""
     if junction.exit_lane is not None:
-        for track in tracks:
+        for track in (t for t in tracks if t.speed_mps <= config.moving_mps):
             on, s = _on_path(track, junction.exit_lane, config)
-            if on and track.speed_mps <= config.moving_mps and s < ego_length_m + config.exit_room_m + track.length_m:
+            if on and s < ego_length_m + config.exit_room_m + track.length_m:
                 return "exit_blocked"
     if not junction.gives_way:
         return None

@@ -58,7 +58,8 @@ def plan_ego_route(scenario: Scenario, road: Road, planner: RoutePlanner | None 
     try:
         destination = scenario.ego_destination
         if destination == RANDOM_DESTINATION:
-            exits = ShortestPathRoutePlanner().exits(road.net, scenario.ego_origin)
+            ours = planner if isinstance(planner, ShortestPathRoutePlanner) else ShortestPathRoutePlanner()
+            exits = ours.exits(road.net, scenario.ego_origin)
             if not exits:
                 raise ValueError(f"no exit of the net can be reached from edge '{scenario.ego_origin}'")
             destination = exits[int(np.random.default_rng(derive_seed(seed, "destination")).integers(len(exits)))]
