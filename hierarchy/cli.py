@@ -76,8 +76,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="drivestack", description="Hierarchical decision making and control in SUMO.")
     commands = parser.add_subparsers(dest="command", required=True)
     run = commands.add_parser("run", help="run one episode and print its metrics")
-    run.add_argument("--scenario", default="highway", help="built-in name (highway, highway-exit, intersection) "
-                                                           "or a .toml / .sumocfg file")
+    run.add_argument("--scenario", default="highway", help="built-in name (highway, highway-exit, intersection, "
+                                                           "town) or a .toml / .sumocfg file")
     run.add_argument("--policy", default="keep-lane", help="tactical policy name")
     run.add_argument("--controller", default="osqp", choices=CONTROLLERS,
                      help="tracking controller (OSQP LTV-MPC, CasADi NMPC, or the pure-pursuit baseline)")
@@ -115,7 +115,20 @@ def build_parser() -> argparse.ArgumentParser:
     training.add_argument("--resume", action="store_true", help="continue from OUT/state.pt")
     training.add_argument("--out", type=Path, default=Path("runs/train"))
     _add_fault_options(training)
+    osm = commands.add_parser("import-osm", help="build a scenario (net, random-trip traffic, .toml) from an OSM file")
+    osm.add_argument("osm_file", type=Path, help="an OpenStreetMap XML extract (.osm)")
+    osm.add_argument("--out", type=Path, required=True, help="directory for the net and the .toml scenario")
+    osm.add_argument("--name", default=None, help="scenario name (default: the file's stem)")
+    osm.add_argument("--density", type=float, default=100.0, help="traffic per lane entering the net, veh/h")
     return parser
+
+
+def cmd_import_osm(args: argparse.Namespace) -> int:
+    from scenarios.osm import import_osm
+
+    scenario = import_osm(args.osm_file, args.out, args.name, args.density)
+    print(f"wrote {scenario} and its net; run it with: drivestack run --scenario {scenario} --policy fsm")
+    return 0
 
 
 def cmd_train(args: argparse.Namespace) -> int:
@@ -185,7 +198,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     exit_on_sigterm()  # a SIGTERM ends the command like Ctrl-C: SUMO closed, workers ended, temp files removed
     try:
-        return {"run": cmd_run, "eval": cmd_eval, "train": cmd_train}[args.command](args)
+        commands = {"run": cmd_run, "eval": cmd_eval, "train": cmd_train, "import-osm": cmd_import_osm}
+        return commands[args.command](args)
     except (ScenarioError, SumoStartError, ValueError) as err:
         print(f"drivestack: error: {err}", file=sys.stderr)
         return 2

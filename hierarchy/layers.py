@@ -16,6 +16,7 @@ from hierarchy.types import (
     Command,
     Decision,
     EgoState,
+    GiveWay,
     GroundTruth,
     Maneuver,
     Route,
@@ -57,8 +58,8 @@ class Supervisor(Protocol):
         cannot be trusted (the minimal-risk maneuver), or None."""
         ...
 
-    def give_way(self, world: WorldModel) -> str | None:
-        """Asked every tick: why the ego must wait at the stop line of the junction ahead (right of way), or None."""
+    def give_way(self, world: WorldModel) -> GiveWay | None:
+        """Asked every tick: whether, why and where the ego must wait at the junction ahead (right of way)."""
         ...
 
 

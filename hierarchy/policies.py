@@ -49,7 +49,18 @@ class RandomPolicy:
         return Maneuver(int(self._rng.integers(len(Maneuver))))
 
 
-POLICY_NAMES = ("keep-lane", "fsm", "random", "dqn", "dqn:PATH")
+class SumoReferenceDriver:
+    """The yardstick: SUMO's own models (Krauss, LC2013, its junction logic) drive the ego on the same route and
+    traffic, with ground truth. Only episodes can run it (``run``, ``eval``); it makes no tactical choices."""
+
+    name = "sumo"
+
+    def act(self, world: WorldModel) -> Maneuver:
+        raise TypeError("the 'sumo' reference driver drives inside SUMO; run it through run/eval episodes, "
+                        "not as a tactical policy of the Stack or the Gymnasium environment")
+
+
+POLICY_NAMES = ("keep-lane", "fsm", "random", "dqn", "dqn:PATH", "sumo")
 
 
 def resolve_policy(spec: str | TacticalPolicy | Callable, seed: int = 0) -> TacticalPolicy:
@@ -63,6 +74,8 @@ def resolve_policy(spec: str | TacticalPolicy | Callable, seed: int = 0) -> Tact
             return FsmPolicy()
         if spec == "random":
             return RandomPolicy(derive_seed(seed, "policy"))
+        if spec == "sumo":
+            return SumoReferenceDriver()
         if spec == "dqn" or spec.startswith("dqn:"):
             from planners.tactical.dqn.policy import SHIPPED_WEIGHTS, DQNPolicy
 

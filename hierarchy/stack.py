@@ -38,6 +38,7 @@ class StackConfig:
     lane_change_centred_m: float = 0.2
     lane_assignment_max_heading_rad: float = 1.0
     ego_length_m: float = 4.7
+    ego_width_m: float = 1.85
 
     def __post_init__(self) -> None:
         if not self.tactical_period_s > 0:
@@ -138,7 +139,8 @@ class Stack:
         actuator_fault = None if self.actuator_health is None else self.actuator_health.update(ego, self._last_command)
         return WorldModel(t, ego, assign_lanes(tracks, lanes, lanes.ego_lane.ego_s,
                                                self.config.lane_assignment_max_heading_rad),
-                          lanes, route, bool(self.perception.degraded), self.config.ego_length_m, actuator_fault)
+                          lanes, route, bool(self.perception.degraded), self.config.ego_length_m, actuator_fault,
+                          self.config.ego_width_m)
 
     def tick(self, t: float, ego: EgoState, ground_truth: GroundTruth, lanes: LaneGeometry,
              route: RouteContext) -> TickOutput:
@@ -165,13 +167,12 @@ class Stack:
             self._target_lanes = frozenset(world.lanes.ego_lane.lane_ids) if not across else self._origin_lanes
             self._origin_lanes = None
             maneuver = self._maneuver_now(world)
-        giving_way = self.supervisor.give_way(world)
-        planned = world
-        if giving_way is not None and world.route.junction.distance_m < world.route.distance_to_stop_m:
-            # the junction's stop line becomes the planner's (a red light there already stops the ego)
-            planned = replace(world, route=replace(world.route, distance_to_stop_m=world.route.junction.distance_m))
-        else:
-            giving_way = None
+        wait = self.supervisor.give_way(world)
+        planned, giving_way = world, None
+        if wait is not None and wait.stop_m < world.route.distance_to_stop_m:
+            # where the ego waits becomes the planner's stop line (a red light there already stops the ego)
+            planned = replace(world, route=replace(world.route, distance_to_stop_m=wait.stop_m))
+            giving_way = wait.reason
         trajectory = self.planner.plan(planned, maneuver)
         command = self.controller.control(world.ego, trajectory)
         minimal_risk_decel = self.supervisor.minimal_risk_decel_mps2(world)

@@ -33,9 +33,10 @@ from dataclasses import dataclass, field, fields
 import numpy as np
 
 from hierarchy.layers import TacticalPolicy, reset_if_supported
-from hierarchy.types import Decision, Maneuver, WorldModel
+from hierarchy.types import Decision, GiveWay, Maneuver, WorldModel
 from hierarchy.validation import require_finite
-from planners.right_of_way import GapAcceptance, reason_to_wait
+from planners.right_of_way import GapAcceptance, crossing_in_path
+from planners.right_of_way import give_way as right_of_way
 
 MANEUVERS = tuple(Maneuver)
 FULL_STOP_LINK_STATES = "s="  # a stop sign, an all-way stop
@@ -61,7 +62,7 @@ class PassThroughSupervisor:
     def emergency_brake(self, world: WorldModel) -> bool:
         return False
 
-    def give_way(self, world: WorldModel) -> str | None:
+    def give_way(self, world: WorldModel) -> GiveWay | None:
         return None
 
     def minimal_risk_decel_mps2(self, world: WorldModel) -> float | None:
@@ -227,21 +228,27 @@ class SafetySupervisor:
         self._braking = ttc < threshold
         return self._braking
 
-    def give_way(self, world: WorldModel) -> str | None:
-        """Why the ego must wait at the junction ahead (planners/right_of_way.py), or None; never once inside it.
+    def give_way(self, world: WorldModel) -> GiveWay | None:
+        """Whether and where the ego waits at the junction ahead (planners/right_of_way.py) or for a track crossing its
+        path there, or None. Inside a junction only at a turn's waiting point or short of a conflict it can still stop
+        for.
 
         At a stop sign or an all-way stop the ego first comes to a full stop at the line.
         """
         junction, c = world.route.junction, self.config
-        if junction is None or junction.distance_m < 0.0:
+        if junction is None:
             self._stopped_at_line = False
             return None
-        if junction.link_state in FULL_STOP_LINK_STATES and not self._stopped_at_line:
+        if junction.distance_m < 0.0:  # inside: the next stop sign asks for its own stop
+            self._stopped_at_line = False
+        elif junction.link_state in FULL_STOP_LINK_STATES and not self._stopped_at_line:
             self._stopped_at_line = world.ego.speed_mps < 0.1 and junction.distance_m <= c.stop_line_reach_m
             if not self._stopped_at_line:
-                return "stop_sign"
-        return reason_to_wait(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, c.gap_acceptance,
-                              np.array([world.ego.x, world.ego.y]))
+                return GiveWay("stop_sign", junction.distance_m)
+        wait = right_of_way(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, c.gap_acceptance)
+        crossing = crossing_in_path(world.lanes.ego_lane, world.ego.speed_mps, world.ego_length_m, world.ego_width_m,
+                                    world.tracks, junction.area_xy, c.gap_acceptance)
+        return min((w for w in (wait, crossing) if w is not None), key=lambda w: w.stop_m, default=None)
 
     def minimal_risk_decel_mps2(self, world: WorldModel) -> float | None:
         """The braking the degraded-perception or actuator-fault response needs now (see the module docstring), or None."""

@@ -169,6 +169,25 @@ class LanePath:
         d = np.sign(cross) * np.sqrt(dist2[rows, best])
         return s, d
 
+    def first_crossing(self, other: LanePath) -> tuple[float, float, float] | None:
+        """Where this path first crosses ``other``: arc length on each and the angle between them (rad), or None."""
+        a0, a1 = self.xy[:-1], self.xy[1:]
+        b0, b1 = other.xy[:-1], other.xy[1:]
+        da, db = a1 - a0, b1 - b0
+        denom = da[:, None, 0] * db[None, :, 1] - da[:, None, 1] * db[None, :, 0]
+        rel = b0[None, :, :] - a0[:, None, :]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u = (rel[..., 0] * db[None, :, 1] - rel[..., 1] * db[None, :, 0]) / denom
+            v = (rel[..., 0] * da[:, None, 1] - rel[..., 1] * da[:, None, 0]) / denom
+        hits = np.argwhere((np.abs(denom) > 1e-12) & (u >= 0) & (u <= 1) & (v >= 0) & (v <= 1))
+        if not len(hits):
+            return None
+        i, j = min(hits, key=lambda h: self.s[h[0]] + u[h[0], h[1]])
+        sa = float(self.s[i] + u[i, j] * (self.s[i + 1] - self.s[i]))
+        sb = float(other.s[j] + v[i, j] * (other.s[j + 1] - other.s[j]))
+        angle = abs(math.remainder(math.atan2(da[i, 1], da[i, 0]) - math.atan2(db[j, 1], db[j, 0]), math.tau))
+        return sa, sb, min(angle, math.pi - angle)
+
     def pose_at(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Position (x, y) and heading of the path at arc lengths ``s`` (clamped to the path)."""
         s = np.clip(np.asarray(s, dtype=float), 0.0, self.s[-1])
@@ -199,25 +218,61 @@ YIELD_LINK_STATES = "gmo=swZ"  # SUMO link states that give way: green without p
 
 
 @dataclass(frozen=True, eq=False)
+class FoePath:
+    """A way other traffic takes into and through the junction that meets the ego's connection.
+
+    ``path`` runs along the foe's approach lane (``entry_s`` long) and on through the junction;
+    the two meet at ``conflict_s`` on it and ``ego_conflict_s`` beyond the ego's stop line, at
+    ``angle_rad`` (pi/2 square across; a merge where the paths join without crossing has 0).
+    ``yields_to_it``: the ego's connection gives way to this one (else only a foe already
+    inside the junction counts).
+    """
+
+    path: LanePath
+    entry_s: float
+    conflict_s: float
+    ego_conflict_s: float
+    angle_rad: float
+    yields_to_it: bool = True
+    link: tuple[str, str] = ("", "")  # (approach lane, first internal lane): the key of its signal state
+
+
+@dataclass(frozen=True)
 class JunctionAhead:
     """The junction at the end of the ego's lane, from the net and its signal (map and V2I data, not sensed).
 
-    ``foe_approaches`` are the lanes (polylines ending at the junction) whose traffic the ego's connection must
-    yield to when ``link_state`` gives way; ``foe_crossings`` the foes' paths inside the junction; ``exit_lane``
-    the lane the ego leaves it by.
+    ``crossing_m`` is the length of the ego's connection through it (turning by ``turn_rad``), ``foes`` the other
+    connections that meet it (``foe_link_states``: their signal states, SUMO's link letters),
+    ``exit_lane`` the lane the ego leaves it by, ``foe_lane_ids`` every lane (approach or
+    internal) of a connection the ego's gives way to. A turn that crosses oncoming traffic may
+    wait inside the junction, ``wait_at_m`` past the stop line at the end of internal lane
+    ``wait_lane`` (SUMO's internal junction); there ``distance_m`` is negative.
     """
 
     distance_m: float
     link_state: str
     crossing_m: float
-    foe_approaches: tuple[LanePath, ...] = ()
-    foe_crossings: tuple[LanePath, ...] = ()
+    foes: tuple[FoePath, ...] = ()
     exit_lane: LanePath | None = None
     foe_lane_ids: frozenset[str] = frozenset()
+    turn_rad: float = 0.0
+    wait_at_m: float = 0.0
+    wait_lane: str = ""
+    foe_link_states: tuple[str, ...] = ()
+    area_xy: np.ndarray | None = None  # the junction's outline, (n, 2)
+    phase_over: bool = False  # inside, waiting: the ego's own green has ended; it clears the junction first
 
     @property
     def gives_way(self) -> bool:
         return self.link_state in YIELD_LINK_STATES
+
+
+@dataclass(frozen=True)
+class GiveWay:
+    """The ego waits at a junction: why, and where it stops (m ahead of its front)."""
+
+    reason: str
+    stop_m: float
 
 
 @dataclass(frozen=True)
@@ -262,6 +317,7 @@ class WorldModel:
     perception_degraded: bool = False
     ego_length_m: float = 4.7
     actuator_fault: str | None = None  # 'steering' or 'braking' once the actuator monitor has declared one
+    ego_width_m: float = 1.85
 
     def lane_left_m(self, offset: int = 0) -> float:
         """How far the lane ``offset`` lanes to the left runs on ahead of the ego along the route (m)."""

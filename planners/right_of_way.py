@@ -1,43 +1,69 @@
 """Right of way at a junction, on tracked vehicles: whether the ego must wait at the stop line.
 
-The net says which lanes the ego's connection yields to (``JunctionAhead``); the tracks say
-who is on them. The ego goes only when every vehicle on a lane it yields to arrives at the
-junction at least ``margin_s`` after the ego would have cleared it (from where it is, at
-``start_accel_mps2``), no such vehicle is inside the junction on a crossing path, and the
-exit lane has room for the ego beyond the junction. Vehicles standing on a foe lane short of
-the junction (at a red light) do not count. Wherever its link has priority, only the exit's
-room is checked.
+The net says which connections meet the ego's (``JunctionAhead.foes``, each with the point
+where the two paths cross); the tracks say who is on them. Where the ego's link gives way, it
+goes only when every vehicle on a connection it yields to reaches the conflict point at least
+``margin_s`` after the ego would have cleared it (from where it is, at ``start_accel_mps2``),
+and the exit lane has room for the ego beyond the junction. A vehicle already inside the
+junction counts on any connection that meets the ego's; one standing short of the junction (at
+a red light, in a queue) does not. Timing to the conflict point, not to the far side of the
+junction, is what lets a left turn go through a gap in the oncoming traffic. Wherever its link
+has priority, only the exit's room is checked.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
-from hierarchy.types import JunctionAhead, LanePath, Track
+from hierarchy.types import FoePath, GiveWay, JunctionAhead, LanePath, Track
 from hierarchy.validation import require_finite
 
 
 @dataclass(frozen=True)
 class GapAcceptance:
     margin_s: float = 1.0
-    start_accel_mps2: float = 1.5
+    start_accel_mps2: float = 2.0  # below the planner's clearing_accel_mps2 (2.5), with which the ego crosses
+    foe_start_accel_mps2: float = 2.6  # how hard a foe below its lane's speed limit may speed up towards it
     lane_match_m: float = 2.5
     heading_match_rad: float = 0.8
     lookahead_m: float = 150.0
     moving_mps: float = 0.5
     exit_room_m: float = 2.0
+    clearance_m: float = 2.0  # between the two paths' centre lines, across the conflict point, for both bodies
+    max_conflict_reach_m: float = 12.0  # how far along the paths a shallow crossing or a merge is a conflict
+    turn_lat_accel_mps2: float = 3.0  # the planner's clearing_lat_accel_mps2: a turn caps the ego's speed through it
+    wait_inside: bool = True  # a turn across oncoming traffic may wait at the net's waiting point inside the junction
+    yellow_stop_decel_mps2: float = 3.0  # a foe at amber or red that can stop at this braking stops
+    crossing_horizon_s: float = 3.0  # how far ahead a track moving across the ego's path is predicted
+    crossing_lookahead_m: float = 40.0
+    crossing_clearance_m: float = 0.5  # beside both bodies, when a crossing track is in the ego's way
 
     def __post_init__(self) -> None:
-        require_finite(self)
+        require_finite(self, (f.name for f in fields(self) if f.name != "wait_inside"))
 
 
-def time_to_cover_s(distance_m: float, speed_mps: float, accel_mps2: float) -> float:
-    """Time to drive ``distance_m`` from ``speed_mps`` accelerating at ``accel_mps2``."""
+def time_to_cover_s(distance_m: float, speed_mps: float, accel_mps2: float, top_speed_mps: float = math.inf) -> float:
+    """Time to drive ``distance_m`` from ``speed_mps`` accelerating at ``accel_mps2`` up to ``top_speed_mps``."""
     distance_m = max(distance_m, 0.0)
-    return (-speed_mps + math.sqrt(speed_mps ** 2 + 2.0 * accel_mps2 * distance_m)) / accel_mps2
+    speed_mps = min(speed_mps, top_speed_mps)
+    to_top_m = (top_speed_mps ** 2 - speed_mps ** 2) / (2.0 * accel_mps2)
+    if distance_m <= to_top_m:
+        return (-speed_mps + math.sqrt(speed_mps ** 2 + 2.0 * accel_mps2 * distance_m)) / accel_mps2
+    return (top_speed_mps - speed_mps) / accel_mps2 + (distance_m - to_top_m) / top_speed_mps
+
+
+def crossing_speed_mps(junction: JunctionAhead, config: GapAcceptance) -> float:
+    """The ego's top speed through the junction: its connection's mean curvature at ``turn_lat_accel_mps2``."""
+    turn = junction.turn_rad / max(junction.crossing_m, 1.0)
+    return math.sqrt(config.turn_lat_accel_mps2 / turn) if turn > 1e-6 else math.inf
+
+
+def conflict_reach_m(angle_rad: float, config: GapAcceptance) -> float:
+    """How far along either path, before and after the crossing point, the two bodies could touch."""
+    return min(config.clearance_m / max(math.sin(angle_rad), 1e-3), config.max_conflict_reach_m)
 
 
 def _on_path(track: Track, path: LanePath, config: GapAcceptance) -> tuple[bool, float]:
@@ -53,40 +79,152 @@ def _on_path(track: Track, path: LanePath, config: GapAcceptance) -> tuple[bool,
     return True, float(s[0])
 
 
-def arrival_time_s(track: Track, approach: LanePath, config: GapAcceptance) -> float | None:
-    """When a track on a foe's approach reaches the junction (None: not on it, too far, or standing)."""
-    if track.speed_mps <= config.moving_mps:
+def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: GapAcceptance,
+                          link_state: str = "G", ego_inside: bool = False) -> tuple[float, bool] | None:
+    """When the track's front reaches the conflict zone on ``foe`` (0: it is in it) and whether it is inside the
+    junction; None when it does not count (not on the path, past the conflict, too far, standing short of the
+    junction or stopping there at a red light, on a connection the ego need not yield to and not yet inside, or,
+    once the ego is inside clearing the junction, standing short of the conflict: it lets the moving ego pass)."""
+    on, s = _on_path(track, foe.path, config)
+    if not on or s - track.length_m / 2 > foe.conflict_s + reach_m:
         return None
-    on, s = _on_path(track, approach, config)
-    to_go = approach.length_m - s
-    return to_go / track.speed_mps if on and to_go <= config.lookahead_m else None
+    front = s + track.length_m / 2
+    inside = front >= foe.entry_s
+    moving = track.speed_mps > config.moving_mps
+    if not inside and (not moving or not foe.yields_to_it or foe.entry_s - front > config.lookahead_m):
+        return None
+    if not inside and link_state in "yr" and \
+            track.speed_mps ** 2 / (2.0 * max(foe.entry_s - front, 0.1)) <= config.yellow_stop_decel_mps2:
+        return None  # it can stop at the amber or red light, and will
+    if inside and not moving and not foe.yields_to_it:  # it waits for the ego (or for others)
+        return None
+    to_go = foe.conflict_s - reach_m - front
+    if to_go <= 0:
+        return 0.0, inside
+    if ego_inside and not moving:
+        return None
+    # a foe below its lane's speed limit may speed up to it (one pulling away at a green does)
+    speed = track.speed_mps if moving else 0.0
+    top_speed = max(foe.path.speed_limit_mps, speed)
+    return time_to_cover_s(to_go, speed, config.foe_start_accel_mps2, top_speed), inside
 
 
-def _closing_in(track: Track, ego_xy: np.ndarray) -> bool:
-    """Whether the track moves towards the ego (one that has passed the ego's path moves away from it)."""
-    return float(np.dot(track.mean[2:4], np.asarray(ego_xy) - track.mean[:2])) > 0.0
+def _exit_blocked(junction: JunctionAhead, tracks: tuple[Track, ...], ego_length_m: float,
+                  config: GapAcceptance) -> bool:
+    if junction.exit_lane is None:
+        return False
+    for track in (t for t in tracks if t.speed_mps <= config.moving_mps):
+        on, s = _on_path(track, junction.exit_lane, config)
+        if on and s < ego_length_m + config.exit_room_m + track.length_m:
+            return True
+    return False
+
+
+def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track, ...], ego_speed_mps: float,
+                  ego_length_m: float, config: GapAcceptance) -> str | None:
+    """'foe_in_junction' or 'foe_approaching' when a track reaches one of the ``foes``' conflicts too soon."""
+    top_speed = crossing_speed_mps(junction, config)
+    states = junction.foe_link_states or ("G",) * len(junction.foes)
+    for i in foes:
+        foe = junction.foes[i]
+        reach = conflict_reach_m(foe.angle_rad, config)
+        clear_s = time_to_cover_s(junction.distance_m + foe.ego_conflict_s + reach + ego_length_m, ego_speed_mps,
+                                  config.start_accel_mps2, top_speed)
+        for track in tracks:
+            arrival = arrival_at_conflict_s(track, foe, reach, config, states[i], junction.distance_m < 0.0)
+            if arrival is None or (junction.phase_over and not arrival[1] and states[i] in "gG"):
+                continue  # once the ego's green has ended, traffic entering on its own green must let it clear
+            if arrival[0] < clear_s + config.margin_s:
+                return "foe_in_junction" if arrival[1] else "foe_approaching"
+    return None
 
 
 def reason_to_wait(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_mps: float, ego_length_m: float,
-                   config: GapAcceptance = GapAcceptance(), ego_xy: np.ndarray | None = None) -> str | None:
-    """Why the ego must wait at the junction's stop line now ('foe_approaching', 'foe_in_junction',
-    'exit_blocked'), or None when it may go. With ``ego_xy``, a foe inside the junction that moves away from the
-    ego has passed its path and no longer counts."""
-    if junction.exit_lane is not None:
-        for track in (t for t in tracks if t.speed_mps <= config.moving_mps):
-            on, s = _on_path(track, junction.exit_lane, config)
-            if on and s < ego_length_m + config.exit_room_m + track.length_m:
-                return "exit_blocked"
+                   config: GapAcceptance = GapAcceptance()) -> str | None:
+    """Why the ego must wait for the junction now ('foe_approaching', 'foe_in_junction', 'exit_blocked'), or None
+    when it may go."""
+    if _exit_blocked(junction, tracks, ego_length_m, config):
+        return "exit_blocked"
     if not junction.gives_way:
         return None
-    clear_s = time_to_cover_s(junction.distance_m + junction.crossing_m + ego_length_m, ego_speed_mps,
-                              config.start_accel_mps2)
-    for track in tracks:
-        if track.speed_mps > config.moving_mps and (ego_xy is None or _closing_in(track, ego_xy)) \
-                and any(_on_path(track, crossing, config)[0] for crossing in junction.foe_crossings):
-            return "foe_in_junction"
-        arrivals = [a for a in (arrival_time_s(track, p, config) for p in junction.foe_approaches) if a is not None]
-        if arrivals and min(arrivals) < clear_s + config.margin_s:
-            return "foe_approaching"
+    return _foe_arriving(junction, list(range(len(junction.foes))), tracks, ego_speed_mps, ego_length_m, config)
+
+
+def give_way(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_mps: float, ego_length_m: float,
+             config: GapAcceptance = GapAcceptance()) -> GiveWay | None:
+    """Whether and where the ego waits: at the stop line, or, on a green without priority where the net has a
+    waiting point inside the junction, there, once nothing crosses its way to that point; inside, past where it
+    may wait, short of a conflict a foe in the junction reaches first, while it can still stop; None: go."""
+    past_m = -junction.distance_m
+    if past_m > junction.wait_at_m + 0.5:
+        return _yield_inside(junction, tracks, ego_speed_mps, ego_length_m, config)
+    reason = reason_to_wait(junction, tracks, ego_speed_mps, ego_length_m, config)
+    if reason is None:
+        return None
+    if junction.wait_at_m > 0 and junction.link_state == "g" and (config.wait_inside or past_m > 0):
+        if past_m > 0:  # inside already: wait at the waiting point
+            return GiveWay(reason, max(junction.wait_at_m - past_m, 0.0))
+        on_the_way = [i for i, f in enumerate(junction.foes)
+                      if f.ego_conflict_s - conflict_reach_m(f.angle_rad, config) < junction.wait_at_m]
+        if reason != "exit_blocked" and \
+                _foe_arriving(junction, on_the_way, tracks, ego_speed_mps, ego_length_m, config) is None:
+            return GiveWay(reason, junction.distance_m + junction.wait_at_m)
+    return GiveWay(reason, junction.distance_m)
+
+
+def _yield_inside(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_mps: float, ego_length_m: float,
+                  config: GapAcceptance) -> GiveWay | None:
+    past_m = -junction.distance_m
+    for i, foe in enumerate(junction.foes):
+        to_zone_m = foe.ego_conflict_s - conflict_reach_m(foe.angle_rad, config) - past_m - config.crossing_clearance_m
+        if to_zone_m <= 0 or ego_speed_mps ** 2 / (2.0 * to_zone_m) > config.yellow_stop_decel_mps2:
+            continue  # behind the ego, or too close to stop for: committed
+        reason = _foe_arriving(junction, [i], tracks, ego_speed_mps, ego_length_m, config)
+        if reason is not None:
+            return GiveWay(reason, to_zone_m)
     return None
 
+
+def inside_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
+    """Which of the (n, 2) ``points`` lie inside the closed ``polygon`` (even-odd rule)."""
+    x, y = points[:, 0:1], points[:, 1:2]
+    x0, y0 = polygon[:, 0], polygon[:, 1]
+    x1, y1 = np.roll(x0, -1), np.roll(y0, -1)
+    straddles = (y0 > y) != (y1 > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x_cross = x0 + (y - y0) * (x1 - x0) / (y1 - y0)
+    return np.sum(straddles & (x < x_cross), axis=1) % 2 == 1
+
+
+def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, ego_width_m: float,
+                     tracks: tuple[Track, ...], area_xy: np.ndarray | None,
+                     config: GapAcceptance = GapAcceptance()) -> GiveWay | None:
+    """Stop short of a track inside the junction (outline ``area_xy``) that moves across the ego's path ahead (no
+    lane of the ego's carries it) and will be in the ego's way when the ego gets there; None when every such track
+    passes clear. Tracks still outside are the gap acceptance's."""
+    crossing = [t for t in tracks if t.lane_index is None and t.speed_mps > config.moving_mps]
+    if area_xy is None or not crossing:
+        return None
+    crossing = [t for t, inside in zip(crossing, inside_polygon(np.array([t.mean[:2] for t in crossing]), area_xy))
+                if inside]
+    steps = np.arange(0.0, config.crossing_horizon_s + 1e-9, 0.25)
+    front_s = path.ego_s + ego_length_m / 2
+    stop: float | None = None
+    for track in crossing:
+        points = track.mean[:2] + steps[:, None] * track.mean[2:4]
+        s, d = path.project(points)
+        corridor = (ego_width_m + track.length_m) / 2 + config.crossing_clearance_m  # it lies across the path
+        in_way = (np.abs(d) < corridor) & (s > front_s - track.width_m) & (s < front_s + config.crossing_lookahead_m) \
+            & (s < path.length_m)
+        if not in_way.any():
+            continue
+        k = int(np.argmax(in_way))
+        gap = float(s[k]) - front_s - track.width_m / 2 - config.crossing_clearance_m
+        enters_s, passed_s = float(steps[k]), float(steps[k]) + (track.length_m + 2 * corridor) / track.speed_mps
+        clear_s = time_to_cover_s(gap + ego_length_m + track.width_m + 2 * config.crossing_clearance_m, ego_speed_mps,
+                                  config.start_accel_mps2)
+        arrive_s = gap / ego_speed_mps if ego_speed_mps > 0.1 else math.inf
+        if clear_s + config.margin_s < enters_s or arrive_s > passed_s + config.margin_s:
+            continue
+        stop = max(gap, 0.0) if stop is None else min(stop, max(gap, 0.0))
+    return None if stop is None else GiveWay("crossing_traffic", stop)

@@ -62,11 +62,11 @@ class ShortestPathRoutePlanner:
         return graph
 
     def exits(self, net, origin: str) -> list[str]:
-        """The edges that lead out of the net (no onward edge) and can be reached from ``origin``, sorted."""
+        """The edges that lead out of the net (no onward edge) and can be reached from ``origin`` (itself too), sorted."""
         graph = self.graph(net)
         if origin not in graph:
             raise RouteNotFoundError(f"route start edge '{origin}' is not in the net (or not open to {self.vclass})")
-        return sorted(e for e in nx.descendants(graph, origin) if graph.out_degree(e) == 0)
+        return sorted(e for e in nx.descendants(graph, origin) | {origin} if graph.out_degree(e) == 0)
 
     def route(self, net, start: str, goal: str) -> Route:
         graph = self.graph(net)

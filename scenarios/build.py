@@ -15,7 +15,7 @@ from scenarios.errors import ScenarioError
 from scenarios.road import Road
 from scenarios.scenario import SCENARIO_DIR, load_scenario
 
-NETS = ("highway", "intersection")
+NETS = ("highway", "intersection", "town")
 SOURCE_KINDS = (("nod", "--node-files"), ("edg", "--edge-files"), ("con", "--connection-files"),
                 ("tll", "--tllogic-files"))
 SAMPLE_SEED = 0

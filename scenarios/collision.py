@@ -25,6 +25,7 @@ COLLISION_RULES = {
     "cut_in": "the ego moved sideways into it, its body past its lane's edge or the other inside the lane",
     "hit_from_behind": "hit from behind",
     "hit_from_side": "hit from the side (the other came into the ego's lane, or the ego kept still sideways)",
+    "hit_while_standing": "the ego stood still; the other drove across into it",
 }
 
 
@@ -69,20 +70,30 @@ class EgoInLane:
         return self.d_m - float(rel_xy[0]) * math.sin(h) + float(rel_xy[1]) * math.cos(h)
 
 
+STANDING_MPS = 0.3
+
+
 def classify_collision(ego_xy: np.ndarray, ego_yaw: float, ego_lateral_speed_mps: float,
-                       other_xy: np.ndarray, ego_in_lane: EgoInLane | None = None) -> tuple[str, bool]:
+                       other_xy: np.ndarray, ego_in_lane: EgoInLane | None = None, ego_speed_mps: float = math.inf,
+                       other_velocity: np.ndarray | None = None) -> tuple[str, bool]:
     """Kind of a collision and whether the ego is at fault.
 
-    The ego is at fault when it hit something in its front quadrant (``front``), or
-    when it moved sideways into the other vehicle (``cut_in``, lateral speed towards it
-    above 0.3 m/s) - unless the other was the one coming into the ego's lane: its centre
-    beyond the lane's edge on its side while the ego's body kept inside that edge.
-    Otherwise the ego was hit (``hit_from_behind`` or ``hit_from_side``).
+    The ego is at fault when it hit something in its front quadrant (``front``) - unless it
+    stood still (below 0.3 m/s) and the other drove across into it (``hit_while_standing``:
+    moving faster than 1 m/s, more than 45 degrees off the ego's heading) - or when it moved
+    sideways into the other vehicle (``cut_in``, lateral speed towards it above 0.3 m/s) -
+    unless the other was the one coming into the ego's lane: its centre beyond the lane's edge
+    on its side while the ego's body kept inside that edge. Otherwise the ego was hit
+    (``hit_from_behind`` or ``hit_from_side``).
     """
     rel = np.asarray(other_xy, dtype=float) - np.asarray(ego_xy, dtype=float)
     forward = rel[0] * math.cos(ego_yaw) + rel[1] * math.sin(ego_yaw)
     left = -rel[0] * math.sin(ego_yaw) + rel[1] * math.cos(ego_yaw)
     if forward > abs(left):
+        if ego_speed_mps < STANDING_MPS and other_velocity is not None and np.hypot(*other_velocity) > 1.0:
+            across = abs(math.remainder(math.atan2(other_velocity[1], other_velocity[0]) - ego_yaw, math.tau))
+            if math.pi / 4 < across < 3 * math.pi / 4:
+                return "hit_while_standing", False
         return "front", True
     towards = ego_lateral_speed_mps * math.copysign(1.0, left) > 0.3
     if towards and not (ego_in_lane is not None and _other_came_into_the_lane(ego_in_lane, ego_yaw, rel, left > 0)):

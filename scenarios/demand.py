@@ -1,12 +1,18 @@
-"""Per-episode traffic demand: Poisson arrivals per origin from a density and a seed, as SUMO trips."""
+"""Per-episode traffic demand from a density and a seed, as SUMO trips: Poisson arrivals per origin of the
+scenario's flows, or SUMO's randomTrips between the edges at the net's fringe."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
+from scenarios.binaries import sumo_home
 from scenarios.errors import ScenarioError
 from scenarios.road import Road
 from scenarios.scenario import Scenario, VehicleType
@@ -26,6 +32,44 @@ def vtype_xml(vtype: VehicleType, lane_change_model: str = "LC2013") -> str:
 def ego_vtype_xml(length_m: float, width_m: float) -> str:
     return (f'    <vType id="{EGO_TYPE_ID}" vClass="passenger" length="{length_m}" width="{width_m}" '
             f'maxSpeed="60" sigma="0" speedDev="0" color="1,0,0"/>')
+
+
+def _type_choice(scenario: Scenario, rng: np.random.Generator, count: int) -> list[str]:
+    types = scenario.vehicle_types
+    shares = np.array([v.share for v in types]) / sum(v.share for v in types)
+    return [types[i].id for i in rng.choice(len(types), size=count, p=shares)]
+
+
+def entry_lanes(road: Road) -> int:
+    """Lanes entering the net from its fringe: edges that start at a node linked to no other node but their end."""
+    def at_fringe(node) -> bool:
+        return len({e.getFromNode() for e in node.getIncoming()} | {e.getToNode() for e in node.getOutgoing()}) == 1
+
+    return sum(e.getLaneNumber() for e in road.net.getEdges(withInternal=False) if at_fringe(e.getFromNode()))
+
+
+def random_trip_rows(scenario: Scenario, road: Road, seed: int, end_s: float) -> list[tuple[float, str, str, str]]:
+    """Departures from SUMO's randomTrips (fringe to fringe, Poisson, seeded), at the density per entering lane."""
+    rate_veh_h = scenario.density_veh_h_lane * entry_lanes(road)
+    if rate_veh_h <= 0:
+        return []
+    script = sumo_home() / "tools" / "randomTrips.py"
+    if not script.is_file():
+        raise ScenarioError(f"scenario '{scenario.name}' needs SUMO's randomTrips.py, not found at {script}")
+    with tempfile.TemporaryDirectory(prefix="drivestack-trips-") as tmp:
+        out = Path(tmp) / "trips.xml"
+        cmd = [sys.executable, str(script), "-n", str(road.net_file), "-o", str(out), "-b", "0", "-e", f"{end_s:.1f}",
+               "--seed", str(seed % (2 ** 31)), "--insertion-rate", f"{rate_veh_h:.3f}", "--poisson",
+               "--fringe-factor", "max", "--min-distance", "200", "--remove-loops", "--vehicle-class", "passenger",
+               "--prefix", "rt"]
+        done = subprocess.run(cmd, capture_output=True, text=True)
+        if done.returncode != 0 or not out.is_file():
+            raise ScenarioError(f"randomTrips failed for scenario '{scenario.name}' on {road.net_file}:\n"
+                                f"{(done.stderr or done.stdout).strip()}")
+        trips = [(float(t.get("depart")), t.get("from"), t.get("to")) for t in ET.parse(out).getroot().iter("trip")]
+    rng = np.random.default_rng(seed)
+    types = _type_choice(scenario, rng, len(trips))
+    return sorted(((round(t, 1), vtype, o, d) for (t, o, d), vtype in zip(trips, types)), key=lambda r: r[0])
 
 
 def trip_rows(scenario: Scenario, road: Road, seed: int, end_s: float) -> list[tuple[float, str, str, str]]:
@@ -65,13 +109,16 @@ def write_demand(scenario: Scenario, road: Road, seed: int, end_s: float, path: 
 
     SUMO's sublane model needs the SL2015 lane-change model instead of LC2013.
     """
-    rows = trip_rows(scenario, road, seed, end_s) if scenario.flows else []
+    if scenario.random_trips:
+        rows = random_trip_rows(scenario, road, seed, end_s)
+    else:
+        rows = trip_rows(scenario, road, seed, end_s) if scenario.flows else []
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              f"<!-- drivestack demand: scenario {scenario.name}, {scenario.density_veh_h_lane} veh/h/lane, seed {seed} -->",
              "<routes>"]
     if ego_length_m is not None:
         lines.append(ego_vtype_xml(ego_length_m, ego_width_m))
-    if scenario.flows:
+    if scenario.flows or scenario.random_trips:
         lines += [vtype_xml(v, "SL2015" if sublane else "LC2013") for v in scenario.vehicle_types]
     lines += [f'    <trip id="v{k}" type="{type_id}" depart="{t:.1f}" from="{o}" to="{d}" '
               f'departLane="random" departSpeed="desired" departPos="base"/>'

@@ -64,8 +64,10 @@ class Scenario:
     """A SUMO scenario and the ego's part in it.
 
     Traffic comes either from ``route_files`` (the user's own) or is generated per
-    episode from ``flows``, ``density_veh_h_lane`` and the run seed. The ego's route is
-    ``ego_route`` or, when that is empty, planned from ``ego_origin`` to ``ego_destination``.
+    episode from the run seed and ``density_veh_h_lane`` (per lane entering the net): from
+    ``flows``, or with ``random_trips`` from SUMO's randomTrips between the net's edges at its
+    fringe. The ego's route is ``ego_route`` or, when that is empty, planned from
+    ``ego_origin`` to ``ego_destination``.
     """
 
     name: str
@@ -83,6 +85,7 @@ class Scenario:
     duration_s: float = 120.0
     density_veh_h_lane: float = 600.0
     vehicle_types: tuple[VehicleType, ...] = field(default=DEFAULT_TRAFFIC_MIX)
+    random_trips: bool = False
 
     def __post_init__(self) -> None:
         check_density(self.density_veh_h_lane, where=f"scenario '{self.name}'")
@@ -113,8 +116,10 @@ class Scenario:
                 raise ScenarioError(f"route file {path} has root <{root.tag}>, expected <routes>")
         for path in self.additional_files:
             parse_xml(path, "additional")
-        if not self.route_files and not self.flows:
-            raise ScenarioError(f"scenario '{self.name}' has neither route_files nor flows: no traffic")
+        if not self.route_files and not self.flows and not self.random_trips:
+            raise ScenarioError(f"scenario '{self.name}' has neither route_files, flows nor random_trips: no traffic")
+        if self.flows and self.random_trips:
+            raise ScenarioError(f"scenario '{self.name}' has both flows and random_trips: choose one")
 
 
 def _builtin(name: str) -> Scenario:
@@ -131,12 +136,15 @@ def _builtin(name: str) -> Scenario:
         "highway-exit": Scenario("highway-exit", net, highway_flows, ego_origin="main_in", ego_destination="offramp"),
         "intersection": Scenario("intersection", net, turns, ego_origin="west_in", ego_destination="north_out",
                                  ego_depart_lane=1, ego_depart_pos_m=20.0, ego_depart_speed_mps=10.0,
-                                 warmup_s=90.0, duration_s=90.0, density_veh_h_lane=300.0),
+                                 warmup_s=90.0, duration_s=150.0, density_veh_h_lane=300.0),
+        "town": Scenario("town", net, ego_origin="w1_j10", ego_destination="random", random_trips=True,
+                         ego_depart_lane=0, ego_depart_pos_m=20.0, ego_depart_speed_mps=8.0,
+                         warmup_s=120.0, duration_s=180.0, density_veh_h_lane=100.0),
     }
     return table[name]
 
 
-BUILTIN_SCENARIOS = ("highway", "highway-exit", "intersection")
+BUILTIN_SCENARIOS = ("highway", "highway-exit", "intersection", "town")
 
 
 def load_scenario(name_or_path: str | Path, **overrides: Any) -> Scenario:

@@ -8,13 +8,13 @@ from __future__ import annotations
 import math
 import shutil
 import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 import traci.constants as tc
 
-from hierarchy.types import GroundTruth, JunctionAhead, LaneGeometry, LanePath, RouteContext
+from hierarchy.types import FoePath, GroundTruth, JunctionAhead, LaneGeometry, LanePath, RouteContext
 from hierarchy.validation import require_finite
 from scenarios.binaries import sumo_binary
 from scenarios.collision import COLLISION_RULES, CollisionEvent, EgoInLane, box_corners, boxes_overlap, classify_collision
@@ -50,6 +50,8 @@ class WorldConfig:
     lane_change_duration_s: float = 3.0
     end_on_collision: bool = True
     contact_margin_m: float = 0.25  # SUMO's collision is confirmed when the ground-truth boxes come this close
+    reroute_within_s: float = 4.0  # in a lane that cannot take the route's next edge: per change still needed, the
+    # time before the lane's end when the route is planned again from where the lane leads
 
     def __post_init__(self) -> None:
         require_finite(self, ("step_length_s", "context_range_m", "ego_length_m", "ego_width_m", "insert_timeout_s"))
@@ -95,12 +97,14 @@ class SumoWorld:
     """One SUMO episode with an ego moved by ``moveToXY`` from our own plant; use as a context manager."""
 
     def __init__(self, scenario: Scenario, route: tuple[str, ...], seed: int,
-                 config: WorldConfig = WorldConfig(), road: Road | None = None):
+                 config: WorldConfig = WorldConfig(), road: Road | None = None, sumo_drives: bool = False):
         check_seed(seed)
         scenario.validate_files()
         self.scenario, self.config, self.seed = scenario, config, int(seed)
+        self.sumo_drives = sumo_drives  # SUMO's own models drive the ego (the reference driver), not our plant
         self.road = road if road is not None else Road(scenario.net_file)
         self.route = tuple(route)
+        self.destination = self.route[-1] if self.route else ""
         self.road.check_route(self.route, where=f"ego route of scenario '{scenario.name}'")
         lanes = self.road.lane_count(self.route[0])
         if scenario.ego_depart_lane >= lanes:
@@ -126,10 +130,13 @@ class SumoWorld:
         self._has_junctions = any(j.getType() not in ("dead_end", "internal") for j in self.road.net.getNodes())
         self._junction: JunctionAhead | None = None  # the junction ahead as of the last step on a normal lane
         self._in_junction_giving_way: JunctionAhead | None = None  # the junction the ego is in, entered giving way
+        self._junction_inside: JunctionAhead | None = None
         self.collisions: list[CollisionEvent] = []
         self.sumo_lane_contacts: set[str] = set()  # vehicles SUMO's lane check had touch the ego while they did not
         self.red_light_violations = 0
+        self.reroutes = 0
         self.left_road = False
+        self._arrived = False
         self.t = 0.0
 
     # --- lifecycle -----------------------------------------------------------------------
@@ -230,13 +237,12 @@ class SumoWorld:
                     f"{sc.ego_depart_lane} at {sc.ego_depart_pos_m} m within {self.config.insert_timeout_s} s "
                     f"(traffic too dense there?)")
             sumo.simulationStep()
-        sumo.vehicle.setSpeedMode(EGO_ID, 0)
-        sumo.vehicle.setLaneChangeMode(EGO_ID, 0)
+        if not self.sumo_drives:
+            sumo.vehicle.setSpeedMode(EGO_ID, 0)
+            sumo.vehicle.setLaneChangeMode(EGO_ID, 0)
         sumo.vehicle.subscribe(EGO_ID, _EGO_VARS)
         sumo.vehicle.subscribeContext(EGO_ID, tc.CMD_GET_VEHICLE_VARIABLE, self.config.context_range_m, _OTHER_VARS)
-        yaw = float(yaw_from_sumo_angle(sumo.vehicle.getAngle(EGO_ID)))
-        x, y = along_heading(*sumo.vehicle.getPosition(EGO_ID), yaw, -self.config.ego_length_m / 2)
-        self._pose = EgoPose(float(x), float(y), yaw, sumo.vehicle.getSpeed(EGO_ID))
+        self._pose = self._sumo_pose()
         self._read_subscriptions()
         if self._has_signals:
             self._signal_ahead = self._next_signal()
@@ -246,23 +252,30 @@ class SumoWorld:
 
     # --- stepping ------------------------------------------------------------------------
 
-    def step(self, pose: EgoPose) -> None:
-        """Place the ego at ``pose`` and advance SUMO by one step."""
+    def step(self, pose: EgoPose | None) -> None:
+        """Place the ego at ``pose`` and advance SUMO by one step (``None`` when SUMO drives the ego)."""
         sumo = self._sumo
-        self._prev_pose, self._pose = self._pose, pose
-        front_x, front_y = along_heading(pose.x, pose.y, pose.yaw, self.config.ego_length_m / 2)
-        try:
-            sumo.vehicle.moveToXY(EGO_ID, "", -1, front_x, front_y, sumo_angle_from_yaw(pose.yaw), keepRoute=1)
-            sumo.vehicle.setSpeed(EGO_ID, max(pose.speed_mps, 0.0))
-        except Exception as err:  # noqa: BLE001 - SUMO found no lane of the route near the pose
-            if type(err).__name__ not in ("TraCIException", "FatalTraCIError"):
-                raise
-            self.left_road = True
+        self._prev_pose = self._pose
+        if pose is not None:
+            self._pose = pose
+            front_x, front_y = along_heading(pose.x, pose.y, pose.yaw, self.config.ego_length_m / 2)
+            try:
+                sumo.vehicle.moveToXY(EGO_ID, "", -1, front_x, front_y, sumo_angle_from_yaw(pose.yaw), keepRoute=1)
+                sumo.vehicle.setSpeed(EGO_ID, max(pose.speed_mps, 0.0))
+            except Exception as err:  # noqa: BLE001 - SUMO found no lane of the route near the pose
+                if type(err).__name__ not in ("TraCIException", "FatalTraCIError"):
+                    raise
+                self.left_road = True
         sumo.simulationStep()
         self.t = sumo.simulation.getTime()
-        if not sumo.vehicle.getSubscriptionResults(EGO_ID):  # SUMO removed the ego
-            self.left_road = True
+        if not sumo.vehicle.getSubscriptionResults(EGO_ID):  # SUMO removed the ego (or it arrived)
+            if self.sumo_drives and EGO_ID in sumo.simulation.getArrivedIDList():
+                self._arrived = True
+            else:
+                self.left_road = True
             return
+        if pose is None:
+            self._pose = self._sumo_pose()
         before = self._ego_lane
         self._read_subscriptions()
         self._note_junction(before)
@@ -270,7 +283,8 @@ class SumoWorld:
         self._check_collisions()
 
     def _note_junction(self, lane_before: str) -> None:
-        """Remember the junction the ego enters on a link that gives way, until it leaves it."""
+        """Remember the junction the ego enters on a link that gives way, until it leaves it; inside, at a turn's
+        waiting point, the junction as the ego sees it there (``_junction_inside``)."""
         inside = self._ego_lane.startswith(":")
         if inside and not lane_before.startswith(":"):
             entered = self._junction
@@ -279,6 +293,36 @@ class SumoWorld:
             self._in_junction_giving_way = None
         if not inside:
             self._junction = self.junction_ahead()
+        self._junction_inside = self._waiting_inside() if inside else None
+
+    def _waiting_inside(self) -> JunctionAhead | None:
+        """The junction the ego is in, entered without priority (``distance_m``: minus how far past the stop line):
+        live signal states, and traffic that had a red light when the ego entered must let it clear (only such
+        vehicles already inside count)."""
+        entered = self._in_junction_giving_way
+        if entered is None:
+            return None
+        past_m = self._ego_lane_pos + (0.0 if self._ego_lane == entered.wait_lane else entered.wait_at_m)
+        live = self._link_states(entered.foes) if entered.foe_link_states else ()
+        foes = tuple(replace(f, yields_to_it=f.yields_to_it and state != "r")
+                     for f, state in zip(entered.foes, entered.foe_link_states)) if live else entered.foes
+        phase_over = False
+        if entered.wait_lane and live:
+            approach = self.road.base_lane(entered.wait_lane)
+            own = {link[4]: link[5] for link in self._sumo.lane.getLinks(approach)}.get(entered.wait_lane, "g")
+            phase_over = own not in "gG"
+        return replace(entered, distance_m=-past_m, foes=foes, foe_link_states=live, phase_over=phase_over)
+
+    def _sumo_pose(self) -> EgoPose:
+        """The ego's pose (box centre) as SUMO has it."""
+        sumo = self._sumo
+        yaw = float(yaw_from_sumo_angle(sumo.vehicle.getAngle(EGO_ID)))
+        x, y = along_heading(*sumo.vehicle.getPosition(EGO_ID), yaw, -self.config.ego_length_m / 2)
+        return EgoPose(float(x), float(y), yaw, sumo.vehicle.getSpeed(EGO_ID))
+
+    def sumo_acceleration_mps2(self) -> float:
+        """The ego's acceleration in SUMO's last step (for the reference driver's comfort metrics)."""
+        return float(self._sumo.vehicle.getAcceleration(EGO_ID))
 
     def _read_subscriptions(self) -> None:
         ego = self._sumo.vehicle.getSubscriptionResults(EGO_ID)
@@ -348,17 +392,28 @@ class SumoWorld:
         path = self.lane_geometry().ego_lane
         in_lane = EgoInLane(path.ego_d, float(path.pose_at(path.ego_s)[2]), path.width_m, self.config.ego_length_m,
                             self.config.ego_width_m)
-        junction = self._in_junction_giving_way
-        if junction is not None and values[tc.VAR_LANE_ID] in junction.foe_lane_ids:
+        junction, lane = self._in_junction_giving_way, values[tc.VAR_LANE_ID]
+        if junction is not None and lane in junction.foe_lane_ids and not _had_red_at_entry(junction, lane):
             kind, at_fault = "right_of_way", True
-            rule = f"entered the junction on a link that gives way ('{junction.link_state}') to {values[tc.VAR_LANE_ID]}"
+            rule = f"entered the junction on a link that gives way ('{junction.link_state}') to {lane}"
         else:
+            other_velocity = values[tc.VAR_SPEED] * np.array([math.cos(yaw), math.sin(yaw)])
             kind, at_fault = classify_collision(np.array([self._pose.x, self._pose.y]), self._pose.yaw,
-                                                self.ego_lateral_speed_mps(), other_xy, in_lane)
+                                                self.ego_lateral_speed_mps(), other_xy, in_lane, self._pose.speed_mps,
+                                                other_velocity)
             rule = COLLISION_RULES[kind]
         self.collisions.append(CollisionEvent(self.t, other, kind, at_fault, source, rule))
 
     # --- queries -------------------------------------------------------------------------
+
+    @property
+    def route_index(self) -> int:
+        """Which edge of the route the ego is on."""
+        return self._route_index
+
+    @property
+    def ego_pose(self) -> EgoPose:
+        return self._pose
 
     @property
     def ego_lane_id(self) -> str:
@@ -413,7 +468,7 @@ class SumoWorld:
         to_goal = rl.length_m - rl.edge_start_m[i] - on_lane_m
         signal = self._signal_ahead
         to_stop = signal[2] if signal is not None and signal[3] in "rRyY" else math.inf
-        junction = None if self._ego_lane.startswith(":") else self._junction
+        junction = self._junction_inside if self._ego_lane.startswith(":") else self._junction
         return RouteContext(self.route, offset, to_change, to_goal, to_stop, junction)
 
     def junction_ahead(self, lookahead_m: float = 120.0) -> JunctionAhead | None:
@@ -428,40 +483,102 @@ class SumoWorld:
             return None
         to_lane, _, _, _, via, state = links[0][:6]
         key = (self._ego_lane, to_lane)
+        if key not in self._junction_maps and not any(c.getToLane().getID() == to_lane for c in
+                                                      self.road.net.getLane(self._ego_lane).getOutgoing()):
+            return None  # SUMO's next link is from another lane: this one does not lead on along the route
         if key not in self._junction_maps:
             self._junction_maps[key] = self._junction_map(self._ego_lane, to_lane, via)
-        return JunctionAhead(distance, state, *self._junction_maps[key])
+        junction = JunctionAhead(distance, state, *self._junction_maps[key])
+        return replace(junction, foe_link_states=self._link_states(junction.foes)) if self._has_signals else junction
+
+    def _link_states(self, foes: tuple[FoePath, ...]) -> tuple[str, ...]:
+        """The signal state of each foe's connection now (V2I, as the ego's own)."""
+        by_approach: dict[str, dict[str, str]] = {}
+        for approach in {f.link[0] for f in foes}:
+            by_approach[approach] = {link[4]: link[5] for link in self._sumo.lane.getLinks(approach)}
+        return tuple(by_approach[f.link[0]].get(f.link[1], "G") for f in foes)
 
     def _junction_map(self, lane: str, to_lane: str, via: str) -> tuple:
-        """The connection's length through the junction, its foes' approach and internal lanes, its exit lane."""
+        """The connection's length through the junction, the foes' paths that meet it, its exit lane, the foe lanes."""
         sumo, road = self._sumo, self.road
-        through = [via] if via else []
-        while through and through[-1].startswith(":") and len(through) < 8:
-            onward = [link[0] for link in sumo.lane.getLinks(through[-1])]
-            if not onward:
-                break
-            through.append(onward[0])
-        through = [p for p in through if p.startswith(":")]
+        connections = [c for c in road.net.getLane(lane).getOutgoing() if c.getToLane().getID() == to_lane]
+        through = road.via_lanes(connections[0]) if connections else ([via] if via else [])
         crossing = sum(sumo.lane.getLength(p) for p in through)
-        foes = tuple(dict.fromkeys(sumo.lane.getFoes(lane, to_lane)))  # the net's foes, whatever the signal shows
-        internal = tuple(dict.fromkeys([f for f in foes if f.startswith(":")] +
-                                       [f for p in through for f in sumo.lane.getInternalFoes(p)]))
-        def path(lane_id: str) -> LanePath:
-            return LanePath.of_polyline(lane_id, road.lane_shape(lane_id), road.lane_width(lane_id),
-                                        road.speed_limit(lane_id))
+        yielded = tuple(dict.fromkeys(sumo.lane.getFoes(lane, to_lane)))  # the net's foes, whatever the signal shows
+        internal = set(f for f in yielded if f.startswith(":")) | {f for p in through for f in sumo.lane.getInternalFoes(p)}
+        approaches = {road.base_lane(f) for f in internal} | {f for f in yielded if not f.startswith(":")}
+        ours = self._path(through) if through else None
+        foes, foe_lanes = [], set(yielded)
+        for approach in sorted(approaches):
+            gives_way_to = approach in yielded
+            for conn in road.net.getLane(approach).getOutgoing():
+                chain = road.via_lanes(conn)
+                if not chain or not internal.intersection(chain):
+                    continue
+                foe = self._path([approach, *chain])
+                entry = road.net.getLane(approach).getLength()
+                met = _where_paths_meet(ours, foe, entry) if ours is not None else None
+                if met is None:  # the net lists it, but the two paths never come close (e.g. into side by side lanes)
+                    continue
+                foes.append(FoePath(foe, entry, met[1], met[0], met[2], gives_way_to, (approach, chain[0])))
+                if gives_way_to:
+                    foe_lanes.update(chain)
+        turn = abs(float(np.sum(np.remainder(np.diff(ours.segment_headings()) + np.pi, 2 * np.pi) - np.pi))) \
+            if ours is not None and len(ours.xy) > 2 else 0.0
+        wait_lane = through[0] if len(through) > 1 else ""  # a turn SUMO lets wait inside, at its internal junction
+        wait_at = sumo.lane.getLength(wait_lane) if wait_lane else 0.0
+        node = road.net.getLane(lane).getEdge().getToNode()
+        area = np.asarray(node.getShape(), dtype=float)[:, :2] if len(node.getShape()) >= 3 else None
+        return (crossing, tuple(foes), self._path([to_lane]), frozenset(foe_lanes | internal), turn, wait_at, wait_lane,
+                (), area)
 
-        return (crossing, tuple(path(f) for f in foes if not f.startswith(":")), tuple(path(f) for f in internal),
-                path(to_lane), frozenset(foes + internal))
+    def _path(self, lane_ids: list[str]) -> LanePath:
+        """One path along consecutive lanes (an approach and its connection through a junction)."""
+        road = self.road
+        xy = np.concatenate([road.lane_shape(p) for p in lane_ids])
+        xy = xy[np.concatenate([[True], np.hypot(*np.diff(xy, axis=0).T) > 0.05])]
+        path = LanePath.of_polyline(lane_ids[0], xy, road.lane_width(lane_ids[0]), road.speed_limit(lane_ids[0]))
+        return replace(path, lane_ids=tuple(lane_ids))
 
     def outcome(self) -> str | None:
-        """Why the episode ends now: 'collision', 'off_road', 'goal', or None to go on."""
+        """Why the episode ends now: 'collision', 'off_road', 'goal', 'wrong_exit' (the end of a route re-planned
+        after a missed turn, when the destination could no longer be reached), or None to go on."""
         if self.collisions and self.config.end_on_collision:
             return "collision"
-        if self.left_road or self._off_road():
+        if self.left_road or (not self.sumo_drives and self._off_road()):  # SUMO keeps its own driver on the road
             return "off_road"
-        if self.route_context().distance_to_goal_m <= self.config.goal_tolerance_m:
-            return "goal"
+        if self._arrived or self.route_context().distance_to_goal_m <= self.config.goal_tolerance_m:
+            return "goal" if self.route[-1] == self.destination else "wrong_exit"
         return None
+
+    # --- re-routing ----------------------------------------------------------------------
+
+    def missed_turn(self) -> tuple[str, ...] | None:
+        """The edges the ego's lane leads on to once it can no longer take the route's next edge: its lane does not
+        continue there and ends within ``WorldConfig.reroute_within_s`` per lane change still needed (or 20 m)."""
+        i = self._route_index
+        if self.sumo_drives or self._ego_lane.startswith(":") or i >= len(self.route) - 1:
+            return None
+        lane = self.road.net.getLane(self._ego_lane)
+        onward = tuple(sorted({c.getTo().getID() for c in lane.getOutgoing()}))
+        if self.route[i + 1] in onward:
+            return None
+        to_end_m = lane.getLength() - self._ego_lane_pos
+        changes = max(abs(self.route_context().required_lane_offset), 1)
+        too_late_m = max(20.0, self.config.reroute_within_s * changes * self._pose.speed_mps)
+        return onward if to_end_m <= too_late_m else None
+
+    def reroute(self, edges: tuple[str, ...]) -> None:
+        """Follow ``edges`` from the edge the ego is on (the first of them) instead of the rest of its route."""
+        i = self._route_index
+        if not edges or edges[0] != self.route[i]:
+            raise ValueError(f"a new route must start at the ego's edge '{self.route[i]}', got {edges!r}")
+        self.road.check_route(tuple(edges), where="re-planned ego route")
+        self._sumo.vehicle.setRoute(EGO_ID, list(edges))
+        self.route = self.route[:i] + tuple(edges)
+        self._route_lanes = self.road.route_lanes(self.route)
+        self.reroutes += 1
+        self._lanes = None
 
     def _off_road(self) -> bool:
         lanes = self.lane_geometry()
@@ -472,6 +589,30 @@ class SumoWorld:
     def sumo(self):
         """The running simulation's API (libsumo, or a traci connection with --gui); for tests and benches."""
         return self._sumo
+
+
+def _had_red_at_entry(junction: JunctionAhead, lane: str) -> bool:
+    """Whether every foe connection through ``lane`` had a red light when the ego entered the junction (its traffic
+    then had to let the ego clear)."""
+    states = [state for foe, state in zip(junction.foes, junction.foe_link_states) if lane in foe.path.lane_ids]
+    return bool(states) and all(state == "r" for state in states)
+
+
+MERGE_DISTANCE_M = 2.5  # paths whose centre lines come closer than this without crossing merge
+
+
+def _where_paths_meet(ours: LanePath, foe: LanePath, foe_entry_s: float) -> tuple[float, float, float] | None:
+    """Where the ego's connection and a foe's path (beyond ``foe_entry_s``) meet: arc length on each and the angle
+    (0 for a merge, at their closest approach), or None when they stay apart."""
+    met = ours.first_crossing(foe)
+    if met is not None and met[1] >= foe_entry_s:
+        return met
+    inside = foe.s >= foe_entry_s
+    s_ours, d = ours.project(foe.xy[inside])
+    k = int(np.argmin(np.abs(d)))
+    if abs(d[k]) >= MERGE_DISTANCE_M:
+        return None
+    return float(s_ours[k]), float(foe.s[inside][k]), 0.0
 
 
 def lane_following_pose(world: SumoWorld, speed_mps: float, lateral_offset_m: float = 0.0) -> EgoPose:

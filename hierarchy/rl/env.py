@@ -123,7 +123,7 @@ class DriveStackEnv(gym.Env):
         terms = reward_terms(self._events(ticks, decision, world, start_goal_m), self.config.reward,
                              self.config.observation.speed_scale_mps)
         outcome = runner.outcome
-        terminated = outcome in ("collision", "off_road", "goal")
+        terminated = outcome in ("collision", "off_road", "goal", "wrong_exit")
         truncated = outcome == "time_limit"
         info = self._info(world, {"reward_terms": terms, "outcome": outcome, "decision": decision,
                                   "aborted": any(out.aborted for out in ticks)})

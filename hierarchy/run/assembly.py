@@ -59,7 +59,7 @@ def plan_ego_route(scenario: Scenario, road: Road, planner: RoutePlanner | None 
         destination = scenario.ego_destination
         if destination == RANDOM_DESTINATION:
             ours = planner if isinstance(planner, ShortestPathRoutePlanner) else ShortestPathRoutePlanner()
-            exits = ours.exits(road.net, scenario.ego_origin)
+            exits = [e for e in ours.exits(road.net, scenario.ego_origin) if e != scenario.ego_origin]
             if not exits:
                 raise ValueError(f"no exit of the net can be reached from edge '{scenario.ego_origin}'")
             destination = exits[int(np.random.default_rng(derive_seed(seed, "destination")).integers(len(exits)))]
@@ -120,6 +120,6 @@ def build_stack(config: RunConfig, policy: TacticalPolicy, duration_s: float,
         controller.fail_solve = control_faults.solve_fails
     return Stack(policy=policy, supervisor=build_supervisor(config), planner=planner, controller=controller,
                  perception=build_perception(config, duration_s),
-                 config=replace(config.stack, ego_length_m=config.vehicle.length_m),
+                 config=replace(config.stack, ego_length_m=config.vehicle.length_m, ego_width_m=config.vehicle.width_m),
                  max_decel_mps2=-config.vehicle.min_accel_mps2,
                  actuator_health=ActuatorMonitor(config.vehicle, config.world.step_length_s))

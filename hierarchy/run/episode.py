@@ -12,14 +12,15 @@ from tqdm import tqdm
 
 from controllers.vehicle import DynamicBicycle
 from hierarchy.layers import RoutePlanner, TacticalPolicy
-from hierarchy.policies import resolve_policy
+from hierarchy.policies import SumoReferenceDriver, resolve_policy
 from hierarchy.run.assembly import build_control_faults, build_stack, plan_ego_route, resolve_scenario
 from hierarchy.run.config import RunConfig
 from hierarchy.run.metrics import EpisodeSummary, MetricsRecorder, lateral_error_m, summarize
 from hierarchy.stack import TickOutput
-from hierarchy.types import EgoState, WorldModel
+from hierarchy.types import Command, Decision, EgoState, Maneuver, WorldModel
 from perception.metrics import PerceptionEvaluator
 from perception.pipeline import SensorTracker
+from planners.route import ShortestPathRoutePlanner
 from scenarios.road import Road
 from scenarios.world import EgoPose, SumoWorld
 
@@ -60,7 +61,8 @@ class EpisodeRunner:
         self.config = config
         self.scenario = resolve_scenario(config)
         self.road = Road(self.scenario.net_file)
-        self.route = plan_ego_route(self.scenario, self.road, route_planner, config.seed)
+        self.route_planner = route_planner or ShortestPathRoutePlanner()
+        self.route = plan_ego_route(self.scenario, self.road, self.route_planner, config.seed)
         self.world_config = replace(config.world, ego_length_m=config.vehicle.length_m,
                                     ego_width_m=config.vehicle.width_m)
         self.policy = resolve_policy(policy if policy is not None else config.policy, config.seed)
@@ -71,7 +73,9 @@ class EpisodeRunner:
         self.recorder = MetricsRecorder(dt_s=self.dt)
         self.evaluator = PerceptionEvaluator(range_m=config.sensing.sensor.max_range_m) \
             if isinstance(self.stack.perception, SensorTracker) else None
-        self.world = SumoWorld(self.scenario, self.route, config.seed, self.world_config, self.road)
+        self.sumo_drives = isinstance(self.policy, SumoReferenceDriver)
+        self.world = SumoWorld(self.scenario, self.route, config.seed, self.world_config, self.road,
+                               sumo_drives=self.sumo_drives)
         self.outcome: str | None = None
         self.tick_count = 0
         self.loop_wall_s = 0.0
@@ -105,6 +109,9 @@ class EpisodeRunner:
         """The world model of the current tick (perception runs here, once per tick)."""
         world = self.world
         lanes = world.lane_geometry()
+        if self.sumo_drives:
+            pose = world.ego_pose
+            self.plant.state = EgoState(pose.x, pose.y, pose.yaw, pose.speed_mps, world.sumo_acceleration_mps2())
         ego = replace(self.plant.state, lane_id=world.ego_lane_id, lane_index=lanes.lane_index,
                       s=lanes.ego_lane.ego_s, d=lanes.ego_lane.ego_d)
         self._truth = world.ground_truth()
@@ -120,17 +127,24 @@ class EpisodeRunner:
     def done(self) -> bool:
         return self.outcome is not None
 
-    def tick(self) -> TickOutput:
-        """Run the current tick: decide, plan, control, move the plant and SUMO; then perceive the next."""
+    def tick(self) -> TickOutput | None:
+        """Run the current tick: decide, plan, control, move the plant and SUMO; then perceive the next.
+
+        With the ``sumo`` reference driver SUMO moves the ego itself and there is no stack output (``None``)."""
         began = time.perf_counter()
         world_model, truth = self._pending, self._truth
-        out = self.stack.step(world_model)
         ego = world_model.ego
-        self.recorder.on_tick(ego, lateral_error_m(ego, out.trajectory), out.decision, out.command, truth,
-                              aborted=out.aborted, emergency_braking=out.emergency_braking,
-                              degraded=world_model.perception_degraded, minimal_risk=out.minimal_risk,
-                              actuator_fault=world_model.actuator_fault is not None,
-                              giving_way=out.giving_way is not None)
+        if self.sumo_drives:
+            out = None
+            self.recorder.on_tick(ego, None, self._sumo_lane_change(ego), Command(ego.accel_mps2, 0.0), truth,
+                                  degraded=world_model.perception_degraded)
+        else:
+            out = self.stack.step(world_model)
+            self.recorder.on_tick(ego, lateral_error_m(ego, out.trajectory), out.decision, out.command, truth,
+                                  aborted=out.aborted, emergency_braking=out.emergency_braking,
+                                  degraded=world_model.perception_degraded, minimal_risk=out.minimal_risk,
+                                  actuator_fault=world_model.actuator_fault is not None,
+                                  giving_way=out.giving_way is not None)
         if self.evaluator is not None:
             self.evaluator.on_tick(truth, list(world_model.tracks))
         if len(truth):
@@ -138,20 +152,53 @@ class EpisodeRunner:
             self._traffic_speed_samples += len(truth)
         self._rows.append((self.world.t, ego.x, ego.y, ego.yaw, ego.speed_mps, ego.d))
         self._lanes_seen.append(self.world.ego_lane_id)
-        state = self.plant.step(self.control_faults.actuate(out.command, self.plant.state, self.world.t), self.dt)
-        self.world.step(EgoPose(state.x, state.y, state.yaw, state.speed_mps))
+        if self.sumo_drives:
+            self.world.step(None)
+        else:
+            state = self.plant.step(self.control_faults.actuate(out.command, self.plant.state, self.world.t), self.dt)
+            self.world.step(EgoPose(state.x, state.y, state.yaw, state.speed_mps))
         self.tick_count += 1
+        onward = self.world.missed_turn()
+        if onward:
+            self._reroute(onward)
         self.outcome = self.world.outcome() or ("time_limit" if self.tick_count >= self.steps else None)
         if not self.done:
             self.perceive()
         self.loop_wall_s += time.perf_counter() - began
         return out
 
+    def _reroute(self, onward: tuple[str, ...]) -> None:
+        """The strategic layer again, after a missed turn: the shortest way on to the destination from an edge the
+        ego's lane still leads to, or, where none remains, to the nearest exit of the net."""
+        net, destination = self.road.net, self.world.destination
+        routes = []
+        for edge in onward:
+            try:
+                routes.append(self.route_planner.route(net, edge, destination))
+            except ValueError:
+                continue
+        if not routes:
+            exits = ShortestPathRoutePlanner()
+            for edge in onward:
+                routes += [exits.route(net, edge, goal) for goal in exits.exits(net, edge)]
+        if routes:
+            best = min(routes, key=lambda r: r.length_m)
+            self.world.reroute((self.world.route[self.world.route_index], *best.edges))
+
+    def _sumo_lane_change(self, ego: EgoState) -> Decision | None:
+        """SUMO's own lane change of the ego, as a decision (the lane index changed on the same edge)."""
+        before = self._lanes_seen[-1] if self._lanes_seen else ""
+        edge_before, edge_now = before.rsplit("_", 1)[0], ego.lane_id.rsplit("_", 1)[0]
+        if before.startswith(":") or ego.lane_id.startswith(":") or edge_before != edge_now:
+            return None
+        offset = int(ego.lane_id.rsplit("_", 1)[1]) - int(before.rsplit("_", 1)[1])
+        return Decision(Maneuver.KEEP_LANE, Maneuver.toward(offset), decided_by="sumo") if offset else None
+
     def result(self) -> EpisodeResult:
         world = self.world
         perception_stats = self.evaluator.stats(world.t) if self.evaluator is not None else None
         summary = self.recorder.finish(self.outcome or "time_limit", world.collisions, world.red_light_violations,
-                                       perception_stats, len(world.sumo_lane_contacts))
+                                       perception_stats, len(world.sumo_lane_contacts), world.reroutes)
         table = np.array(self._rows, dtype=float).reshape(-1, 6)
         trace = EgoTrace(*table.T, lane_ids=tuple(self._lanes_seen))
         traffic = self._traffic_speed_sum / self._traffic_speed_samples if self._traffic_speed_samples else None

@@ -23,7 +23,7 @@ METRIC_KEYS = (
     "sumo_lane_contacts",
     "collisions_per_100km", "mean_speed_mps", "lane_changes_per_km", "aborted_lane_changes", "overrides_per_km",
     "overrides_by_reason", "aeb_activations", "degraded_s", "actuator_fault_s", "minimal_risk_maneuvers",
-    "red_light_violations",
+    "red_light_violations", "reroutes",
     "rms_jerk_long_mps3", "rms_jerk_lat_mps3",
     "peak_lat_accel_mps2", "tracking_rms_m", "mpc_solve_ms_p50", "mpc_solve_ms_p99", "controller_fallbacks",
     "track_rmse_m", "nees_mean", "missed_objects", "false_tracks", "accuracy",
@@ -73,6 +73,7 @@ class EpisodeSummary:
     controller_fallbacks: int
     overtaken: int
     perception: PerceptionStats | None = None
+    reroutes: int = 0
 
 
 @dataclass
@@ -105,7 +106,7 @@ class MetricsRecorder:
     _first_side: dict = field(default_factory=dict)
     _last_side: dict = field(default_factory=dict)
 
-    def on_tick(self, ego: EgoState, tracking_error_m: float, decision, command, ground_truth: GroundTruth,
+    def on_tick(self, ego: EgoState, tracking_error_m: float | None, decision, command, ground_truth: GroundTruth,
                 aborted: bool = False, emergency_braking: bool = False, degraded: bool = False,
                 minimal_risk: bool = False, actuator_fault: bool = False, giving_way: bool = False) -> None:
         """Record the ego's state before this tick's command, the tick's decision, command and overrides."""
@@ -122,8 +123,9 @@ class MetricsRecorder:
                 self.jerk_samples += 1
             self._prev_lat_accel = lat_accel
         self._prev = ego
-        self.tracking_sq_sum_m2 += tracking_error_m ** 2
-        self.tracking_samples += 1
+        if tracking_error_m is not None:  # None: no reference to track (SUMO drives the ego)
+            self.tracking_sq_sum_m2 += tracking_error_m ** 2
+            self.tracking_samples += 1
         if decision is not None:
             if decision.approved is not Maneuver.KEEP_LANE:
                 self.lane_changes += 1
@@ -160,7 +162,7 @@ class MetricsRecorder:
             self._last_side[vid] = bool(is_ahead)
 
     def finish(self, outcome: str, collisions: Sequence, red_light_violations: int,
-               perception: PerceptionStats | None = None, sumo_lane_contacts: int = 0) -> EpisodeSummary:
+               perception: PerceptionStats | None = None, sumo_lane_contacts: int = 0, reroutes: int = 0) -> EpisodeSummary:
         overtaken = sum(1 for vid, first in self._first_side.items() if first and not self._last_side[vid])
         return EpisodeSummary(
             outcome=outcome, goal_reached=outcome == "goal", distance_m=self.distance_m, duration_s=self.duration_s,
@@ -174,7 +176,8 @@ class MetricsRecorder:
             jerk_lat_sq_sum=self.jerk_lat_sq_sum, jerk_samples=self.jerk_samples,
             peak_lat_accel_mps2=self.peak_lat_accel_mps2, tracking_sq_sum_m2=self.tracking_sq_sum_m2,
             tracking_samples=self.tracking_samples, solve_ms=tuple(self.solve_ms),
-            controller_fallbacks=self.controller_fallbacks, overtaken=overtaken, perception=perception)
+            controller_fallbacks=self.controller_fallbacks, overtaken=overtaken, perception=perception,
+            reroutes=reroutes)
 
 
 def _per_km(count: float, km: float) -> float | None:
@@ -219,6 +222,7 @@ def summarize(episodes: Iterable[EpisodeSummary]) -> dict[str, Any]:
         "actuator_fault_s": sum(e.actuator_fault_s for e in eps),
         "minimal_risk_maneuvers": sum(e.minimal_risk_maneuvers for e in eps),
         "red_light_violations": sum(e.red_light_violations for e in eps),
+        "reroutes": sum(e.reroutes for e in eps),
         "rms_jerk_long_mps3": _rms(sum(e.jerk_long_sq_sum for e in eps), sum(e.jerk_samples for e in eps)),
         "rms_jerk_lat_mps3": _rms(sum(e.jerk_lat_sq_sum for e in eps), sum(e.jerk_samples for e in eps)),
         "peak_lat_accel_mps2": max(e.peak_lat_accel_mps2 for e in eps),

@@ -12,7 +12,7 @@ The reference yaw is sideslip-consistent, for a model referenced at the centre o
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -40,6 +40,8 @@ class TrajectoryConfig:
     max_decel_mps2: float = 8.0
     max_curvature_1pm: float = 0.2
     idm: IDMParams = field(default_factory=IDMParams)
+    clearing_accel_mps2: float = 2.5  # inside a junction entered without priority: clear it briskly
+    clearing_lat_accel_mps2: float = 3.0
 
     def __post_init__(self) -> None:
         if not (self.dt_s > 0 and self.horizon_s >= 2 * self.dt_s):
@@ -132,16 +134,20 @@ class FrenetPlanner:
         to_stop = world.route.distance_to_stop_m
         if to_stop < gap and speed0 ** 2 / (2.0 * max(to_stop, 0.1)) <= c.max_stop_decel_mps2:
             gap, leader_speed = to_stop, 0.0
+        junction = world.route.junction
+        clearing = junction is not None and junction.distance_m < 0.0  # inside a junction entered giving way
+        idm = replace(c.idm, max_accel_mps2=c.clearing_accel_mps2) if clearing else c.idm
         desired = min(path.speed_limit_mps, c.max_speed_mps,
-                      curve_speed_limit(frame, path.ego_s, c.curve_preview_m, c.max_lat_accel_mps2,
+                      curve_speed_limit(frame, path.ego_s, c.curve_preview_m,
+                                        c.clearing_lat_accel_mps2 if clearing else c.max_lat_accel_mps2,
                                         c.idm.comfort_decel_mps2))
         n = int(round(c.horizon_s / c.dt_s)) + 1
         speed, travelled, accel = np.empty(n), np.empty(n), np.empty(n)
         speed[0], travelled[0] = speed0, 0.0
         for k in range(1, n):
             v = float(speed[k - 1])
-            wanted = idm_accel(v, desired, gap, v - leader_speed, c.idm)
-            speed[k] = max(v + min(max(wanted, -c.max_decel_mps2), c.idm.max_accel_mps2) * c.dt_s, 0.0)
+            wanted = idm_accel(v, desired, gap, v - leader_speed, idm)
+            speed[k] = max(v + min(max(wanted, -c.max_decel_mps2), idm.max_accel_mps2) * c.dt_s, 0.0)
             accel[k - 1] = (speed[k] - v) / c.dt_s
             step = 0.5 * (v + speed[k]) * c.dt_s
             travelled[k] = travelled[k - 1] + step

@@ -145,7 +145,7 @@ def test_blind_the_ego_brakes_for_where_the_last_leader_could_have_stopped_then_
 def test_at_a_stop_sign_the_ego_stops_at_the_line_before_it_goes(straight_world):
     from dataclasses import replace
 
-    from hierarchy.types import JunctionAhead
+    from hierarchy.types import GiveWay, JunctionAhead
 
     supervisor = SafetySupervisor()
 
@@ -153,9 +153,9 @@ def test_at_a_stop_sign_the_ego_stops_at_the_line_before_it_goes(straight_world)
         world = staged(straight_world, [], ego=EgoState(500.0, LANE_WIDTH_M, 0.0, speed_mps))
         return replace(world, route=replace(world.route, junction=JunctionAhead(distance_m, state, 12.0)))
 
-    assert supervisor.give_way(at(30.0, 8.0)) == "stop_sign"
+    assert supervisor.give_way(at(30.0, 8.0)) == GiveWay("stop_sign", 30.0)
     assert supervisor.give_way(at(2.0, 0.0)) is None  # stopped at the line: the empty junction may be crossed
     assert supervisor.give_way(at(1.0, 2.0)) is None  # pulling away
     assert supervisor.give_way(at(-1.0, 3.0)) is None  # inside: never stops there
-    assert supervisor.give_way(at(40.0, 8.0)) == "stop_sign"  # the next one asks again
+    assert supervisor.give_way(at(40.0, 8.0)) == GiveWay("stop_sign", 40.0)  # the next one asks again
     assert supervisor.give_way(at(40.0, 8.0, state="G")) is None  # priority: nothing to wait for on an empty road

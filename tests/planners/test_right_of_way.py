@@ -1,58 +1,98 @@
-"""Gap acceptance at a junction on staged tracks: a left turn on a green without priority, an oncoming lane."""
+"""Gap acceptance at a junction on staged tracks: a left turn on a green without priority across an oncoming lane."""
+
+import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
-from hierarchy.types import JunctionAhead, LanePath, Track
-from planners.right_of_way import GapAcceptance, reason_to_wait, time_to_cover_s
+from hierarchy.types import FoePath, JunctionAhead, LanePath, Track
+from planners.right_of_way import (
+    GapAcceptance,
+    crossing_in_path,
+    crossing_speed_mps,
+    give_way,
+    reason_to_wait,
+    time_to_cover_s,
+)
 
-# the ego waits 2 m short of a junction at x = 0 heading east; oncoming traffic comes west along y = 3.5
-ONCOMING = LanePath.of_polyline("east_in_0", np.array([[200.0, 3.5], [12.0, 3.5]]), 3.5, 13.9)
-CROSSING = LanePath.of_polyline(":centre_5_0", np.array([[12.0, 3.5], [-12.0, 3.5]]), 3.5, 13.9)
-EXIT = LanePath.of_polyline("north_out_0", np.array([[2.0, 12.0], [2.0, 200.0]]), 3.5, 13.9)
+# The ego's stop line is at x = 0 (it drives east in y = -1.75); its connection turns left on a 12 m
+# radius into a lane heading north at x = 12. Oncoming traffic drives west along y = +1.75 and enters
+# the junction at x = 14.
+_phi = np.linspace(0.0, math.pi / 2, 40)
+TURN = LanePath.of_polyline(":c_0", np.stack([12.0 * np.sin(_phi), -1.75 + 12.0 * (1 - np.cos(_phi))], axis=1),
+                            3.5, 13.9)
+ONCOMING = LanePath.of_polyline("east_in_0", np.array([[214.0, 1.75], [14.0, 1.75], [-14.0, 1.75]]), 3.5, 13.9)
+ENTRY_S = 200.0
+EXIT = LanePath.of_polyline("north_out_0", np.array([[12.0, 10.25], [12.0, 200.0]]), 3.5, 13.9)
 
 
 def junction(state="g", distance_m=2.0):
-    return JunctionAhead(distance_m, state, 12.0, (ONCOMING,), (CROSSING,), EXIT,
-                         frozenset({"east_in_0", ":centre_5_0"}))
+    ego_s, foe_s, angle = TURN.first_crossing(ONCOMING)
+    foe = FoePath(ONCOMING, ENTRY_S, foe_s, ego_s, angle)
+    return JunctionAhead(distance_m, state, TURN.length_m, (foe,), EXIT, frozenset({"east_in_0"}), math.pi / 2)
 
 
 def car(x, y, vx, vy=0.0):
     return Track(1, np.array([x, y, vx, vy]), np.eye(4) * 0.04)
 
 
-def test_time_to_cover_from_standstill_and_at_speed():
+def test_paths_cross_where_the_geometry_says():
+    ego_s, foe_s, angle = TURN.first_crossing(ONCOMING)
+    # the arc reaches y = 1.75 at cos(phi) = 1 - 3.5/12
+    phi = math.acos(1 - 3.5 / 12.0)
+    assert ego_s == pytest.approx(12.0 * phi, abs=0.1)
+    assert foe_s == pytest.approx(200.0 + 14.0 - 12.0 * math.sin(phi), abs=0.1)
+    assert angle == pytest.approx(phi, abs=0.05)
+    assert TURN.first_crossing(EXIT) is None
+
+
+def test_time_to_cover_from_standstill_at_speed_and_up_to_a_top_speed():
     assert time_to_cover_s(12.0, 0.0, 1.5) == pytest.approx(4.0)
     assert time_to_cover_s(20.0, 10.0, 1.5) == pytest.approx((np.sqrt(160.0) - 10.0) / 1.5)  # 20 = 10 t + 0.75 t^2
     assert time_to_cover_s(-5.0, 3.0, 1.5) == 0.0
+    assert time_to_cover_s(30.0, 0.0, 1.5, top_speed_mps=6.0) == pytest.approx(4.0 + 18.0 / 6.0)  # 12 m to reach 6
+
+
+def test_the_turn_caps_the_speed_the_clearing_time_assumes():
+    config = GapAcceptance()
+    assert crossing_speed_mps(junction(), config) == pytest.approx(math.sqrt(config.turn_lat_accel_mps2 * 12.0), rel=0.05)
 
 
 def test_an_oncoming_car_too_close_makes_the_ego_wait_a_far_one_does_not():
-    clear_s = time_to_cover_s(2.0 + 12.0 + 4.7, 0.0, 1.5)  # about 5 s from standstill
-    near = car(12.0 + 14.0 * (clear_s + 0.5), 3.5, -14.0)  # arrives 0.5 s after the ego would clear: inside the margin
-    far = car(12.0 + 14.0 * (clear_s + 1.5), 3.5, -14.0)
-    assert reason_to_wait(junction(), (near,), 0.0, 4.7) == "foe_approaching"
-    assert reason_to_wait(junction(), (far,), 0.0, 4.7) is None
+    j, config = junction(), GapAcceptance()
+    foe = j.foes[0]
+    reach = config.clearance_m / math.sin(foe.angle_rad)
+    clear_s = time_to_cover_s(2.0 + foe.ego_conflict_s + reach + 4.7, 0.0, config.start_accel_mps2,
+                              crossing_speed_mps(j, config))
+    conflict_x = 214.0 - (foe.conflict_s - reach)  # where the oncoming car's front enters the conflict zone
+
+    def oncoming(arrives_s):  # at the lane's speed limit, so it does not speed up
+        return Track(1, np.array([conflict_x + 13.9 * arrives_s + 2.25, 1.75, -13.9, 0.0]), np.eye(4) * 0.04)
+
+    assert reason_to_wait(j, (oncoming(clear_s + 0.5),), 0.0, 4.7) == "foe_approaching"  # inside the 1 s margin
+    assert reason_to_wait(j, (oncoming(clear_s + 1.5),), 0.0, 4.7) is None
 
 
 def test_who_does_not_count():
-    standing_at_red = car(14.0, 3.5, 0.0)
-    going_away = car(60.0, 3.5, 14.0)  # on the foe lane's line but driving the other way
-    beside_the_lane = car(40.0, 9.0, -14.0)
-    for track in (standing_at_red, going_away, beside_the_lane):
+    standing_at_red = car(17.0, 1.75, 0.0)  # its front 0.75 m short of the junction
+    going_away = car(60.0, 1.75, 14.0)  # on the foe lane's line but driving the other way
+    beside_the_lane = car(40.0, 8.0, -14.0)
+    past_the_conflict = car(-3.0, 1.75, -10.0)  # through the ego's path already, driving away from it
+    for track in (standing_at_red, going_away, beside_the_lane, past_the_conflict):
         assert reason_to_wait(junction(), (track,), 0.0, 4.7) is None
 
 
-def test_a_foe_inside_the_junction_makes_the_ego_wait():
-    assert reason_to_wait(junction(), (car(3.0, 3.5, -10.0),), 0.0, 4.7) == "foe_in_junction"
+def test_a_foe_inside_the_junction_before_the_conflict_makes_the_ego_wait():
+    assert reason_to_wait(junction(), (car(10.0, 1.75, -10.0),), 0.0, 4.7) == "foe_in_junction"
 
 
 def test_with_priority_only_the_exit_counts():
-    oncoming_close = car(20.0, 3.5, -14.0)
+    oncoming_close = car(20.0, 1.75, -14.0)
     assert reason_to_wait(junction("G"), (oncoming_close,), 8.0, 4.7) is None
-    queue_on_the_exit = car(2.0, 16.0, 0.0, 0.0)  # standing 4 m into the exit lane: no room for the ego
+    queue_on_the_exit = car(12.0, 14.0, 0.0, 0.0)  # standing 4 m into the exit lane: no room for the ego
     assert reason_to_wait(junction("G"), (queue_on_the_exit,), 8.0, 4.7) == "exit_blocked"
-    assert reason_to_wait(junction("G"), (car(2.0, 40.0, 0.0, 0.0),), 8.0, 4.7) is None
+    assert reason_to_wait(junction("G"), (car(12.0, 40.0, 0.0, 0.0),), 8.0, 4.7) is None
 
 
 def test_bad_gap_acceptance_is_named():
@@ -60,9 +100,48 @@ def test_bad_gap_acceptance_is_named():
         GapAcceptance(start_accel_mps2=0.0)
 
 
-def test_a_foe_that_has_passed_the_egos_path_no_longer_counts():
-    ego_xy = np.array([-2.0, -1.75])  # waiting 2 m short of the junction, heading east
-    coming = car(3.0, 3.5, -10.0)
-    gone = car(-6.0, 3.5, -10.0)  # the oncoming car is past the ego, driving away from it
-    assert reason_to_wait(junction(), (coming,), 0.0, 4.7, ego_xy=ego_xy) == "foe_in_junction"
-    assert reason_to_wait(junction(), (gone,), 0.0, 4.7, ego_xy=ego_xy) is None
+def test_a_turn_with_a_waiting_point_waits_inside_once_its_way_there_is_clear():
+    j = replace(junction(), wait_at_m=5.0, wait_lane=":c_0")
+    foe = j.foes[0]
+    assert foe.ego_conflict_s - 2.5 > 5.0  # the oncoming lane is beyond the waiting point
+    oncoming = car(40.0, 1.75, -13.9)
+    wait = give_way(j, (oncoming,), 0.0, 4.7)
+    assert wait.reason == "foe_approaching" and wait.stop_m == pytest.approx(2.0 + 5.0)  # the line, then 5 m on
+    assert give_way(replace(j, wait_at_m=0.0), (oncoming,), 0.0, 4.7).stop_m == pytest.approx(2.0)
+    assert give_way(j, (oncoming,), 0.0, 4.7, GapAcceptance(wait_inside=False)).stop_m == pytest.approx(2.0)
+    inside = give_way(replace(j, distance_m=-3.0), (oncoming,), 0.0, 4.7)  # 3 m past the line, 2 m short of the point
+    assert inside.stop_m == pytest.approx(2.0)
+    assert give_way(replace(j, distance_m=-3.0), (), 0.0, 4.7) is None
+
+
+def test_at_amber_or_red_a_foe_that_can_stop_does_not_count_one_that_cannot_does():
+    far = car(60.0, 1.75, -13.9)  # 46 m from the line: stops at 2.1 m/s^2
+    close = car(22.0, 1.75, -13.9)  # 8 m: would need 12 m/s^2
+    for state in "yr":
+        j = replace(junction(), foe_link_states=(state,))
+        assert reason_to_wait(j, (far,), 0.0, 4.7) is None
+        assert reason_to_wait(j, (close,), 0.0, 4.7) == "foe_approaching"
+
+
+def test_once_the_egos_green_is_over_traffic_entering_on_its_own_green_lets_it_clear():
+    waiting = replace(junction(), distance_m=-3.0, foe_link_states=("G",))
+    approaching = car(40.0, 1.75, -13.9)
+    assert reason_to_wait(waiting, (approaching,), 0.0, 4.7) == "foe_approaching"
+    assert reason_to_wait(replace(waiting, phase_over=True), (approaching,), 0.0, 4.7) is None
+    in_the_junction = car(10.0, 1.75, -8.0)
+    assert reason_to_wait(replace(waiting, phase_over=True), (in_the_junction,), 0.0, 4.7) == "foe_in_junction"
+
+
+def test_a_track_crossing_the_path_ahead_inside_the_junction_stops_the_ego_short_of_it():
+    area = np.array([[0.0, -5.0], [20.0, -5.0], [20.0, 15.0], [0.0, 15.0]])
+    straight = LanePath.of_polyline(":s_0", np.array([[-50.0, -1.75], [60.0, -1.75]]), 3.5, 13.9)
+    path = replace(straight, ego_s=48.0)  # the ego's centre 2 m short of the junction, its front 0.35 m in
+    crossing = Track(2, np.array([12.0, 6.0, 0.0, -4.0]), np.eye(4) * 0.04, lane_index=None)  # southbound at x = 12
+    wait = crossing_in_path(path, 6.0, 4.7, 1.85, (crossing,), area)
+    assert wait is not None and wait.reason == "crossing_traffic"
+    assert wait.stop_m == pytest.approx(12.0 - 0.35 - 0.9 - 0.5, abs=0.5)  # short of its near side
+    assert crossing_in_path(path, 6.0, 4.7, 1.85, (crossing,), None) is None  # no outline: not a junction
+    outside = Track(3, np.array([12.0, 30.0, 0.0, -4.0]), np.eye(4) * 0.04, lane_index=None)
+    assert crossing_in_path(path, 6.0, 4.7, 1.85, (outside,), area) is None  # still outside: gap acceptance's
+    gone = Track(4, np.array([12.0, -7.0, 0.0, -8.0]), np.eye(4) * 0.04, lane_index=None)  # through the path already
+    assert crossing_in_path(path, 6.0, 4.7, 1.85, (gone,), area) is None

@@ -63,7 +63,8 @@ def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
     result = run_episode(config)
     assert [c for c in result.collisions if c.ego_at_fault] == []
     assert result.metrics["overrides_by_reason"].get("give_way", 0) >= 1  # it waited for the oncoming car
-    blind_to_right_of_way = SupervisorConfig(gap_acceptance=GapAcceptance(lane_match_m=1e-6))  # matches no track
+    blind = GapAcceptance(lane_match_m=1e-6, crossing_lookahead_m=1e-6)  # matches no track, looks at no crossing
+    blind_to_right_of_way = SupervisorConfig(gap_acceptance=blind)
     (collision,) = run_episode(replace(config, safety=blind_to_right_of_way)).collisions
     assert collision.kind == "right_of_way" and collision.ego_at_fault
     assert "gives way ('g')" in collision.rule

@@ -26,6 +26,8 @@ EPISODES = [
     dict(scenario="highway", policy="fsm", seed=7, density_veh_h_lane=1000.0, duration_s=40.0),
     dict(scenario="highway", policy="dqn", seed=11, density_veh_h_lane=1200.0, duration_s=40.0),
     dict(scenario="intersection", policy="fsm", seed=5, duration_s=40.0),
+    dict(scenario="intersection", policy="sumo", seed=5, duration_s=40.0),
+    dict(scenario="town", policy="fsm", seed=6, duration_s=40.0),
     dict(scenario="highway-exit", policy="random", seed=2, density_veh_h_lane=800.0, duration_s=40.0),
     dict(scenario="highway", policy="random", supervisor="none", seed=3, density_veh_h_lane=1200.0, duration_s=40.0),
     dict(scenario="highway", policy="fsm", controller="casadi-rti", seed=4, density_veh_h_lane=600.0, duration_s=20.0),

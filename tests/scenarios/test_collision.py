@@ -73,3 +73,15 @@ def test_boxes_overlap_only_when_they_touch_including_rotated_ones():
     # a box turned 45 degrees whose axis-aligned hull overlaps the ego's but whose corner does not
     assert not boxes_overlap(ego, box_corners(3.6, 2.2, math.pi / 4, 2.0, 2.0))
     assert boxes_overlap(ego, box_corners(2.9, 1.6, math.pi / 4, 2.0, 2.0))
+
+
+@pytest.mark.parametrize("yaw", HEADINGS)
+def test_a_standing_ego_driven_into_from_across_is_not_at_fault_a_slow_or_following_one_is(yaw):
+    ahead = place(yaw, 4.0, 1.0)
+    across = 6.0 * np.array([math.cos(yaw + math.pi / 2), math.sin(yaw + math.pi / 2)])
+    assert classify_collision(np.zeros(2), yaw, 0.0, ahead, ego_speed_mps=0.0, other_velocity=across) == \
+        ("hit_while_standing", False)
+    assert classify_collision(np.zeros(2), yaw, 0.0, ahead, ego_speed_mps=2.0, other_velocity=across) == ("front", True)
+    same_way = 6.0 * np.array([math.cos(yaw), math.sin(yaw)])  # reversing into the ego counts as ahead and along
+    assert classify_collision(np.zeros(2), yaw, 0.0, ahead, ego_speed_mps=0.0, other_velocity=same_way) == \
+        ("front", True)

@@ -45,3 +45,20 @@ def test_sigterm_to_eval_ends_its_workers_and_leaves_no_temporary_files(tmp_path
     time.sleep(1.0)
     assert not [pid for pid in workers if state_of(pid) not in (None, "Z")]  # gone, or dead and not yet reaped
     assert not list(tmp_path.glob("drivestack-*")) and not (tmp_path / "out" / "metrics.json").exists()
+
+
+def _fails_with_a_libsumo_error(job: int) -> int:
+    import libsumo
+
+    if job == 1:
+        raise libsumo.TraCIException(f"job {job} failed")  # cannot be pickled back to the parent
+    return job
+
+
+def test_an_error_that_cannot_be_pickled_comes_back_named_instead_of_hanging_the_pool():
+    import pytest
+
+    from hierarchy.run.workers import WorkerError, run_in_workers
+
+    with pytest.raises(WorkerError, match="TraCIException: job 1 failed"):
+        list(run_in_workers(_fails_with_a_libsumo_error, [0, 1, 2], workers=2))
