@@ -62,7 +62,7 @@ def random_trip_rows(scenario: Scenario, road: Road, seed: int, end_s: float) ->
                "--seed", str(seed % (2 ** 31)), "--insertion-rate", f"{rate_veh_h:.3f}", "--poisson",
                "--fringe-factor", "max", "--min-distance", "200", "--remove-loops", "--vehicle-class", "passenger",
                "--prefix", "rt"]
-        done = subprocess.run(cmd, capture_output=True, text=True)
+        done = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp)  # its by-products stay in tmp
         if done.returncode != 0 or not out.is_file():
             raise ScenarioError(f"randomTrips failed for scenario '{scenario.name}' on {road.net_file}:\n"
                                 f"{(done.stderr or done.stdout).strip()}")
