@@ -39,7 +39,7 @@ from planners.right_of_way import GapAcceptance, crossing_in_path
 from planners.right_of_way import give_way as right_of_way
 
 MANEUVERS = tuple(Maneuver)
-FULL_STOP_LINK_STATES = "s="  # a stop sign, an all-way stop
+FULL_STOP_LINK_STATES = "sw"  # a stop sign, an all-way stop (SUMO link states)
 
 
 class PassThroughSupervisor:

@@ -214,7 +214,7 @@ class LaneGeometry:
 
 
 YIELD_LINK_STATES = "gmo=swZ"  # SUMO link states that give way: green without priority, minor road, blinking
-# off, all-way stop, stop sign, right before left, zipper
+# off, right before left (=), stop sign, all-way stop (w), zipper
 
 
 @dataclass(frozen=True, eq=False)

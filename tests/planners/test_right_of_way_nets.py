@@ -1,0 +1,131 @@
+"""Right of way read from small crafted nets in real SUMO: who yields to whom, and the gap acceptance on top of it.
+
+Each net is one four-arm junction with 120-m arms, built here with netconvert: a priority junction
+(major east-west road), a right-before-left one, and a signal whose left turns are permissive. The
+ego rides its lane towards the junction until it is 30 m short of it; then the junction the world
+reports is checked, and tracks staged on the foes' paths are handed to the gap acceptance.
+"""
+
+import math
+import subprocess
+
+import numpy as np
+import pytest
+
+from hierarchy.types import Track
+from planners.right_of_way import give_way, reason_to_wait
+from scenarios.binaries import sumo_binary
+from scenarios.scenario import Scenario
+from scenarios.world import SumoWorld, lane_following_pose
+
+NODES = {"c": (0, 0), "w": (-120, 0), "e": (120, 0), "n": (0, 120), "s": (0, -120)}
+
+
+def build_net(folder, junction_type: str, lanes: int = 1):
+    typed = f' type="{junction_type}"'
+    nodes = "".join(f'<node id="{k}" x="{x}" y="{y}"{typed if k == "c" else ""}/>' for k, (x, y) in NODES.items())
+    edges = ""
+    for arm in "wens":
+        major = arm in "we"
+        attributes = f'numLanes="{lanes}" speed="13.89" priority="{3 if major else 1}"'
+        edges += f'<edge id="{arm}_in" from="{arm}" to="c" {attributes}/>'
+        edges += f'<edge id="{arm}_out" from="c" to="{arm}" {attributes}/>'
+    (folder / "x.nod.xml").write_text(f"<nodes>{nodes}</nodes>")
+    (folder / "x.edg.xml").write_text(f"<edges>{edges}</edges>")
+    net = folder / f"{junction_type}.net.xml"
+    subprocess.run([str(sumo_binary("netconvert")), "-n", str(folder / "x.nod.xml"), "-e", str(folder / "x.edg.xml"),
+                    "-o", str(net), "--no-turnarounds", "true", "--no-warnings", "true"], check=True,
+                   capture_output=True)
+    (folder / "none.rou.xml").write_text("<routes/>")
+    return net
+
+
+def junction_seen_on(net, route: tuple[str, ...], depart_lane: int = 0):
+    """The JunctionAhead the world reports once the ego is 30 m short of the junction."""
+    scenario = Scenario("crafted", net, route_files=(net.parent / "none.rou.xml",), ego_route=route,
+                        ego_depart_lane=depart_lane, ego_depart_pos_m=10.0, ego_depart_speed_mps=10.0, warmup_s=0.0)
+    with SumoWorld(scenario, route, seed=1) as world:
+        world.start()
+        for _ in range(200):
+            junction = world.route_context().junction
+            if junction is not None and junction.distance_m <= 30.0:
+                return junction
+            world.step(lane_following_pose(world, 10.0))
+    raise AssertionError("the ego never came within 30 m of the junction")
+
+
+def car_on(foe, s_m: float, speed_mps: float) -> Track:
+    """A track on a foe's path at arc length ``s_m``, driving along it."""
+    x, y, heading = (float(v[0]) for v in foe.path.pose_at(np.array([s_m])))
+    velocity = speed_mps * np.array([math.cos(heading), math.sin(heading)])
+    return Track(1, np.array([x, y, *velocity]), np.eye(4) * 0.04, lane_index=None)
+
+
+def foe_from(junction, approach: str):
+    return next(f for f in junction.foes if f.path.lane_ids[0].startswith(approach) and f.yields_to_it)
+
+
+@pytest.fixture(scope="module")
+def nets(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("right_of_way")
+    return {kind: build_net(folder, kind) for kind in ("priority", "right_before_left")} | \
+        {"traffic_light": build_net(folder, "traffic_light", lanes=2)}
+
+
+def test_the_minor_road_yields_to_the_major_one_and_not_the_other_way(nets):
+    minor = junction_seen_on(nets["priority"], ("s_in", "n_out"))
+    assert minor.link_state == "m" and minor.gives_way
+    assert {f.path.lane_ids[0].rsplit("_", 1)[0] for f in minor.foes if f.yields_to_it} == {"w_in", "e_in"}
+    major = junction_seen_on(nets["priority"], ("w_in", "e_out"))
+    assert major.link_state == "M" and not major.gives_way
+    # the ego at 10 m/s clears the conflict in about 3.3 s: a car on the major road 3 s from it makes the ego
+    # wait, one 7 s away does not
+    from_west = foe_from(minor, "w_in")
+    assert reason_to_wait(minor, (car_on(from_west, from_west.conflict_s - 3.0 * 13.9, 13.9),), 10.0, 4.7) \
+        == "foe_approaching"
+    assert reason_to_wait(minor, (car_on(from_west, from_west.conflict_s - 7.0 * 13.9, 13.9),), 10.0, 4.7) is None
+    # the major-road ego does not wait for the minor road
+    from_south = next(f for f in major.foes if f.path.lane_ids[0].startswith("s_in"))
+    assert reason_to_wait(major, (car_on(from_south, from_south.conflict_s - 20.0, 10.0),), 8.0, 4.7) is None
+
+
+def test_right_before_left_yields_to_the_right_only(nets):
+    from_south = junction_seen_on(nets["right_before_left"], ("s_in", "n_out"))  # heading north: east is its right
+    assert from_south.link_state == "=" and from_south.gives_way
+    yielded = {f.path.lane_ids[0].rsplit("_", 1)[0] for f in from_south.foes if f.yields_to_it}
+    assert "e_in" in yielded and "w_in" not in yielded
+    right = foe_from(from_south, "e_in")
+    assert reason_to_wait(from_south, (car_on(right, right.conflict_s - 25.0, 10.0),), 10.0, 4.7) == "foe_approaching"
+    left = next(f for f in from_south.foes if f.path.lane_ids[0].startswith("w_in"))
+    assert reason_to_wait(from_south, (car_on(left, left.conflict_s - 25.0, 10.0),), 10.0, 4.7) is None
+
+
+def test_a_permissive_left_yields_to_oncoming_traffic_and_may_wait_inside(nets):
+    left = junction_seen_on(nets["traffic_light"], ("w_in", "n_out"), depart_lane=1)
+    assert left.link_state == "g" and left.gives_way
+    oncoming = foe_from(left, "e_in")
+    assert 0.0 < oncoming.ego_conflict_s < left.crossing_m and oncoming.angle_rad > 0.5  # crossed, not merged
+    assert left.wait_at_m > 0.0 and left.wait_lane.startswith(":c")  # SUMO's internal junction: a waiting point
+    close = car_on(oncoming, oncoming.conflict_s - 3.0 * 13.9, 13.9)
+    wait = give_way(left, (close,), 0.0, 4.7)
+    assert wait.reason == "foe_approaching"
+    assert wait.stop_m == pytest.approx(left.distance_m + left.wait_at_m)  # nothing in its way up to that point
+    straight = junction_seen_on(nets["traffic_light"], ("w_in", "e_out"))
+    assert straight.link_state == "G" and reason_to_wait(straight, (close,), 8.0, 4.7) is None
+
+
+def test_the_ego_does_not_enter_a_junction_whose_exit_is_blocked(nets):
+    major = junction_seen_on(nets["priority"], ("w_in", "e_out"))
+    x, y, heading = (float(v[0]) for v in major.exit_lane.pose_at(np.array([4.0])))
+    queued = Track(2, np.array([x, y, 0.0, 0.0]), np.eye(4) * 0.04)  # standing 4 m into the exit lane
+    assert reason_to_wait(major, (queued,), 8.0, 4.7) == "exit_blocked"
+    wait = give_way(major, (queued,), 8.0, 4.7)
+    assert wait.stop_m == pytest.approx(major.distance_m)  # at the stop line, not inside
+
+
+def test_an_all_way_stop_asks_for_a_full_stop_right_before_left_does_not(nets, tmp_path):
+    from hierarchy.supervisor import FULL_STOP_LINK_STATES
+
+    all_way = junction_seen_on(build_net(tmp_path, "allway_stop"), ("s_in", "n_out"))
+    assert all_way.link_state == "w" and all_way.link_state in FULL_STOP_LINK_STATES
+    assert junction_seen_on(nets["right_before_left"], ("s_in", "n_out")).link_state not in FULL_STOP_LINK_STATES
