@@ -69,6 +69,7 @@ def plot(figures: dict, path: Path) -> None:
         bars = ax.bar(range(len(names)), values, color=colours)
         ax.bar_label(bars, fmt="%.2f" if key == "goal_reached_rate" else "%.0f")
         ax.set_xticks(range(len(names)), names, rotation=30, ha="right")
+        ax.set_ylim(0, max(values + [1.0]) * 1.15)
         ax.set_title(label, fontsize=10)
     at_fault = sum(figures[n]["collisions_at_fault"] for n in names)
     fig.suptitle(f"junctions: {figures[names[0]]['episodes']} seeds per bar, {at_fault} at-fault collisions "
