@@ -7,8 +7,10 @@ goes only when every vehicle on a connection it yields to reaches the conflict p
 and the exit lane has room for the ego beyond the junction. A vehicle already inside the
 junction counts on any connection that meets the ego's; one standing short of the junction (at
 a red light, in a queue) does not. Timing to the conflict point, not to the far side of the
-junction, is what lets a left turn go through a gap in the oncoming traffic. Wherever its link
-has priority, only the exit's room is checked.
+junction, is what lets a left turn go through a gap in the oncoming traffic; where the net has
+a waiting point inside the junction (SUMO's internal junction), a left turn waits there and
+clears when its green ends (``give_way``). Wherever its link has priority, only the exit's room
+is checked.
 """
 
 from __future__ import annotations
@@ -93,7 +95,7 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: Ga
     moving = track.speed_mps > config.moving_mps
     if not inside and (not moving or not foe.yields_to_it or foe.entry_s - front > config.lookahead_m):
         return None
-    if not inside and link_state in "yr" and \
+    if not inside and link_state in ("y", "r") and \
             track.speed_mps ** 2 / (2.0 * max(foe.entry_s - front, 0.1)) <= config.yellow_stop_decel_mps2:
         return None  # it can stop at the amber or red light, and will
     if inside and not moving and not foe.yields_to_it:  # it waits for the ego (or for others)

@@ -126,7 +126,7 @@ class SumoWorld:
         self._lanes: LaneGeometry | None = None
         self._truth: GroundTruth | None = None
         self._signal_ahead: tuple | None = None
-        self._junction_maps: dict[tuple[str, str], tuple] = {}
+        self._junction_maps: dict[tuple[str, str], JunctionAhead] = {}
         self._has_junctions = any(j.getType() not in ("dead_end", "internal") for j in self.road.net.getNodes())
         self._junction: JunctionAhead | None = None  # the junction ahead as of the last step on a normal lane
         self._in_junction_giving_way: JunctionAhead | None = None  # the junction the ego is in, entered giving way
@@ -488,7 +488,7 @@ class SumoWorld:
             return None  # SUMO's next link is from another lane: this one does not lead on along the route
         if key not in self._junction_maps:
             self._junction_maps[key] = self._junction_map(self._ego_lane, to_lane, via)
-        junction = JunctionAhead(distance, state, *self._junction_maps[key])
+        junction = replace(self._junction_maps[key], distance_m=distance, link_state=state)
         return replace(junction, foe_link_states=self._link_states(junction.foes)) if self._has_signals else junction
 
     def _link_states(self, foes: tuple[FoePath, ...]) -> tuple[str, ...]:
@@ -498,8 +498,9 @@ class SumoWorld:
             by_approach[approach] = {link[4]: link[5] for link in self._sumo.lane.getLinks(approach)}
         return tuple(by_approach[f.link[0]].get(f.link[1], "G") for f in foes)
 
-    def _junction_map(self, lane: str, to_lane: str, via: str) -> tuple:
-        """The connection's length through the junction, the foes' paths that meet it, its exit lane, the foe lanes."""
+    def _junction_map(self, lane: str, to_lane: str, via: str) -> JunctionAhead:
+        """The junction as the connection from ``lane`` to ``to_lane`` meets it, from the net (distance and signal
+        states are the caller's): its way through, the foes' paths that meet it, its exit lane, its waiting point."""
         sumo, road = self._sumo, self.road
         connections = [c for c in road.net.getLane(lane).getOutgoing() if c.getToLane().getID() == to_lane]
         through = road.via_lanes(connections[0]) if connections else ([via] if via else [])
@@ -529,8 +530,8 @@ class SumoWorld:
         wait_at = sumo.lane.getLength(wait_lane) if wait_lane else 0.0
         node = road.net.getLane(lane).getEdge().getToNode()
         area = np.asarray(node.getShape(), dtype=float)[:, :2] if len(node.getShape()) >= 3 else None
-        return (crossing, tuple(foes), self._path([to_lane]), frozenset(foe_lanes | internal), turn, wait_at, wait_lane,
-                (), area)
+        return JunctionAhead(0.0, "", crossing, tuple(foes), self._path([to_lane]), frozenset(foe_lanes | internal),
+                             turn, wait_at, wait_lane, area_xy=area)
 
     def _path(self, lane_ids: list[str]) -> LanePath:
         """One path along consecutive lanes (an approach and its connection through a junction)."""
