@@ -53,6 +53,7 @@ class Road:
                     for via in self.via_lanes(conn):
                         self._from_lane_of_internal[via] = lane.getID()
         self.lane_path = lru_cache(maxsize=4096)(self._lane_path)
+        self.onward_edges = lru_cache(maxsize=4096)(self._onward_edges)
 
     # --- queries -------------------------------------------------------------------------
 
@@ -103,6 +104,10 @@ class Road:
                 break
             chain.append(onward[0].getViaLaneID())
         return chain
+
+    def _onward_edges(self, lane_id: str) -> tuple[str, ...]:
+        """The edges a normal lane's connections lead to, sorted."""
+        return tuple(sorted({c.getTo().getID() for c in self._net.getLane(lane_id).getOutgoing()}))
 
     def edge_length(self, edge_id: str) -> float:
         return float(self._net.getEdge(edge_id).getLength())

@@ -560,11 +560,10 @@ class SumoWorld:
         i = self._route_index
         if self.sumo_drives or self._ego_lane.startswith(":") or i >= len(self.route) - 1:
             return None
-        lane = self.road.net.getLane(self._ego_lane)
-        onward = tuple(sorted({c.getTo().getID() for c in lane.getOutgoing()}))
+        onward = self.road.onward_edges(self._ego_lane)
         if self.route[i + 1] in onward:
             return None
-        to_end_m = lane.getLength() - self._ego_lane_pos
+        to_end_m = self.road.net.getLane(self._ego_lane).getLength() - self._ego_lane_pos
         changes = max(abs(self.route_context().required_lane_offset), 1)
         too_late_m = max(20.0, self.config.reroute_within_s * changes * self._pose.speed_mps)
         return onward if to_end_m <= too_late_m else None

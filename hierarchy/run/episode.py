@@ -178,7 +178,8 @@ class EpisodeRunner:
             except ValueError:
                 continue
         if not routes:
-            exits = ShortestPathRoutePlanner()
+            exits = self.route_planner if isinstance(self.route_planner, ShortestPathRoutePlanner) \
+                else ShortestPathRoutePlanner()
             for edge in onward:
                 routes += [exits.route(net, edge, goal) for goal in exits.exits(net, edge)]
         if routes:
