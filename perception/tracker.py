@@ -1,4 +1,8 @@
-"""Multi-object tracker: batched constant-velocity Kalman filters, global nearest-neighbour association.
+"""Multi-object tracker: batched Kalman filters, global nearest-neighbour association.
+
+The motion model is constant velocity (``motion_model="cv"``) or an IMM of constant velocity
+and two coordinated turns (``"imm"``, ``perception.imm``: for traffic turning at junctions);
+association, gating and the tracks handed on use the (combined) mean and covariance.
 
 Association minimises the total squared Mahalanobis distance (Hungarian assignment)
 among pairs inside the chi-square gate. A new track is tentative until it has been
@@ -19,9 +23,12 @@ from scipy.optimize import linear_sum_assignment
 
 from hierarchy.types import Track
 from hierarchy.validation import require_finite
-from perception import kalman
+from perception import imm, kalman
 from perception.health import HealthConfig, PerceptionHealth
+from perception.imm import ImmConfig
 from perception.sensor import DetectionFrame
+
+MOTION_MODELS = ("cv", "imm")
 
 
 @dataclass(frozen=True)
@@ -34,8 +41,12 @@ class TrackerConfig:
     coast_s: float = 1.5
     size_smoothing: float = 0.2
     health: HealthConfig = field(default_factory=HealthConfig)
+    motion_model: str = "imm"
+    imm: ImmConfig = field(default_factory=ImmConfig)
 
     def __post_init__(self) -> None:
+        if self.motion_model not in MOTION_MODELS:
+            raise ValueError(f"TrackerConfig: unknown motion_model '{self.motion_model}': use {', '.join(MOTION_MODELS)}")
         if not 1 <= self.confirm_hits <= self.confirm_window:
             raise ValueError(f"TrackerConfig: need 1 <= confirm_hits <= confirm_window, got "
                              f"{self.confirm_hits} of {self.confirm_window}")
@@ -53,6 +64,8 @@ class MultiObjectTracker:
     def reset(self) -> None:
         self.x = np.zeros((0, 4))
         self.P = np.zeros((0, 4, 4))
+        modes = self.config.imm.modes
+        self.xm, self.Pm, self.mu = np.zeros((0, modes, 4)), np.zeros((0, modes, 4, 4)), np.zeros((0, modes))
         self.size = np.zeros((0, 2))
         self.ids = np.zeros(0, dtype=int)
         self.born = np.zeros(0)
@@ -71,7 +84,7 @@ class MultiObjectTracker:
         return self.health.degraded
 
     def _keep(self, mask: np.ndarray) -> None:
-        for name in ("x", "P", "size", "ids", "born", "updated", "hits", "frames", "confirmed"):
+        for name in ("x", "P", "xm", "Pm", "mu", "size", "ids", "born", "updated", "hits", "frames", "confirmed"):
             setattr(self, name, getattr(self, name)[mask])
 
     def step(self, frame: DetectionFrame | None,
@@ -90,7 +103,7 @@ class MultiObjectTracker:
         z, size, R = frame.z[finite], frame.size[finite], frame.covariance
         c = self.config
         if self.t is not None and len(self.x):
-            self.x, self.P = kalman.predict(self.x, self.P, frame.t - self.t, c.accel_variance_m2ps4)
+            self._predict(frame.t - self.t)
         self.t = frame.t
         expected = self.confirmed & (frame.t - self.updated <= c.health.expected_within_s + 1e-9)
         if in_view is not None and expected.any():
@@ -98,10 +111,7 @@ class MultiObjectTracker:
         assigned_tracks, assigned_dets, near_a_track, nis = self._associate(z, R)
         hit = np.zeros(len(self.x), dtype=bool)
         if len(assigned_tracks):
-            n = len(assigned_tracks)
-            x_new, P_new = kalman.update(self.x[assigned_tracks], self.P[assigned_tracks], z[assigned_dets],
-                                         np.broadcast_to(R, (n, 4, 4)))
-            self.x[assigned_tracks], self.P[assigned_tracks] = x_new, P_new
+            self._update(assigned_tracks, z[assigned_dets], np.broadcast_to(R, (len(assigned_tracks), 4, 4)))
             self.size[assigned_tracks] += c.size_smoothing * (size[assigned_dets] - self.size[assigned_tracks])
             self.updated[assigned_tracks] = frame.t
             hit[assigned_tracks] = True
@@ -117,6 +127,22 @@ class MultiObjectTracker:
         # a detection inside a track's gate, or within birth_clearance_m of a confirmed track, is no new object
         fresh = np.setdiff1d(np.flatnonzero(~near_a_track & ~self._near_confirmed(z)), assigned_dets)
         self._start_tracks(fresh, z, size, R, frame.t)
+
+    def _predict(self, dt: float) -> None:
+        c = self.config
+        if c.motion_model == "imm":
+            self.xm, self.Pm, self.mu = imm.predict(self.xm, self.Pm, self.mu, dt, c.accel_variance_m2ps4, c.imm)
+            self.x, self.P = imm.combine(self.xm, self.Pm, self.mu)
+        else:
+            self.x, self.P = kalman.predict(self.x, self.P, dt, c.accel_variance_m2ps4)
+
+    def _update(self, tracks: np.ndarray, z: np.ndarray, R: np.ndarray) -> None:
+        if self.config.motion_model == "imm":
+            xm, Pm, mu = imm.update(self.xm[tracks], self.Pm[tracks], self.mu[tracks], z, R)
+            self.xm[tracks], self.Pm[tracks], self.mu[tracks] = xm, Pm, mu
+            self.x[tracks], self.P[tracks] = imm.combine(xm, Pm, mu)
+        else:
+            self.x[tracks], self.P[tracks] = kalman.update(self.x[tracks], self.P[tracks], z, R)
 
     def _associate(self, z: np.ndarray, R: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Assigned (track, detection) index pairs, which detections lie inside any track's gate, and the
@@ -158,6 +184,10 @@ class MultiObjectTracker:
         hits[:, -1] = True
         self.x = np.vstack([self.x, z[detections]])
         self.P = np.concatenate([self.P, np.broadcast_to(R, (n, 4, 4))])
+        modes = self.config.imm.modes
+        self.xm = np.concatenate([self.xm, np.repeat(z[detections][:, None], modes, axis=1)])
+        self.Pm = np.concatenate([self.Pm, np.broadcast_to(R, (n, modes, 4, 4))])
+        self.mu = np.vstack([self.mu, np.broadcast_to(self.config.imm.initial_probabilities(), (n, modes))])
         self.size = np.vstack([self.size, size[detections]])
         self.ids = np.concatenate([self.ids, self._next_id + np.arange(n)])
         self._next_id += n
@@ -172,8 +202,14 @@ class MultiObjectTracker:
         index = np.flatnonzero(self.confirmed)
         if not len(index) or self.t is None:
             return []
-        x, P = kalman.predict(self.x[index], self.P[index], max(t - self.t, 0.0), self.config.accel_variance_m2ps4) \
-            if t > self.t else (self.x[index], self.P[index])
+        c = self.config
+        if t <= self.t:
+            x, P = self.x[index], self.P[index]
+        elif c.motion_model == "imm":
+            x, P = imm.combine(*imm.predict(self.xm[index], self.Pm[index], self.mu[index], t - self.t,
+                                            c.accel_variance_m2ps4, c.imm))
+        else:
+            x, P = kalman.predict(self.x[index], self.P[index], t - self.t, c.accel_variance_m2ps4)
         return [Track(track_id=int(self.ids[i]), mean=x[k], covariance=P[k], length_m=float(self.size[i, 0]),
                       width_m=float(self.size[i, 1]), age_s=t - float(self.born[i]), last_update_s=float(self.updated[i]))
                 for k, i in enumerate(index)]

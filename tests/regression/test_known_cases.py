@@ -32,6 +32,8 @@ import pytest
 from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import run_episode
 from hierarchy.supervisor import SupervisorConfig
+from perception.pipeline import PerceptionConfig
+from perception.tracker import TrackerConfig
 from planners.right_of_way import GapAcceptance
 
 SOAK_CASES = [("highway", "dqn", 3001412, 1600.0), ("highway", "random", 3001625, 600.0),
@@ -72,6 +74,7 @@ def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
 
 @pytest.mark.parametrize("scenario,policy,seed,density", [c for c in SOAK_CASES if c[2] in (3001638, 3001703)])
 def test_a_lane_level_contact_of_bodies_apart_is_counted_apart_not_as_a_collision(scenario, policy, seed, density):
+    as_soaked = PerceptionConfig(tracker=TrackerConfig(motion_model="cv"))  # the tracker of the soak: the same trace
     result = run_episode(RunConfig(scenario=scenario, policy=policy, seed=seed, density_veh_h_lane=density,
-                                   duration_s=60.0, random_faults=True))
+                                   duration_s=60.0, random_faults=True, sensing=as_soaked))
     assert result.collisions == () and result.metrics["sumo_lane_contacts"] == 1
