@@ -134,7 +134,7 @@ def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track,
                                   config.start_accel_mps2, top_speed)
         for track in tracks:
             arrival = arrival_at_conflict_s(track, foe, reach, config, states[i], junction.distance_m < 0.0)
-            if arrival is None or (junction.phase_over and not arrival[1] and states[i] in "gG"):
+            if arrival is None or (junction.phase_over and not arrival[1] and states[i] in ("g", "G")):
                 continue  # once the ego's green has ended, traffic entering on its own green must let it clear
             if arrival[0] < clear_s + config.margin_s:
                 return "foe_in_junction" if arrival[1] else "foe_approaching"

@@ -76,8 +76,6 @@ def trip_rows(scenario: Scenario, road: Road, seed: int, end_s: float) -> list[t
     """Departures (time, type id, origin, destination) sorted by time; rate = density x origin lanes."""
     density = scenario.density_veh_h_lane
     rng = np.random.default_rng(seed)
-    types = scenario.vehicle_types
-    type_p = np.array([v.share for v in types]) / sum(v.share for v in types)
     by_origin: dict[str, list] = {}
     for flow in scenario.flows:
         for edge in (flow.origin, flow.destination):
@@ -96,9 +94,8 @@ def trip_rows(scenario: Scenario, road: Road, seed: int, end_s: float) -> list[t
         times = np.sort(rng.uniform(0.0, end_s, size=count))
         shares = np.array([f.share for f in flows]) / sum(f.share for f in flows)
         flow_choice = rng.choice(len(flows), size=count, p=shares)
-        type_choice = rng.choice(len(types), size=count, p=type_p)
-        for t, fi, ti in zip(times, flow_choice, type_choice):
-            rows.append((round(float(t), 1), types[ti].id, origin, flows[fi].destination))
+        for t, fi, type_id in zip(times, flow_choice, _type_choice(scenario, rng, count)):
+            rows.append((round(float(t), 1), type_id, origin, flows[fi].destination))
     rows.sort(key=lambda r: r[0])
     return rows
 

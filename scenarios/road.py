@@ -199,19 +199,18 @@ class Road:
             current, i = conn.getToLane(), i + 1
             pieces.append(current.getID())
             ahead += current.getLength()
-        xy = np.concatenate([self.lane_shape(p) for p in pieces])
+        return replace(self.path_through(pieces, lane_id), lane_index=lane.getIndex())
+
+    def path_through(self, lane_ids: list[str], lane_id: str | None = None) -> LanePath:
+        """One path along consecutive lanes (joined where they meet), with the width and speed limit of ``lane_id``
+        (by default the first of them)."""
+        lane_id = lane_id or lane_ids[0]
+        xy = np.concatenate([self.lane_shape(p) for p in lane_ids])
         keep = np.concatenate([[True], np.linalg.norm(np.diff(xy, axis=0), axis=1) > 0.05])
         xy = xy[keep]
         s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
-        return LanePath(
-            lane_id=lane_id,
-            lane_ids=tuple(pieces),
-            xy=xy,
-            s=s,
-            width_m=self.lane_width(lane_id),
-            speed_limit_mps=self.speed_limit(lane_id),
-            lane_index=lane.getIndex(),
-        )
+        return LanePath(lane_id=lane_id, lane_ids=tuple(lane_ids), xy=xy, s=s, width_m=self.lane_width(lane_id),
+                        speed_limit_mps=self.speed_limit(lane_id), lane_index=0)
 
     def lane_geometry(self, lane_id: str, route: tuple[str, ...], route_index: int,
                       ego_xy: np.ndarray) -> LaneGeometry:

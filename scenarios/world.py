@@ -310,7 +310,7 @@ class SumoWorld:
         if entered.wait_lane and live:
             approach = self.road.base_lane(entered.wait_lane)
             own = {link[4]: link[5] for link in self._sumo.lane.getLinks(approach)}.get(entered.wait_lane, "g")
-            phase_over = own not in "gG"
+            phase_over = own not in ("g", "G")
         return replace(entered, distance_m=-past_m, foes=foes, foe_link_states=live, phase_over=phase_over)
 
     def _sumo_pose(self) -> EgoPose:
@@ -508,7 +508,7 @@ class SumoWorld:
         yielded = tuple(dict.fromkeys(sumo.lane.getFoes(lane, to_lane)))  # the net's foes, whatever the signal shows
         internal = set(f for f in yielded if f.startswith(":")) | {f for p in through for f in sumo.lane.getInternalFoes(p)}
         approaches = {road.base_lane(f) for f in internal} | {f for f in yielded if not f.startswith(":")}
-        ours = self._path(through) if through else None
+        ours = road.path_through(through) if through else None
         foes, foe_lanes = [], set(yielded)
         for approach in sorted(approaches):
             gives_way_to = approach in yielded
@@ -516,7 +516,7 @@ class SumoWorld:
                 chain = road.via_lanes(conn)
                 if not chain or not internal.intersection(chain):
                     continue
-                foe = self._path([approach, *chain])
+                foe = road.path_through([approach, *chain])
                 entry = road.net.getLane(approach).getLength()
                 met = _where_paths_meet(ours, foe, entry) if ours is not None else None
                 if met is None:  # the net lists it, but the two paths never come close (e.g. into side by side lanes)
@@ -530,16 +530,8 @@ class SumoWorld:
         wait_at = sumo.lane.getLength(wait_lane) if wait_lane else 0.0
         node = road.net.getLane(lane).getEdge().getToNode()
         area = np.asarray(node.getShape(), dtype=float)[:, :2] if len(node.getShape()) >= 3 else None
-        return JunctionAhead(0.0, "", crossing, tuple(foes), self._path([to_lane]), frozenset(foe_lanes | internal),
+        return JunctionAhead(0.0, "", crossing, tuple(foes), road.path_through([to_lane]), frozenset(foe_lanes | internal),
                              turn, wait_at, wait_lane, area_xy=area)
-
-    def _path(self, lane_ids: list[str]) -> LanePath:
-        """One path along consecutive lanes (an approach and its connection through a junction)."""
-        road = self.road
-        xy = np.concatenate([road.lane_shape(p) for p in lane_ids])
-        xy = xy[np.concatenate([[True], np.hypot(*np.diff(xy, axis=0).T) > 0.05])]
-        path = LanePath.of_polyline(lane_ids[0], xy, road.lane_width(lane_ids[0]), road.speed_limit(lane_ids[0]))
-        return replace(path, lane_ids=tuple(lane_ids))
 
     def outcome(self) -> str | None:
         """Why the episode ends now: 'collision', 'off_road', 'goal', 'wrong_exit' (the end of a route re-planned
