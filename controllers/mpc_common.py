@@ -62,11 +62,13 @@ class MpcConfig:
     accel_bounds_mps2: tuple[float, float] | None = None
     time_budget_ms: float | None = None
     max_shifted_steps: int = 5
+    standstill_speed_mps: float = 0.1
+    standstill_hold_decel_mps2: float = 0.3
 
     def __post_init__(self) -> None:
         if not (isinstance(self.horizon, int) and self.horizon >= 2):
             raise ValueError(f"MpcConfig.horizon must be an integer >= 2, got {self.horizon!r}")
-        require_finite(self, ("dt_s", "max_lat_accel_mps2"))
+        require_finite(self, ("dt_s", "max_lat_accel_mps2", "standstill_speed_mps", "standstill_hold_decel_mps2"))
         if self.time_budget_ms is not None and not self.time_budget_ms > 0:
             raise ValueError(f"MpcConfig.time_budget_ms must be > 0 or None, got {self.time_budget_ms}")
         if self.accel_bounds_mps2 is not None and not self.accel_bounds_mps2[0] < self.accel_bounds_mps2[1]:
@@ -171,6 +173,7 @@ class ControllerStats:
     overruns: int = 0
     shifted_used: int = 0
     pure_pursuit_used: int = 0
+    standstill_holds: int = 0
     last_iterations: int = 0
     last_status: str = ""
 
@@ -227,6 +230,8 @@ class GuardedMpc:
         ref = resample_reference(trajectory, self.config.horizon, self.config.dt_s, self.params, ego.yaw)
         previous = np.array([np.clip(self._last_command[0], -self.limits.steer_rad, self.limits.steer_rad),
                              np.clip(self._last_command[1], self.limits.accel_min_mps2, self.limits.accel_max_mps2)])
+        if self._standing_still(z0, ref):
+            return self._hold(previous)
         start = time.perf_counter()
         try:
             injected = self.fail_solve is not None and self.fail_solve(float(trajectory.t[0]))
@@ -255,6 +260,23 @@ class GuardedMpc:
         command = self._fallback_controller.control(ego, trajectory)
         return self._apply(np.array([command.steer_rad, command.accel_mps2]), True, solve_ms)
 
-    def _apply(self, u: np.ndarray, fallback: bool, solve_ms: float) -> Command:
+    def _standing_still(self, z0: np.ndarray, ref: Reference) -> bool:
+        """Stopped, and the reference stays stopped over the horizon.
+
+        At standstill the linearised bicycle has no lateral dynamics and no brake hold, so the QP
+        is degenerate there: OSQP then ran into its iteration limit on most such steps."""
+        limit = self.config.standstill_speed_mps
+        return bool(z0[3] < limit and np.max(ref.speed) < limit)
+
+    def _hold(self, previous: np.ndarray) -> Command:
+        """Hold the brakes and the wheel where it is until the reference moves again; no solve, not a fallback."""
+        self.stats.standstill_holds += 1
+        self._previous_inputs = None
+        self._reset_solver()
+        command = self._apply(np.array([previous[0], -self.config.standstill_hold_decel_mps2]), False, None)
+        self._last_command[1] = 0.0  # held brakes leave the actuator at zero: the next solve's jerk starts there
+        return command
+
+    def _apply(self, u: np.ndarray, fallback: bool, solve_ms: float | None) -> Command:
         self._last_command = np.array(u, dtype=float)
         return Command(accel_mps2=float(u[1]), steer_rad=float(u[0]), fallback=fallback, solve_ms=solve_ms)

@@ -7,7 +7,8 @@ and the QP is posed in deviations from the reference:
     min  sum_k e_k' Q_k e_k + du_k' R du_k + rate terms + w_s s_k
     s.t. e_{k+1} = A_k e_k + B_k du_k,  e_0 = z_0 - z_ref,0
          input bounds, steering-rate and jerk bounds on command changes,
-         speed >= 0, |lateral acceleration| <= a_max + s_k, s_k >= 0 (soft).
+         speed >= -(braking left in the actuator) * lag (the plant's brakes hold at zero, the model's
+         do not), |lateral acceleration| <= a_max + s_k, s_k >= 0 (soft).
 
 Q_k weighs the lateral and longitudinal error in the reference's frame. The sparsity
 pattern is built once; each step only the values change (``update`` of P, A, q, l, u),
@@ -16,7 +17,10 @@ and the previous solution, shifted by one step, warm-starts the next.
 Solver settings: eps_abs = eps_rel = 1e-3 (at 1e-4, tight turns at 6-7 m/s hit the
 iteration limit on one step in four; at 1e-3 none do, and tracking stays within
 4 cm RMS), polish off (it doubled the solve time here without changing the applied
-input measurably), max_iter 200, time_limit = the controller's time budget when one is set.
+input measurably), max_iter 1000 (at 200, 8 solves in 6 town episodes ran out, slowing hard for a tight
+turn or starting from a stop; they converge within 1000, and the usual solve takes under 100),
+time_limit = the controller's time budget when one is set. At a standstill the controller holds the
+brakes without a solve (``GuardedMpc``): there the linearised model has no lateral dynamics.
 """
 
 from __future__ import annotations
@@ -83,7 +87,7 @@ class LtvMpcOsqp(GuardedMpc):
         self._is = self.nz + self.nu + k
         self._build_cost()
         self._build_constraints()
-        settings = dict(eps_abs=1e-3, eps_rel=1e-3, max_iter=200, polishing=False, warm_starting=True, verbose=False)
+        settings = dict(eps_abs=1e-3, eps_rel=1e-3, max_iter=1000, polishing=False, warm_starting=True, verbose=False)
         if config.time_budget_ms is not None:
             settings["time_limit"] = config.time_budget_ms / 1e3
         self._solver = osqp.OSQP()
@@ -233,6 +237,9 @@ class LtvMpcOsqp(GuardedMpc):
         upper[r:r + NU * N] = (step - change).ravel()
         r = rows["speed"]
         lower[r:r + N] = -ref.speed[1:]
+        # the plant's brakes hold it at zero, the linear model's do not: braking still in the actuator
+        # would take its speed below zero by up to |a| * lag, which made the last metre of a stop infeasible
+        lower[r:r + N] -= max(0.0, -z0[ACC]) * self.params.accel_lag_s
         a_max = self.config.max_lat_accel_mps2
         steer_state_ref = np.append(ref.steer[1:], ref.steer[-1])
         r = rows["lat"]
