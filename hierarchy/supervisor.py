@@ -247,7 +247,7 @@ class SafetySupervisor:
                 return GiveWay("stop_sign", junction.distance_m)
         wait = right_of_way(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, c.gap_acceptance)
         crossing = crossing_in_path(world.lanes.ego_lane, world.ego.speed_mps, world.ego_length_m, world.ego_width_m,
-                                    world.tracks, junction.area_xy, c.gap_acceptance)
+                                    world.tracks, junction, c.gap_acceptance)
         return min((w for w in (wait, crossing) if w is not None), key=lambda w: w.stop_m, default=None)
 
     def minimal_risk_decel_mps2(self, world: WorldModel) -> float | None:

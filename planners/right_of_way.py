@@ -111,6 +111,20 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: Ga
     return time_to_cover_s(to_go, speed, config.foe_start_accel_mps2, top_speed), inside
 
 
+def clearing_after_its_green(junction: JunctionAhead) -> bool:
+    """The ego's green has ended and it is past where it may wait inside (SUMO's internal junction; the stop line
+    where there is none): traffic entering on its own fresh green must let it clear. At the waiting point it
+    still yields, as SUMO's own drivers there do."""
+    return junction.phase_over and -junction.distance_m > junction.wait_at_m
+
+
+def _can_stop_short(track: Track, foe: FoePath, reach_m: float, config: GapAcceptance) -> bool:
+    """Whether the track can still stop before the conflict zone on ``foe``, braking at ``yellow_stop_decel_mps2``."""
+    s = _on_path(track, foe.path, config)[1]
+    to_go = foe.conflict_s - reach_m - (s + track.length_m / 2)
+    return to_go > 0.0 and track.speed_mps ** 2 / (2.0 * to_go) <= config.yellow_stop_decel_mps2
+
+
 def _exit_blocked(junction: JunctionAhead, tracks: tuple[Track, ...], ego_length_m: float,
                   config: GapAcceptance) -> bool:
     if junction.exit_lane is None:
@@ -127,6 +141,7 @@ def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track,
     """'foe_in_junction' or 'foe_approaching' when a track reaches one of the ``foes``' conflicts too soon."""
     top_speed = crossing_speed_mps(junction, config)
     states = junction.foe_link_states or ("G",) * len(junction.foes)
+    clearing = clearing_after_its_green(junction)
     for i in foes:
         foe = junction.foes[i]
         reach = conflict_reach_m(foe.angle_rad, config)
@@ -134,8 +149,9 @@ def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track,
                                   config.start_accel_mps2, top_speed)
         for track in tracks:
             arrival = arrival_at_conflict_s(track, foe, reach, config, states[i], junction.distance_m < 0.0)
-            if arrival is None or (junction.phase_over and not arrival[1] and states[i] in ("g", "G")):
-                continue  # once the ego's green has ended, traffic entering on its own green must let it clear
+            if arrival is None or (clearing and states[i] in ("g", "G")
+                                   and (not arrival[1] or _can_stop_short(track, foe, reach, config))):
+                continue  # traffic entering on its own green must let the ego clear
             if arrival[0] < clear_s + config.margin_s:
                 return "foe_in_junction" if arrival[1] else "foe_approaching"
     return None
@@ -198,35 +214,71 @@ def inside_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
     return np.sum(straddles & (x < x_cross), axis=1) % 2 == 1
 
 
+def _foe_of(track: Track, foes: tuple[FoePath, ...], config: GapAcceptance) -> int | None:
+    """Which of the ``foes``' connections the track drives (or stands) on, or None."""
+    for i, foe in enumerate(foes):
+        on, s = _on_path(track, foe.path, config)
+        if on and 0.0 < s < foe.path.length_m:
+            return i
+    return None
+
+
 def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, ego_width_m: float,
-                     tracks: tuple[Track, ...], area_xy: np.ndarray | None,
+                     tracks: tuple[Track, ...], junction: JunctionAhead | None,
                      config: GapAcceptance = GapAcceptance()) -> GiveWay | None:
-    """Stop short of a track inside the junction (outline ``area_xy``) that moves across the ego's path ahead (no
-    lane of the ego's carries it) and will be in the ego's way when the ego gets there; None when every such track
-    passes clear. Tracks still outside are the gap acceptance's."""
-    crossing = [t for t in tracks if t.lane_index is None and t.speed_mps > config.moving_mps]
-    if area_xy is None or not crossing:
+    """Stop short of a track inside the junction, on no lane of the ego's, that moves across the ego's path ahead
+    and will be in the ego's way when the ego gets there, or stands in it; None when every such track passes clear.
+
+    A standing track's body lies along the foe connection it stands on (else along the ego's path), widened by
+    twice its position's standard deviation. While the ego clears after its green, a track that entered on its
+    own green and can still stop short of the ego's path must let the ego clear. Tracks still outside the junction
+    are the gap acceptance's."""
+    if junction is None or junction.area_xy is None:
         return None
-    crossing = [t for t, inside in zip(crossing, inside_polygon(np.array([t.mean[:2] for t in crossing]), area_xy))
-                if inside]
+    across = [t for t in tracks if t.lane_index is None]
+    if not across:
+        return None
+    across = [t for t, inside in zip(across, inside_polygon(np.array([t.mean[:2] for t in across]),
+                                                            junction.area_xy)) if inside]
+    states = junction.foe_link_states or ("G",) * len(junction.foes)
     steps = np.arange(0.0, config.crossing_horizon_s + 1e-9, 0.25)
     front_s = path.ego_s + ego_length_m / 2
     stop: float | None = None
-    for track in crossing:
-        points = track.mean[:2] + steps[:, None] * track.mean[2:4]
+    for track in across:
+        moving = track.speed_mps > config.moving_mps
+        foe = _foe_of(track, junction.foes, config)
+        clearance = config.crossing_clearance_m
+        if moving:
+            points = track.mean[:2] + steps[:, None] * track.mean[2:4]
+            half_across_m, half_along_m = track.length_m / 2, track.width_m / 2  # it lies across the path
+        else:
+            points = track.mean[None, :2]
+            s0 = path.project(points)[0]
+            turned = 0.0 if foe is None else \
+                float(junction.foes[foe].path.pose_at(junction.foes[foe].path.project(points)[0])[2][0]) \
+                - float(path.pose_at(s0)[2][0])
+            cos_t, sin_t = abs(math.cos(turned)), abs(math.sin(turned))
+            half_across_m = 0.5 * (track.length_m * sin_t + track.width_m * cos_t)
+            half_along_m = 0.5 * (track.length_m * cos_t + track.width_m * sin_t)
+            clearance += 2.0 * math.sqrt(float(np.max(np.linalg.eigvalsh(track.covariance[:2, :2]))))
         s, d = path.project(points)
-        corridor = (ego_width_m + track.length_m) / 2 + config.crossing_clearance_m  # it lies across the path
-        in_way = (np.abs(d) < corridor) & (s > front_s - track.width_m) & (s < front_s + config.crossing_lookahead_m) \
-            & (s < path.length_m)
+        corridor = ego_width_m / 2 + half_across_m + clearance
+        in_way = (np.abs(d) < corridor) & (s > front_s - 2 * half_along_m) \
+            & (s < front_s + config.crossing_lookahead_m) & (s < path.length_m)
         if not in_way.any():
             continue
         k = int(np.argmax(in_way))
-        gap = float(s[k]) - front_s - track.width_m / 2 - config.crossing_clearance_m
-        enters_s, passed_s = float(steps[k]), float(steps[k]) + (track.length_m + 2 * corridor) / track.speed_mps
-        clear_s = time_to_cover_s(gap + ego_length_m + track.width_m + 2 * config.crossing_clearance_m, ego_speed_mps,
-                                  config.start_accel_mps2)
-        arrive_s = gap / ego_speed_mps if ego_speed_mps > 0.1 else math.inf
-        if clear_s + config.margin_s < enters_s or arrive_s > passed_s + config.margin_s:
-            continue
+        gap = float(s[k]) - front_s - half_along_m - clearance
+        if moving:
+            enters_s = float(steps[k])
+            if clearing_after_its_green(junction) and foe is not None and states[foe] in ("g", "G") and \
+                    track.speed_mps / (2.0 * max(enters_s, 0.05)) <= config.yellow_stop_decel_mps2:
+                continue  # it entered on its fresh green and can stop (v^2 / 2d, d = v t): it lets the ego clear
+            passed_s = enters_s + (track.length_m + 2 * corridor) / track.speed_mps
+            clear_s = time_to_cover_s(gap + ego_length_m + 2 * (half_along_m + clearance), ego_speed_mps,
+                                      config.start_accel_mps2)
+            arrive_s = gap / ego_speed_mps if ego_speed_mps > 0.1 else math.inf
+            if clear_s + config.margin_s < enters_s or arrive_s > passed_s + config.margin_s:
+                continue
         stop = max(gap, 0.0) if stop is None else min(stop, max(gap, 0.0))
     return None if stop is None else GiveWay("crossing_traffic", stop)

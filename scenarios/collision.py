@@ -26,6 +26,7 @@ COLLISION_RULES = {
     "hit_from_behind": "hit from behind",
     "hit_from_side": "hit from the side (the other came into the ego's lane, or the ego kept still sideways)",
     "hit_while_standing": "the ego stood still; the other drove across into it",
+    "into_standing": "the ego drove into a vehicle that stood still beside or ahead of its centre",
 }
 
 
@@ -83,8 +84,11 @@ def classify_collision(ego_xy: np.ndarray, ego_yaw: float, ego_lateral_speed_mps
     moving faster than 1 m/s, more than 45 degrees off the ego's heading) - or when it moved
     sideways into the other vehicle (``cut_in``, lateral speed towards it above 0.3 m/s) -
     unless the other was the one coming into the ego's lane: its centre beyond the lane's edge
-    on its side while the ego's body kept inside that edge. Otherwise the ego was hit
-    (``hit_from_behind`` or ``hit_from_side``).
+    on its side while the ego's body kept inside that edge. A moving ego that touches a vehicle
+    standing still (both thresholds 0.3 m/s) ahead of the ego's centre drove into it
+    (``into_standing``, at fault: inside a junction a car standing across the ego's path is
+    beside it, not in its front quadrant). Otherwise the ego was hit (``hit_from_behind`` or
+    ``hit_from_side``).
     """
     rel = np.asarray(other_xy, dtype=float) - np.asarray(ego_xy, dtype=float)
     forward = rel[0] * math.cos(ego_yaw) + rel[1] * math.sin(ego_yaw)
@@ -95,6 +99,9 @@ def classify_collision(ego_xy: np.ndarray, ego_yaw: float, ego_lateral_speed_mps
             if math.pi / 4 < across < 3 * math.pi / 4:
                 return "hit_while_standing", False
         return "front", True
+    other_stands = other_velocity is not None and np.hypot(*other_velocity) < STANDING_MPS
+    if forward > 0.0 and other_stands and ego_speed_mps >= STANDING_MPS:
+        return "into_standing", True
     towards = ego_lateral_speed_mps * math.copysign(1.0, left) > 0.3
     if towards and not (ego_in_lane is not None and _other_came_into_the_lane(ego_in_lane, ego_yaw, rel, left > 0)):
         return "cut_in", True

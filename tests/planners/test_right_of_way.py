@@ -137,11 +137,41 @@ def test_a_track_crossing_the_path_ahead_inside_the_junction_stops_the_ego_short
     straight = LanePath.of_polyline(":s_0", np.array([[-50.0, -1.75], [60.0, -1.75]]), 3.5, 13.9)
     path = replace(straight, ego_s=48.0)  # the ego's centre 2 m short of the junction, its front 0.35 m in
     crossing = Track(2, np.array([12.0, 6.0, 0.0, -4.0]), np.eye(4) * 0.04, lane_index=None)  # southbound at x = 12
-    wait = crossing_in_path(path, 6.0, 4.7, 1.85, (crossing,), area)
+    inside = replace(junction(), area_xy=area)
+    wait = crossing_in_path(path, 6.0, 4.7, 1.85, (crossing,), inside)
     assert wait is not None and wait.reason == "crossing_traffic"
     assert wait.stop_m == pytest.approx(12.0 - 0.35 - 0.9 - 0.5, abs=0.5)  # short of its near side
-    assert crossing_in_path(path, 6.0, 4.7, 1.85, (crossing,), None) is None  # no outline: not a junction
+    assert crossing_in_path(path, 6.0, 4.7, 1.85, (crossing,), junction()) is None  # no outline: not a junction
     outside = Track(3, np.array([12.0, 30.0, 0.0, -4.0]), np.eye(4) * 0.04, lane_index=None)
-    assert crossing_in_path(path, 6.0, 4.7, 1.85, (outside,), area) is None  # still outside: gap acceptance's
+    assert crossing_in_path(path, 6.0, 4.7, 1.85, (outside,), inside) is None  # still outside: gap acceptance's
     gone = Track(4, np.array([12.0, -7.0, 0.0, -8.0]), np.eye(4) * 0.04, lane_index=None)  # through the path already
-    assert crossing_in_path(path, 6.0, 4.7, 1.85, (gone,), area) is None
+    assert crossing_in_path(path, 6.0, 4.7, 1.85, (gone,), inside) is None
+
+
+def test_a_car_standing_across_the_path_inside_the_junction_stops_the_ego_one_beside_it_does_not():
+    area = np.array([[0.0, -5.0], [20.0, -5.0], [20.0, 15.0], [0.0, 15.0]])
+    inside = replace(junction(), distance_m=-1.0, area_xy=area)
+    path = replace(TURN, ego_s=1.0)
+    across = Track(5, np.array([8.5, 1.75, 0.0, 0.0]), np.eye(4) * 0.01, lane_index=None)  # on the oncoming lane
+    wait = crossing_in_path(path, 3.0, 4.7, 1.85, (across,), inside)
+    assert wait is not None and wait.reason == "crossing_traffic"
+    ego_s_at_it = path.project(across.mean[None, :2])[0][0]
+    assert wait.stop_m < ego_s_at_it - path.ego_s - 2.35 - 0.9  # short of its body, which lies across the path
+    beside = Track(6, np.array([16.0, 1.75, 0.0, 0.0]), np.eye(4) * 0.01, lane_index=None)  # 4 m clear of the path
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (beside,), inside) is None
+    # 2.6 m left of the turn's centre line (radius 12 about (0, 10.25)), on no foe lane: lies along the path
+    uncertain = replace(across, mean=np.array([9.4 * math.sin(math.pi / 3), 10.25 - 9.4 * math.cos(math.pi / 3), 0, 0]),
+                        covariance=np.eye(4) * 0.25)
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (replace(uncertain, covariance=np.eye(4) * 0.01),), inside) is None
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (uncertain,), inside) is not None  # 2 sigma = 1 m wider
+
+
+def test_after_its_green_the_ego_clears_once_past_the_waiting_point_but_yields_at_it():
+    after_green = replace(junction(), foe_link_states=("G",), phase_over=True, wait_at_m=5.0)
+    slow_inside = car(15.5, 1.75, -2.0)  # just in, 2 m short of the conflict zone: can stop at 1 m/s^2
+    fast_inside = car(15.5, 1.75, -8.0)  # would need 16 m/s^2
+    at_the_waiting_point = replace(after_green, distance_m=-4.0)
+    assert reason_to_wait(at_the_waiting_point, (slow_inside,), 0.0, 4.7) == "foe_in_junction"
+    past_it = replace(after_green, distance_m=-6.0)
+    assert reason_to_wait(past_it, (slow_inside,), 2.0, 4.7) is None
+    assert reason_to_wait(past_it, (fast_inside,), 2.0, 4.7) == "foe_in_junction"

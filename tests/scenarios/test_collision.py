@@ -85,3 +85,16 @@ def test_a_standing_ego_driven_into_from_across_is_not_at_fault_a_slow_or_follow
     same_way = 6.0 * np.array([math.cos(yaw), math.sin(yaw)])  # reversing into the ego counts as ahead and along
     assert classify_collision(np.zeros(2), yaw, 0.0, ahead, ego_speed_mps=0.0, other_velocity=same_way) == \
         ("front", True)
+
+
+@pytest.mark.parametrize("yaw", HEADINGS)
+def test_driving_into_a_vehicle_standing_beside_the_front_is_the_egos_fault(yaw):
+    # inside a junction: the other stands across the ego's way, its centre beside the ego's front corner
+    beside_front = place(yaw, 1.0, 2.5)
+    standing = np.zeros(2)
+    assert classify_collision(np.zeros(2), yaw, 0.0, beside_front, ego_speed_mps=0.6, other_velocity=standing) == \
+        ("into_standing", True)
+    assert classify_collision(np.zeros(2), yaw, 0.0, beside_front, ego_speed_mps=0.0, other_velocity=standing) == \
+        ("hit_from_side", False)  # the ego at rest: the other made the contact
+    assert classify_collision(np.zeros(2), yaw, 0.0, place(yaw, -1.0, 2.5), ego_speed_mps=0.6,
+                              other_velocity=standing) == ("hit_from_side", False)  # beside the rear half
