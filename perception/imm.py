@@ -2,7 +2,10 @@
 
 The modes are linear in the state [x, y, vx, vy]: constant velocity and coordinated turns at a
 known rate of plus and minus ``turn_rate_radps`` (a car turning through a junction at 6 m/s on a
-10-m radius: 0.6 rad/s), each with the white-noise acceleration of ``perception.kalman``.
+10-m radius: 0.6 rad/s), each with the white-noise acceleration of ``perception.kalman``, the
+turns' ``turn_noise_factor`` (4) times stronger: a car turning also brakes and speeds up (fsm, 4
+seeds each: NEES in the town 4.7 -> 4.0 against 4 expected, track RMSE 0.33 -> 0.32 m; highway at
+1,200 veh/h/lane 3.0 -> 2.9, RMSE unchanged).
 One cycle is filterpy's ``IMMEstimator``: mix the mode estimates by the Markov switching
 matrix, predict each mode, update each with the same measurement, weigh the modes by their
 measurement likelihoods, combine; a test holds the two equal to 1e-9.
@@ -25,6 +28,7 @@ class ImmConfig:
     turn_rate_radps: float = 0.6
     stay_probability: float = 0.95  # per frame, of keeping the mode (the rest is shared by the others)
     initial_cv_probability: float = 0.8
+    turn_noise_factor: float = 4.0  # the turn modes' process noise, as a multiple of the constant-velocity mode's
 
     def __post_init__(self) -> None:
         require_finite(self)
@@ -82,7 +86,7 @@ def predict(x: np.ndarray, P: np.ndarray, mu: np.ndarray, dt: float, accel_varia
     spread = x[:, :, None, :] - x0[:, None, :, :]  # (n, i, j, 4)
     P0 = np.einsum("nij,nijkl->njkl", weights, P[:, :, None] + spread[..., :, None] * spread[..., None, :])
     F = _transitions(round(dt, 9), config.turn_rate_radps)
-    Q = kalman.process_noise(dt, accel_variance)
+    Q = kalman.process_noise(dt, accel_variance) * np.array([1.0] + [config.turn_noise_factor] * 2)[:, None, None]
     x1 = np.einsum("mij,nmj->nmi", F, x0)
     P1 = F[None] @ P0 @ np.swapaxes(F, 1, 2)[None] + Q
     return x1, P1, predicted_mu

@@ -14,10 +14,11 @@ R = np.diag([0.25, 0.25, 0.5, 0.5])
 
 def filterpy_imm(config: imm.ImmConfig, x0: np.ndarray) -> IMMEstimator:
     filters = []
-    for w in (0.0, config.turn_rate_radps, -config.turn_rate_radps):
+    for w, noise in ((0.0, 1.0), (config.turn_rate_radps, config.turn_noise_factor),
+                     (-config.turn_rate_radps, config.turn_noise_factor)):
         f = KalmanFilter(dim_x=4, dim_z=4)
         f.F, f.H, f.R = imm.turn_transition(DT, w), np.eye(4), R.copy()
-        f.Q = kalman.process_noise(DT, ACCEL_VAR).copy()
+        f.Q = kalman.process_noise(DT, ACCEL_VAR) * noise
         f.x, f.P = x0.copy(), R.copy()
         filters.append(f)
     return IMMEstimator(filters, config.initial_probabilities(), config.switching())
