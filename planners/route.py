@@ -1,4 +1,4 @@
-"""Strategic layer: the fastest route through a SUMO net, on a networkx graph of its edges.
+"""Strategic layer: the fastest route through a SUMO net, on networkx graphs of its edges and lanes.
 
 One node per normal edge; an arc for every connection a vehicle class may use (both lanes
 allow it). An arc costs the free-flow travel time of the edge it enters (length over the
@@ -6,6 +6,12 @@ speed limit of its fastest allowed lane), as SUMO's own router costs a route by 
 the route equals ``simulation.findRoute`` on the same net. Dijkstra by default; A* with the
 straight-line distance between the edges' ends over the net's highest speed limit, a bound
 that never overestimates, gives the same routes.
+
+The lane graph (``lane_graph``) has a node per lane and arcs along the connections (the travel time
+of the junction's internal lanes and of the lane entered) and between neighbouring lanes of an edge
+(``LANE_CHANGE_S`` each, so of two equally fast ways the one with fewer changes wins). It answers
+what the edge graph cannot: the fastest way on from the lane the ego is in (``route_from_lane``),
+which is how the ego re-plans after a missed turn.
 """
 
 from __future__ import annotations
@@ -46,6 +52,42 @@ def edge_graph(net, vclass: str = "passenger") -> nx.DiGraph:
     return graph
 
 
+LANE_CHANGE_S = 1.0
+
+
+def _lane_time_s(lane) -> float:
+    return lane.getLength() / lane.getSpeed()
+
+
+def lane_graph(net, vclass: str = "passenger") -> nx.DiGraph:
+    """Directed graph of the lanes ``vclass`` may use on normal edges: ``follow`` arcs along connections, weighted by
+    the travel time through the junction and along the lane entered (s), and ``change`` arcs between neighbouring
+    lanes of an edge (``LANE_CHANGE_S``); nodes keep their edge."""
+    graph = nx.DiGraph()
+    for edge in net.getEdges(withInternal=False):
+        if edge.isSpecial():
+            continue
+        lanes = _allowed_lanes(edge, vclass)
+        for lane in lanes:
+            graph.add_node(lane.getID(), edge=edge.getID(), travel_time_s=_lane_time_s(lane))
+        for a, b in zip(lanes, lanes[1:]):
+            if b.getIndex() == a.getIndex() + 1:
+                graph.add_edge(a.getID(), b.getID(), weight=LANE_CHANGE_S, kind="change")
+                graph.add_edge(b.getID(), a.getID(), weight=LANE_CHANGE_S, kind="change")
+    for lane_id, edge_id in list(graph.nodes(data="edge")):
+        for connection in net.getLane(lane_id).getOutgoing():
+            target = connection.getToLane()
+            if target.getID() not in graph:
+                continue
+            via, through_s = connection.getViaLaneID(), 0.0
+            while via:
+                internal = net.getLane(via)
+                through_s += _lane_time_s(internal)
+                via = next((c.getViaLaneID() or "" for c in internal.getOutgoing()), "") if internal.getOutgoing() else ""
+            graph.add_edge(lane_id, target.getID(), weight=through_s + _lane_time_s(target), kind="follow")
+    return graph
+
+
 class ShortestPathRoutePlanner:
     """The fastest route over the edge graph (Dijkstra, or A* with ``algorithm='astar'``); one graph per net."""
 
@@ -54,12 +96,44 @@ class ShortestPathRoutePlanner:
             raise ValueError(f"unknown routing algorithm '{algorithm}': use dijkstra or astar")
         self.algorithm, self.vclass = algorithm, vclass
         self._graphs: dict[int, nx.DiGraph] = {}
+        self._lane_graphs: dict[int, nx.DiGraph] = {}
 
     def graph(self, net) -> nx.DiGraph:
         graph = self._graphs.get(id(net))
         if graph is None:
             graph = self._graphs[id(net)] = edge_graph(net, self.vclass)
         return graph
+
+    def lane_graph(self, net) -> nx.DiGraph:
+        graph = self._lane_graphs.get(id(net))
+        if graph is None:
+            graph = self._lane_graphs[id(net)] = lane_graph(net, self.vclass)
+        return graph
+
+    def route_from_lane(self, net, lane_id: str, goals: list[str], change_first: bool = False) -> Route:
+        """The fastest route from the lane ``lane_id`` to the nearest (in time) of the ``goals`` edges, over the lane
+        graph; without ``change_first`` it leaves that lane by its own connections (the ego can change no more)."""
+        graph = self.lane_graph(net)
+        if lane_id not in graph:
+            raise RouteNotFoundError(f"lane '{lane_id}' is not in the net (or not open to {self.vclass})")
+        targets = {lane for lane, edge in graph.nodes(data="edge") if edge in set(goals)}
+        if not targets:
+            raise RouteNotFoundError(f"none of the edges {goals} is in the net (or open to {self.vclass})")
+        start_edge = graph.nodes[lane_id]["edge"]
+
+        def weight(u: str, _v: str, arc: dict) -> float | None:
+            if not change_first and arc["kind"] == "change" and graph.nodes[u]["edge"] == start_edge:
+                return None
+            return arc["weight"]
+
+        try:
+            _, lanes = nx.multi_source_dijkstra(graph.reverse(copy=False), targets, lane_id,
+                                                weight=lambda v, u, arc: weight(u, v, arc))
+        except nx.NetworkXNoPath:
+            raise RouteNotFoundError(f"no route from lane '{lane_id}' to any of {goals}") from None
+        edges = [graph.nodes[lane]["edge"] for lane in reversed(lanes)]
+        edges = tuple(e for k, e in enumerate(edges) if k == 0 or e != edges[k - 1])
+        return Route(edges=edges, length_m=sum(net.getEdge(e).getLength() for e in edges))
 
     def exits(self, net, origin: str) -> list[str]:
         """The edges that lead out of the net (no onward edge) and can be reached from ``origin`` (itself too), sorted."""

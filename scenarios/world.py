@@ -546,19 +546,17 @@ class SumoWorld:
 
     # --- re-routing ----------------------------------------------------------------------
 
-    def missed_turn(self) -> tuple[str, ...] | None:
-        """The edges the ego's lane leads on to once it can no longer take the route's next edge: its lane does not
-        continue there and ends within ``WorldConfig.reroute_within_s`` per lane change still needed (or 20 m)."""
+    def missed_turn(self) -> bool:
+        """Whether the ego can no longer take the route's next edge: its lane does not continue there and ends
+        within ``WorldConfig.reroute_within_s`` per lane change still needed (or 20 m)."""
         i = self._route_index
         if self.sumo_drives or self._ego_lane.startswith(":") or i >= len(self.route) - 1:
-            return None
-        onward = self.road.onward_edges(self._ego_lane)
-        if self.route[i + 1] in onward:
-            return None
+            return False
+        if self.route[i + 1] in self.road.onward_edges(self._ego_lane):
+            return False
         to_end_m = self.road.net.getLane(self._ego_lane).getLength() - self._ego_lane_pos
         changes = max(abs(self.route_context().required_lane_offset), 1)
-        too_late_m = max(20.0, self.config.reroute_within_s * changes * self._pose.speed_mps)
-        return onward if to_end_m <= too_late_m else None
+        return to_end_m <= max(20.0, self.config.reroute_within_s * changes * self._pose.speed_mps)
 
     def reroute(self, edges: tuple[str, ...]) -> None:
         """Follow ``edges`` from the edge the ego is on (the first of them) instead of the rest of its route."""

@@ -20,7 +20,7 @@ from hierarchy.stack import TickOutput
 from hierarchy.types import Command, Decision, EgoState, Maneuver, WorldModel
 from perception.metrics import PerceptionEvaluator
 from perception.pipeline import SensorTracker
-from planners.route import ShortestPathRoutePlanner
+from planners.route import RouteNotFoundError, ShortestPathRoutePlanner
 from scenarios.road import Road
 from scenarios.world import EgoPose, SumoWorld
 
@@ -158,33 +158,29 @@ class EpisodeRunner:
             state = self.plant.step(self.control_faults.actuate(out.command, self.plant.state, self.world.t), self.dt)
             self.world.step(EgoPose(state.x, state.y, state.yaw, state.speed_mps))
         self.tick_count += 1
-        onward = self.world.missed_turn()
-        if onward:
-            self._reroute(onward)
+        if self.world.missed_turn():
+            self._reroute()
         self.outcome = self.world.outcome() or ("time_limit" if self.tick_count >= self.steps else None)
         if not self.done:
             self.perceive()
         self.loop_wall_s += time.perf_counter() - began
         return out
 
-    def _reroute(self, onward: tuple[str, ...]) -> None:
-        """The strategic layer again, after a missed turn: the shortest way on to the destination from an edge the
-        ego's lane still leads to, or, where none remains, to the nearest exit of the net."""
-        net, destination = self.road.net, self.world.destination
-        routes = []
-        for edge in onward:
+    def _reroute(self) -> None:
+        """The strategic layer again, after a missed turn: the fastest way on from the ego's lane (which it can no
+        longer leave sideways) to the destination, or, where that is out of reach, to the nearest exit of the net.
+        A route planner of the user's own plans the first route; the lane graph's planner plans this one."""
+        router = self.route_planner if isinstance(self.route_planner, ShortestPathRoutePlanner) \
+            else ShortestPathRoutePlanner()
+        net, world = self.road.net, self.world
+        try:
+            best = router.route_from_lane(net, world.ego_lane_id, [world.destination])
+        except RouteNotFoundError:
             try:
-                routes.append(self.route_planner.route(net, edge, destination))
-            except ValueError:
-                continue
-        if not routes:
-            exits = self.route_planner if isinstance(self.route_planner, ShortestPathRoutePlanner) \
-                else ShortestPathRoutePlanner()
-            for edge in onward:
-                routes += [exits.route(net, edge, goal) for goal in exits.exits(net, edge)]
-        if routes:
-            best = min(routes, key=lambda r: r.length_m)
-            self.world.reroute((self.world.route[self.world.route_index], *best.edges))
+                best = router.route_from_lane(net, world.ego_lane_id, router.exits(net, world.route[world.route_index]))
+            except RouteNotFoundError:
+                return  # nowhere to go from this lane: the episode ends at its end
+        world.reroute(best.edges)
 
     def _sumo_lane_change(self, ego: EgoState) -> Decision | None:
         """SUMO's own lane change of the ego, as a decision (the lane index changed on the same edge)."""

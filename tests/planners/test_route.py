@@ -81,3 +81,35 @@ def test_lanes_closed_to_cars_are_not_routed_through(tmp_path):
 def test_an_unknown_routing_algorithm_is_named():
     with pytest.raises(ValueError, match="unknown routing algorithm 'bfs'"):
         ShortestPathRoutePlanner("bfs")
+
+
+@pytest.fixture(scope="module")
+def highway_net_with_junctions():
+    return sumolib.net.readNet(str(SCENARIO_DIR / "highway" / "highway.net.xml"), withInternal=True)
+
+
+def test_from_a_lane_the_route_goes_where_its_connections_lead(highway_net_with_junctions):
+    net, planner = highway_net_with_junctions, ShortestPathRoutePlanner()
+    assert planner.route_from_lane(net, "diverge_0", ["offramp", "main_out"]).edges == ("diverge", "offramp")
+    assert planner.route_from_lane(net, "diverge_2", ["offramp", "main_out"]).edges == ("diverge", "main_out")
+    with pytest.raises(RouteNotFoundError, match="no route from lane 'diverge_2'"):
+        planner.route_from_lane(net, "diverge_2", ["offramp"])  # too late to change over
+    # with lane changes allowed the lane graph finds the edge graph's route
+    assert planner.route_from_lane(net, "main_in_0", ["offramp"], change_first=True).edges == \
+        planner.route(net, "main_in", "offramp").edges
+
+
+def test_the_lane_graph_follows_the_nets_connections_and_neighbours(highway_net_with_junctions):
+    from planners.route import LANE_CHANGE_S, lane_graph
+
+    net = highway_net_with_junctions
+    graph = lane_graph(net)
+    assert set(graph.nodes) == {lane.getID() for e in net.getEdges(withInternal=False) for lane in e.getLanes()}
+    for lane_id in graph.nodes:
+        follows = {v for _, v, kind in graph.out_edges(lane_id, data="kind") if kind == "follow"}
+        assert follows == {c.getToLane().getID() for c in net.getLane(lane_id).getOutgoing()}
+        for _, v, arc in graph.out_edges(lane_id, data=True):
+            if arc["kind"] == "change":
+                assert arc["weight"] == LANE_CHANGE_S and abs(net.getLane(v).getIndex() - net.getLane(lane_id).getIndex()) == 1
+            else:  # at least the lane entered, at its speed limit
+                assert arc["weight"] >= net.getLane(v).getLength() / net.getLane(v).getSpeed() - 1e-9
