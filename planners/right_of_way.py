@@ -214,6 +214,11 @@ def inside_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
     return np.sum(straddles & (x < x_cross), axis=1) % 2 == 1
 
 
+def _heading_at(path: LanePath, point: np.ndarray) -> float:
+    """The heading of ``path`` where the (1, 2) ``point`` projects onto it."""
+    return float(path.pose_at(path.project(point)[0])[2][0])
+
+
 def _foe_of(track: Track, foes: tuple[FoePath, ...], config: GapAcceptance) -> int | None:
     """Which of the ``foes``' connections the track drives (or stands) on, or None."""
     for i, foe in enumerate(foes):
@@ -253,10 +258,7 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
             half_across_m, half_along_m = track.length_m / 2, track.width_m / 2  # it lies across the path
         else:
             points = track.mean[None, :2]
-            s0 = path.project(points)[0]
-            turned = 0.0 if foe is None else \
-                float(junction.foes[foe].path.pose_at(junction.foes[foe].path.project(points)[0])[2][0]) \
-                - float(path.pose_at(s0)[2][0])
+            turned = 0.0 if foe is None else _heading_at(junction.foes[foe].path, points) - _heading_at(path, points)
             cos_t, sin_t = abs(math.cos(turned)), abs(math.sin(turned))
             half_across_m = 0.5 * (track.length_m * sin_t + track.width_m * cos_t)
             half_along_m = 0.5 * (track.length_m * cos_t + track.width_m * sin_t)

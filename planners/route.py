@@ -69,12 +69,12 @@ def lane_graph(net, vclass: str = "passenger") -> nx.DiGraph:
             continue
         lanes = _allowed_lanes(edge, vclass)
         for lane in lanes:
-            graph.add_node(lane.getID(), edge=edge.getID(), travel_time_s=_lane_time_s(lane))
+            graph.add_node(lane.getID(), edge=edge.getID())
         for a, b in zip(lanes, lanes[1:]):
             if b.getIndex() == a.getIndex() + 1:
                 graph.add_edge(a.getID(), b.getID(), weight=LANE_CHANGE_S, kind="change")
                 graph.add_edge(b.getID(), a.getID(), weight=LANE_CHANGE_S, kind="change")
-    for lane_id, edge_id in list(graph.nodes(data="edge")):
+    for lane_id in list(graph.nodes):
         for connection in net.getLane(lane_id).getOutgoing():
             target = connection.getToLane()
             if target.getID() not in graph:
@@ -83,7 +83,7 @@ def lane_graph(net, vclass: str = "passenger") -> nx.DiGraph:
             while via:
                 internal = net.getLane(via)
                 through_s += _lane_time_s(internal)
-                via = next((c.getViaLaneID() or "" for c in internal.getOutgoing()), "") if internal.getOutgoing() else ""
+                via = next((c.getViaLaneID() for c in internal.getOutgoing()), "")
             graph.add_edge(lane_id, target.getID(), weight=through_s + _lane_time_s(target), kind="follow")
     return graph
 
@@ -126,12 +126,12 @@ class ShortestPathRoutePlanner:
                 return None
             return arc["weight"]
 
-        try:
-            _, lanes = nx.multi_source_dijkstra(graph.reverse(copy=False), targets, lane_id,
-                                                weight=lambda v, u, arc: weight(u, v, arc))
-        except nx.NetworkXNoPath:
-            raise RouteNotFoundError(f"no route from lane '{lane_id}' to any of {goals}") from None
-        edges = [graph.nodes[lane]["edge"] for lane in reversed(lanes)]
+        times, paths = nx.single_source_dijkstra(graph, lane_id, weight=weight)
+        reached = sorted(lane for lane in targets if lane in times)  # sorted: ties go the same way every run
+        if not reached:
+            raise RouteNotFoundError(f"no route from lane '{lane_id}' to any of {goals}")
+        lanes = paths[min(reached, key=times.__getitem__)]
+        edges = [graph.nodes[lane]["edge"] for lane in lanes]
         edges = tuple(e for k, e in enumerate(edges) if k == 0 or e != edges[k - 1])
         return Route(edges=edges, length_m=sum(net.getEdge(e).getLength() for e in edges))
 

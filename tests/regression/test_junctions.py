@@ -1,0 +1,21 @@
+"""Junctions in real traffic: fsm and dqn reach their destinations with no collision at fault and no red light run,
+in a time reported against SUMO's own driver on the same seeds (the issue's acceptance; figures on 12 seeds in
+docs/junctions.md, where one end-of-green wait at the intersection of 12 runs out of time)."""
+
+import pytest
+
+from bench.junctions import _episode, figures_of
+
+SEEDS = range(6100, 6108)
+
+
+@pytest.mark.parametrize("scenario", ["town", "intersection"])
+def test_fsm_and_dqn_reach_their_destinations_without_fault_in_about_sumos_time(scenario):
+    results = [_episode((scenario, policy, seed, None)) for policy in ("sumo", "fsm", "dqn") for seed in SEEDS]
+    figures = figures_of(results)
+    assert figures[f"{scenario}/sumo"]["goal_reached_rate"] == 1.0  # the yardstick itself arrives
+    for policy in ("fsm", "dqn"):
+        mine = figures[f"{scenario}/{policy}"]
+        assert mine["goal_reached_rate"] >= 0.95, (policy, mine)
+        assert mine["collisions_at_fault"] == 0 and mine["red_light_violations"] == 0, (policy, mine)
+        assert mine["time_to_goal_over_sumo"] <= 1.25, (policy, mine)  # 1.12-1.13 measured on 12 seeds
