@@ -17,12 +17,13 @@ BENCH = Path(__file__).resolve().parents[2] / "bench"
     ("perception.py", ("per_tick_ms", "track_rmse_m", "raw_rmse_m", "nees_mean")),
     ("soak.py", ("episodes", "collisions_at_fault", "at_fault_per_1000_episodes")),
     ("junctions.py", ("collisions_at_fault", "goal_reached_rate")),
+    ("stack_profile.py", ("ticks_per_s",)),
     ("training.py", ("env_steps_per_s_1_worker", "env_steps_per_s_2_workers", "learner_updates_per_s", "ours_train_s",
                      "sb3_train_s")),
 ])
 def test_benchmark_smoke(tmp_path, script, keys):
     out = tmp_path / "figures.json"
-    extra = ["--out", str(tmp_path)] if script in ("training.py", "soak.py", "junctions.py") else []
+    extra = ["--out", str(tmp_path)] if script in ("training.py", "soak.py", "junctions.py", "stack_profile.py") else []
     subprocess.run([sys.executable, str(BENCH / script), "--smoke", "--json", str(out), *extra], check=True,
                    capture_output=True, timeout=300)
     figures = json.loads(out.read_text())
@@ -36,6 +37,11 @@ def test_benchmark_smoke(tmp_path, script, keys):
         assert set(figures["goal_reached_rate"]) == {f"{s}/{p}" for s in ("town", "intersection")
                                                      for p in ("sumo", "fsm", "dqn")}
         assert (tmp_path / "junctions.png").stat().st_size > 1000
+    if script == "stack_profile.py":
+        for profile in figures["by_scenario"].values():
+            assert abs(sum(profile["share"].values()) - 1.0) < 1e-6 and min(profile["per_tick_ms"].values()) >= 0.0
+            assert profile["per_tick_ms"]["sumo_step"] > 0 and profile["per_tick_ms"]["controller"] > 0
+        assert (tmp_path / "stack_profile.png").stat().st_size > 1000
     if script == "training.py":
         assert (tmp_path / "training_vs_sb3.png").stat().st_size > 1000
         assert [len(figures["curves"][name]) for name in ("ours", "sb3")] == [1, 1]
