@@ -246,12 +246,13 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
     across = [t for t, inside in zip(across, inside_polygon(np.array([t.mean[:2] for t in across]),
                                                             junction.area_xy)) if inside]
     states = junction.foe_link_states or ("G",) * len(junction.foes)
+    clearing = clearing_after_its_green(junction)
     steps = np.arange(0.0, config.crossing_horizon_s + 1e-9, 0.25)
     front_s = path.ego_s + ego_length_m / 2
     stop: float | None = None
     for track in across:
         moving = track.speed_mps > config.moving_mps
-        foe = _foe_of(track, junction.foes, config)
+        foe = _foe_of(track, junction.foes, config) if clearing or not moving else None  # only these ask
         clearance = config.crossing_clearance_m
         if moving:
             points = track.mean[:2] + steps[:, None] * track.mean[2:4]
@@ -273,7 +274,7 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
         gap = float(s[k]) - front_s - half_along_m - clearance
         if moving:
             enters_s = float(steps[k])
-            if clearing_after_its_green(junction) and foe is not None and states[foe] in ("g", "G") and \
+            if clearing and foe is not None and states[foe] in ("g", "G") and \
                     track.speed_mps / (2.0 * max(enters_s, 0.05)) <= config.yellow_stop_decel_mps2:
                 continue  # it entered on its fresh green and can stop (v^2 / 2d, d = v t): it lets the ego clear
             passed_s = enters_s + (track.length_m + 2 * corridor) / track.speed_mps

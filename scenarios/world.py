@@ -308,8 +308,7 @@ class SumoWorld:
                      for f, state in zip(entered.foes, entered.foe_link_states)) if live else entered.foes
         phase_over = False
         if entered.wait_lane and live:
-            approach = self.road.base_lane(entered.wait_lane)
-            own = {link[4]: link[5] for link in self._sumo.lane.getLinks(approach)}.get(entered.wait_lane, "g")
+            own = self._states_by_via(self.road.base_lane(entered.wait_lane)).get(entered.wait_lane, "g")
             phase_over = own not in ("g", "G")
         return replace(entered, distance_m=-past_m, foes=foes, foe_link_states=live, phase_over=phase_over)
 
@@ -493,10 +492,12 @@ class SumoWorld:
 
     def _link_states(self, foes: tuple[FoePath, ...]) -> tuple[str, ...]:
         """The signal state of each foe's connection now (V2I, as the ego's own)."""
-        by_approach: dict[str, dict[str, str]] = {}
-        for approach in {f.link[0] for f in foes}:
-            by_approach[approach] = {link[4]: link[5] for link in self._sumo.lane.getLinks(approach)}
+        by_approach = {approach: self._states_by_via(approach) for approach in {f.link[0] for f in foes}}
         return tuple(by_approach[f.link[0]].get(f.link[1], "G") for f in foes)
+
+    def _states_by_via(self, approach: str) -> dict[str, str]:
+        """The signal state of each connection out of the lane ``approach``, by its first internal lane."""
+        return {link[4]: link[5] for link in self._sumo.lane.getLinks(approach)}
 
     def _junction_map(self, lane: str, to_lane: str, via: str) -> JunctionAhead:
         """The junction as the connection from ``lane`` to ``to_lane`` meets it, from the net (distance and signal

@@ -110,6 +110,7 @@ def test_the_lane_graph_follows_the_nets_connections_and_neighbours(highway_net_
         assert follows == {c.getToLane().getID() for c in net.getLane(lane_id).getOutgoing()}
         for _, v, arc in graph.out_edges(lane_id, data=True):
             if arc["kind"] == "change":
-                assert arc["weight"] == LANE_CHANGE_S and abs(net.getLane(v).getIndex() - net.getLane(lane_id).getIndex()) == 1
+                assert arc["weight"] == LANE_CHANGE_S
+                assert abs(net.getLane(v).getIndex() - net.getLane(lane_id).getIndex()) == 1
             else:  # at least the lane entered, at its speed limit
                 assert arc["weight"] >= net.getLane(v).getLength() / net.getLane(v).getSpeed() - 1e-9
