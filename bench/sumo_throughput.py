@@ -1,10 +1,17 @@
-"""Steps per second: bare SUMO, the world with an externally driven ego, and the full skeleton stack.
+"""Steps per second: bare SUMO, the world with an externally driven ego, the full stack; and how they grow with traffic.
 
-    python bench/sumo_throughput.py --json runs/bench/sumo_throughput.json
+    python bench/sumo_throughput.py --json runs/bench/sumo_throughput.json --out docs
 
-The world runs once more with SUMO's sublane model (``--lateral-resolution 0.8``) to
-show what it costs. All of them run the ``highway`` scenario at 1,200 veh/h/lane after the same warm-up,
-one after another in this process (libsumo runs one simulation per process).
+Bare SUMO runs with the world's own simulation options (``scenarios.world.simulation_options``:
+step length, continuous lane changes, collision checks), so the ratios measure only what we add.
+The world moves the ego with moveToXY from a lane-following pose and reads its subscriptions,
+ground truth, lanes, route and outcome; once more with SUMO's sublane model to show what that
+costs. The full stack is what users run: fsm policy, sensor model and IMM tracker, supervisor,
+trajectory planner, OSQP LTV-MPC and the vehicle plant. All run ``highway`` after the same warm-up,
+one after another in this process (libsumo runs one simulation per process), at 1,200 veh/h/lane
+(60 s of warm-up, 1,000 steps) and, for the scaling plot (``throughput_scaling.png`` in ``--out``), at
+densities that put about 40 to 250 vehicles in the net once it has filled (it holds no more; 150 s, 300 steps each).
+Absolute speeds vary about 2x between sessions here: read the ratios.
 """
 
 from __future__ import annotations
@@ -18,6 +25,8 @@ from pathlib import Path
 # the repository root instead of bench/, where perception.py would shadow the perception package
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
+from tqdm import tqdm  # noqa: E402
+
 from bench.common import bench_parser, write_figures  # noqa: E402
 from hierarchy.run.assembly import plan_ego_route  # noqa: E402
 from hierarchy.run.config import RunConfig  # noqa: E402
@@ -25,22 +34,25 @@ from hierarchy.run.episode import run_episode  # noqa: E402
 from scenarios.demand import write_demand  # noqa: E402
 from scenarios.road import Road  # noqa: E402
 from scenarios.scenario import load_scenario  # noqa: E402
-from scenarios.world import SumoWorld, WorldConfig, lane_following_pose  # noqa: E402
+from scenarios.world import SumoWorld, WorldConfig, lane_following_pose, simulation_options  # noqa: E402
 
 DENSITY = 1200.0
+SCALING_DENSITIES = (300.0, 600.0, 900.0, 1200.0, 1500.0)
+SCALING_WARMUP_S = 150.0  # the net filled: about 40 to 250 vehicles over these densities (it holds no more)
 
 
-def bare_sumo(steps: int, seed: int, warmup_s: float) -> tuple[float, float]:
-    """Steps/s of libsumo alone; returns (steps/s, mean vehicles in the net)."""
+def bare_sumo(density: float, steps: int, seed: int, warmup_s: float,
+              config: WorldConfig = WorldConfig()) -> tuple[float, float]:
+    """Steps/s of libsumo alone with the world's options; returns (steps/s, mean vehicles in the net)."""
     import libsumo
 
-    scenario = load_scenario("highway", density_veh_h_lane=DENSITY)
+    scenario = load_scenario("highway", density_veh_h_lane=density)
     road = Road(scenario.net_file)
     tmp = Path(tempfile.mkdtemp(prefix="drivestack-bench-"))
     try:
-        demand = write_demand(scenario, road, seed, warmup_s + steps * 0.1 + 10, tmp / "d.rou.xml", 4.7, 1.85)
-        libsumo.start(["sumo", "-n", str(scenario.net_file), "-r", str(demand), "--step-length", "0.1",
-                       "--seed", str(seed), "--no-step-log", "true", "--no-warnings", "true"])
+        demand = write_demand(scenario, road, seed, warmup_s + steps * 0.1 + 10, tmp / "d.rou.xml",
+                              config.ego_length_m, config.ego_width_m, sublane=config.lateral_resolution_m > 0)
+        libsumo.start(["sumo", "-n", str(scenario.net_file), "-r", str(demand), *simulation_options(config, seed)])
         libsumo.simulationStep(warmup_s)
         vehicles = 0
         start = time.perf_counter()
@@ -54,11 +66,11 @@ def bare_sumo(steps: int, seed: int, warmup_s: float) -> tuple[float, float]:
     return steps / elapsed, vehicles / steps
 
 
-def world_with_ego(steps: int, seed: int, warmup_s: float, lateral_resolution_m: float = 0.0) -> float:
+def world_with_ego(density: float, steps: int, seed: int, warmup_s: float,
+                   config: WorldConfig = WorldConfig()) -> float:
     """Steps/s of the world: moveToXY from a lane-following pose, subscriptions, ground truth, lanes, outcome."""
-    scenario = load_scenario("highway", density_veh_h_lane=DENSITY, warmup_s=warmup_s)
+    scenario = load_scenario("highway", density_veh_h_lane=density, warmup_s=warmup_s)
     road = Road(scenario.net_file)
-    config = WorldConfig(lateral_resolution_m=lateral_resolution_m)
     with SumoWorld(scenario, plan_ego_route(scenario, road), seed, config=config, road=road) as world:
         speed = world.start().speed_mps
         start = time.perf_counter()
@@ -70,31 +82,72 @@ def world_with_ego(steps: int, seed: int, warmup_s: float, lateral_resolution_m:
         return steps / (time.perf_counter() - start)
 
 
-def full_stack(steps: int, seed: int, warmup_s: float) -> float:
-    """Ticks/s of the whole skeleton stack (keep-lane, oracle perception, pure pursuit), start-up excluded."""
-    config = RunConfig(scenario="highway", seed=seed, duration_s=steps * 0.1, density_veh_h_lane=DENSITY)
+def full_stack(density: float, steps: int, seed: int, warmup_s: float) -> float:
+    """Ticks/s of the full stack (fsm, sensor and IMM tracker, supervisor, planner, OSQP), start-up excluded."""
+    config = RunConfig(scenario="highway", policy="fsm", seed=seed, duration_s=steps * 0.1,
+                       density_veh_h_lane=density, warmup_s=warmup_s)
     result = run_episode(config)
     return len(result.trace.t) / result.loop_wall_s
 
 
+def at_density(density: float, steps: int, seed: int, warmup_s: float) -> dict:
+    """Bare SUMO, the world and the full stack at one density, and their ratios."""
+    bare, vehicles = bare_sumo(density, steps, seed, warmup_s)
+    world = world_with_ego(density, steps, seed, warmup_s)
+    stack = full_stack(density, steps, seed, warmup_s)
+    return {"density_veh_h_lane": density, "mean_vehicles": vehicles, "bare_sumo_steps_per_s": bare,
+            "world_steps_per_s": world, "stack_ticks_per_s": stack,
+            "world_over_bare": world / bare, "stack_over_bare": stack / bare}
+
+
+def plot(scaling: list[dict], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    vehicles = [row["mean_vehicles"] for row in scaling]
+    fig, (speed, ratio) = plt.subplots(1, 2, figsize=(11, 4))
+    for key, label in (("bare_sumo_steps_per_s", "bare SUMO (the world's options)"),
+                       ("world_steps_per_s", "world with the ego"), ("stack_ticks_per_s", "full stack (fsm)")):
+        speed.plot(vehicles, [row[key] for row in scaling], "o-", label=label)
+    speed.set_xlabel("vehicles in the net")
+    speed.set_ylabel("steps (ticks) per second, higher is better")
+    speed.set_yscale("log")
+    speed.legend(fontsize=8)
+    for key, label, goal in (("world_over_bare", "world / bare", 0.75), ("stack_over_bare", "full stack / bare", 0.4)):
+        line, = ratio.plot(vehicles, [row[key] for row in scaling], "o-", label=label)
+        ratio.axhline(goal, color=line.get_color(), linestyle=":", linewidth=1, label=f"goal {goal}")
+    ratio.set_xlabel("vehicles in the net")
+    ratio.set_ylabel("ratio to bare SUMO in the same run")
+    ratio.set_ylim(0, 1.05)
+    ratio.legend(fontsize=8)
+    fig.suptitle("highway, throughput against traffic (one process, one core)", fontsize=10)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 def main() -> None:
-    args = bench_parser(__doc__.splitlines()[0]).parse_args()
-    steps, warmup = (50, 10.0) if args.smoke else (1000, 60.0)
-    bare, vehicles = bare_sumo(steps, args.seed, warmup)
-    world = world_with_ego(steps, args.seed, warmup)
-    sublane = world_with_ego(steps, args.seed, warmup, lateral_resolution_m=0.8)
-    stack = full_stack(steps, args.seed, warmup)
+    parser = bench_parser(__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, default=Path("runs/bench"), help="folder for throughput_scaling.png")
+    args = parser.parse_args()
+    if args.smoke:
+        steps, warmup, scaling_steps, scaling_warmup, densities = 30, 10.0, 30, 10.0, (400.0, DENSITY)
+    else:
+        steps, warmup, scaling_steps, scaling_warmup, densities = 1000, 60.0, 300, SCALING_WARMUP_S, SCALING_DENSITIES
+    reference = at_density(DENSITY, steps, args.seed, warmup)
+    scaling = [at_density(d, scaling_steps, args.seed, scaling_warmup) for d in tqdm(densities, desc="densities")]
+    sublane_config = WorldConfig(lateral_resolution_m=0.8)
+    sublane = world_with_ego(DENSITY, steps, args.seed, warmup, sublane_config)
+    sublane_bare, _ = bare_sumo(DENSITY, steps, args.seed, warmup, sublane_config)
+    plot(scaling, args.out / "throughput_scaling.png")
     write_figures({
-        "density_veh_h_lane": DENSITY,
-        "steps": steps,
-        "mean_vehicles": vehicles,
-        "bare_sumo_steps_per_s": bare,
-        "world_steps_per_s": world,
-        "world_sublane_steps_per_s": sublane,
-        "stack_ticks_per_s": stack,
-        "world_over_bare": world / bare,
-        "stack_over_bare": stack / bare,
-        "sublane_over_world": sublane / world,
+        **reference, "steps": steps,
+        "world_sublane_steps_per_s": sublane, "sublane_over_world": sublane / reference["world_steps_per_s"],
+        "world_sublane_over_bare_sublane": sublane / sublane_bare,
+        "scaling": scaling,
     }, args.json)
 
 

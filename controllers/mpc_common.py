@@ -228,8 +228,9 @@ class GuardedMpc:
     def control(self, ego: EgoState, trajectory: Trajectory) -> Command:
         z0 = initial_state(ego)
         ref = resample_reference(trajectory, self.config.horizon, self.config.dt_s, self.params, ego.yaw)
-        previous = np.array([np.clip(self._last_command[0], -self.limits.steer_rad, self.limits.steer_rad),
-                             np.clip(self._last_command[1], self.limits.accel_min_mps2, self.limits.accel_max_mps2)])
+        lim, (steer, accel) = self.limits, self._last_command.tolist()
+        previous = np.array([min(max(steer, -lim.steer_rad), lim.steer_rad),
+                             min(max(accel, lim.accel_min_mps2), lim.accel_max_mps2)])
         if self._standing_still(z0, ref):
             return self._hold(previous)
         start = time.perf_counter()

@@ -93,6 +93,10 @@ class LtvMpcOsqp(GuardedMpc):
         self._solver = osqp.OSQP()
         self._solver.setup(self._P_pattern.build(), self._q, self._A_pattern.build(), self._l, self._u, **settings)
         self._x_prev: np.ndarray | None = None
+        lim = self.limits
+        self._input_low = np.array([-lim.steer_rad, lim.accel_min_mps2])
+        self._input_high = np.array([lim.steer_rad, lim.accel_max_mps2])
+        self._input_step = np.array([lim.steer_rate_radps, lim.jerk_mps3]) * dt
 
     # --- structure, built once -------------------------------------------------------------
 
@@ -193,21 +197,26 @@ class LtvMpcOsqp(GuardedMpc):
         sin_t, cos_t = np.sin(theta), np.cos(theta)
         g_s, g_a = self.g_s, self.g_a
         # A_k and B_k entries, written as the negated coefficients that stand in the constraint rows
+        # (common factors computed once, in the order the full products would take)
         vals = self._A_pattern.values
         a = self._a
-        vals[a[(X, YAW)]] = dt * v * sin_t
+        dt_v = dt * v
+        x_yaw, y_yaw = dt_v * sin_t, dt_v * cos_t
+        x_steer, y_steer = x_yaw * dbeta, y_yaw * dbeta
+        yaw_steer = -dt_v * np.cos(beta) * dbeta / lr
+        vals[a[(X, YAW)]] = x_yaw
         vals[a[(X, V)]] = -dt * cos_t
-        vals[a[(X, STEER)]] = dt * v * sin_t * dbeta * g_s
-        vals[a[(Y, YAW)]] = -dt * v * cos_t
+        vals[a[(X, STEER)]] = x_steer * g_s
+        vals[a[(Y, YAW)]] = -y_yaw
         vals[a[(Y, V)]] = -dt * sin_t
-        vals[a[(Y, STEER)]] = -dt * v * cos_t * dbeta * g_s
+        vals[a[(Y, STEER)]] = -(y_steer * g_s)
         vals[a[(YAW, V)]] = -dt * np.sin(beta) / lr
-        vals[a[(YAW, STEER)]] = -dt * v * np.cos(beta) * dbeta / lr * g_s
+        vals[a[(YAW, STEER)]] = yaw_steer * g_s
         vals[a[(V, ACC)]] = -dt * g_a
         b = self._b
-        vals[b[(X, 0)]] = dt * v * sin_t * dbeta * (1 - g_s)
-        vals[b[(Y, 0)]] = -dt * v * cos_t * dbeta * (1 - g_s)
-        vals[b[(YAW, 0)]] = -dt * v * np.cos(beta) * dbeta / lr * (1 - g_s)
+        vals[b[(X, 0)]] = x_steer * (1 - g_s)
+        vals[b[(Y, 0)]] = -(y_steer * (1 - g_s))
+        vals[b[(YAW, 0)]] = yaw_steer * (1 - g_s)
         lat_coeff = ref.speed[1:] ** 2 / L
         vals[self._lat_plus] = lat_coeff
         vals[self._lat_minus] = -lat_coeff
@@ -225,12 +234,10 @@ class LtvMpcOsqp(GuardedMpc):
         e0 = z0 - np.array([ref.x[0], ref.y[0], ref.yaw[0], ref.speed[0], ref.steer[0], ref.accel[0]])
         lower, upper = self._l, self._u
         lower[:NX], upper[:NX] = e0, e0
-        low = np.array([-lim.steer_rad, lim.accel_min_mps2])
-        high = np.array([lim.steer_rad, lim.accel_max_mps2])
+        low, high, step = self._input_low, self._input_high, self._input_step
         r = rows["input"]
         lower[r:r + NU * N] = (low - u_ref).ravel()
         upper[r:r + NU * N] = (high - u_ref).ravel()
-        step = np.array([lim.steer_rate_radps, lim.jerk_mps3]) * dt
         change = np.diff(np.vstack([previous_input, u_ref]), axis=0)  # reference change per step, k = 0..N-1
         r = rows["rate"]
         lower[r:r + NU * N] = (-step - change).ravel()

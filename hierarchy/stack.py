@@ -29,6 +29,7 @@ from hierarchy.types import (
     Track,
     Trajectory,
     WorldModel,
+    wrap_angle,
 )
 
 
@@ -73,7 +74,7 @@ def assign_lanes(tracks: list[Track], lanes: LaneGeometry, ego_s: float, max_hea
     _, _, heading = path.pose_at(s)
     track_heading = np.arctan2(mean[:, 3], mean[:, 2])
     moving = np.hypot(mean[:, 2], mean[:, 3]) > 0.5
-    aligned = ~moving | (np.abs(np.angle(np.exp(1j * (track_heading - heading)))) < max_heading_rad)
+    aligned = ~moving | (np.abs(wrap_angle(track_heading - heading)) < max_heading_rad)
     index = lanes.lane_index + np.rint(d / path.width_m).astype(int)
     valid = aligned & (index >= 0) & (index < lanes.lane_count)
     return tuple(

@@ -115,6 +115,31 @@ class Track:
         return float(math.sqrt(max(np.linalg.eigvalsh(self.covariance[:2, :2])[-1], 0.0)))
 
 
+def wrap_angle(angle_rad: np.ndarray) -> np.ndarray:
+    """Angles wrapped into [-pi, pi)."""
+    return np.remainder(angle_rad + np.pi, 2.0 * np.pi) - np.pi
+
+
+@dataclass(frozen=True)
+class _Segments:
+    """A polyline's segments, computed once per path: start points, vectors, squared lengths, lengths, headings."""
+
+    start: np.ndarray
+    vector: np.ndarray
+    length2: np.ndarray
+    length: np.ndarray
+    heading: np.ndarray
+    x: np.ndarray  # the vertices' coordinates, each contiguous (for np.interp)
+    y: np.ndarray
+
+    @classmethod
+    def of(cls, xy: np.ndarray) -> _Segments:
+        start, vector = xy[:-1], xy[1:] - xy[:-1]
+        length2 = np.maximum(np.einsum("ij,ij->i", vector, vector), 1e-12)
+        return cls(start, vector, length2, np.sqrt(length2), np.arctan2(vector[:, 1], vector[:, 0]),
+                   np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1]))
+
+
 @dataclass(frozen=True)
 class LanePath:
     """Centre line of one lane followed along the route (through junctions), as a polyline.
@@ -133,10 +158,17 @@ class LanePath:
     lane_index: int
     ego_s: float = 0.0
     ego_d: float = 0.0
+    segments: _Segments | None = field(default=None, repr=False, compare=False)  # filled on first use; copies made
+    # with ``dataclasses.replace`` afterwards share it
 
     @property
     def length_m(self) -> float:
         return float(self.s[-1])
+
+    def _segment_geometry(self) -> _Segments:
+        if self.segments is None:
+            object.__setattr__(self, "segments", _Segments.of(self.xy))
+        return self.segments
 
     @classmethod
     def of_polyline(cls, lane_id: str, xy: np.ndarray, width_m: float, speed_limit_mps: float,
@@ -147,24 +179,22 @@ class LanePath:
 
     def segment_headings(self) -> np.ndarray:
         """Heading of each polyline segment (rad)."""
-        delta = np.diff(self.xy, axis=0)
-        return np.arctan2(delta[:, 1], delta[:, 0])
+        return self._segment_geometry().heading
 
     def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Frenet (s, d) of points of shape (n, 2); d is positive to the left of the path."""
         points = np.atleast_2d(points)
-        start = self.xy[:-1]
-        seg = self.xy[1:] - start
-        seg_len2 = np.maximum(np.einsum("ij,ij->i", seg, seg), 1e-12)
+        segments = self._segment_geometry()
+        start, seg = segments.start, segments.vector
         rel = points[:, None, :] - start[None, :, :]
-        u = np.clip(np.einsum("nij,ij->ni", rel, seg) / seg_len2, 0.0, 1.0)
+        u = np.minimum(np.maximum(np.einsum("nij,ij->ni", rel, seg) / segments.length2, 0.0), 1.0)
         foot = start[None] + u[..., None] * seg[None]
         dist2 = np.sum((points[:, None, :] - foot) ** 2, axis=2)
         best = np.argmin(dist2, axis=1)
         rows = np.arange(len(points))
         seg_best = seg[best]
         rel_best = rel[rows, best]
-        s = self.s[best] + u[rows, best] * np.sqrt(seg_len2[best])
+        s = self.s[best] + u[rows, best] * segments.length[best]
         cross = seg_best[:, 0] * rel_best[:, 1] - seg_best[:, 1] * rel_best[:, 0]
         d = np.sign(cross) * np.sqrt(dist2[rows, best])
         return s, d
@@ -190,11 +220,12 @@ class LanePath:
 
     def pose_at(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Position (x, y) and heading of the path at arc lengths ``s`` (clamped to the path)."""
-        s = np.clip(np.asarray(s, dtype=float), 0.0, self.s[-1])
-        x = np.interp(s, self.s, self.xy[:, 0])
-        y = np.interp(s, self.s, self.xy[:, 1])
-        seg = np.clip(np.searchsorted(self.s, s, side="right") - 1, 0, len(self.s) - 2)
-        return x, y, self.segment_headings()[seg]
+        segments = self._segment_geometry()
+        s = np.minimum(np.maximum(np.asarray(s, dtype=float), 0.0), self.s[-1])
+        x = np.interp(s, self.s, segments.x)
+        y = np.interp(s, self.s, segments.y)
+        seg = np.minimum(np.maximum(np.searchsorted(self.s, s, side="right") - 1, 0), len(self.s) - 2)
+        return x, y, segments.heading[seg]
 
 
 @dataclass(frozen=True)
@@ -318,6 +349,8 @@ class WorldModel:
     ego_length_m: float = 4.7
     actuator_fault: str | None = None  # 'steering' or 'braking' once the actuator monitor has declared one
     ego_width_m: float = 1.85
+    _neighbours: dict = field(default_factory=dict, init=False, repr=False, compare=False)  # by the call's arguments;
+    # a copy made with ``dataclasses.replace`` starts with an empty one
 
     def lane_left_m(self, offset: int = 0) -> float:
         """How far the lane ``offset`` lanes to the left runs on ahead of the ego along the route (m)."""
@@ -335,6 +368,12 @@ class WorldModel:
         negative. With ``merging_horizon_s`` > 0, a track in another lane whose lateral motion
         brings it into this lane within that time counts as in it already.
         """
+        key = (offset, merging_horizon_s)
+        if key not in self._neighbours:
+            self._neighbours[key] = self._find_neighbours(offset, merging_horizon_s)
+        return self._neighbours[key]
+
+    def _find_neighbours(self, offset: int, merging_horizon_s: float) -> tuple[Neighbour | None, Neighbour | None]:
         lane = self.lanes.lane_index + offset
         ahead = behind = None
         normal = None

@@ -76,17 +76,31 @@ def combine(x: np.ndarray, P: np.ndarray, mu: np.ndarray) -> tuple[np.ndarray, n
     return mean, cov
 
 
+@lru_cache(maxsize=8)
+def _switching(config: ImmConfig) -> np.ndarray:
+    switching = config.switching()
+    switching.setflags(write=False)
+    return switching
+
+
+@lru_cache(maxsize=64)
+def _mode_noise(dt: float, accel_variance: float, turn_noise_factor: float) -> np.ndarray:
+    Q = kalman.process_noise(dt, accel_variance) * np.array([1.0] + [turn_noise_factor] * 2)[:, None, None]
+    Q.setflags(write=False)
+    return Q
+
+
 def predict(x: np.ndarray, P: np.ndarray, mu: np.ndarray, dt: float, accel_variance: float,
             config: ImmConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Mix and predict: mode means, covariances and the predicted mode probabilities after ``dt`` seconds."""
-    switching = config.switching()
+    switching = _switching(config)
     predicted_mu = mu @ switching  # c_j = sum_i p_ij mu_i
     weights = mu[:, :, None] * switching[None] / np.maximum(predicted_mu[:, None, :], 1e-300)  # mu_(i|j)
     x0 = np.einsum("nij,nik->njk", weights, x)
     spread = x[:, :, None, :] - x0[:, None, :, :]  # (n, i, j, 4)
     P0 = np.einsum("nij,nijkl->njkl", weights, P[:, :, None] + spread[..., :, None] * spread[..., None, :])
     F = _transitions(round(dt, 9), config.turn_rate_radps)
-    Q = kalman.process_noise(dt, accel_variance) * np.array([1.0] + [config.turn_noise_factor] * 2)[:, None, None]
+    Q = _mode_noise(round(dt, 9), accel_variance, config.turn_noise_factor)
     x1 = np.einsum("mij,nmj->nmi", F, x0)
     P1 = F[None] @ P0 @ np.swapaxes(F, 1, 2)[None] + Q
     return x1, P1, predicted_mu
@@ -107,5 +121,6 @@ def update(x: np.ndarray, P: np.ndarray, mu: np.ndarray, z: np.ndarray,
     new_mu = np.exp(log_weight)
     new_mu /= new_mu.sum(axis=1, keepdims=True)
     x_new, P_new = kalman.update(x.reshape(n * m, kalman.DIM), P.reshape(n * m, kalman.DIM, kalman.DIM),
-                                 np.repeat(z, m, axis=0), np.repeat(R, m, axis=0))
+                                 np.repeat(z, m, axis=0), np.repeat(R, m, axis=0),
+                                 S_inv.reshape(n * m, kalman.DIM, kalman.DIM))
     return x_new.reshape(n, m, kalman.DIM), P_new.reshape(n, m, kalman.DIM, kalman.DIM), new_mu

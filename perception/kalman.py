@@ -45,10 +45,11 @@ def innovation_covariance(P: np.ndarray, R: np.ndarray) -> np.ndarray:
     return P + R
 
 
-def update(x: np.ndarray, P: np.ndarray, z: np.ndarray, R: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Updated means and covariances of n tracks with their n measurements (Joseph form, H = I)."""
-    S = innovation_covariance(P, R)
-    K = P @ np.linalg.inv(S)
+def update(x: np.ndarray, P: np.ndarray, z: np.ndarray, R: np.ndarray,
+           S_inv: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Updated means and covariances of n tracks with their n measurements (Joseph form, H = I); ``S_inv``, the
+    inverse innovation covariances, when the caller has them already."""
+    K = P @ (np.linalg.inv(innovation_covariance(P, R)) if S_inv is None else S_inv)
     x_new = x + np.einsum("nij,nj->ni", K, z - x)
     I_KH = np.eye(DIM) - K
     P_new = I_KH @ P @ np.swapaxes(I_KH, 1, 2) + K @ R @ np.swapaxes(K, 1, 2)

@@ -70,7 +70,7 @@ class PerceptionEvaluator:
         nees = np.einsum("ij,ij->i", error, np.linalg.solve(covariance, error[:, :, None])[:, :, 0])
         for i in in_range:
             self._in_range_since.setdefault(gt.ids[i], gt.t)
-        for i, k, distance_m, vehicle_nees in zip(rows, ks, nearest_m[matched], nees):
+        for i, k in zip(rows.tolist(), ks.tolist()):
             vid, track_id = gt.ids[i], tracks[k].track_id
             self._ever_tracked.add(vid)
             self._track_ever_matched[track_id] = True
@@ -78,10 +78,11 @@ class PerceptionEvaluator:
             if previous is not None and previous != track_id:
                 self.switches_by_vehicle[vid] += 1
             self._matched_track[vid] = track_id
-            self.squared_error_sum_m2 += float(distance_m ** 2)
-            self.error_samples += 1
-            self.nees_sum += float(vehicle_nees)
-            self.nees_samples += 1
+        # sums in the order of the matches, as one addition after another
+        self.squared_error_sum_m2 = sum((nearest_m[matched] ** 2).tolist(), self.squared_error_sum_m2)
+        self.nees_sum = sum(nees.tolist(), self.nees_sum)
+        self.error_samples += len(rows)
+        self.nees_samples += len(rows)
 
     def on_raw(self, gt: GroundTruth, z: np.ndarray) -> None:
         """Error of raw detections (matched to the nearest vehicle), the baseline the tracker must beat."""

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hierarchy.faults import Fault, active_fault
-from hierarchy.types import GroundTruth
+from hierarchy.types import GroundTruth, wrap_angle
 from hierarchy.validation import require_finite
 
 
@@ -108,17 +108,21 @@ def in_view(xy: np.ndarray, width_m: np.ndarray, ego_xy: np.ndarray, ego_yaw: fl
     bearing = np.arctan2(rel[:, 1], rel[:, 0]) - ego_yaw
     inside = np.zeros(len(xy), dtype=bool)
     for fov in config.fields_of_view:
-        off_axis = np.abs(np.angle(np.exp(1j * (bearing - fov.mount_yaw_rad))))
+        off_axis = np.abs(wrap_angle(bearing - fov.mount_yaw_rad))
         inside |= (distance <= range_factor * fov.range_m) & (off_axis <= fov.half_angle_rad - angle_margin_rad)
-    if not config.occlusion or inside.sum() < 2:
+    if not config.occlusion or np.count_nonzero(inside) < 2:
         return inside
-    half_width = np.arctan2(0.5 * np.maximum(width_m, 1.0), np.maximum(distance, 1.0))
+    # only objects inside a field of view can hide one another
+    index = np.flatnonzero(inside)
+    bearing, distance = bearing[index], distance[index]
+    half_width = np.arctan2(0.5 * np.maximum(width_m[index], 1.0), np.maximum(distance, 1.0))
     # i is hidden when a nearer j covers i's whole angular extent (bearings taken relative to i's)
-    centred = np.angle(np.exp(1j * (bearing[None, :] - bearing[:, None])))
+    centred = wrap_angle(bearing[None, :] - bearing[:, None])
     covers = (centred - half_width[None, :] <= -half_width[:, None]) & \
              (centred + half_width[None, :] >= half_width[:, None]) & (distance[None, :] < distance[:, None])
     np.fill_diagonal(covers, False)
-    return inside & ~np.any(covers & inside[None, :], axis=1)
+    inside[index[np.any(covers, axis=1)]] = False
+    return inside
 
 
 class ObjectSensor:

@@ -123,10 +123,13 @@ class MultiObjectTracker:
         # a tentative track goes once it can no longer reach M of N; a confirmed one once it coasted too long
         hopeless = (self.frames - hits > c.confirm_window - c.confirm_hits) | (self.frames >= c.confirm_window)
         expired = np.where(self.confirmed, frame.t - self.updated > c.coast_s, hopeless)
-        self._keep(~expired & ~self._duplicates())
+        keep = ~expired & ~self._duplicates()
+        if not keep.all():
+            self._keep(keep)
         # a detection inside a track's gate, or within birth_clearance_m of a confirmed track, is no new object
-        fresh = np.setdiff1d(np.flatnonzero(~near_a_track & ~self._near_confirmed(z)), assigned_dets)
-        self._start_tracks(fresh, z, size, R, frame.t)
+        fresh = ~near_a_track & ~self._near_confirmed(z)
+        fresh[assigned_dets] = False
+        self._start_tracks(np.flatnonzero(fresh), z, size, R, frame.t)
 
     def _predict(self, dt: float) -> None:
         c = self.config

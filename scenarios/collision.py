@@ -37,10 +37,13 @@ def box_corners(x: float, y: float, yaw: float, length_m: float, width_m: float)
     return np.array([x, y]) + half @ np.array([[c, s], [-s, c]])
 
 
+_NEXT_CORNER = [1, 2, 3, 0]
+
+
 def boxes_overlap(a: np.ndarray, b: np.ndarray) -> bool:
     """Separating-axis test of two convex quadrilaterals given by their corners."""
     for box in (a, b):
-        edges = np.roll(box, -1, axis=0) - box
+        edges = box[_NEXT_CORNER] - box
         axes = np.stack([-edges[:, 1], edges[:, 0]], axis=1)
         pa, pb = a @ axes.T, b @ axes.T
         if np.any((pa.max(axis=0) < pb.min(axis=0)) | (pb.max(axis=0) < pa.min(axis=0))):

@@ -58,6 +58,18 @@ class WorldConfig:
         require_finite(self, ("lateral_resolution_m", "contact_margin_m"), strict=False)
 
 
+def simulation_options(config: WorldConfig, seed: int) -> list[str]:
+    """SUMO's options that shape the simulation around the ego (also what a bare-SUMO benchmark must run with)."""
+    options = ["--step-length", str(config.step_length_s), "--seed", str(seed),
+               "--collision.action", "warn", "--collision.check-junctions", "true",
+               "--collision.mingap-factor", "0", "--no-step-log", "true", "--no-warnings", "true"]
+    if config.lateral_resolution_m > 0:
+        options += ["--lateral-resolution", str(config.lateral_resolution_m)]
+    elif config.lane_change_duration_s > 0:  # traffic moves sideways over seconds, not in one step
+        options += ["--lanechange.duration", str(config.lane_change_duration_s)]
+    return options
+
+
 @dataclass(frozen=True)
 class EgoPose:
     """The ego's pose at the centre of its box, as our vehicle plant sees it."""
@@ -177,17 +189,10 @@ class SumoWorld:
         routes = [str(demand)] + [str(p) for p in sc.route_files]
         binary = cfg.sumo_binary or ("sumo-gui" if cfg.gui else "sumo")
         cmd = [str(sumo_binary(binary)) if cfg.gui or cfg.sumo_binary else "sumo",
-               "-n", str(sc.net_file), "-r", ",".join(routes),
-               "--step-length", str(cfg.step_length_s), "--seed", str(self.seed),
-               "--collision.action", "warn", "--collision.check-junctions", "true",
-               "--collision.mingap-factor", "0", "--no-step-log", "true", "--no-warnings", "true",
+               "-n", str(sc.net_file), "-r", ",".join(routes), *simulation_options(cfg, self.seed),
                "--error-log", str(self._tmp / "sumo-errors.log"), "--end", str(end_s)]
         if sc.additional_files:
             cmd += ["-a", ",".join(str(p) for p in sc.additional_files)]
-        if cfg.lateral_resolution_m > 0:
-            cmd += ["--lateral-resolution", str(cfg.lateral_resolution_m)]
-        elif cfg.lane_change_duration_s > 0:  # traffic moves sideways over seconds, not in one step
-            cmd += ["--lanechange.duration", str(cfg.lane_change_duration_s)]
         if cfg.gui:
             cmd += ["--start", "--delay", "50"]
         return cmd
@@ -354,24 +359,27 @@ class SumoWorld:
         """Collisions are bodies that touch: our box check on ground truth, and SUMO's own check where the boxes
         confirm it. SUMO's check is by lane: a car changing lanes fills both, so two cars merging into one lane
         from both sides 'collide' metres apart; those contacts are counted apart (``sumo_lane_contacts``)."""
-        seen = {c.other_id for c in self.collisions}
         truth = self.ground_truth()
+        near = self._near(truth)
+        ego_hits = [hit for hit in self._sumo.simulation.getCollisions() if EGO_ID in (hit.collider, hit.victim)]
+        if not len(near) and not ego_hits:
+            return
+        seen = {c.other_id for c in self.collisions}
         pose, c = self._pose, self.config
         ego_box = box_corners(pose.x, pose.y, pose.yaw, c.ego_length_m, c.ego_width_m)
         touching_box = box_corners(pose.x, pose.y, pose.yaw, c.ego_length_m + 2 * c.contact_margin_m,
                                    c.ego_width_m + 2 * c.contact_margin_m)
         boxes = {truth.ids[i]: box_corners(*truth.xy[i], truth.yaw[i], truth.length_m[i], truth.width_m[i])
-                 for i in self._near(truth)}
-        for hit in self._sumo.simulation.getCollisions():
-            if EGO_ID in (hit.collider, hit.victim):
-                other = hit.victim if hit.collider == EGO_ID else hit.collider
-                if other in seen or other not in self._context:
-                    continue
-                if other in boxes and boxes_overlap(touching_box, boxes[other]):
-                    self._record_collision(other, "sumo")
-                    seen.add(other)
-                else:
-                    self.sumo_lane_contacts.add(other)
+                 for i in near}
+        for hit in ego_hits:
+            other = hit.victim if hit.collider == EGO_ID else hit.collider
+            if other in seen or other not in self._context:
+                continue
+            if other in boxes and boxes_overlap(touching_box, boxes[other]):
+                self._record_collision(other, "sumo")
+                seen.add(other)
+            else:
+                self.sumo_lane_contacts.add(other)
         for other, box in boxes.items():
             if other not in seen and boxes_overlap(ego_box, box):
                 self._record_collision(other, "box")
@@ -436,12 +444,9 @@ class SumoWorld:
     def _read_ground_truth(self) -> GroundTruth:
         items = [(vid, v) for vid, v in self._context.items() if vid != EGO_ID]
         n = len(items)
-        xy = np.empty((n, 2))
-        angle, speed, length, width = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
-        for i, (_, v) in enumerate(items):
-            xy[i] = v[tc.VAR_POSITION]
-            angle[i], speed[i] = v[tc.VAR_ANGLE], v[tc.VAR_SPEED]
-            length[i], width[i] = v[tc.VAR_LENGTH], v[tc.VAR_WIDTH]
+        xy = np.array([v[tc.VAR_POSITION] for _, v in items], dtype=float).reshape(n, 2)
+        angle, speed, length, width = (np.array([v[var] for _, v in items], dtype=float)
+                                       for var in (tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH))
         yaw = yaw_from_sumo_angle(angle)
         xy = np.stack(along_heading(xy[:, 0], xy[:, 1], yaw, -length / 2), axis=1)
         return GroundTruth(t=self.t, ids=tuple(vid for vid, _ in items), xy=xy, yaw=yaw, speed_mps=speed,

@@ -142,18 +142,22 @@ class FrenetPlanner:
                                         c.clearing_lat_accel_mps2 if clearing else c.max_lat_accel_mps2,
                                         c.idm.comfort_decel_mps2))
         n = int(round(c.horizon_s / c.dt_s)) + 1
-        speed, travelled, accel = np.empty(n), np.empty(n), np.empty(n)
-        speed[0], travelled[0] = speed0, 0.0
-        for k in range(1, n):
-            v = float(speed[k - 1])
+        # plain floats: thirty tiny steps cost more in numpy's indexing than in their arithmetic
+        dt, min_accel, max_accel = c.dt_s, -c.max_decel_mps2, idm.max_accel_mps2
+        v, distance = float(speed0), 0.0
+        speed, travelled, accel = [v], [0.0], []
+        for _ in range(1, n):
             wanted = idm_accel(v, desired, gap, v - leader_speed, idm)
-            speed[k] = max(v + min(max(wanted, -c.max_decel_mps2), idm.max_accel_mps2) * c.dt_s, 0.0)
-            accel[k - 1] = (speed[k] - v) / c.dt_s
-            step = 0.5 * (v + speed[k]) * c.dt_s
-            travelled[k] = travelled[k - 1] + step
-            gap += leader_speed * c.dt_s - step
-        accel[-1] = accel[-2]
-        return speed, travelled, accel
+            v_next = max(v + min(max(wanted, min_accel), max_accel) * dt, 0.0)
+            accel.append((v_next - v) / dt)
+            step = 0.5 * (v + v_next) * dt
+            distance += step
+            gap += leader_speed * dt - step
+            speed.append(v_next)
+            travelled.append(distance)
+            v = v_next
+        accel.append(accel[-1])
+        return np.array(speed), np.array(travelled), np.array(accel)
 
     def plan(self, world: WorldModel, maneuver: Maneuver) -> Trajectory:
         c = self.config

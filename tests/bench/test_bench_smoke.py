@@ -23,7 +23,7 @@ BENCH = Path(__file__).resolve().parents[2] / "bench"
 ])
 def test_benchmark_smoke(tmp_path, script, keys):
     out = tmp_path / "figures.json"
-    extra = ["--out", str(tmp_path)] if script in ("training.py", "soak.py", "junctions.py", "stack_profile.py") else []
+    extra = [] if script in ("mpc.py", "perception.py") else ["--out", str(tmp_path)]
     subprocess.run([sys.executable, str(BENCH / script), "--smoke", "--json", str(out), *extra], check=True,
                    capture_output=True, timeout=300)
     figures = json.loads(out.read_text())
@@ -37,6 +37,10 @@ def test_benchmark_smoke(tmp_path, script, keys):
         assert set(figures["goal_reached_rate"]) == {f"{s}/{p}" for s in ("town", "intersection")
                                                      for p in ("sumo", "fsm", "dqn")}
         assert (tmp_path / "junctions.png").stat().st_size > 1000
+    if script == "sumo_throughput.py":
+        assert [row["density_veh_h_lane"] for row in figures["scaling"]] == [400.0, 1200.0]
+        assert figures["scaling"][0]["mean_vehicles"] < figures["scaling"][1]["mean_vehicles"]
+        assert (tmp_path / "throughput_scaling.png").stat().st_size > 1000
     if script == "stack_profile.py":
         for profile in figures["by_scenario"].values():
             assert abs(sum(profile["share"].values()) - 1.0) < 1e-6 and min(profile["per_tick_ms"].values()) >= 0.0
