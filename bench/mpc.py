@@ -4,7 +4,9 @@
 
 A 3.5 m lane change at 30 m/s and a 90 degree turn of radius 12 m at 6 m/s, in closed
 loop on the dynamic bicycle plant, for the OSQP LTV-MPC, the CasADi NMPC (ipopt and
-real-time iteration) and the pure-pursuit baseline; then the OSQP LTV-MPC at N = 15, 25, 50.
+real-time iteration) and the pure-pursuit baseline; then each MPC at N = 15, 25, 50
+(``docs/mpc_horizon.png``). Beside the OSQP controller's step, OSQP's own update and solve time; the
+ratios to the ipopt NMPC's step are measured in the same run.
 """
 
 from __future__ import annotations
@@ -45,6 +47,52 @@ def lane_change(controller, seconds: float, horizon_s: float = 3.0):
 def turn(controller, seconds: float):
     return run_closed_loop(SyntheticRoad.turn(12.0), controller, EgoState(-60.0, 0.0, 0.0, 6.0), seconds,
                            clock=time.thread_time)
+
+
+class OsqpClock:
+    """Times the OSQP solver's own calls (update and solve) inside each control step of an LTV-MPC."""
+
+    def __init__(self, controller: LtvMpcOsqp):
+        self.step_ms: list[float] = []
+        self._pending = 0.0
+        solver = controller._solver
+        update, solve = solver.update, solver.solve
+
+        def timed_update(**kwargs):
+            start = time.thread_time()
+            update(**kwargs)
+            self._pending += time.thread_time() - start
+
+        def timed_solve(**kwargs):
+            start = time.thread_time()
+            result = solve(**kwargs)
+            self.step_ms.append(1e3 * (self._pending + time.thread_time() - start))
+            self._pending = 0.0
+            return result
+
+        solver.update, solver.solve = timed_update, timed_solve
+
+
+def plot_horizon(scaling: dict, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for name, by_n in scaling.items():
+        horizons = [int(n) for n in by_n]
+        ax.plot(horizons, [by_n[str(n)]["step_ms_p50"] for n in horizons], "o-", label=f"{name} (median)")
+        ax.fill_between(horizons, [by_n[str(n)]["step_ms_p50"] for n in horizons],
+                        [by_n[str(n)]["step_ms_p99"] for n in horizons], alpha=0.15)
+    ax.set(xlabel="horizon N (steps of 0.1 s)", ylabel="CPU ms per control step (lower is better)", yscale="log",
+           title="MPC step against the horizon; band up to the 99th percentile")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def figures_of(records) -> dict:
@@ -95,11 +143,15 @@ def plot(runs: dict, title: str, path: Path) -> None:
 def main() -> None:
     args = bench_parser(__doc__.splitlines()[0]).parse_args()
     change_s, turn_s = (3.0, 4.0) if args.smoke else (10.0, 30.0)
-    results, change_runs, turn_runs = {}, {}, {}
+    results, change_runs, turn_runs, osqp_own_ms = {}, {}, {}, []
     for name, make in CONTROLLERS.items():
-        change_runs[name] = lane_change(make(25), change_s)
-        turn_runs[name] = turn(make(25), turn_s)
+        controllers = make(25), make(25)
+        clocks = [OsqpClock(c) for c in controllers] if name == "osqp_ltv" else []
+        change_runs[name] = lane_change(controllers[0], change_s)
+        turn_runs[name] = turn(controllers[1], turn_s)
         results[name] = figures_of([change_runs[name], turn_runs[name]])
+        osqp_own_ms += [ms for clock in clocks for ms in clock.step_ms]
+    results["osqp_ltv"]["osqp_update_solve_ms_p50"] = float(np.median(osqp_own_ms))
     scaling = {}
     for n in ((15,) if args.smoke else (15, 25, 50)):
         for name in ("osqp_ltv", "casadi_rti", "casadi_ipopt"):
@@ -108,16 +160,17 @@ def main() -> None:
                                                     "step_ms_p99": float(np.percentile(record.step_ms, 99)),
                                                     "lane_change_rms_m": record.rms_m()}
     results["horizon_scaling"] = scaling
-    osqp = results["osqp_ltv"]
-    results["goals"] = {
-        "osqp_ltv_step_ms_p50_le_0.5": osqp["step_ms_p50"] <= 0.5,
-        "osqp_ltv_step_ms_p99_le_1.0": osqp["step_ms_p99"] <= 1.0,
-        "casadi_rti_step_ms_p50_le_1.5": results["casadi_rti"]["step_ms_p50"] <= 1.5,
-        "casadi_ipopt_step_ms_p50_le_5": results["casadi_ipopt"]["step_ms_p50"] <= 5.0,
+    # ratios measured in this run (absolute times vary about 2x between sessions on this machine)
+    osqp, ipopt = results["osqp_ltv"], results["casadi_ipopt"]
+    results["ratios"] = {
+        "osqp_over_ipopt_step_p50": osqp["step_ms_p50"] / ipopt["step_ms_p50"],
+        "rti_over_ipopt_step_p50": results["casadi_rti"]["step_ms_p50"] / ipopt["step_ms_p50"],
+        "osqp_own_share_of_step": osqp["osqp_update_solve_ms_p50"] / osqp["step_ms_p50"],
     }
     if not args.smoke:
         plot(change_runs, "3.5 m lane change at 30 m/s", DOCS / "mpc_lane_change.png")
         plot(turn_runs, "90° turn, radius 12 m, 6 m/s", DOCS / "mpc_turn.png")
+        plot_horizon(scaling, DOCS / "mpc_horizon.png")
     write_figures(results, args.json)
 
 

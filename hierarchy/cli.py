@@ -9,6 +9,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from hierarchy.faults import FAULT_KINDS, SENSOR_FAULT_KINDS, Fault
+from hierarchy.run.backends import BACKENDS
 from hierarchy.run.config import CONTROLLERS, PERCEPTIONS, SUPERVISORS, RunConfig
 from hierarchy.run.episode import run_episode
 from hierarchy.run.report import check_writable, csv_text, format_metrics, write_atomic
@@ -99,6 +100,7 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate.add_argument("--density", type=float, default=None, help="traffic in vehicles per hour per lane")
     evaluate.add_argument("--seed", type=int, default=0, help="first seed; episode i runs seed + i")
     evaluate.add_argument("--workers", type=int, default=1, help="worker processes (one SUMO each)")
+    _add_backend_options(evaluate)
     evaluate.add_argument("--supervisor", default="safety", choices=SUPERVISORS)
     evaluate.add_argument("--out", type=Path, default=Path("runs/eval"))
     _add_fault_options(evaluate)
@@ -107,6 +109,7 @@ def build_parser() -> argparse.ArgumentParser:
     training.add_argument("--scenario", default="highway")
     training.add_argument("--steps", type=int, default=30_000, help="environment steps (tactical decisions)")
     training.add_argument("--workers", type=int, default=2, help="environment worker processes (one SUMO each)")
+    _add_backend_options(training)
     training.add_argument("--seed", type=int, default=0)
     training.add_argument("--eval-every", type=int, default=5_000)
     training.add_argument("--eval-episodes", type=int, default=4)
@@ -121,6 +124,14 @@ def build_parser() -> argparse.ArgumentParser:
     osm.add_argument("--name", default=None, help="scenario name (default: the file's stem)")
     osm.add_argument("--density", type=float, default=100.0, help="traffic per lane entering the net, veh/h")
     return parser
+
+
+def _add_backend_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--backend", default="process", choices=BACKENDS,
+                        help="where episodes run: worker processes on this machine, or Ray tasks / actors")
+    parser.add_argument("--address", default=None,
+                        help="the Ray cluster to use (e.g. auto or ray://HEAD:10001); default: a local Ray of --workers "
+                             "CPUs")
 
 
 def cmd_import_osm(args: argparse.Namespace) -> int:
@@ -140,7 +151,7 @@ def cmd_train(args: argparse.Namespace) -> int:
     env = EnvConfig(scenario=args.scenario, **_faults_of(args))
     config = TrainConfig(steps=args.steps, workers=args.workers, seed=args.seed, env=env,
                          eval_every=args.eval_every, eval_episodes=args.eval_episodes,
-                         checkpoint_every=args.checkpoint_every)
+                         checkpoint_every=args.checkpoint_every, backend=args.backend, ray_address=args.address)
     summary = train(config, args.out, resume=args.resume, progress=sys.stderr.isatty())
     print(json.dumps(summary, indent=2))
     print(f"checkpoints {args.out / 'best.pt'} and {args.out / 'last.pt'}; curve {args.out / 'learning_curve.png'}")
@@ -163,7 +174,8 @@ def cmd_eval(args: argparse.Namespace) -> int:
         raise ValueError("--episodes and --workers must be at least 1")
     base = RunConfig(scenario=scenario_of(args), seed=args.seed, duration_s=args.duration,
                      density_veh_h_lane=args.density, supervisor=args.supervisor, **_faults_of(args))
-    report = evaluate(base, policies, args.episodes, args.workers, progress=sys.stderr.isatty())
+    report = evaluate(base, policies, args.episodes, args.workers, progress=sys.stderr.isatty(),
+                      backend=args.backend, address=args.address)
     print(format_table(report))
     write_report(report, args.out)
     print(f"wrote {args.out / 'metrics.json'}, metrics.csv, episodes.csv and metrics.png")

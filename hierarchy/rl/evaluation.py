@@ -33,7 +33,8 @@ def evaluate_policies(config: TrainConfig, policies: list[str]) -> dict[str, dic
     results: dict[str, dict[float, dict]] = {p: {} for p in policies}
     for density in config.eval_densities_veh_h_lane:
         base = evaluation_base(config, density)
-        report = evaluate(base, policies, config.eval_episodes, workers=max(1, min(config.workers, 2)), progress=False)
+        report = evaluate(base, policies, config.eval_episodes, workers=max(1, min(config.workers, 2)), progress=False,
+                          backend=config.backend, address=config.ray_address)
         for p in policies:
             results[p][density] = report["policies"][p]
     return results

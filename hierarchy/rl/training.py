@@ -1,7 +1,7 @@
 """Training the DQN tactical policy, split as Stable-Baselines3 splits ``learn``: collect, update, callbacks.
 
 ``DQNTrainer.learn`` repeats ``collect`` (one step of every environment, in ``workers``
-processes with one SUMO each, transitions into the replay buffer) and ``update`` (the
+processes with one SUMO each, or Ray actors with ``backend="ray"``, transitions into the replay buffer) and ``update`` (the
 gradient steps due), then hands the trainer to its callbacks. The default callbacks, every
 ``eval_every`` steps and at the end: ``EvaluationCallback`` saves ``last``, drives it and
 the FSM baseline on held-out seeds, keeps ``best`` (the checkpoint that beats the FSM by
@@ -23,6 +23,7 @@ import json
 import math
 import time
 from collections.abc import Sequence
+from contextlib import AbstractContextManager, nullcontext
 from dataclasses import asdict, dataclass, field
 from functools import partial
 from pathlib import Path
@@ -36,6 +37,8 @@ from tqdm import tqdm
 from hierarchy.rl.env import DriveStackEnv, EnvConfig
 from hierarchy.rl.evaluation import TRAINING_SEED_LIMIT, evaluate_policies, selection_score
 from hierarchy.rl.log import TrainingLog
+from hierarchy.rl.ray_envs import RayVectorEnv
+from hierarchy.run.backends import BACKENDS, import_ray, ray_session
 from hierarchy.seeding import derive_seed
 from planners.tactical.dqn.checkpoint import save_checkpoint
 from planners.tactical.dqn.learner import DQNConfig, DQNLearner
@@ -58,8 +61,14 @@ class TrainConfig:
     eval_densities_veh_h_lane: tuple[float, ...] = (600.0, 1000.0)
     eval_duration_s: float = 90.0
     checkpoint_every: int | None = None  # steps between saves of state.pt; None: at every evaluation
+    backend: str = "process"  # or "ray": environments as Ray actors, evaluations as Ray tasks
+    ray_address: str | None = None  # a Ray cluster; None: a local Ray
 
     def __post_init__(self) -> None:
+        if self.backend not in BACKENDS:
+            raise ValueError(f"TrainConfig: unknown backend '{self.backend}': available: {', '.join(BACKENDS)}")
+        if self.ray_address and self.backend != "ray":
+            raise ValueError("TrainConfig: ray_address is for the 'ray' backend")
         if self.steps < 1 or self.workers < 1 or self.eval_every < 1 or self.eval_episodes < 1 \
                 or (self.checkpoint_every is not None and self.checkpoint_every < 1):
             raise ValueError("TrainConfig: steps, workers, eval_every, eval_episodes and checkpoint_every must be at "
@@ -156,9 +165,12 @@ class DQNTrainer:
     # --- collect and update --------------------------------------------------------------------
 
     def open_environments(self) -> None:
-        """Start the worker processes and their first episodes."""
-        self.envs = gym.vector.AsyncVectorEnv([partial(DriveStackEnv, self.config.env)] * self.config.workers,
-                                              context="spawn", autoreset_mode=gym.vector.AutoresetMode.SAME_STEP)
+        """Start the worker processes (or Ray actors) and their first episodes."""
+        if self.config.backend == "ray":
+            self.envs = RayVectorEnv(self.config.env, self.config.workers, import_ray())
+        else:
+            self.envs = gym.vector.AsyncVectorEnv([partial(DriveStackEnv, self.config.env)] * self.config.workers,
+                                                  context="spawn", autoreset_mode=gym.vector.AutoresetMode.SAME_STEP)
         self.start_episodes()
 
     def start_episodes(self) -> None:
@@ -240,19 +252,20 @@ class DQNTrainer:
     def learn(self, callbacks: Sequence[TrainingCallback] = (), progress: bool = True) -> dict:
         """Collect, update and call back until ``config.steps``; returns the run's summary."""
         wall_start = time.perf_counter()
-        self.open_environments()
-        self.resume_clock(after_evaluation=False)
-        try:
-            with tqdm(total=self.config.steps, initial=self.step, desc="training", disable=not progress) as bar:
-                self.bar = bar
-                while self.step < self.config.steps:
-                    self.collect()
-                    self.update()
-                    bar.update(self.config.workers)
-                    for callback in callbacks:
-                        callback.on_step(self)
-        finally:
-            self.envs.close()
+        with backend_session(self.config):
+            self.open_environments()
+            self.resume_clock(after_evaluation=False)
+            try:
+                with tqdm(total=self.config.steps, initial=self.step, desc="training", disable=not progress) as bar:
+                    self.bar = bar
+                    while self.step < self.config.steps:
+                        self.collect()
+                        self.update()
+                        bar.update(self.config.workers)
+                        for callback in callbacks:
+                            callback.on_step(self)
+            finally:
+                self.envs.close()
         summary = {"steps": self.step, "episodes": self.episodes, "wall_s": time.perf_counter() - wall_start,
                    "best_score_mps": self.best_score, "fsm_mean_speed_mps": _mean_over(self.fsm, "mean_speed_mps"),
                    "last": self.log.rows[-1] if self.log.rows else None}
@@ -312,8 +325,17 @@ class StateCallback:
                 trainer.start_episodes()
 
 
+def backend_session(config: TrainConfig) -> AbstractContextManager:
+    """The Ray session a training on the 'ray' backend runs in (local: a CPU for each environment actor and each
+    evaluation task, which run in turn); nothing for the process backend."""
+    if config.backend != "ray":
+        return nullcontext()
+    return ray_session(num_cpus=2 * config.workers, address=config.ray_address)
+
+
 def train(config: TrainConfig, out: Path, resume: bool = False, progress: bool = True) -> dict:
     """Train with the default callbacks; returns a summary (steps, wall time, final and best evaluation)."""
-    trainer = DQNTrainer(config, out, resume)
-    return trainer.learn([EvaluationCallback(config.eval_every),
-                          StateCallback(config.checkpoint_every or config.eval_every)], progress)
+    with backend_session(config):
+        trainer = DQNTrainer(config, out, resume)
+        return trainer.learn([EvaluationCallback(config.eval_every),
+                              StateCallback(config.checkpoint_every or config.eval_every)], progress)

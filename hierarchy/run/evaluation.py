@@ -1,4 +1,4 @@
-"""Side-by-side evaluation of tactical policies over the same seeds, episodes in worker processes."""
+"""Side-by-side evaluation of tactical policies over the same seeds, episodes in worker processes or on Ray."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ from typing import Any
 
 from tqdm import tqdm
 
+from hierarchy.run.backends import run_episodes
 from hierarchy.run.episode import RunConfig, run_episode
 from hierarchy.run.metrics import EpisodeSummary, summarize
-from hierarchy.run.workers import run_in_workers
 from scenarios.scenario import Scenario
 
 
@@ -20,20 +20,15 @@ def _episode(config: RunConfig) -> tuple[str, int, EpisodeSummary, float | None]
 
 
 def evaluate(base: RunConfig, policies: Sequence[str], episodes: int, workers: int = 1,
-             progress: bool = True) -> dict[str, Any]:
+             progress: bool = True, backend: str = "process", address: str | None = None) -> dict[str, Any]:
     """Every policy on seeds base.seed .. base.seed + episodes - 1; the metrics object per policy."""
     seeds = [base.seed + i for i in range(episodes)]
     jobs = [replace(base, policy=p, seed=s) for p in policies for s in seeds]
     results = []
     with tqdm(total=len(jobs), desc="episodes", disable=not progress) as bar:
-        if workers <= 1:
-            for job in jobs:
-                results.append(_episode(job))
-                bar.update()
-        else:  # libsumo runs one simulation per process
-            for done in run_in_workers(_episode, jobs, workers):
-                results.append(done)
-                bar.update()
+        for done in run_episodes(_episode, jobs, workers, backend, address):
+            results.append(done)
+            bar.update()
     by_policy = {p: [r for r in results if r[0] == p] for p in policies}
     return {
         "policies": {p: summarize([r[2] for r in runs]) for p, runs in by_policy.items()},

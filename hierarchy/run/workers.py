@@ -6,6 +6,7 @@ import pickle
 import signal
 import traceback
 from collections.abc import Callable, Iterable, Iterator
+from functools import partial
 from multiprocessing import get_context
 from typing import TypeVar
 
@@ -27,22 +28,17 @@ class WorkerError(RuntimeError):
     """An error in a worker that could not be sent back as itself (libsumo's cannot be pickled)."""
 
 
-class _Picklable:
-    """Runs ``fn``; an exception that cannot be pickled comes back as a WorkerError with its traceback (a raw one
+def call_picklably(fn: Callable[[Job], Result], job: Job) -> Result:
+    """``fn(job)``; an exception that cannot be pickled comes back as a WorkerError with its traceback (a raw one
     would leave the pool waiting for a result that never arrives)."""
-
-    def __init__(self, fn: Callable) -> None:
-        self.fn = fn
-
-    def __call__(self, job):
+    try:
+        return fn(job)
+    except Exception as err:
         try:
-            return self.fn(job)
-        except Exception as err:
-            try:
-                pickle.dumps(err)
-            except Exception:  # noqa: BLE001 - whatever stops it being sent, send its text instead
-                raise WorkerError(f"{type(err).__name__}: {err}\n{traceback.format_exc()}") from None
-            raise
+            pickle.dumps(err)
+        except Exception:  # noqa: BLE001 - whatever stops it being sent, send its text instead
+            raise WorkerError(f"{type(err).__name__}: {err}\n{traceback.format_exc()}") from None
+        raise
 
 
 def run_in_workers(fn: Callable[[Job], Result], jobs: Iterable[Job], workers: int) -> Iterator[Result]:
@@ -54,6 +50,6 @@ def run_in_workers(fn: Callable[[Job], Result], jobs: Iterable[Job], workers: in
     interpreter's shutdown).
     """
     with get_context("spawn").Pool(workers, initializer=exit_on_sigterm) as pool:
-        yield from pool.imap(_Picklable(fn), jobs)
+        yield from pool.imap(partial(call_picklably, fn), jobs)
         pool.close()
         pool.join()
