@@ -25,3 +25,13 @@ def write_figures(figures: dict[str, Any], path: Path | None) -> None:
     if path is not None:
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(text + "\n")
+
+
+def save_figure(fig: Any, path: Path, dpi: int = 110, **options: Any) -> None:
+    """Lay out, save (making the folder) and close a matplotlib figure."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=dpi, **options)
+    plt.close(fig)

@@ -17,7 +17,7 @@ from pathlib import Path
 
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
-from bench.common import bench_parser, write_figures  # noqa: E402
+from bench.common import bench_parser, save_figure, write_figures  # noqa: E402
 from hierarchy.run.config import RunConfig  # noqa: E402
 from hierarchy.run.episode import run_episode  # noqa: E402
 from hierarchy.run.metrics import summarize  # noqa: E402
@@ -74,10 +74,7 @@ def plot(figures: dict, path: Path) -> None:
     at_fault = sum(figures[n]["collisions_at_fault"] for n in names)
     fig.suptitle(f"junctions: {figures[names[0]]['episodes']} seeds per bar, {at_fault} at-fault collisions "
                  "(grey: SUMO's own driver)", fontsize=10)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path, dpi=120)
 
 
 def main() -> None:

@@ -20,7 +20,7 @@ import numpy as np
 # the repository root instead of bench/, where perception.py would shadow the perception package
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
-from bench.common import bench_parser, write_figures  # noqa: E402
+from bench.common import bench_parser, save_figure, write_figures  # noqa: E402
 from controllers.mpc_casadi import NonlinearMpcCasadi  # noqa: E402
 from controllers.mpc_common import MpcConfig  # noqa: E402
 from controllers.mpc_osqp import LtvMpcOsqp  # noqa: E402
@@ -89,10 +89,7 @@ def plot_horizon(scaling: dict, path: Path) -> None:
            title="MPC step against the horizon; band up to the 99th percentile")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)
 
 
 def figures_of(records) -> dict:
@@ -134,10 +131,7 @@ def plot(runs: dict, title: str, path: Path) -> None:
     for ax in (ax_path, ax_err, ax_steer, ax_acc):
         ax.grid(alpha=0.3)
     ax_path.legend(fontsize=8)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)
 
 
 def main() -> None:

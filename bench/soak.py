@@ -24,7 +24,7 @@ from tqdm import tqdm
 
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
-from bench.common import bench_parser, write_figures  # noqa: E402
+from bench.common import bench_parser, save_figure, write_figures  # noqa: E402
 from hierarchy.faults import FAULT_KINDS, SENSOR_FAULT_KINDS  # noqa: E402
 from hierarchy.run.config import RunConfig  # noqa: E402
 from hierarchy.run.episode import run_episode  # noqa: E402
@@ -88,9 +88,7 @@ def plot(by_policy: dict, path: Path) -> None:
         ax.set_title(key.replace("_", " "), fontsize=9)
         ax.grid(axis="y", alpha=0.3)
     fig.suptitle("fault soak: one random sensor fault per episode (lower is better in the first two panels)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    save_figure(fig, path, dpi=100)
 
 
 def main() -> None:

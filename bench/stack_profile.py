@@ -22,7 +22,7 @@ from pathlib import Path
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
 import hierarchy.stack  # noqa: E402
-from bench.common import bench_parser, write_figures  # noqa: E402
+from bench.common import bench_parser, save_figure, write_figures  # noqa: E402
 from hierarchy.run.config import RunConfig  # noqa: E402
 from hierarchy.run.episode import EpisodeRunner  # noqa: E402
 
@@ -117,10 +117,7 @@ def plot(figures: dict, path: Path) -> None:
     ax.set_xlabel("ms per tick (lower is better; shares are what carries over between machines)")
     ax.legend(ncol=4, fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.35 if len(names) < 3 else -0.2))
     ax.set_title("full stack, time per tick by layer (fsm)", fontsize=10)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120, bbox_inches="tight")
-    plt.close(fig)
+    save_figure(fig, path, dpi=120, bbox_inches="tight")
 
 
 def main() -> None:

@@ -27,7 +27,7 @@ sys.path[0] = str(Path(__file__).resolve().parents[1])
 
 from tqdm import tqdm  # noqa: E402
 
-from bench.common import bench_parser, write_figures  # noqa: E402
+from bench.common import bench_parser, save_figure, write_figures  # noqa: E402
 from hierarchy.run.assembly import plan_ego_route  # noqa: E402
 from hierarchy.run.config import RunConfig  # noqa: E402
 from hierarchy.run.episode import run_episode  # noqa: E402
@@ -123,10 +123,7 @@ def plot(scaling: list[dict], path: Path) -> None:
     ratio.set_ylim(0, 1.05)
     ratio.legend(fontsize=8)
     fig.suptitle("highway, throughput against traffic (one process, one core)", fontsize=10)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path, dpi=120)
 
 
 def main() -> None:

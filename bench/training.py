@@ -29,7 +29,7 @@ import numpy as np
 # the repository root instead of bench/, where perception.py would shadow the perception package
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
-from bench.common import bench_parser, write_figures  # noqa: E402
+from bench.common import bench_parser, save_figure, write_figures  # noqa: E402
 from hierarchy.rl.env import DriveStackEnv, EnvConfig  # noqa: E402
 from hierarchy.rl.evaluation import (  # noqa: E402
     EVAL_SEED_START,
@@ -177,10 +177,7 @@ def plot_curves(curves: dict[str, list[dict]], keep_lane_margin_mps: float, path
     ax.set_ylabel("speed over the FSM at the worse density [m/s]\n(-5: an at-fault collision)")
     ax.set_title("DQN learners against the FSM on held-out seeds")
     ax.legend()
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)
 
 
 def main() -> None:

@@ -229,7 +229,7 @@ class LtvMpcOsqp(GuardedMpc):
         pv[self._p_xy] = (w_lon - w_lat) * ch * sh
         pv[self._p_yy] = w_lon * sh ** 2 + w_lat * ch ** 2
         # bounds
-        lim, rows = self.limits, self._rows
+        rows = self._rows
         u_ref = np.stack([ref.steer, ref.accel], axis=1)
         e0 = z0 - np.array([ref.x[0], ref.y[0], ref.yaw[0], ref.speed[0], ref.steer[0], ref.accel[0]])
         lower, upper = self._l, self._u
