@@ -18,12 +18,13 @@ BENCH = Path(__file__).resolve().parents[2] / "bench"
     ("soak.py", ("episodes", "collisions_at_fault", "at_fault_per_1000_episodes")),
     ("junctions.py", ("collisions_at_fault", "goal_reached_rate")),
     ("stack_profile.py", ("ticks_per_s",)),
+    ("versions.py", ("stack_ticks_per_s", "world_steps_per_s", "stack_this_over_baseline")),
     ("training.py", ("env_steps_per_s_1_worker", "env_steps_per_s_2_workers", "learner_updates_per_s", "ours_train_s",
                      "sb3_train_s")),
 ])
 def test_benchmark_smoke(tmp_path, script, keys):
     out = tmp_path / "figures.json"
-    extra = [] if script in ("mpc.py", "perception.py") else ["--out", str(tmp_path)]
+    extra = {"mpc.py": [], "perception.py": [], "versions.py": ["--baseline", "HEAD"]}.get(script, ["--out", str(tmp_path)])
     subprocess.run([sys.executable, str(BENCH / script), "--smoke", "--json", str(out), *extra], check=True,
                    capture_output=True, timeout=300)
     figures = json.loads(out.read_text())
