@@ -4,17 +4,21 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 
 from hierarchy.faults import FAULT_KINDS, SENSOR_FAULT_KINDS, Fault
+from hierarchy.run.assembly import resolve_scenario
 from hierarchy.run.backends import BACKENDS
 from hierarchy.run.config import CONTROLLERS, PERCEPTIONS, SUPERVISORS, RunConfig
 from hierarchy.run.episode import run_episode
+from hierarchy.run.replay import REPLAY_SUFFIXES, ReplayRecorder, check_replay_path, write_replay
 from hierarchy.run.report import check_writable, csv_text, format_metrics, write_atomic
 from hierarchy.run.workers import exit_on_sigterm
 from scenarios.errors import ScenarioError, SumoStartError
+from scenarios.road import Road
 from scenarios.scenario import load_scenario
 from scenarios.world import WorldConfig
 
@@ -79,7 +83,7 @@ def build_parser() -> argparse.ArgumentParser:
     run = commands.add_parser("run", help="run one episode and print its metrics")
     run.add_argument("--scenario", default="highway", help="built-in name (highway, highway-exit, intersection, "
                                                            "town) or a .toml / .sumocfg file")
-    run.add_argument("--policy", default="keep-lane", help="tactical policy name")
+    run.add_argument("--policy", default="keep-lane", help="tactical policy spec (as for eval --policies)")
     run.add_argument("--controller", default="osqp", choices=CONTROLLERS,
                      help="tracking controller (OSQP LTV-MPC, CasADi NMPC, or the pure-pursuit baseline)")
     run.add_argument("--perception", default="tracker", choices=PERCEPTIONS,
@@ -88,23 +92,32 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--density", type=float, default=None, help="traffic in vehicles per hour per lane")
     run.add_argument("--seed", type=int, default=0, help="run seed (SUMO, traffic, noise)")
     run.add_argument("--gui", action="store_true", help="watch in sumo-gui (through traci)")
-    run.add_argument("--record", type=Path, default=None, help="write the ego trace as CSV")
+    run.add_argument("--record", type=Path, default=None,
+                     help="FILE.csv: the ego trace; FILE.gif or FILE.mp4: a bird's-eye replay (no display needed)")
+    run.add_argument("--fcd", type=Path, default=None, help="SUMO's floating-car-data output (XML), for your own tools")
     run.add_argument("--json", type=Path, default=None, help="write the metrics object as JSON")
     _add_fault_options(run)
     _add_route_options(run)
     evaluate = commands.add_parser("eval", help="compare policies over the same seeds")
     evaluate.add_argument("--scenario", default="highway")
-    evaluate.add_argument("--policies", default="fsm,random,keep-lane", help="comma-separated policy names")
-    evaluate.add_argument("--episodes", type=int, default=3)
-    evaluate.add_argument("--duration", type=_positive_float, default=None, help="episode length in seconds")
-    evaluate.add_argument("--density", type=float, default=None, help="traffic in vehicles per hour per lane")
-    evaluate.add_argument("--seed", type=int, default=0, help="first seed; episode i runs seed + i")
-    evaluate.add_argument("--workers", type=int, default=1, help="worker processes (one SUMO each)")
-    _add_backend_options(evaluate)
-    evaluate.add_argument("--supervisor", default="safety", choices=SUPERVISORS)
+    evaluate.add_argument("--policies", default="fsm,random,keep-lane",
+                          help="comma-separated policy specs: names (fsm, dqn, random, keep-lane, sumo), dqn:PATH, "
+                               "sb3:PATH, module:attribute, or names of installed policy packages")
+    _add_batch_options(evaluate, episodes=3)
     evaluate.add_argument("--out", type=Path, default=Path("runs/eval"))
     _add_fault_options(evaluate)
     _add_route_options(evaluate)
+    comparing = commands.add_parser("compare", help="a policy against a baseline on the same seeds (paired); "
+                                                    "exit code 1 when it is worse beyond the tolerances")
+    comparing.add_argument("--scenario", default="highway")
+    comparing.add_argument("--policy", required=True, help="the policy spec to judge (as for eval --policies)")
+    comparing.add_argument("--baseline", default="fsm", help="the policy spec it must be no worse than")
+    _add_batch_options(comparing, episodes=5)
+    comparing.add_argument("--tolerances", type=Path, default=None,
+                           help="a TOML file whose [tolerances] table sets metric = number or 'N%%'")
+    comparing.add_argument("--out", type=Path, default=Path("runs/compare"))
+    _add_fault_options(comparing)
+    _add_route_options(comparing)
     training = commands.add_parser("train", help="train the DQN tactical policy")
     training.add_argument("--scenario", default="highway")
     training.add_argument("--steps", type=int, default=30_000, help="environment steps (tactical decisions)")
@@ -124,6 +137,17 @@ def build_parser() -> argparse.ArgumentParser:
     osm.add_argument("--name", default=None, help="scenario name (default: the file's stem)")
     osm.add_argument("--density", type=float, default=100.0, help="traffic per lane entering the net, veh/h")
     return parser
+
+
+def _add_batch_options(parser: argparse.ArgumentParser, episodes: int) -> None:
+    """The options of a batch of episodes on consecutive seeds (eval, compare)."""
+    parser.add_argument("--episodes", type=int, default=episodes)
+    parser.add_argument("--duration", type=_positive_float, default=None, help="episode length in seconds")
+    parser.add_argument("--density", type=float, default=None, help="traffic in vehicles per hour per lane")
+    parser.add_argument("--seed", type=int, default=0, help="first seed; episode i runs seed + i")
+    parser.add_argument("--workers", type=int, default=1, help="worker processes (one SUMO each)")
+    _add_backend_options(parser)
+    parser.add_argument("--supervisor", default="safety", choices=SUPERVISORS)
 
 
 def _add_backend_options(parser: argparse.ArgumentParser) -> None:
@@ -159,16 +183,11 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 
 def cmd_eval(args: argparse.Namespace) -> int:
-    from hierarchy.policies import resolve_policy
-    from hierarchy.run.evaluation import evaluate
+    from hierarchy.run.evaluation import check_policies, evaluate
     from hierarchy.run.report import check_writable, format_table, write_report
 
     policies = [p.strip() for p in args.policies.split(",") if p.strip()]
-    repeated = sorted({p for p in policies if policies.count(p) > 1})
-    if repeated:
-        raise ValueError(f"--policies names {', '.join(repeated)} more than once (their episodes would be pooled)")
-    for name in policies:
-        resolve_policy(name)  # an unknown name fails here, before any SUMO runs
+    check_policies(policies, args.seed)  # an unknown name or a failing import fails here, before any SUMO runs
     check_writable(args.out / "metrics.json", "--out")
     if args.episodes < 1 or args.workers < 1:
         raise ValueError("--episodes and --workers must be at least 1")
@@ -178,26 +197,57 @@ def cmd_eval(args: argparse.Namespace) -> int:
                       backend=args.backend, address=args.address)
     print(format_table(report))
     write_report(report, args.out)
-    print(f"wrote {args.out / 'metrics.json'}, metrics.csv, episodes.csv and metrics.png")
+    print(f"wrote {args.out / 'report.html'}, metrics.json, metrics.csv, episodes.csv and metrics.png")
     return 0
 
 
+def cmd_compare(args: argparse.Namespace) -> int:
+    from hierarchy.run.compare import compare, format_comparison, load_tolerances
+    from hierarchy.run.evaluation import check_policies
+    from hierarchy.run.report import check_writable, write_report
+
+    tolerances = load_tolerances(args.tolerances) if args.tolerances is not None else None
+    check_policies([args.policy, args.baseline], args.seed, names=["policy", "baseline"])
+    check_writable(args.out / "compare.json", "--out")
+    if args.episodes < 1 or args.workers < 1:
+        raise ValueError("--episodes and --workers must be at least 1")
+    base = RunConfig(scenario=scenario_of(args), seed=args.seed, duration_s=args.duration,
+                     density_veh_h_lane=args.density, supervisor=args.supervisor, **_faults_of(args))
+    result = compare(base, args.policy, args.baseline, args.episodes, tolerances, args.workers,
+                     progress=sys.stderr.isatty(), backend=args.backend, address=args.address)
+    print(format_comparison(result))
+    write_report(dict(result.report), args.out, comparison=result)
+    write_atomic(args.out / "compare.json", json.dumps(result.as_dict(), indent=2) + "\n")
+    print(f"wrote {args.out / 'report.html'}, compare.json and the metrics of both in {args.out}")
+    return 0 if result.passed else 1
+
+
 def cmd_run(args: argparse.Namespace) -> int:
+    world = WorldConfig(gui=args.gui, fcd_output=str(args.fcd.resolve()) if args.fcd else "")
     config = RunConfig(scenario=scenario_of(args), policy=args.policy, controller=args.controller,
                        perception=args.perception, seed=args.seed,
                        duration_s=args.duration,
-                       density_veh_h_lane=args.density, world=WorldConfig(gui=args.gui), **_faults_of(args))
-    for option, path in (("--json", args.json), ("--record", args.record)):
+                       density_veh_h_lane=args.density, world=world, **_faults_of(args))
+    for option, path in (("--json", args.json), ("--record", args.record), ("--fcd", args.fcd)):
         if path is not None:
             check_writable(path, option)
-    result = run_episode(config, progress=sys.stderr.isatty())
+    replay = None
+    if args.record is not None and args.record.suffix.lower() in REPLAY_SUFFIXES:
+        check_replay_path(args.record)
+        replay = ReplayRecorder()
+    elif args.record is not None and args.record.suffix.lower() != ".csv":
+        raise ValueError(f"--record {args.record}: give FILE.csv (the ego trace) or FILE.gif / FILE.mp4 (a replay)")
+    result = run_episode(config, progress=sys.stderr.isatty(), replay=replay)
     print(f"scenario {args.scenario}, policy {args.policy}, seed {args.seed}: {result.outcome}")
     for c in result.collisions:
         print(f"  collision at t={c.t:.1f} s with {c.other_id}: {c.kind}{' (ego at fault)' if c.ego_at_fault else ''}")
     print(format_metrics(result.metrics))
     if args.json is not None:
         write_atomic(args.json, json.dumps(result.metrics, indent=2) + "\n")
-    if args.record is not None:
+    if replay is not None:
+        write_replay(replay.frames, Road(resolve_scenario(config).net_file), args.record)
+        print(f"wrote the replay {args.record} ({len(replay.frames)} frames)")
+    elif args.record is not None:
         tr = result.trace
         rows = [("t_s", "x_m", "y_m", "yaw_rad", "speed_mps", "d_m", "lane_id")]
         rows += [(f"{t:.1f}", f"{x:.3f}", f"{y:.3f}", f"{h:.5f}", f"{v:.3f}", f"{d:.3f}", lane)
@@ -208,9 +258,12 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    if "" not in sys.path and os.getcwd() not in sys.path:  # module:attribute policies from where the command runs
+        sys.path.insert(0, os.getcwd())
     exit_on_sigterm()  # a SIGTERM ends the command like Ctrl-C: SUMO closed, workers ended, temp files removed
     try:
-        commands = {"run": cmd_run, "eval": cmd_eval, "train": cmd_train, "import-osm": cmd_import_osm}
+        commands = {"run": cmd_run, "eval": cmd_eval, "compare": cmd_compare, "train": cmd_train,
+                    "import-osm": cmd_import_osm}
         return commands[args.command](args)
     except (ScenarioError, SumoStartError, ValueError) as err:
         print(f"drivestack: error: {err}", file=sys.stderr)

@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import importlib
+import inspect
 from collections.abc import Callable
+from importlib.metadata import entry_points
+from typing import Any
 
 import numpy as np
 
@@ -60,29 +64,115 @@ class SumoReferenceDriver:
                         "not as a tactical policy of the Stack or the Gymnasium environment")
 
 
-POLICY_NAMES = ("keep-lane", "fsm", "random", "dqn", "dqn:PATH", "sumo")
+BUILT_IN_POLICIES = ("keep-lane", "fsm", "random", "dqn", "sumo")
+ENTRY_POINT_GROUP = "drivestack.policies"  # installable packages add names here: NAME = "module:factory"
+SPEC_FORMS = "a registered name, NAME:ARGUMENT (dqn:PATH, sb3:PATH), module:attribute, a policy object or a function"
+PolicySpec = str | TacticalPolicy | Callable
 
 
-def resolve_policy(spec: str | TacticalPolicy | Callable, seed: int = 0) -> TacticalPolicy:
-    """A policy from a registered name, an object with ``act``, or a callable; ``seed`` seeds random ones."""
+class PolicySpecError(ValueError):
+    """A policy spec that names no policy: unknown name, failing import, or something that is not a policy."""
+
+
+def policy_label(spec: PolicySpec) -> str:
+    """The name a policy goes by in reports: the spec string itself, else the object's ``name`` or its type's."""
     if isinstance(spec, str):
-        if spec == "keep-lane":
-            return KeepLanePolicy()
-        if spec == "fsm":
-            from planners.tactical.fsm import FsmPolicy
-
-            return FsmPolicy()
-        if spec == "random":
-            return RandomPolicy(derive_seed(seed, "policy"))
-        if spec == "sumo":
-            return SumoReferenceDriver()
-        if spec == "dqn" or spec.startswith("dqn:"):
-            from planners.tactical.dqn.policy import SHIPPED_WEIGHTS, DQNPolicy
-
-            return DQNPolicy(spec[4:] or SHIPPED_WEIGHTS)
-        raise ValueError(f"unknown policy '{spec}': registered policies are {', '.join(POLICY_NAMES)}")
-    if hasattr(spec, "act"):
         return spec
-    if callable(spec):
-        return CallablePolicy(spec)
-    raise TypeError(f"a policy must be a registered name, an object with act(world), or a callable; got {spec!r}")
+    return str(getattr(spec, "name", None) or getattr(spec, "__name__", None) or type(spec).__name__)
+
+
+def registered_policies() -> dict[str, Any]:
+    """The entry points of installed policy packages (and this one's own ``sb3``), by name."""
+    return {ep.name: ep for ep in entry_points(group=ENTRY_POINT_GROUP)}
+
+
+def resolve_policy(spec: PolicySpec, seed: int = 0) -> TacticalPolicy:
+    """A policy from a spec (``SPEC_FORMS``); ``seed`` seeds random ones (and factories that take a ``seed``)."""
+    if isinstance(spec, str):
+        return _policy_from_string(spec.strip(), seed)
+    return _policy_from_object(spec, repr(spec), seed)
+
+
+def _policy_from_string(spec: str, seed: int) -> TacticalPolicy:
+    if spec == "keep-lane":
+        return KeepLanePolicy()
+    if spec == "fsm":
+        from planners.tactical.fsm import FsmPolicy
+
+        return FsmPolicy()
+    if spec == "random":
+        return RandomPolicy(derive_seed(seed, "policy"))
+    if spec == "sumo":
+        return SumoReferenceDriver()
+    name, colon, argument = spec.partition(":")
+    if name == "dqn":
+        from planners.tactical.dqn.policy import SHIPPED_WEIGHTS, DQNPolicy
+
+        return DQNPolicy(argument or SHIPPED_WEIGHTS)
+    plugins = registered_policies()
+    if name in plugins:
+        try:
+            factory = plugins[name].load()
+        except Exception as err:  # noqa: BLE001 - whatever the plugin's import raises, name the plugin
+            raise PolicySpecError(f"policy '{spec}': the entry point {plugins[name].value} did not load: "
+                                  f"{type(err).__name__}: {err}") from err
+        where = f"policy '{spec}' ({plugins[name].value})"
+        if not colon and hasattr(factory, "act") and not isinstance(factory, type):
+            return factory
+        if not colon and _required_parameters(factory):
+            raise PolicySpecError(f"{where} needs an argument: {name}:ARGUMENT")
+        return _policy_from_object(_call(factory, (argument,) if colon else (), where, seed), where, seed)
+    if colon and argument:
+        return _policy_from_object(_import_attribute(name, argument, spec), f"policy '{spec}'", seed)
+    known = ", ".join([*BUILT_IN_POLICIES, *sorted(plugins)])
+    raise PolicySpecError(f"unknown policy '{spec}': registered policies are {known}; or give {SPEC_FORMS}")
+
+
+def _import_attribute(module_name: str, attribute: str, spec: str) -> Any:
+    try:
+        module = importlib.import_module(module_name)
+    except Exception as err:  # noqa: BLE001 - an import can raise anything; say which spec it was
+        raise PolicySpecError(f"policy '{spec}': cannot import module '{module_name}': "
+                              f"{type(err).__name__}: {err}") from err
+    target: Any = module
+    for part in attribute.split("."):
+        if not hasattr(target, part):
+            raise PolicySpecError(f"policy '{spec}': module '{module_name}' has no attribute '{attribute}'")
+        target = getattr(target, part)
+    return target
+
+
+def _call(factory: Callable, args: tuple, where: str, seed: int) -> Any:
+    """``factory(*args)``, with ``seed=`` when it takes one (so a plugin's randomness follows the run seed)."""
+    try:
+        takes_seed = "seed" in inspect.signature(factory).parameters
+    except (TypeError, ValueError):  # a builtin without a signature
+        takes_seed = False
+    try:
+        return factory(*args, seed=derive_seed(seed, "policy")) if takes_seed else factory(*args)
+    except PolicySpecError:
+        raise
+    except Exception as err:  # noqa: BLE001 - a factory can raise anything; say which spec it was
+        raise PolicySpecError(f"{where}: building it failed: {type(err).__name__}: {err}") from err
+
+
+def _required_parameters(fn: Callable) -> int | None:
+    try:
+        parameters = inspect.signature(fn).parameters.values()
+    except (TypeError, ValueError):
+        return None
+    return sum(1 for p in parameters if p.default is p.empty and p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD))
+
+
+def _policy_from_object(target: Any, where: str, seed: int) -> TacticalPolicy:
+    """A policy object as it is; a class or a factory of no arguments called; a function of one argument (the
+    world model) wrapped as a policy."""
+    if isinstance(target, type) or (callable(target) and not hasattr(target, "act")
+                                    and _required_parameters(target) == 0):
+        target = _call(target, (), where, seed)
+    if hasattr(target, "act") and callable(target.act):
+        return target
+    if callable(target) and _required_parameters(target) == 1:
+        return CallablePolicy(target)
+    raise PolicySpecError(f"{where} is not a policy: give an object with act(world) -> Maneuver, a class or a factory "
+                          f"of no arguments that makes one, or a function of the world model; got {target!r}")

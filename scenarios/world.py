@@ -6,6 +6,7 @@ libsumo runs one simulation per process; ``gui=True`` runs sumo-gui through trac
 from __future__ import annotations
 
 import math
+import os
 import shutil
 import tempfile
 from dataclasses import dataclass, replace
@@ -52,6 +53,7 @@ class WorldConfig:
     contact_margin_m: float = 0.25  # SUMO's collision is confirmed when the ground-truth boxes come this close
     reroute_within_s: float = 4.0  # in a lane that cannot take the route's next edge: per change still needed, the
     # time before the lane's end when the route is planned again from where the lane leads
+    fcd_output: str = ""  # a file for SUMO's floating-car-data output (every vehicle, every step), for users' tools
 
     def __post_init__(self) -> None:
         require_finite(self, ("step_length_s", "context_range_m", "ego_length_m", "ego_width_m", "insert_timeout_s"))
@@ -125,6 +127,14 @@ class SumoWorld:
         if scenario.ego_depart_pos_m >= self.road.edge_length(self.route[0]):
             raise ScenarioError(f"scenario '{scenario.name}': ego_depart_pos_m {scenario.ego_depart_pos_m} is beyond "
                                 f"the end of edge '{self.route[0]}'")
+        depart_lane = f"{self.route[0]}_{scenario.ego_depart_lane}"
+        limit = self.road.speed_limit(depart_lane)
+        if scenario.ego_depart_speed_mps > limit + 1e-6:  # SUMO would refuse it only after it started
+            raise ScenarioError(f"scenario '{scenario.name}': ego_depart_speed_mps {scenario.ego_depart_speed_mps} "
+                                f"exceeds the speed limit {limit:.2f} m/s of lane '{depart_lane}'")
+        if config.gui and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            raise SumoStartError("--gui needs a display, and neither DISPLAY nor WAYLAND_DISPLAY is set: run without "
+                                 "--gui, or under a virtual display (xvfb-run)")
         self._route_lanes = self.road.route_lanes(self.route)
         self._has_signals = bool(self.road.net.getTrafficLights())
         self._sumo = None
@@ -193,6 +203,8 @@ class SumoWorld:
                "--error-log", str(self._tmp / "sumo-errors.log"), "--end", str(end_s)]
         if sc.additional_files:
             cmd += ["-a", ",".join(str(p) for p in sc.additional_files)]
+        if cfg.fcd_output:
+            cmd += ["--fcd-output", cfg.fcd_output]
         if cfg.gui:
             cmd += ["--start", "--delay", "50"]
         return cmd

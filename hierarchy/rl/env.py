@@ -24,6 +24,7 @@ from hierarchy.faults import SENSOR_FAULT_KINDS, Fault
 from hierarchy.rl.reward import RewardConfig, StepEvents, reward_terms, total_reward
 from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import EpisodeRunner
+from hierarchy.run.replay import frame_of, lane_outlines, render_rgb
 from hierarchy.stack import StackConfig, TickOutput
 from hierarchy.types import Decision, Maneuver, WorldModel
 from hierarchy.validation import reject_unknown_keys
@@ -67,9 +68,14 @@ class ExternalPolicy:
 class DriveStackEnv(gym.Env):
     """Lane-change decisions in SUMO traffic behind (or without) the safety supervisor."""
 
-    metadata = {"render_modes": []}
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 2}
 
-    def __init__(self, config: EnvConfig | None = None, **overrides: Any):
+    def __init__(self, config: EnvConfig | None = None, render_mode: str | None = None, **overrides: Any):
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            raise ValueError(f"render_mode {render_mode!r}: available: {', '.join(self.metadata['render_modes'])}")
+        self.render_mode = render_mode
+        self._lanes: list | None = None  # the net's lanes, drawn once per net
+        self._last_tick: TickOutput | None = None
         base = config or EnvConfig()
         if "reward" in overrides and isinstance(overrides["reward"], Mapping):
             overrides["reward"] = RewardConfig.from_mapping(overrides["reward"])
@@ -103,6 +109,7 @@ class DriveStackEnv(gym.Env):
         low, high = options.get("density_range", self.config.density_range)
         density = float(options.get("density", self.np_random.uniform(low, high) if high > low else low))
         self._runner = EpisodeRunner(self._run_config(episode_seed, density), self._agent)
+        self._last_tick = None
         world = self._runner.start()
         self._last_change = None
         return self._observe(world), self._info(world, {"density_veh_h_lane": density, "episode_seed": episode_seed})
@@ -118,6 +125,7 @@ class DriveStackEnv(gym.Env):
         runner = self._runner
         start_goal_m = runner.world_model.route.distance_to_goal_m
         ticks = self._simulate(Maneuver(int(action)))
+        self._last_tick = ticks[-1]
         world = ticks[-1].world if runner.done else runner.world_model
         decision = next((out.decision for out in ticks if out.decision is not None), None)
         terms = reward_terms(self._events(ticks, decision, world, start_goal_m), self.config.reward,
@@ -162,6 +170,18 @@ class DriveStackEnv(gym.Env):
             self._last_change = (world.t, side)
         return StepEvents(speeds, travelled, dt, changed, oscillation,
                           decision is not None and decision.override_reason is not None, self._runner.outcome)
+
+    def render(self) -> np.ndarray | None:
+        """With ``render_mode="rgb_array"``: the bird's-eye view of now (``hierarchy.run.replay``) as RGB."""
+        if self.render_mode is None:
+            return None
+        runner = self._runner
+        if runner is None:
+            raise RuntimeError("call reset() before render()")
+        world = self._last_tick.world if runner.done else runner.world_model
+        if self._lanes is None:
+            self._lanes = lane_outlines(runner.road)
+        return render_rgb(frame_of(world, runner.ground_truth, self._last_tick), self._lanes)
 
     def close(self) -> None:
         if self._runner is not None:

@@ -9,6 +9,7 @@ from typing import Any
 from controllers.mpc_common import MpcConfig
 from controllers.vehicle import VehicleParams
 from hierarchy.faults import FAULT_KINDS, SENSOR_FAULT_KINDS, Fault
+from hierarchy.policies import SPEC_FORMS
 from hierarchy.stack import StackConfig
 from hierarchy.supervisor import SupervisorConfig
 from hierarchy.validation import is_finite_number, reject_unknown_keys
@@ -27,7 +28,7 @@ class RunConfig:
     """Everything one episode needs; the defaults drive the highway with the keep-lane policy."""
 
     scenario: str | Scenario = "highway"  # a built-in name, a .toml / .sumocfg path, or a Scenario
-    policy: str = "keep-lane"
+    policy: str | Any = "keep-lane"  # a spec of hierarchy.policies.SPEC_FORMS: a name, or a policy object / function
     seed: int = 0
     duration_s: float | None = None
     density_veh_h_lane: float | None = None
@@ -49,6 +50,8 @@ class RunConfig:
     def __post_init__(self) -> None:
         if not isinstance(self.scenario, (str, Scenario)):
             raise ValueError(f"RunConfig.scenario must be a name, a path or a Scenario, got {self.scenario!r}")
+        if not isinstance(self.policy, str) and not (hasattr(self.policy, "act") or callable(self.policy)):
+            raise ValueError(f"RunConfig.policy must be a policy spec ({SPEC_FORMS}), got {self.policy!r}")
         if not all(isinstance(f, Fault) for f in self.faults):
             raise ValueError(f"RunConfig.faults must be hierarchy.faults.Fault objects, got {self.faults!r}")
         check_seed(self.seed)

@@ -16,8 +16,9 @@ from hierarchy.policies import SumoReferenceDriver, resolve_policy
 from hierarchy.run.assembly import build_control_faults, build_stack, plan_ego_route, resolve_scenario
 from hierarchy.run.config import RunConfig
 from hierarchy.run.metrics import EpisodeSummary, MetricsRecorder, lateral_error_m, summarize
+from hierarchy.run.replay import ReplayRecorder
 from hierarchy.stack import TickOutput
-from hierarchy.types import Command, Decision, EgoState, Maneuver, WorldModel
+from hierarchy.types import Command, Decision, EgoState, GroundTruth, Maneuver, WorldModel
 from perception.metrics import PerceptionEvaluator
 from perception.pipeline import SensorTracker
 from planners.route import RouteNotFoundError, ShortestPathRoutePlanner
@@ -85,6 +86,7 @@ class EpisodeRunner:
         self._traffic_speed_samples = 0
         self._pending: WorldModel | None = None
         self._truth = None
+        self.replay: ReplayRecorder | None = None  # frames for a bird's-eye replay, when one is wanted
 
     def __enter__(self) -> EpisodeRunner:
         return self
@@ -119,6 +121,11 @@ class EpisodeRunner:
         return self._pending
 
     @property
+    def ground_truth(self) -> GroundTruth | None:
+        """The ground truth of the tick that runs next (for replays; the decision layers never see it)."""
+        return self._truth
+
+    @property
     def world_model(self) -> WorldModel:
         """The world model of the tick that runs next."""
         return self._pending
@@ -145,6 +152,8 @@ class EpisodeRunner:
                                   degraded=world_model.perception_degraded, minimal_risk=out.minimal_risk,
                                   actuator_fault=world_model.actuator_fault is not None,
                                   giving_way=out.giving_way is not None)
+        if self.replay is not None:
+            self.replay.on_tick(world_model, truth, out)
         if self.evaluator is not None:
             self.evaluator.on_tick(truth, list(world_model.tracks))
         if len(truth):
@@ -194,8 +203,9 @@ class EpisodeRunner:
     def result(self) -> EpisodeResult:
         world = self.world
         perception_stats = self.evaluator.stats(world.t) if self.evaluator is not None else None
+        replaced = self.policy.replaced_choices() if hasattr(self.policy, "replaced_choices") else None
         summary = self.recorder.finish(self.outcome or "time_limit", world.collisions, world.red_light_violations,
-                                       perception_stats, len(world.sumo_lane_contacts), world.reroutes)
+                                       perception_stats, len(world.sumo_lane_contacts), world.reroutes, replaced)
         table = np.array(self._rows, dtype=float).reshape(-1, 6)
         trace = EgoTrace(*table.T, lane_ids=tuple(self._lanes_seen))
         traffic = self._traffic_speed_sum / self._traffic_speed_samples if self._traffic_speed_samples else None
@@ -204,9 +214,11 @@ class EpisodeRunner:
 
 
 def run_episode(config: RunConfig, policy: TacticalPolicy | Callable | str | None = None,
-                progress: bool = False, route_planner: RoutePlanner | None = None) -> EpisodeResult:
-    """Run one episode and return its metrics; SUMO is closed whatever happens."""
+                progress: bool = False, route_planner: RoutePlanner | None = None,
+                replay: ReplayRecorder | None = None) -> EpisodeResult:
+    """Run one episode and return its metrics (``replay`` collects its frames); SUMO is closed whatever happens."""
     with EpisodeRunner(config, policy, route_planner) as runner:
+        runner.replay = replay
         runner.start()
         name = f"{runner.scenario.name} seed {config.seed}"
         with tqdm(total=runner.steps, desc=name, disable=not progress, leave=False) as bar:

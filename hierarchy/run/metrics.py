@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from collections import Counter
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -22,12 +22,15 @@ METRIC_KEYS = (
     "episodes", "distance_km", "duration_s", "goal_reached_rate", "time_to_goal_s", "collisions", "collisions_at_fault",
     "sumo_lane_contacts",
     "collisions_per_100km", "mean_speed_mps", "lane_changes_per_km", "aborted_lane_changes", "overrides_per_km",
-    "overrides_by_reason", "aeb_activations", "degraded_s", "actuator_fault_s", "minimal_risk_maneuvers",
+    "overrides_by_reason", "tactical_decisions", "choice_replaced_share", "choices_replaced_by_reason",
+    "aeb_activations", "degraded_s", "actuator_fault_s", "minimal_risk_maneuvers",
     "red_light_violations", "reroutes",
     "rms_jerk_long_mps3", "rms_jerk_lat_mps3",
     "peak_lat_accel_mps2", "tracking_rms_m", "mpc_solve_ms_p50", "mpc_solve_ms_p99", "controller_fallbacks",
     "track_rmse_m", "nees_mean", "missed_objects", "false_tracks", "accuracy",
 )
+
+SCALAR_METRIC_KEYS = tuple(k for k in METRIC_KEYS if not k.endswith("_by_reason"))  # the others are counts by reason
 
 # measurements of the machine, not of the run: the only metrics that differ between two runs of one seed
 TIMING_KEYS = ("mpc_solve_ms_p50", "mpc_solve_ms_p99")
@@ -74,6 +77,8 @@ class EpisodeSummary:
     overtaken: int
     perception: PerceptionStats | None = None
     reroutes: int = 0
+    tactical_decisions: int = 0
+    choices_replaced: dict[str, int] = field(default_factory=dict)  # the policy's choice, replaced: by reason
 
 
 @dataclass
@@ -98,6 +103,8 @@ class MetricsRecorder:
     tracking_samples: int = 0
     solve_ms: list = field(default_factory=list)
     controller_fallbacks: int = 0
+    tactical_decisions: int = 0
+    supervisor_replaced: int = 0
     _prev: EgoState | None = None
     _braking: bool = False
     _minimal_risk: bool = False
@@ -127,10 +134,12 @@ class MetricsRecorder:
             self.tracking_sq_sum_m2 += tracking_error_m ** 2
             self.tracking_samples += 1
         if decision is not None:
+            self.tactical_decisions += 1
             if decision.approved is not Maneuver.KEEP_LANE:
                 self.lane_changes += 1
             if decision.override_reason is not None:
                 self.overrides[decision.override_reason] += 1
+                self.supervisor_replaced += 1
         if aborted:
             self.aborted_lane_changes += 1
             self.overrides["lane_change_abort"] += 1
@@ -162,8 +171,12 @@ class MetricsRecorder:
             self._last_side[vid] = bool(is_ahead)
 
     def finish(self, outcome: str, collisions: Sequence, red_light_violations: int,
-               perception: PerceptionStats | None = None, sumo_lane_contacts: int = 0, reroutes: int = 0) -> EpisodeSummary:
+               perception: PerceptionStats | None = None, sumo_lane_contacts: int = 0, reroutes: int = 0,
+               policy_replaced: Mapping[str, int] | None = None) -> EpisodeSummary:
+        """The episode's totals; ``policy_replaced``: the policy's own count of choices it did not make itself
+        (a learned policy's masked or non-finite cases, decided by its fallback)."""
         overtaken = sum(1 for vid, first in self._first_side.items() if first and not self._last_side[vid])
+        replaced = {**(policy_replaced or {}), "supervisor": self.supervisor_replaced}
         return EpisodeSummary(
             outcome=outcome, goal_reached=outcome == "goal", distance_m=self.distance_m, duration_s=self.duration_s,
             collisions=len(collisions), collisions_at_fault=sum(1 for c in collisions if c.ego_at_fault),
@@ -177,7 +190,8 @@ class MetricsRecorder:
             peak_lat_accel_mps2=self.peak_lat_accel_mps2, tracking_sq_sum_m2=self.tracking_sq_sum_m2,
             tracking_samples=self.tracking_samples, solve_ms=tuple(self.solve_ms),
             controller_fallbacks=self.controller_fallbacks, overtaken=overtaken, perception=perception,
-            reroutes=reroutes)
+            reroutes=reroutes, tactical_decisions=self.tactical_decisions,
+            choices_replaced={k: v for k, v in replaced.items() if v})
 
 
 def _per_km(count: float, km: float) -> float | None:
@@ -197,8 +211,11 @@ def summarize(episodes: Iterable[EpisodeSummary]) -> dict[str, Any]:
     duration = sum(e.duration_s for e in eps)
     collisions = sum(e.collisions for e in eps)
     overrides: Counter = Counter()
+    replaced: Counter = Counter()
     for e in eps:
         overrides.update(e.overrides_by_reason)
+        replaced.update(e.choices_replaced)
+    decisions = sum(e.tactical_decisions for e in eps)
     solve = np.concatenate([np.asarray(e.solve_ms, dtype=float) for e in eps])
     overtaken = sum(e.overtaken for e in eps)
     stats = [e.perception for e in eps if e.perception is not None]
@@ -217,6 +234,9 @@ def summarize(episodes: Iterable[EpisodeSummary]) -> dict[str, Any]:
         "aborted_lane_changes": sum(e.aborted_lane_changes for e in eps),
         "overrides_per_km": _per_km(sum(overrides.values()), km),
         "overrides_by_reason": dict(sorted(overrides.items())),
+        "tactical_decisions": decisions,
+        "choice_replaced_share": sum(replaced.values()) / decisions if decisions else None,
+        "choices_replaced_by_reason": dict(sorted(replaced.items())),
         "aeb_activations": sum(e.aeb_activations for e in eps),
         "degraded_s": sum(e.degraded_s for e in eps),
         "actuator_fault_s": sum(e.actuator_fault_s for e in eps),

@@ -9,7 +9,9 @@ import os
 from pathlib import Path
 from typing import Any
 
-from hierarchy.run.metrics import METRIC_KEYS
+from hierarchy.run.compare import Comparison
+from hierarchy.run.html_report import html_report
+from hierarchy.run.metrics import METRIC_KEYS, SCALAR_METRIC_KEYS
 
 PLOTTED = ("mean_speed_mps", "collisions_at_fault", "lane_changes_per_km", "overrides_per_km", "rms_jerk_lat_mps3",
            "track_rmse_m")
@@ -24,7 +26,7 @@ def format_metrics(metrics: dict[str, Any]) -> str:
             value = f"{value:.4g}"
         elif value is None:
             value = "-"
-        lines.append(f"  {key:<24} {value}")
+        lines.append(f"  {key:<27} {value}")
     return "\n".join(lines)
 
 
@@ -58,27 +60,27 @@ def format_table(report: dict[str, Any]) -> str:
     """The policies side by side, one metric per row."""
     names = list(report["policies"])
     width = max(12, *(len(n) + 2 for n in names))
-    lines = [f"{'metric':<26}" + "".join(f"{n:>{width}}" for n in names)]
-    for key in METRIC_KEYS:
-        if key == "overrides_by_reason":
-            continue
+    lines = [f"{'metric':<28}" + "".join(f"{n:>{width}}" for n in names)]
+    for key in SCALAR_METRIC_KEYS:
         cells = []
         for n in names:
             value = report["policies"][n][key]
             cells.append(f"{'-' if value is None else (f'{value:.4g}' if isinstance(value, float) else value):>{width}}")
-        lines.append(f"{key:<26}" + "".join(cells))
+        lines.append(f"{key:<28}" + "".join(cells))
     return "\n".join(lines)
 
 
-def write_report(report: dict[str, Any], out: Path) -> None:
-    """metrics.json, metrics.csv (one row per policy), episodes.csv and metrics.png in ``out``."""
-    scalar = [k for k in METRIC_KEYS if k != "overrides_by_reason"]
+def write_report(report: dict[str, Any], out: Path, comparison: Comparison | None = None) -> None:
+    """metrics.json, metrics.csv (one row per policy), episodes.csv, metrics.png and the page report.html (with the
+    comparison's verdict when there is one) in ``out``."""
+    scalar = SCALAR_METRIC_KEYS
     write_atomic(out / "metrics.json", json.dumps(report, indent=2) + "\n")
     write_atomic(out / "metrics.csv", csv_text([["policy", *scalar]] + [[name, *(metrics[k] for k in scalar)]
                                                                         for name, metrics in report["policies"].items()]))
     write_atomic(out / "episodes.csv", csv_text([["policy", "seed", "outcome", *scalar]] + [
         [row["policy"], row["seed"], row["outcome"], *(row[k] for k in scalar)] for row in report["episodes"]]))
     _plot(report, out / "metrics.png")
+    write_atomic(out / "report.html", html_report(report, comparison))
 
 
 def _plot(report: dict[str, Any], path: Path) -> None:

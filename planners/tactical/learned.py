@@ -43,6 +43,12 @@ class ObservationPolicy:
 
     def reset(self) -> None:
         self._fallback.reset()
+        self.nan_observations = self.masked_actions = 0
+
+    def replaced_choices(self) -> dict[str, int]:
+        """How often this episode the fallback FSM chose instead: the action was masked (illegal or unsafe), or the
+        observation was not finite."""
+        return {"masked_to_fsm": self.masked_actions, "nan_guard": self.nan_observations}
 
     def act(self, world: WorldModel) -> Maneuver:
         obs = observe(world, self.observation)

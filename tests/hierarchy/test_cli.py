@@ -95,7 +95,7 @@ def test_random_faults_follow_the_run_seed():
 
 def test_repeated_policies_and_unwritable_outputs_are_named_before_any_episode(tmp_path, capsys):
     assert main(["eval", "--policies", "keep-lane,fsm,keep-lane", "--out", str(tmp_path / "e")]) == 2
-    assert "--policies names keep-lane more than once" in capsys.readouterr().err
+    assert "policies keep-lane are named more than once" in capsys.readouterr().err
     blocker = tmp_path / "a-file"
     blocker.write_text("")
     assert main(["run", "--duration", "5", "--json", str(blocker / "m.json")]) == 2

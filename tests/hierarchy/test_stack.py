@@ -137,6 +137,9 @@ def test_a_learned_policy_masks_its_actions_with_the_stacks_own_supervisor(strai
     assert always_left.act(world) is Maneuver.CHANGE_LEFT  # no supervisor yet: the lane exists
     Stack(always_left, OnlyKeepLane(), FrenetPlanner(), PurePursuitController(), GroundTruthOracle())
     assert always_left.act(world) is Maneuver.KEEP_LANE and always_left.masked_actions == 1
+    assert always_left.replaced_choices() == {"masked_to_fsm": 1, "nan_guard": 0}
+    always_left.reset()  # a new episode counts afresh
+    assert always_left.replaced_choices() == {"masked_to_fsm": 0, "nan_guard": 0}
 
 
 def test_a_layer_without_a_hook_the_stack_calls_is_named_when_the_stack_is_built():

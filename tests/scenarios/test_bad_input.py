@@ -111,6 +111,26 @@ def test_ego_depart_lane_that_does_not_exist_is_named():
         SumoWorld(scenario, ("main_in",), seed=0)
 
 
+def test_ego_depart_speed_above_the_lane_s_limit_is_named_before_sumo_starts():
+    scenario = load_scenario("highway", ego_depart_speed_mps=45.0)
+    with pytest.raises(ScenarioError, match=r"ego_depart_speed_mps 45.0 exceeds the speed limit \d+\.\d+ m/s of lane "
+                                            r"'main_in_1'"):
+        SumoWorld(scenario, ("main_in",), seed=0)
+    no_sumo_left()
+
+
+def test_gui_without_a_display_fails_at_once_and_says_so(monkeypatch):
+    import time
+
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    start = time.monotonic()
+    with pytest.raises(SumoStartError, match="--gui needs a display, and neither DISPLAY nor WAYLAND_DISPLAY is set"):
+        run_episode(RunConfig(world=WorldConfig(gui=True)))
+    assert time.monotonic() - start < 5.0
+    no_sumo_left()
+
+
 @pytest.mark.parametrize("seed", [-1, 2 ** 31, 3_000_000_000, 1.5])
 def test_seed_sumo_cannot_take_is_named_before_sumo_starts(seed):
     with pytest.raises(ValueError, match=rf"seed must be an integer in \[0, 2147483647\].*got {seed!r}"):

@@ -42,6 +42,15 @@ def test_rates_are_computed_over_all_episodes_together():
     assert m["accuracy"] == pytest.approx(4 / 5)
 
 
+def test_the_share_of_replaced_choices_is_pooled_over_every_decision():
+    a = summary(tactical_decisions=30, choices_replaced={"masked_to_fsm": 9, "supervisor": 1})
+    b = summary(tactical_decisions=10, choices_replaced={"nan_guard": 2})
+    m = summarize([a, b])
+    assert m["tactical_decisions"] == 40 and m["choice_replaced_share"] == pytest.approx(12 / 40)
+    assert m["choices_replaced_by_reason"] == {"masked_to_fsm": 9, "nan_guard": 2, "supervisor": 1}
+    assert summarize([summary()])["choice_replaced_share"] is None  # no decision taken: does not apply
+
+
 def test_perception_figures_when_a_tracker_reports_them():
     stats = PerceptionStats(squared_error_sum_m2=0.5, error_samples=50, nees_sum=200.0, nees_samples=50,
                             missed_objects=3, false_tracks=1)
