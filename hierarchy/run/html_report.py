@@ -1,8 +1,8 @@
 """One self-contained HTML page of an evaluation (and of a comparison): tables, and plots embedded as PNG.
 
 Per metric the policies side by side, which way is better, each seed's value with the mean and
-its 95 % t-interval, the baseline difference when the page is a comparison's, the overrides and
-replaced choices by reason, and the run's real configuration. No file beside it is needed.
+its 95 % t-interval, the baseline difference when the page is a comparison's, the collisions,
+overrides and replaced choices by reason, and the run's real configuration. No file beside it is needed.
 """
 
 from __future__ import annotations
@@ -88,12 +88,12 @@ def _per_seed_plot(report: Mapping[str, Any]) -> str:
 
 
 def _by_reason_plot(report: Mapping[str, Any]) -> str:
-    """Overrides and replaced choices per policy, stacked by reason."""
+    """Collisions (by kind, at fault or not), overrides and replaced choices per policy, stacked by reason."""
     import matplotlib.pyplot as plt
 
     names = list(report["policies"])
-    fig, axes = plt.subplots(1, 2, figsize=(12, 3.6))
-    for ax, key in zip(axes, ("overrides_by_reason", "choices_replaced_by_reason")):
+    fig, axes = plt.subplots(1, 3, figsize=(15, 3.6))
+    for ax, key in zip(axes, ("collisions_by_reason", "overrides_by_reason", "choices_replaced_by_reason")):
         reasons = sorted({r for n in names for r in report["policies"][n][key]})
         bottom = np.zeros(len(names))
         for k, reason in enumerate(reasons):

@@ -20,7 +20,7 @@ from perception.metrics import PerceptionStats
 
 METRIC_KEYS = (
     "episodes", "distance_km", "duration_s", "goal_reached_rate", "time_to_goal_s", "collisions", "collisions_at_fault",
-    "sumo_lane_contacts",
+    "collisions_by_reason", "sumo_lane_contacts",
     "collisions_per_100km", "mean_speed_mps", "lane_changes_per_km", "aborted_lane_changes", "overrides_per_km",
     "overrides_by_reason", "tactical_decisions", "choice_replaced_share", "choices_replaced_by_reason",
     "aeb_activations", "degraded_s", "actuator_fault_s", "minimal_risk_maneuvers",
@@ -79,6 +79,7 @@ class EpisodeSummary:
     reroutes: int = 0
     tactical_decisions: int = 0
     choices_replaced: dict[str, int] = field(default_factory=dict)  # the policy's choice, replaced: by reason
+    collisions_by_kind: dict[str, int] = field(default_factory=dict)  # "kind" or "kind (at fault)"
 
 
 @dataclass
@@ -191,7 +192,8 @@ class MetricsRecorder:
             tracking_samples=self.tracking_samples, solve_ms=tuple(self.solve_ms),
             controller_fallbacks=self.controller_fallbacks, overtaken=overtaken, perception=perception,
             reroutes=reroutes, tactical_decisions=self.tactical_decisions,
-            choices_replaced={k: v for k, v in replaced.items() if v})
+            choices_replaced={k: v for k, v in replaced.items() if v},
+            collisions_by_kind=dict(Counter(f"{c.kind} (at fault)" if c.ego_at_fault else c.kind for c in collisions)))
 
 
 def _per_km(count: float, km: float) -> float | None:
@@ -212,9 +214,11 @@ def summarize(episodes: Iterable[EpisodeSummary]) -> dict[str, Any]:
     collisions = sum(e.collisions for e in eps)
     overrides: Counter = Counter()
     replaced: Counter = Counter()
+    collided: Counter = Counter()
     for e in eps:
         overrides.update(e.overrides_by_reason)
         replaced.update(e.choices_replaced)
+        collided.update(e.collisions_by_kind)
     decisions = sum(e.tactical_decisions for e in eps)
     solve = np.concatenate([np.asarray(e.solve_ms, dtype=float) for e in eps])
     overtaken = sum(e.overtaken for e in eps)
@@ -227,6 +231,7 @@ def summarize(episodes: Iterable[EpisodeSummary]) -> dict[str, Any]:
         "time_to_goal_s": float(np.mean(arrived)) if (arrived := [e.duration_s for e in eps if e.goal_reached]) else None,
         "collisions": collisions,
         "collisions_at_fault": sum(e.collisions_at_fault for e in eps),
+        "collisions_by_reason": dict(sorted(collided.items())),
         "sumo_lane_contacts": sum(e.sumo_lane_contacts for e in eps),
         "collisions_per_100km": _per_km(100.0 * collisions, km),
         "mean_speed_mps": km * 1000.0 / duration if duration > 0 else None,

@@ -75,3 +75,12 @@ def test_the_example_regression_test_runs_as_a_user_would_run_it():
                           cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stdout + done.stderr
     assert "1 passed" in done.stdout
+
+
+def test_the_sb3_ppo_example_trains_saves_and_plugs_back_by_its_spec(tmp_path):
+    done = subprocess.run([sys.executable, "examples/sb3_ppo.py", "--steps", "128", "--episodes", "1", "--out",
+                           str(tmp_path / "ppo")], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stdout + done.stderr
+    lines = done.stdout.strip().splitlines()
+    assert lines[0].startswith("fsm: ") and lines[1].startswith(f"sb3:{tmp_path / 'ppo'}.zip: ")
+    assert "of its choices replaced" in lines[1] and (tmp_path / "ppo.zip").exists()

@@ -51,6 +51,12 @@ def test_the_share_of_replaced_choices_is_pooled_over_every_decision():
     assert summarize([summary()])["choice_replaced_share"] is None  # no decision taken: does not apply
 
 
+def test_collisions_are_counted_by_kind_and_fault():
+    a = summary(collisions=2, collisions_at_fault=1, collisions_by_kind={"front (at fault)": 1, "hit_from_behind": 1})
+    b = summary(collisions=1, collisions_by_kind={"hit_from_behind": 1})
+    assert summarize([a, b])["collisions_by_reason"] == {"front (at fault)": 1, "hit_from_behind": 2}
+
+
 def test_perception_figures_when_a_tracker_reports_them():
     stats = PerceptionStats(squared_error_sum_m2=0.5, error_samples=50, nees_sum=200.0, nees_samples=50,
                             missed_objects=3, false_tracks=1)
