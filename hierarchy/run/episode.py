@@ -141,17 +141,19 @@ class EpisodeRunner:
         began = time.perf_counter()
         world_model, truth = self._pending, self._truth
         ego = world_model.ego
+        leader = world_model.neighbours(0)[0]
+        gap_ahead_m = None if leader is None else leader.gap_m
         if self.sumo_drives:
             out = None
             self.recorder.on_tick(ego, None, self._sumo_lane_change(ego), Command(ego.accel_mps2, 0.0), truth,
-                                  degraded=world_model.perception_degraded)
+                                  degraded=world_model.perception_degraded, gap_ahead_m=gap_ahead_m)
         else:
             out = self.stack.step(world_model)
             self.recorder.on_tick(ego, lateral_error_m(ego, out.trajectory), out.decision, out.command, truth,
                                   aborted=out.aborted, emergency_braking=out.emergency_braking,
                                   degraded=world_model.perception_degraded, minimal_risk=out.minimal_risk,
                                   actuator_fault=world_model.actuator_fault is not None,
-                                  giving_way=out.giving_way is not None)
+                                  giving_way=out.giving_way is not None, gap_ahead_m=gap_ahead_m)
         if self.replay is not None:
             self.replay.on_tick(world_model, truth, out)
         if self.evaluator is not None:

@@ -13,7 +13,7 @@ from hierarchy.policies import PolicySpec, policy_label, resolve_policy
 from hierarchy.run.assembly import resolve_scenario
 from hierarchy.run.backends import run_episodes
 from hierarchy.run.episode import RunConfig, run_episode
-from hierarchy.run.metrics import EpisodeSummary, summarize
+from hierarchy.run.metrics import EpisodeSummary, distributions, summarize
 
 
 def _episode(config: RunConfig) -> tuple[int, EpisodeSummary, float | None]:
@@ -59,6 +59,7 @@ def evaluate(base: RunConfig, policies: Sequence[PolicySpec], episodes: int, wor
     return {
         "policies": {p: summarize([r[1] for r in runs]) for p, runs in by_policy.items()},
         "traffic_mean_speed_mps": {p: _mean([r[2] for r in runs]) for p, runs in by_policy.items()},
+        "distributions": {p: distributions([r[1] for r in runs]) for p, runs in by_policy.items()},
         "episodes": [{"policy": p, "seed": s, "outcome": summary.outcome, **summarize([summary])}
                      for p, runs in by_policy.items() for s, summary, _ in runs],
         "seeds": seeds,

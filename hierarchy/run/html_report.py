@@ -2,7 +2,8 @@
 
 Per metric the policies side by side, which way is better, each seed's value with the mean and
 its 95 % t-interval, the baseline difference when the page is a comparison's, the collisions,
-overrides and replaced choices by reason, and the run's real configuration. No file beside it is needed.
+overrides and replaced choices by reason, the ego's speed and time-headway distributions, and the
+run's real configuration. No file beside it is needed.
 """
 
 from __future__ import annotations
@@ -60,8 +61,9 @@ def _png(fig) -> str:
     return f'<img alt="plot" src="data:image/png;base64,{base64.b64encode(buffer.getvalue()).decode()}">'
 
 
-def _per_seed_plot(report: Mapping[str, Any]) -> str:
-    """Each plotted metric: every seed's value per policy, the mean and its 95 % interval."""
+def per_seed_figure(report: Mapping[str, Any]):
+    """A figure of each plotted metric: every seed's value per policy, the mean and its 95 % interval, which way is
+    better (also saved as ``metrics.png``)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -82,9 +84,11 @@ def _per_seed_plot(report: Mapping[str, Any]) -> str:
         better = _better(metric)
         ax.set_title(f"{metric}" + (f" ({better} is better)" if better else ""), fontsize=9)
         ax.grid(axis="y", alpha=0.3)
-    fig.suptitle("per seed (dots), mean and 95 % t-interval (black)", fontsize=10)
+    seeds = report["seeds"]
+    fig.suptitle(f"{report['scenario']}, seeds {seeds[0]}..{seeds[-1]}: each seed (dots), the mean and its 95 % "
+                 f"t-interval (black)", fontsize=10)
     fig.tight_layout()
-    return _png(fig)
+    return fig
 
 
 def _by_reason_plot(report: Mapping[str, Any]) -> str:
@@ -104,6 +108,25 @@ def _by_reason_plot(report: Mapping[str, Any]) -> str:
         ax.tick_params(axis="x", labelrotation=15, labelsize=7)
         if reasons:
             ax.legend(fontsize=7)
+    fig.tight_layout()
+    return _png(fig)
+
+
+def _distribution_plot(report: Mapping[str, Any]) -> str:
+    """The ego's speed and time headway as shares of the ticks, one line per policy."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(12, 3.4))
+    labels = {"speed_mps": "ego speed, m/s", "time_headway_s": "time headway to the track ahead, s (last bin: more)"}
+    for ax, key in zip(axes, labels):
+        for k, (name, dists) in enumerate(report.get("distributions", {}).items()):
+            counts = np.asarray(dists[key]["counts"], dtype=float)
+            if counts.sum() > 0:
+                edges = np.arange(len(counts) + 1) * dists[key]["bin_width"]
+                ax.stairs(counts / counts.sum(), edges, label=name, color=plt.cm.tab10(k % 10), linewidth=1.5)
+        ax.set(xlabel=labels[key], ylabel="share of ticks")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
     fig.tight_layout()
     return _png(fig)
 
@@ -144,7 +167,8 @@ def html_report(report: Mapping[str, Any], comparison: Comparison | None = None)
     traffic = report.get("traffic_mean_speed_mps", {})
     rows.append(["traffic_mean_speed_mps", "", *(_cell(traffic.get(n)) for n in names)])
     parts.append(_table(["metric", "better", *names], rows))
-    parts.append("<h2>Per seed</h2>" + _per_seed_plot(report) + _by_reason_plot(report))
+    parts.append("<h2>Per seed</h2>" + _png(per_seed_figure(report)) + _by_reason_plot(report))
+    parts.append("<h2>Speed and headway</h2>" + _distribution_plot(report))
     episode_rows = [[_cell(e["policy"]), str(e["seed"]), _cell(e["outcome"]),
                      *(_cell(e[k]) for k in ("mean_speed_mps", "collisions_at_fault", "lane_changes_per_km",
                                              "overrides_per_km", "choice_replaced_share", "rms_jerk_lat_mps3"))]

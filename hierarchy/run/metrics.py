@@ -30,6 +30,10 @@ METRIC_KEYS = (
     "track_rmse_m", "nees_mean", "missed_objects", "false_tracks", "accuracy",
 )
 
+# histograms kept beside the metrics: the ego's speed every tick, its time headway to the track ahead in its lane
+SPEED_BIN_MPS, SPEED_BINS = 1.0, 40  # 0 to 40 m/s; the last bin holds everything faster
+HEADWAY_BIN_S, HEADWAY_BINS = 0.25, 16  # 0 to 4 s; the last bin holds everything longer
+
 SCALAR_METRIC_KEYS = tuple(k for k in METRIC_KEYS if not k.endswith("_by_reason"))  # the others are counts by reason
 
 # measurements of the machine, not of the run: the only metrics that differ between two runs of one seed
@@ -80,6 +84,8 @@ class EpisodeSummary:
     tactical_decisions: int = 0
     choices_replaced: dict[str, int] = field(default_factory=dict)  # the policy's choice, replaced: by reason
     collisions_by_kind: dict[str, int] = field(default_factory=dict)  # "kind" or "kind (at fault)"
+    speed_counts: tuple[int, ...] = ()  # ticks per speed bin (SPEED_BIN_MPS wide)
+    headway_counts: tuple[int, ...] = ()  # ticks with a track ahead (moving faster than 1 m/s), per headway bin
 
 
 @dataclass
@@ -106,6 +112,8 @@ class MetricsRecorder:
     controller_fallbacks: int = 0
     tactical_decisions: int = 0
     supervisor_replaced: int = 0
+    speed_counts: list = field(default_factory=lambda: [0] * SPEED_BINS)
+    headway_counts: list = field(default_factory=lambda: [0] * HEADWAY_BINS)
     _prev: EgoState | None = None
     _braking: bool = False
     _minimal_risk: bool = False
@@ -116,9 +124,15 @@ class MetricsRecorder:
 
     def on_tick(self, ego: EgoState, tracking_error_m: float | None, decision, command, ground_truth: GroundTruth,
                 aborted: bool = False, emergency_braking: bool = False, degraded: bool = False,
-                minimal_risk: bool = False, actuator_fault: bool = False, giving_way: bool = False) -> None:
-        """Record the ego's state before this tick's command, the tick's decision, command and overrides."""
+                minimal_risk: bool = False, actuator_fault: bool = False, giving_way: bool = False,
+                gap_ahead_m: float | None = None) -> None:
+        """Record the ego's state before this tick's command, the tick's decision, command and overrides;
+        ``gap_ahead_m``: to the track ahead in the ego's lane, bumper to bumper, if there is one."""
         dt = self.dt_s
+        self.speed_counts[min(int(max(ego.speed_mps, 0.0) / SPEED_BIN_MPS), SPEED_BINS - 1)] += 1
+        if gap_ahead_m is not None and ego.speed_mps > 1.0:
+            headway_s = max(gap_ahead_m, 0.0) / ego.speed_mps
+            self.headway_counts[min(int(headway_s / HEADWAY_BIN_S), HEADWAY_BINS - 1)] += 1
         self.duration_s += dt
         self.distance_m += ego.speed_mps * dt
         if self._prev is not None:
@@ -193,7 +207,8 @@ class MetricsRecorder:
             controller_fallbacks=self.controller_fallbacks, overtaken=overtaken, perception=perception,
             reroutes=reroutes, tactical_decisions=self.tactical_decisions,
             choices_replaced={k: v for k, v in replaced.items() if v},
-            collisions_by_kind=dict(Counter(f"{c.kind} (at fault)" if c.ego_at_fault else c.kind for c in collisions)))
+            collisions_by_kind=dict(Counter(f"{c.kind} (at fault)" if c.ego_at_fault else c.kind for c in collisions)),
+            speed_counts=tuple(self.speed_counts), headway_counts=tuple(self.headway_counts))
 
 
 def _per_km(count: float, km: float) -> float | None:
@@ -202,6 +217,17 @@ def _per_km(count: float, km: float) -> float | None:
 
 def _rms(sq_sum: float, n: int) -> float | None:
     return math.sqrt(sq_sum / n) if n else None
+
+
+def distributions(episodes: Iterable[EpisodeSummary]) -> dict[str, dict[str, Any]]:
+    """The ego's speed and time-headway histograms over the episodes (tick counts per bin)."""
+    eps = list(episodes)
+
+    def total(name: str, bins: int) -> list[int]:
+        return [int(sum(getattr(e, name)[k] for e in eps if getattr(e, name))) for k in range(bins)]
+
+    return {"speed_mps": {"bin_width": SPEED_BIN_MPS, "counts": total("speed_counts", SPEED_BINS)},
+            "time_headway_s": {"bin_width": HEADWAY_BIN_S, "counts": total("headway_counts", HEADWAY_BINS)}}
 
 
 def summarize(episodes: Iterable[EpisodeSummary]) -> dict[str, Any]:

@@ -1,4 +1,4 @@
-"""Reports of episodes and evaluations: aligned tables for the terminal, JSON, CSV and a bar chart."""
+"""Reports of episodes and evaluations: aligned tables for the terminal, JSON, CSV, a per-seed plot, an HTML page."""
 
 from __future__ import annotations
 
@@ -10,11 +10,8 @@ from pathlib import Path
 from typing import Any
 
 from hierarchy.run.compare import Comparison
-from hierarchy.run.html_report import html_report
+from hierarchy.run.html_report import html_report, per_seed_figure
 from hierarchy.run.metrics import METRIC_KEYS, SCALAR_METRIC_KEYS
-
-PLOTTED = ("mean_speed_mps", "collisions_at_fault", "lane_changes_per_km", "overrides_per_km", "rms_jerk_lat_mps3",
-           "track_rmse_m")
 
 
 def format_metrics(metrics: dict[str, Any]) -> str:
@@ -84,23 +81,10 @@ def write_report(report: dict[str, Any], out: Path, comparison: Comparison | Non
 
 
 def _plot(report: dict[str, Any], path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    names = list(report["policies"])
-    fig, axes = plt.subplots(2, 3, figsize=(12, 6.5))
-    for ax, key in zip(axes.ravel(), PLOTTED):
-        values = [report["policies"][n][key] for n in names]
-        ax.bar(names, [0.0 if v is None else v for v in values], color=plt.cm.tab10.colors[:len(names)])
-        ax.set_title(key, fontsize=10)
-        ax.tick_params(axis="x", labelrotation=20)
-        ax.grid(axis="y", alpha=0.3)
-    fig.suptitle(f"{report['scenario']}: {len(report['seeds'])} episodes per policy, seeds {report['seeds'][0]}.."
-                 f"{report['seeds'][-1]}")
-    fig.tight_layout()
+    fig = per_seed_figure(report)
     tmp = path.with_name(f"{path.stem}.tmp{path.suffix}")  # whole or not at all, like the other files
-    fig.savefig(tmp, dpi=100)
+    fig.savefig(tmp, dpi=90)
     tmp.replace(path)
     plt.close(fig)

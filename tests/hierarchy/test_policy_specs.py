@@ -77,6 +77,8 @@ def test_a_policy_object_evaluates_in_process_under_its_own_name():
     assert list(report["policies"]) == ["SeededPolicy", "fsm"]
     assert report["config"]["policies"] == ["SeededPolicy", "fsm"] and report["config"]["density_veh_h_lane"] == 600.0
     assert report["policies"]["SeededPolicy"]["lane_changes_per_km"] == 0.0
+    speeds = report["distributions"]["SeededPolicy"]["speed_mps"]
+    assert sum(speeds["counts"]) == 40 and speeds["bin_width"] == 1.0  # every tick of 4 s
 
 
 def test_module_attribute_and_sb3_policies_run_through_eval_with_two_workers(tmp_path):

@@ -58,7 +58,8 @@ def test_compare_fails_a_policy_that_changes_lanes_at_every_decision_naming_what
     assert "overrides_per_km:" in done.stdout and "beyond the tolerance of 2" in done.stdout
     page = (tmp_path / "out" / "report.html").read_text()
     assert all(key in page for key in METRIC_KEYS) and "FAIL: examples.my_policy:zigzag is worse than fsm" in page
-    assert page.count("data:image/png;base64,") == 2 and "density_veh_h_lane" in page  # self-contained, what ran
+    assert page.count("data:image/png;base64,") == 3 and "density_veh_h_lane" in page  # self-contained, what ran
+    assert "Speed and headway" in page and "collisions_by_reason" in page
 
 
 def test_compare_passes_the_fsm_against_itself_and_refuses_a_bad_spec_before_any_episode(tmp_path):
