@@ -84,8 +84,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--scenario", default="highway", help="built-in name (highway, highway-exit, intersection, "
                                                            "town) or a .toml / .sumocfg file")
     run.add_argument("--policy", default="keep-lane", help="tactical policy spec (as for eval --policies)")
-    run.add_argument("--controller", default="osqp", choices=CONTROLLERS,
-                     help="tracking controller (OSQP LTV-MPC, CasADi NMPC, or the pure-pursuit baseline)")
+    run.add_argument("--controller", default="osqp",
+                     help=f"tracking controller: {', '.join(CONTROLLERS)} (OSQP LTV-MPC, CasADi NMPC, the pure-pursuit "
+                          f"baseline), or module:attribute of your own")
     run.add_argument("--perception", default="tracker", choices=PERCEPTIONS,
                      help="sensor model and tracker, or the ground-truth oracle (for ablations)")
     run.add_argument("--duration", type=_positive_float, default=None, help="episode length in seconds")
@@ -183,11 +184,10 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 
 def cmd_eval(args: argparse.Namespace) -> int:
-    from hierarchy.run.evaluation import check_policies, evaluate
+    from hierarchy.run.evaluation import evaluate
     from hierarchy.run.report import check_writable, format_table, write_report
 
     policies = [p.strip() for p in args.policies.split(",") if p.strip()]
-    check_policies(policies, args.seed)  # an unknown name or a failing import fails here, before any SUMO runs
     check_writable(args.out / "metrics.json", "--out")
     if args.episodes < 1 or args.workers < 1:
         raise ValueError("--episodes and --workers must be at least 1")
@@ -203,11 +203,9 @@ def cmd_eval(args: argparse.Namespace) -> int:
 
 def cmd_compare(args: argparse.Namespace) -> int:
     from hierarchy.run.compare import compare, format_comparison, load_tolerances
-    from hierarchy.run.evaluation import check_policies
     from hierarchy.run.report import check_writable, write_report
 
     tolerances = load_tolerances(args.tolerances) if args.tolerances is not None else None
-    check_policies([args.policy, args.baseline], args.seed, names=["policy", "baseline"])
     check_writable(args.out / "compare.json", "--out")
     if args.episodes < 1 or args.workers < 1:
         raise ValueError("--episodes and --workers must be at least 1")

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib
 import inspect
 from collections.abc import Callable
 from importlib.metadata import entry_points
@@ -13,6 +12,7 @@ import numpy as np
 from hierarchy.layers import TacticalPolicy
 from hierarchy.seeding import derive_seed
 from hierarchy.types import Maneuver, WorldModel
+from hierarchy.validation import SpecError, import_attribute
 
 
 class KeepLanePolicy:
@@ -70,7 +70,7 @@ SPEC_FORMS = "a registered name, NAME:ARGUMENT (dqn:PATH, sb3:PATH), module:attr
 PolicySpec = str | TacticalPolicy | Callable
 
 
-class PolicySpecError(ValueError):
+class PolicySpecError(SpecError):
     """A policy spec that names no policy: unknown name, failing import, or something that is not a policy."""
 
 
@@ -123,23 +123,9 @@ def _policy_from_string(spec: str, seed: int) -> TacticalPolicy:
             raise PolicySpecError(f"{where} needs an argument: {name}:ARGUMENT")
         return _policy_from_object(_call(factory, (argument,) if colon else (), where, seed), where, seed)
     if colon and argument:
-        return _policy_from_object(_import_attribute(name, argument, spec), f"policy '{spec}'", seed)
+        return _policy_from_object(import_attribute(spec, f"policy '{spec}'"), f"policy '{spec}'", seed)
     known = ", ".join([*BUILT_IN_POLICIES, *sorted(plugins)])
     raise PolicySpecError(f"unknown policy '{spec}': registered policies are {known}; or give {SPEC_FORMS}")
-
-
-def _import_attribute(module_name: str, attribute: str, spec: str) -> Any:
-    try:
-        module = importlib.import_module(module_name)
-    except Exception as err:  # noqa: BLE001 - an import can raise anything; say which spec it was
-        raise PolicySpecError(f"policy '{spec}': cannot import module '{module_name}': "
-                              f"{type(err).__name__}: {err}") from err
-    target: Any = module
-    for part in attribute.split("."):
-        if not hasattr(target, part):
-            raise PolicySpecError(f"policy '{spec}': module '{module_name}' has no attribute '{attribute}'")
-        target = getattr(target, part)
-    return target
 
 
 def _call(factory: Callable, args: tuple, where: str, seed: int) -> Any:

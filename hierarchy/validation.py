@@ -1,10 +1,13 @@
-"""Checks shared by the frozen configuration dataclasses of every package: unknown keys, finite positive numbers."""
+"""Checks shared by the frozen configuration dataclasses of every package: unknown keys, finite positive numbers;
+and ``module:attribute`` specs of the layers users plug in."""
 
 from __future__ import annotations
 
+import importlib
 import math
 from collections.abc import Iterable
 from dataclasses import fields
+from typing import Any
 
 
 def reject_unknown_keys(keys: Iterable[str], cls: type, noun: str = "key", where: str = "",
@@ -33,3 +36,23 @@ def require_finite(config: object, names: Iterable[str] | None = None, minimum: 
         if not is_finite_number(value, minimum, strict):
             field = f"{where}: {name}" if where else f"{type(config).__name__}.{name}"
             raise error(f"{field} must be a finite number {'>' if strict else '>='} {minimum:g}, got {value!r}")
+
+
+class SpecError(ValueError):
+    """A spec of a pluggable layer that names nothing usable: unknown name, failing import, wrong kind of object."""
+
+
+def import_attribute(spec: str, what: str) -> Any:
+    """The object a ``module:attribute`` spec names (the attribute may be dotted); ``what`` names the spec in errors
+    ("policy 'x'", "controller 'x'")."""
+    module_name, _, attribute = spec.partition(":")
+    try:
+        module = importlib.import_module(module_name)
+    except Exception as err:  # noqa: BLE001 - an import can raise anything; say which spec it was
+        raise SpecError(f"{what}: cannot import module '{module_name}': {type(err).__name__}: {err}") from err
+    target: Any = module
+    for part in attribute.split("."):
+        if not hasattr(target, part):
+            raise SpecError(f"{what}: module '{module_name}' has no attribute '{attribute}'")
+        target = getattr(target, part)
+    return target

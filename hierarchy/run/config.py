@@ -18,7 +18,8 @@ from planners.trajectory.planner import TrajectoryConfig
 from scenarios.scenario import Scenario, check_density
 from scenarios.world import WorldConfig, check_seed
 
-CONTROLLERS = ("osqp", "casadi-ipopt", "casadi-rti", "pure-pursuit")
+MPC_CONTROLLERS = ("osqp", "casadi-ipopt", "casadi-rti")
+CONTROLLERS = (*MPC_CONTROLLERS, "pure-pursuit")
 PERCEPTIONS = ("tracker", "oracle")
 SUPERVISORS = ("safety", "none")
 
@@ -42,7 +43,7 @@ class RunConfig:
     vehicle: VehicleParams = field(default_factory=VehicleParams)
     stack: StackConfig = field(default_factory=StackConfig)
     planner: TrajectoryConfig = field(default_factory=TrajectoryConfig)
-    controller: str = "osqp"
+    controller: str | Any = "osqp"  # a name of CONTROLLERS, module:attribute of the user's, or a controller object
     supervisor: str = "safety"
     safety: SupervisorConfig = field(default_factory=SupervisorConfig)
     mpc: MpcConfig = field(default_factory=MpcConfig)
@@ -55,13 +56,18 @@ class RunConfig:
         if not all(isinstance(f, Fault) for f in self.faults):
             raise ValueError(f"RunConfig.faults must be hierarchy.faults.Fault objects, got {self.faults!r}")
         check_seed(self.seed)
-        if self.controller not in CONTROLLERS:
-            raise ValueError(f"unknown controller '{self.controller}': available: {', '.join(CONTROLLERS)}")
+        if isinstance(self.controller, str) and self.controller not in CONTROLLERS and ":" not in self.controller:
+            raise ValueError(f"unknown controller '{self.controller}': available: {', '.join(CONTROLLERS)}, or "
+                             f"module:attribute of your own")
+        if not isinstance(self.controller, str) and not callable(getattr(self.controller, "control", None)):
+            raise ValueError(f"RunConfig.controller must be a controller name, a module:attribute spec or an object "
+                             f"with control(ego, trajectory), got {self.controller!r}")
         if not self.random_fault_kinds or set(self.random_fault_kinds) - set(FAULT_KINDS):
             raise ValueError(f"RunConfig.random_fault_kinds must be some of {', '.join(FAULT_KINDS)}, "
                              f"got {self.random_fault_kinds!r}")
-        if self.controller == "pure-pursuit" and any(f.kind == "solver" for f in self.faults):
-            raise ValueError("a 'solver' fault needs an MPC controller (osqp, casadi-ipopt, casadi-rti), not pure-pursuit")
+        if self.controller not in MPC_CONTROLLERS and any(f.kind == "solver" for f in self.faults):
+            raise ValueError(f"a 'solver' fault needs an MPC controller ({', '.join(MPC_CONTROLLERS)}), not "
+                             f"{self.controller!r}")
         if self.supervisor not in SUPERVISORS:
             raise ValueError(f"unknown supervisor '{self.supervisor}': available: {', '.join(SUPERVISORS)}")
         if self.perception not in PERCEPTIONS:

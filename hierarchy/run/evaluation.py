@@ -60,8 +60,8 @@ def evaluate(base: RunConfig, policies: Sequence[PolicySpec], episodes: int, wor
         "policies": {p: summarize([r[1] for r in runs]) for p, runs in by_policy.items()},
         "traffic_mean_speed_mps": {p: _mean([r[2] for r in runs]) for p, runs in by_policy.items()},
         "distributions": {p: distributions([r[1] for r in runs]) for p, runs in by_policy.items()},
-        "episodes": [{"policy": p, "seed": s, "outcome": summary.outcome, **summarize([summary])}
-                     for p, runs in by_policy.items() for s, summary, _ in runs],
+        "episodes": [{"policy": p, "seed": s, "outcome": summary.outcome, **summarize([summary]),
+                      "traffic_mean_speed_mps": traffic} for p, runs in by_policy.items() for s, summary, traffic in runs],
         "seeds": seeds,
         "scenario": resolve_scenario(base).name,
         "config": run_record(base, labels, episodes),

@@ -21,9 +21,10 @@ from scipy import stats
 from hierarchy.run.compare import DIRECTIONS, Comparison
 from hierarchy.run.metrics import METRIC_KEYS, SCALAR_METRIC_KEYS
 
-PLOTTED = ("mean_speed_mps", "collisions_at_fault", "goal_reached_rate", "lane_changes_per_km", "overrides_per_km",
-           "choice_replaced_share", "rms_jerk_lat_mps3", "rms_jerk_long_mps3", "tracking_rms_m",
-           "mpc_solve_ms_p50", "track_rmse_m", "nees_mean")
+PLOTTED = ("mean_speed_mps", "traffic_mean_speed_mps", "collisions_at_fault", "goal_reached_rate", "time_to_goal_s",
+           "lane_changes_per_km", "overrides_per_km", "choice_replaced_share", "rms_jerk_lat_mps3",
+           "rms_jerk_long_mps3", "peak_lat_accel_mps2", "tracking_rms_m", "mpc_solve_ms_p50", "track_rmse_m",
+           "nees_mean")
 STYLE = """body{font-family:system-ui,sans-serif;margin:2em;max-width:1200px;color:#222}
 table{border-collapse:collapse;margin:1em 0;font-size:13px}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}
 th{background:#f3f3f3}td:first-child,th:first-child{text-align:left}.pass{color:#176f2c}.fail{color:#b00020}
@@ -70,10 +71,10 @@ def per_seed_figure(report: Mapping[str, Any]):
     import matplotlib.pyplot as plt
 
     names = list(report["policies"])
-    fig, axes = plt.subplots(3, 4, figsize=(14, 9))
+    fig, axes = plt.subplots(3, 5, figsize=(17, 9))
     for ax, metric in zip(axes.ravel(), PLOTTED):
         for k, name in enumerate(names):
-            values = [e[metric] for e in report["episodes"] if e["policy"] == name and e[metric] is not None]
+            values = [e[metric] for e in report["episodes"] if e["policy"] == name and e.get(metric) is not None]
             if not values:
                 continue
             ax.scatter(np.full(len(values), k) + np.linspace(-0.12, 0.12, len(values)), values, s=14, alpha=0.6,

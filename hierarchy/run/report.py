@@ -74,8 +74,9 @@ def write_report(report: dict[str, Any], out: Path, comparison: Comparison | Non
     write_atomic(out / "metrics.json", json.dumps(report, indent=2) + "\n")
     write_atomic(out / "metrics.csv", csv_text([["policy", *scalar]] + [[name, *(metrics[k] for k in scalar)]
                                                                         for name, metrics in report["policies"].items()]))
-    write_atomic(out / "episodes.csv", csv_text([["policy", "seed", "outcome", *scalar]] + [
-        [row["policy"], row["seed"], row["outcome"], *(row[k] for k in scalar)] for row in report["episodes"]]))
+    write_atomic(out / "episodes.csv", csv_text([["policy", "seed", "outcome", *scalar, "traffic_mean_speed_mps"]] + [
+        [row["policy"], row["seed"], row["outcome"], *(row[k] for k in scalar), row.get("traffic_mean_speed_mps")]
+        for row in report["episodes"]]))
     _plot(report, out / "metrics.png")
     write_atomic(out / "report.html", html_report(report, comparison))
 

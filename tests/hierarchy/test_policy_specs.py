@@ -108,3 +108,19 @@ def test_module_attribute_and_sb3_policies_run_through_eval_with_two_workers(tmp
     replaced = sb3["choices_replaced_by_reason"]
     assert set(replaced) <= {"masked_to_fsm", "nan_guard", "supervisor"}
     assert sb3["choice_replaced_share"] == pytest.approx(sum(replaced.values()) / sb3["tactical_decisions"])
+
+
+def test_a_controller_of_ones_own_drives_by_its_module_attribute_spec():
+    from hierarchy.faults import Fault
+    from hierarchy.run.episode import run_episode
+
+    result = run_episode(RunConfig(policy="fsm", controller="examples.my_controller:LookAheadController",
+                                   duration_s=15.0, density_veh_h_lane=800.0, seed=2))
+    assert result.outcome == "time_limit" and result.metrics["collisions"] == 0
+    assert result.metrics["tracking_rms_m"] < 0.3 and result.metrics["mpc_solve_ms_p50"] is None  # no MPC ran
+    with pytest.raises(ValueError, match="unknown controller 'mpc': available: osqp, casadi-ipopt"):
+        RunConfig(controller="mpc")
+    with pytest.raises(ValueError, match="a 'solver' fault needs an MPC controller"):
+        RunConfig(controller="examples.my_controller:LookAheadController", faults=(Fault("solver", 0.0, 1.0),))
+    with pytest.raises(ValueError, match="controller 'hierarchy.policies:KeepLanePolicy' is not a controller"):
+        run_episode(RunConfig(controller="hierarchy.policies:KeepLanePolicy", duration_s=1.0))

@@ -78,10 +78,23 @@ def test_the_example_regression_test_runs_as_a_user_would_run_it():
     assert "1 passed" in done.stdout
 
 
-def test_the_sb3_ppo_example_trains_saves_and_plugs_back_by_its_spec(tmp_path):
+@pytest.mark.parametrize("maskable", [False, True], ids=["ppo", "maskable-ppo"])
+def test_the_sb3_ppo_example_trains_saves_and_plugs_back_by_its_spec(tmp_path, maskable):
     done = subprocess.run([sys.executable, "examples/sb3_ppo.py", "--steps", "128", "--episodes", "1", "--out",
-                           str(tmp_path / "ppo")], cwd=ROOT, capture_output=True, text=True, timeout=300)
+                           str(tmp_path / "ppo"), *(["--maskable"] if maskable else [])],
+                          cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stdout + done.stderr
     lines = done.stdout.strip().splitlines()
     assert lines[0].startswith("fsm: ") and lines[1].startswith(f"sb3:{tmp_path / 'ppo'}.zip: ")
     assert "of its choices replaced" in lines[1] and (tmp_path / "ppo.zip").exists()
+    if maskable:  # it acts among the allowed maneuvers: none of its choices is masked to the FSM
+        assert "masked_to_fsm" not in lines[1]
+
+
+def test_the_own_net_example_builds_a_net_and_drives_it(tmp_path):
+    done = subprocess.run([sys.executable, "examples/own_net.py", "--out", str(tmp_path), "--episodes", "1"],
+                          cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stdout + done.stderr
+    lines = done.stdout.strip().splitlines()
+    assert [line.split(":")[0] for line in lines] == ["fsm", "dqn"] and all("0 at fault" in line for line in lines)
+    assert (tmp_path / "own.net.xml").stat().st_size > 1000 and (tmp_path / "own.toml").exists()
