@@ -263,7 +263,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         commands = {"run": cmd_run, "eval": cmd_eval, "compare": cmd_compare, "train": cmd_train,
                     "import-osm": cmd_import_osm}
         return commands[args.command](args)
-    except (ScenarioError, SumoStartError, ValueError) as err:
+    except (ScenarioError, SumoStartError, ValueError, ImportError) as err:  # ImportError: an optional extra
         print(f"drivestack: error: {err}", file=sys.stderr)
         return 2
 

@@ -23,8 +23,8 @@ def import_ray() -> Any:
     try:
         import ray
     except ImportError as err:
-        raise RuntimeError("the 'ray' backend needs Ray: pip install 'drivestack[ray]' "
-                           f"(or pip install ray); import failed: {err}") from None
+        raise ImportError("the 'ray' backend needs Ray: pip install 'drivestack[ray]' "
+                          f"(or pip install ray); import failed: {err}") from None
     return ray
 
 

@@ -9,7 +9,6 @@ as an RGB array (the Gymnasium environment's ``rgb_array`` mode).
 
 from __future__ import annotations
 
-import math
 import shutil
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from hierarchy.types import GroundTruth, WorldModel
+from scenarios.collision import box_corners
 from scenarios.road import Road
 
 REPLAY_SUFFIXES = (".gif", ".mp4")
@@ -94,12 +94,6 @@ def lane_outlines(road: Road) -> list[tuple[np.ndarray, float]]:
             for edge in road.net.getEdges(withInternal=True) for lane in edge.getLanes()]
 
 
-def _box(x: float, y: float, yaw: float, length: float, width: float) -> np.ndarray:
-    c, s = math.cos(yaw), math.sin(yaw)
-    half = np.array([[1, 1], [1, -1], [-1, -1], [-1, 1]]) * [length / 2, width / 2]
-    return np.array([x, y]) + half @ np.array([[c, s], [-s, c]])
-
-
 def _ellipse(mean: np.ndarray, cov: np.ndarray, sigmas: float = 2.0, points: int = 24) -> np.ndarray:
     values, vectors = np.linalg.eigh(0.5 * (cov + cov.T))
     angle = np.linspace(0.0, 2 * np.pi, points)
@@ -132,7 +126,7 @@ def draw_frame(ax: Any, frame: Frame, lanes: list[tuple[np.ndarray, float]]) -> 
                                      capstyle="butt", zorder=1))
     patches = []
     for k in np.flatnonzero(in_view(frame)):
-        box = _box(*frame.vehicles_xy[k], frame.vehicles_yaw[k], *frame.vehicles_size[k])
+        box = box_corners(*frame.vehicles_xy[k], frame.vehicles_yaw[k], *frame.vehicles_size[k])
         patches.append(ax.add_patch(Polygon(box, closed=True, facecolor="#3a6ea5", edgecolor="black", lw=0.5,
                                             zorder=3)))
     for mean, cov in zip(frame.tracks_xy, frame.tracks_cov):
@@ -141,7 +135,7 @@ def draw_frame(ax: Any, frame: Frame, lanes: list[tuple[np.ndarray, float]]) -> 
         ax.plot(*mean, marker="+", color="#e07b00", markersize=5, zorder=4)
     if len(frame.plan_xy):
         ax.plot(frame.plan_xy[:, 0], frame.plan_xy[:, 1], color="#c00000", linewidth=1.2, zorder=4)
-    patches.append(ax.add_patch(Polygon(_box(*frame.ego), closed=True, facecolor="#d62728", edgecolor="black",
+    patches.append(ax.add_patch(Polygon(box_corners(*frame.ego), closed=True, facecolor="#d62728", edgecolor="black",
                                         lw=0.7, zorder=5)))
     title = f"t = {frame.t:.1f} s   {frame.maneuver}" + (f"   [{frame.note}]" if frame.note else "")
     ax.set_title(title, fontsize=9)
