@@ -3,7 +3,7 @@
     python bench/training.py --json runs/bench/training.json [--budget 20000] [--eval-every 2500]
 
 Figures: environment steps (tactical decisions) per second with 1 and 2 worker
-processes under random actions; learner updates per second; then our DQN and SB3's DQN
+processes, and with 2 Ray actors, under random actions; learner updates per second; then our DQN and SB3's DQN
 (its defaults) each trained for ``--budget`` steps with 2 environments: the greedy return
 each reaches on held-out seeds, the training wall time (evaluation excluded), and every
 ``--eval-every`` steps how far each beats the FSM in mean speed at the worse of two densities
@@ -21,6 +21,7 @@ import csv
 import json
 import sys
 import time
+from contextlib import nullcontext
 from dataclasses import replace
 from pathlib import Path
 
@@ -48,20 +49,26 @@ from planners.tactical.dqn.learner import DQNConfig, DQNLearner  # noqa: E402
 ENV = EnvConfig(episode_s=60.0)
 
 
-def env_steps_per_s(workers: int, steps: int) -> float:
+def env_steps_per_s(workers: int, steps: int, backend: str = "process") -> float:
+    """Random actions in ``workers`` environments: worker processes (AsyncVectorEnv) or Ray actors, as training
+    collects."""
     import gymnasium as gym
 
-    envs = gym.vector.AsyncVectorEnv([lambda: DriveStackEnv(ENV)] * workers, context="spawn",
-                                     autoreset_mode=gym.vector.AutoresetMode.SAME_STEP)
-    try:
-        envs.reset(seed=list(range(workers)))
-        rng = np.random.default_rng(0)
-        start = time.perf_counter()
-        for _ in range(steps // workers):
-            envs.step(rng.integers(3, size=workers))
-        return (steps // workers) * workers / (time.perf_counter() - start)
-    finally:
-        envs.close()
+    from hierarchy.rl.ray_envs import RayVectorEnv
+    from hierarchy.run.backends import ray_session
+
+    with ray_session(num_cpus=workers) if backend == "ray" else nullcontext() as ray:
+        envs = RayVectorEnv(ENV, workers, ray) if backend == "ray" else gym.vector.AsyncVectorEnv(
+            [lambda: DriveStackEnv(ENV)] * workers, context="spawn", autoreset_mode=gym.vector.AutoresetMode.SAME_STEP)
+        try:
+            envs.reset(seed=list(range(workers)))
+            rng = np.random.default_rng(0)
+            start = time.perf_counter()
+            for _ in range(steps // workers):
+                envs.step(rng.integers(3, size=workers))
+            return (steps // workers) * workers / (time.perf_counter() - start)
+        finally:
+            envs.close()
 
 
 def updates_per_s(count: int) -> float:
@@ -193,6 +200,7 @@ def main() -> None:
     seeds = [EVAL_SEED_START + 500 + k for k in range(episodes)]
     figures = {"env_steps_per_s_1_worker": env_steps_per_s(1, steps),
                "env_steps_per_s_2_workers": env_steps_per_s(2, steps),
+               "env_steps_per_s_2_ray_actors": env_steps_per_s(2, steps, backend="ray"),
                "learner_updates_per_s": updates_per_s(updates), "budget_steps": budget}
     figures["ours_return"], figures["ours_train_s"], ours = ours_run(config, seeds, args.out / "training_ours")
     fsm = {float(d): m for d, m in json.loads((args.out / "training_ours" / "fsm.json").read_text()).items()}
