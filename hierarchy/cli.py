@@ -151,6 +151,14 @@ def _add_batch_options(parser: argparse.ArgumentParser, episodes: int) -> None:
     parser.add_argument("--supervisor", default="safety", choices=SUPERVISORS)
 
 
+def _batch_config(args: argparse.Namespace) -> RunConfig:
+    """The first episode of a batch (eval, compare) from its options, checked."""
+    if args.episodes < 1 or args.workers < 1:
+        raise ValueError("--episodes and --workers must be at least 1")
+    return RunConfig(scenario=scenario_of(args), seed=args.seed, duration_s=args.duration,
+                     density_veh_h_lane=args.density, supervisor=args.supervisor, **_faults_of(args))
+
+
 def _add_backend_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--backend", default="process", choices=BACKENDS,
                         help="where episodes run: worker processes on this machine, or Ray tasks / actors")
@@ -189,10 +197,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
 
     policies = [p.strip() for p in args.policies.split(",") if p.strip()]
     check_writable(args.out / "metrics.json", "--out")
-    if args.episodes < 1 or args.workers < 1:
-        raise ValueError("--episodes and --workers must be at least 1")
-    base = RunConfig(scenario=scenario_of(args), seed=args.seed, duration_s=args.duration,
-                     density_veh_h_lane=args.density, supervisor=args.supervisor, **_faults_of(args))
+    base = _batch_config(args)
     report = evaluate(base, policies, args.episodes, args.workers, progress=sys.stderr.isatty(),
                       backend=args.backend, address=args.address)
     print(format_table(report))
@@ -207,10 +212,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
     tolerances = load_tolerances(args.tolerances) if args.tolerances is not None else None
     check_writable(args.out / "compare.json", "--out")
-    if args.episodes < 1 or args.workers < 1:
-        raise ValueError("--episodes and --workers must be at least 1")
-    base = RunConfig(scenario=scenario_of(args), seed=args.seed, duration_s=args.duration,
-                     density_veh_h_lane=args.density, supervisor=args.supervisor, **_faults_of(args))
+    base = _batch_config(args)
     result = compare(base, args.policy, args.baseline, args.episodes, tolerances, args.workers,
                      progress=sys.stderr.isatty(), backend=args.backend, address=args.address)
     print(format_comparison(result))

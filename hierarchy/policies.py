@@ -12,7 +12,7 @@ import numpy as np
 from hierarchy.layers import TacticalPolicy
 from hierarchy.seeding import derive_seed
 from hierarchy.types import Maneuver, WorldModel
-from hierarchy.validation import SpecError, import_attribute
+from hierarchy.validation import SpecError, build_with, import_attribute
 
 
 class KeepLanePolicy:
@@ -130,16 +130,7 @@ def _policy_from_string(spec: str, seed: int) -> TacticalPolicy:
 
 def _call(factory: Callable, args: tuple, where: str, seed: int) -> Any:
     """``factory(*args)``, with ``seed=`` when it takes one (so a plugin's randomness follows the run seed)."""
-    try:
-        takes_seed = "seed" in inspect.signature(factory).parameters
-    except (TypeError, ValueError):  # a builtin without a signature
-        takes_seed = False
-    try:
-        return factory(*args, seed=derive_seed(seed, "policy")) if takes_seed else factory(*args)
-    except PolicySpecError:
-        raise
-    except Exception as err:  # noqa: BLE001 - a factory can raise anything; say which spec it was
-        raise PolicySpecError(f"{where}: building it failed: {type(err).__name__}: {err}") from err
+    return build_with(factory, args, where, PolicySpecError, seed=derive_seed(seed, "policy"))
 
 
 def _required_parameters(fn: Callable) -> int | None:

@@ -4,8 +4,9 @@ and ``module:attribute`` specs of the layers users plug in."""
 from __future__ import annotations
 
 import importlib
+import inspect
 import math
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import fields
 from typing import Any
 
@@ -56,3 +57,18 @@ def import_attribute(spec: str, what: str) -> Any:
             raise SpecError(f"{what}: module '{module_name}' has no attribute '{attribute}'")
         target = getattr(target, part)
     return target
+
+
+def build_with(factory: Callable, args: tuple, what: str, error: type[SpecError] = SpecError, **offered: Any) -> Any:
+    """``factory(*args)``, given those of the ``offered`` keyword arguments its signature takes (a run seed, the
+    vehicle's parameters); whatever else it raises comes back as ``error`` naming ``what``."""
+    try:
+        accepted = inspect.signature(factory).parameters
+    except (TypeError, ValueError):  # a builtin without a signature
+        accepted = {}
+    try:
+        return factory(*args, **{name: value for name, value in offered.items() if name in accepted})
+    except SpecError:
+        raise
+    except Exception as err:  # noqa: BLE001 - a user's factory can raise anything; say which spec it was
+        raise error(f"{what}: building it failed: {type(err).__name__}: {err}") from err

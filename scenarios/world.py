@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import traci.constants as tc
 
-from hierarchy.types import FoePath, GroundTruth, JunctionAhead, LaneGeometry, LanePath, RouteContext
+from hierarchy.types import FoePath, GroundTruth, JunctionAhead, LaneGeometry, LanePath, RouteContext, wrap_angle
 from hierarchy.validation import require_finite
 from scenarios.binaries import sumo_binary
 from scenarios.collision import COLLISION_RULES, CollisionEvent, EgoInLane, box_corners, boxes_overlap, classify_collision
@@ -542,7 +542,7 @@ class SumoWorld:
                 foes.append(FoePath(foe, entry, met[1], met[0], met[2], gives_way_to, (approach, chain[0])))
                 if gives_way_to:
                     foe_lanes.update(chain)
-        turn = abs(float(np.sum(np.remainder(np.diff(ours.segment_headings()) + np.pi, 2 * np.pi) - np.pi))) \
+        turn = abs(float(np.sum(wrap_angle(np.diff(ours.segment_headings()))))) \
             if ours is not None and len(ours.xy) > 2 else 0.0
         wait_lane = through[0] if len(through) > 1 else ""  # a turn SUMO lets wait inside, at its internal junction
         wait_at = sumo.lane.getLength(wait_lane) if wait_lane else 0.0

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import inspect
 from dataclasses import replace
 from typing import Any
 
@@ -19,7 +18,7 @@ from hierarchy.run.config import CONTROLLERS, RunConfig
 from hierarchy.seeding import derive_seed
 from hierarchy.stack import Stack
 from hierarchy.supervisor import PassThroughSupervisor, SafetySupervisor
-from hierarchy.validation import SpecError, import_attribute
+from hierarchy.validation import SpecError, build_with, import_attribute
 from perception.oracle import GroundTruthOracle
 from perception.pipeline import SensorTracker
 from planners.route import ShortestPathRoutePlanner
@@ -74,7 +73,7 @@ def build_controller(name: str | Controller, params: VehicleParams, mpc: MpcConf
     """A controller by name: the OSQP LTV-MPC (default), CasADi NMPC (ipopt or real-time iteration), pure pursuit;
     or one of the user's: ``module:attribute`` of a controller, or of a class or factory making one (given the
     vehicle's parameters when it takes ``params``), or the object itself."""
-    if not isinstance(name, str) or (":" in name and name not in CONTROLLERS):
+    if not isinstance(name, str) or ":" in name:
         return _user_controller(name, params)
     if name == "osqp":
         from controllers.mpc_osqp import LtvMpcOsqp
@@ -93,11 +92,7 @@ def _user_controller(spec: str | Controller, params: VehicleParams) -> Controlle
     what = f"controller '{spec}'" if isinstance(spec, str) else f"controller {spec!r}"
     target = import_attribute(spec, what) if isinstance(spec, str) else spec
     if isinstance(target, type) or (callable(target) and not hasattr(target, "control")):
-        try:
-            takes_params = "params" in inspect.signature(target).parameters
-            target = target(params=params) if takes_params else target()
-        except Exception as err:  # noqa: BLE001 - a user's constructor can raise anything; name the spec
-            raise SpecError(f"{what}: building it failed: {type(err).__name__}: {err}") from err
+        target = build_with(target, (), what, params=params)
     if not callable(getattr(target, "control", None)):
         raise SpecError(f"{what} is not a controller: give an object with control(ego, trajectory) -> Command, or a "
                         f"class or factory that makes one; got {target!r}")

@@ -101,7 +101,7 @@ def _ellipse(mean: np.ndarray, cov: np.ndarray, sigmas: float = 2.0, points: int
     return mean + circle @ vectors.T
 
 
-def in_view(frame: Frame) -> np.ndarray:
+def in_window(frame: Frame) -> np.ndarray:
     """Which ground-truth vehicles the frame's window shows."""
     x, y = frame.ego[:2]
     return (np.abs(frame.vehicles_xy[:, 0] - x) < VIEW_HALF_WIDTH_M) & \
@@ -125,7 +125,7 @@ def draw_frame(ax: Any, frame: Frame, lanes: list[tuple[np.ndarray, float]]) -> 
     ax.add_collection(LineCollection(centres, colors="#b8b8b8", linewidths=[0.92 * w * points_per_m for _, w in lanes],
                                      capstyle="butt", zorder=1))
     patches = []
-    for k in np.flatnonzero(in_view(frame)):
+    for k in np.flatnonzero(in_window(frame)):
         box = box_corners(*frame.vehicles_xy[k], frame.vehicles_yaw[k], *frame.vehicles_size[k])
         patches.append(ax.add_patch(Polygon(box, closed=True, facecolor="#3a6ea5", edgecolor="black", lw=0.5,
                                             zorder=3)))

@@ -37,12 +37,12 @@ def test_the_gif_has_a_frame_every_other_tick(recorded, tmp_path):
 def test_every_vehicle_in_view_is_drawn_where_it_is(recorded):
     import matplotlib.pyplot as plt
 
-    frame = max(recorded, key=lambda f: int(replay.in_view(f).sum()))
+    frame = max(recorded, key=lambda f: int(replay.in_window(f).sum()))
     bare = replace(frame, tracks_xy=np.zeros((0, 2)), tracks_cov=np.zeros((0, 2, 2)), plan_xy=np.zeros((0, 2)))
     fig, ax = replay._figure()
     try:
         patches = replay.draw_frame(ax, bare, replay.lane_outlines(Road(load_scenario("highway").net_file)))
-        shown = np.flatnonzero(replay.in_view(frame))
+        shown = np.flatnonzero(replay.in_window(frame))
         assert len(shown) >= 3 and len(patches) == len(shown) + 1  # the others, then the ego
         fig.canvas.draw()
         image = np.asarray(fig.canvas.buffer_rgba())[..., :3]
