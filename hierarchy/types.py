@@ -121,6 +121,60 @@ def wrap_angle(angle_rad: np.ndarray) -> np.ndarray:
 
 
 @dataclass(frozen=True)
+class FieldOfView:
+    """A sensor cone relative to the ego's heading."""
+
+    name: str
+    mount_yaw_rad: float
+    half_angle_rad: float
+    range_m: float
+
+
+@dataclass(frozen=True)
+class SensorCoverage:
+    """Where the ego's sensors can see: their cones, and whether a nearer object hides what lies wholly behind it.
+
+    The sensor model detects by it; the decision layers use it to tell a stretch of road seen empty from one
+    they cannot see (positions in the net's frame, the sensors at the ego's pose)."""
+
+    fields_of_view: tuple[FieldOfView, ...]
+    occlusion: bool = True
+
+    def in_cones(self, xy: np.ndarray, ego_xy: np.ndarray, ego_yaw: float, range_factor: float = 1.0,
+                 angle_margin_rad: float = 0.0) -> np.ndarray:
+        """Mask of the (n, 2) points inside some cone, the cones shrunk by a range factor and an angle margin."""
+        rel = xy - ego_xy
+        distance = np.hypot(rel[:, 0], rel[:, 1])
+        bearing = np.arctan2(rel[:, 1], rel[:, 0]) - ego_yaw
+        inside = np.zeros(len(xy), dtype=bool)
+        for fov in self.fields_of_view:
+            off_axis = np.abs(wrap_angle(bearing - fov.mount_yaw_rad))
+            inside |= (distance <= range_factor * fov.range_m) & (off_axis <= fov.half_angle_rad - angle_margin_rad)
+        return inside
+
+    def hidden(self, xy: np.ndarray, width_m: np.ndarray, ego_xy: np.ndarray, ego_yaw: float, occluder_xy: np.ndarray,
+               occluder_width_m: np.ndarray) -> np.ndarray:
+        """Mask of the objects at ``xy`` whose whole angular extent a nearer occluder covers (none without
+        occlusion). An object does not hide itself."""
+        if not self.occlusion or not len(xy) or not len(occluder_xy):
+            return np.zeros(len(xy), dtype=bool)
+        bearing, distance, half_width = _angular_extent(xy - ego_xy, width_m, ego_yaw)
+        o_bearing, o_distance, o_half_width = _angular_extent(occluder_xy - ego_xy, occluder_width_m, ego_yaw)
+        # bearings taken relative to each object's own
+        centred = wrap_angle(o_bearing[None, :] - bearing[:, None])
+        covers = (centred - o_half_width[None, :] <= -half_width[:, None]) & \
+                 (centred + o_half_width[None, :] >= half_width[:, None]) & (o_distance[None, :] < distance[:, None])
+        return np.any(covers, axis=1)
+
+
+def _angular_extent(rel: np.ndarray, width_m: np.ndarray, ego_yaw: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Bearing off the ego's heading, distance and angular half-width (widths and distances below 1 m count as 1 m)."""
+    distance = np.hypot(rel[:, 0], rel[:, 1])
+    half_width = np.arctan2(0.5 * np.maximum(width_m, 1.0), np.maximum(distance, 1.0))
+    return np.arctan2(rel[:, 1], rel[:, 0]) - ego_yaw, distance, half_width
+
+
+@dataclass(frozen=True)
 class _Segments:
     """A polyline's segments, computed once per path: start points, vectors, squared lengths, lengths, headings."""
 

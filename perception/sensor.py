@@ -18,19 +18,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from hierarchy.faults import Fault, active_fault
-from hierarchy.types import GroundTruth, wrap_angle
+from hierarchy.types import FieldOfView, GroundTruth, SensorCoverage
 from hierarchy.validation import require_finite
-
-
-@dataclass(frozen=True)
-class FieldOfView:
-    """A sensor cone relative to the ego's heading."""
-
-    name: str
-    mount_yaw_rad: float
-    half_angle_rad: float
-    range_m: float
-
 
 DEFAULT_FIELDS_OF_VIEW = (
     FieldOfView("front_long", 0.0, math.radians(20), 160.0),
@@ -71,6 +60,10 @@ class SensorConfig:
             raise ValueError("SensorConfig: clutter_per_frame and latency_s must be >= 0")
 
     @property
+    def coverage(self) -> SensorCoverage:
+        return SensorCoverage(self.fields_of_view, self.occlusion)
+
+    @property
     def max_range_m(self) -> float:
         return max(f.range_m for f in self.fields_of_view)
 
@@ -103,25 +96,12 @@ def in_view(xy: np.ndarray, width_m: np.ndarray, ego_xy: np.ndarray, ego_yaw: fl
     margin (what a healthy sensor must see for sure, for the health monitors)."""
     if not len(xy):
         return np.zeros(0, dtype=bool)
-    rel = xy - ego_xy
-    distance = np.hypot(rel[:, 0], rel[:, 1])
-    bearing = np.arctan2(rel[:, 1], rel[:, 0]) - ego_yaw
-    inside = np.zeros(len(xy), dtype=bool)
-    for fov in config.fields_of_view:
-        off_axis = np.abs(wrap_angle(bearing - fov.mount_yaw_rad))
-        inside |= (distance <= range_factor * fov.range_m) & (off_axis <= fov.half_angle_rad - angle_margin_rad)
-    if not config.occlusion or np.count_nonzero(inside) < 2:
+    coverage = config.coverage
+    inside = coverage.in_cones(xy, ego_xy, ego_yaw, range_factor, angle_margin_rad)
+    if np.count_nonzero(inside) < 2:
         return inside
-    # only objects inside a field of view can hide one another
-    index = np.flatnonzero(inside)
-    bearing, distance = bearing[index], distance[index]
-    half_width = np.arctan2(0.5 * np.maximum(width_m[index], 1.0), np.maximum(distance, 1.0))
-    # i is hidden when a nearer j covers i's whole angular extent (bearings taken relative to i's)
-    centred = wrap_angle(bearing[None, :] - bearing[:, None])
-    covers = (centred - half_width[None, :] <= -half_width[:, None]) & \
-             (centred + half_width[None, :] >= half_width[:, None]) & (distance[None, :] < distance[:, None])
-    np.fill_diagonal(covers, False)
-    inside[index[np.any(covers, axis=1)]] = False
+    index = np.flatnonzero(inside)  # only objects inside a field of view can hide one another
+    inside[index[coverage.hidden(xy[index], width_m[index], ego_xy, ego_yaw, xy[index], width_m[index])]] = False
     return inside
 
 
