@@ -99,6 +99,8 @@ class Perception(Protocol):
 
     def update(self, ground_truth: GroundTruth, t: float) -> list[Track]: ...
 
+    # optional: ``coverage`` (a SensorCoverage), where it can see; without it the supervisor assumes it sees everything
+
 
 @runtime_checkable
 class RoutePlanner(Protocol):

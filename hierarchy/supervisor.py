@@ -28,15 +28,16 @@ vehicle, at most 8 m/s^2 by the front one.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
 from hierarchy.layers import TacticalPolicy, reset_if_supported
 from hierarchy.types import Decision, GiveWay, Maneuver, WorldModel
 from hierarchy.validation import require_finite
-from planners.right_of_way import GapAcceptance, crossing_in_path
+from planners.right_of_way import GapAcceptance, conflict_reach_m, crossing_in_path, view_matters
 from planners.right_of_way import give_way as right_of_way
+from planners.unseen_traffic import EgoView, UnseenTraffic, UnseenTrafficConfig
 
 MANEUVERS = tuple(Maneuver)
 FULL_STOP_LINK_STATES = "sw"  # a stop sign, an all-way stop (SUMO link states)
@@ -90,12 +91,13 @@ class SupervisorConfig:
     controlled_stop_decel_mps2: float = 2.0
     stuck_steering_stop_decel_mps2: float = 6.0
     gap_acceptance: GapAcceptance = field(default_factory=GapAcceptance)
+    unseen_traffic: UnseenTrafficConfig = field(default_factory=UnseenTrafficConfig)
     clear_ahead_m: float = 100.0
     stop_line_reach_m: float = 3.0  # a stop this close to the line counts as the full stop a stop sign asks for
     standstill_gap_m: float = 3.0
 
     def __post_init__(self) -> None:
-        require_finite(self, (f.name for f in fields(self) if f.name != "gap_acceptance"))
+        require_finite(self, (f.name for f in fields(self) if f.name not in ("gap_acceptance", "unseen_traffic")))
 
 
 def rss_safe_distance(rear_speed_mps: float, front_speed_mps: float, response_s: float, accel_mps2: float,
@@ -125,6 +127,7 @@ class SafetySupervisor:
     def __init__(self, config: SupervisorConfig = SupervisorConfig(), fallback: TacticalPolicy | None = None):
         self.config = config
         self.fallback = fallback
+        self.unseen = UnseenTraffic(config.unseen_traffic)
         self.reset()
 
     def reset(self) -> None:
@@ -133,6 +136,7 @@ class SafetySupervisor:
         self._last_healthy: tuple[float, float] | None = None  # (odometer, worst-case stop of the leader ahead)
         self._degraded_since: float | None = None
         self._stopped_at_line = False  # at the stop sign or all-way stop ahead
+        self.unseen.reset()
         reset_if_supported(self.fallback)
 
     # --- checks --------------------------------------------------------------------------
@@ -245,10 +249,24 @@ class SafetySupervisor:
             self._stopped_at_line = world.ego.speed_mps < 0.1 and junction.distance_m <= c.stop_line_reach_m
             if not self._stopped_at_line:
                 return GiveWay("stop_sign", junction.distance_m)
-        wait = right_of_way(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, c.gap_acceptance)
+        wait = right_of_way(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, c.gap_acceptance,
+                            self._unseen_traffic(world))
         crossing = crossing_in_path(world.lanes.ego_lane, world.ego.speed_mps, world.ego_length_m, world.ego_width_m,
                                     world.tracks, junction, c.gap_acceptance)
         return min((w for w in (wait, crossing) if w is not None), key=lambda w: w.stop_m, default=None)
+
+    def _unseen_traffic(self, world: WorldModel) -> tuple[float | None, ...] | None:
+        """Per foe of the junction ahead, the nearest place on its path where a car not seen may be (None where the
+        view does not count or the perception sees everything). The grids are kept up to date from 30 m before
+        the view counts, so that what the ego saw on its way in is remembered."""
+        junction, ga = world.route.junction, self.config.gap_acceptance
+        if world.sensor_coverage is None or not view_matters(replace(junction, distance_m=junction.distance_m - 30.0),
+                                                             world.ego.speed_mps, ga):
+            return None
+        zone_s = tuple(f.conflict_s - conflict_reach_m(f.angle_rad, ga) for f in junction.foes)
+        view = EgoView(world.sensor_coverage, np.array([world.ego.x, world.ego.y]), world.ego.yaw)
+        self.unseen.update(junction, zone_s, world.tracks, view, world.t)
+        return tuple(self.unseen.nearest_s(i) for i in range(len(junction.foes)))
 
     def minimal_risk_decel_mps2(self, world: WorldModel) -> float | None:
         """The braking the degraded-perception or actuator-fault response needs now (see the module docstring), or None."""

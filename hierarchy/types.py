@@ -403,6 +403,7 @@ class WorldModel:
     ego_length_m: float = 4.7
     actuator_fault: str | None = None  # 'steering' or 'braking' once the actuator monitor has declared one
     ego_width_m: float = 1.85
+    sensor_coverage: SensorCoverage | None = None  # where the sensors can see (None: a perception that sees all)
     _neighbours: dict = field(default_factory=dict, init=False, repr=False, compare=False)  # by the call's arguments;
     # a copy made with ``dataclasses.replace`` starts with an empty one
 

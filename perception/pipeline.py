@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from hierarchy.types import GroundTruth, Track
+from hierarchy.types import GroundTruth, SensorCoverage, Track
 from perception.sensor import DetectionFrame, ObjectSensor, SensorConfig, in_view
 from perception.tracker import MultiObjectTracker, TrackerConfig
 
@@ -34,6 +34,11 @@ class SensorTracker:
     def set_time_origin(self, t_s: float) -> None:
         """Count the sensor faults' times from ``t_s`` (the episode's start)."""
         self.sensor.time_origin_s = t_s
+
+    @property
+    def coverage(self) -> SensorCoverage:
+        """Where the sensor can see (the decision layers treat what lies outside as unknown)."""
+        return self.config.sensor.coverage
 
     @property
     def degraded(self) -> bool:

@@ -22,12 +22,14 @@ from hierarchy.types import FieldOfView, GroundTruth, SensorCoverage
 from hierarchy.validation import require_finite
 
 DEFAULT_FIELDS_OF_VIEW = (
-    FieldOfView("front_long", 0.0, math.radians(20), 160.0),
+    FieldOfView("front_long", 0.0, math.radians(20), 250.0),
     FieldOfView("front_wide", 0.0, math.radians(75), 60.0),
     FieldOfView("rear", math.pi, math.radians(20), 100.0),
     FieldOfView("rear_wide", math.pi, math.radians(75), 40.0),
     FieldOfView("left", math.pi / 2, math.radians(60), 25.0),
     FieldOfView("right", -math.pi / 2, math.radians(60), 25.0),
+    FieldOfView("front_left_corner", math.radians(50), math.radians(60), 160.0),  # cross traffic at junctions
+    FieldOfView("front_right_corner", math.radians(-50), math.radians(60), 160.0),
 )
 
 

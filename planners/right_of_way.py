@@ -11,11 +11,19 @@ junction, is what lets a left turn go through a gap in the oncoming traffic; whe
 a waiting point inside the junction (SUMO's internal junction), a left turn waits there and
 clears when its green ends (``give_way``). Wherever its link has priority, only the exit's room
 is checked.
+
+What the sensors cannot see may hold a car: given, per foe, the nearest place on its path where a
+car not seen may be (``unseen_traffic.py``), a car there at the lane's speed limit that would arrive
+too soon makes the ego wait ('view_blocked'). Checked from where the ego could still stop at the
+line braking at ``view_check_decel_mps2``, not on a red foe light, not while the ego clears after its
+own green; at the line the ego then creeps up to short of the first conflict zone, where it sees
+more, and waits there.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -42,9 +50,14 @@ class GapAcceptance:
     crossing_horizon_s: float = 3.0  # how far ahead a track moving across the ego's path is predicted
     crossing_lookahead_m: float = 40.0
     crossing_clearance_m: float = 0.5  # beside both bodies, when a crossing track is in the ego's way
+    check_view: bool = True  # count a car where the sensors cannot see
+    view_check_decel_mps2: float = 3.0  # the view is checked from where the ego stops at the line braking at this
 
     def __post_init__(self) -> None:
-        require_finite(self, (f.name for f in fields(self) if f.name != "wait_inside"))
+        require_finite(self, (f.name for f in fields(self) if f.name not in ("wait_inside", "check_view")))
+
+
+Unseen = Sequence[float | None] | None  # per foe of the junction: where on its path a car not seen may be
 
 
 def time_to_cover_s(distance_m: float, speed_mps: float, accel_mps2: float, top_speed_mps: float = math.inf) -> float:
@@ -137,11 +150,15 @@ def _exit_blocked(junction: JunctionAhead, tracks: tuple[Track, ...], ego_length
 
 
 def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track, ...], ego_speed_mps: float,
-                  ego_length_m: float, config: GapAcceptance) -> str | None:
-    """'foe_in_junction' or 'foe_approaching' when a track reaches one of the ``foes``' conflicts too soon."""
+                  ego_length_m: float, config: GapAcceptance, unseen: Unseen = None) -> str | None:
+    """'foe_in_junction' or 'foe_approaching' when a track reaches one of the ``foes``' conflicts too soon;
+    'view_blocked' when a car the sensors cannot see might (``unseen``: per foe, the nearest place on its path
+    where one may be)."""
     top_speed = crossing_speed_mps(junction, config)
     states = junction.foe_link_states or ("G",) * len(junction.foes)
     clearing = clearing_after_its_green(junction)
+    if not view_matters(junction, ego_speed_mps, config):
+        unseen = None
     for i in foes:
         foe = junction.foes[i]
         reach = conflict_reach_m(foe.angle_rad, config)
@@ -154,29 +171,49 @@ def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track,
                 continue  # traffic entering on its own green must let the ego clear
             if arrival[0] < clear_s + config.margin_s:
                 return "foe_in_junction" if arrival[1] else "foe_approaching"
+        if unseen is not None and unseen[i] is not None and foe.yields_to_it and states[i] not in ("r", "u") \
+                and _unseen_car_arrival_s(foe, unseen[i], reach, states[i], config) < clear_s + config.margin_s:
+            return "view_blocked"  # (on a red foe light nothing comes)
     return None
 
 
+def view_matters(junction: JunctionAhead, ego_speed_mps: float, config: GapAcceptance) -> bool:
+    """Whether what the ego cannot see counts now: near enough to the line that it must decide, and not while it
+    clears the junction after its own green."""
+    return config.check_view and not junction.phase_over and \
+        junction.distance_m <= ego_speed_mps ** 2 / (2.0 * config.view_check_decel_mps2) + 5.0
+
+
+def _unseen_car_arrival_s(foe: FoePath, unseen_s: float, reach_m: float, state: str, config: GapAcceptance) -> float:
+    """When a car not seen, its front at ``unseen_s`` on the foe's path, at the lane's speed limit, reaches the
+    conflict zone (inf when it would stop at its amber light)."""
+    speed = foe.path.speed_limit_mps
+    if state == "y" and speed ** 2 / (2.0 * max(foe.entry_s - unseen_s, 0.1)) <= config.yellow_stop_decel_mps2:
+        return math.inf
+    return max(foe.conflict_s - reach_m - unseen_s, 0.0) / max(speed, 0.1)
+
+
 def reason_to_wait(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_mps: float, ego_length_m: float,
-                   config: GapAcceptance = GapAcceptance()) -> str | None:
-    """Why the ego must wait for the junction now ('foe_approaching', 'foe_in_junction', 'exit_blocked'), or None
-    when it may go."""
+                   config: GapAcceptance = GapAcceptance(), unseen: Unseen = None) -> str | None:
+    """Why the ego must wait for the junction now ('foe_approaching', 'foe_in_junction', 'view_blocked',
+    'exit_blocked'), or None when it may go."""
     if _exit_blocked(junction, tracks, ego_length_m, config):
         return "exit_blocked"
     if not junction.gives_way:
         return None
-    return _foe_arriving(junction, list(range(len(junction.foes))), tracks, ego_speed_mps, ego_length_m, config)
+    return _foe_arriving(junction, list(range(len(junction.foes))), tracks, ego_speed_mps, ego_length_m, config, unseen)
 
 
 def give_way(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_mps: float, ego_length_m: float,
-             config: GapAcceptance = GapAcceptance()) -> GiveWay | None:
+             config: GapAcceptance = GapAcceptance(), unseen: Unseen = None) -> GiveWay | None:
     """Whether and where the ego waits: at the stop line, or, on a green without priority where the net has a
     waiting point inside the junction, there, once nothing crosses its way to that point; inside, past where it
-    may wait, short of a conflict a foe in the junction reaches first, while it can still stop; None: go."""
+    may wait, short of a conflict a foe in the junction reaches first (or one it cannot see might), while it can
+    still stop; at the line when it cannot see enough, creeping up to short of the first conflict zone; None: go."""
     past_m = -junction.distance_m
     if past_m > junction.wait_at_m + 0.5:
-        return _yield_inside(junction, tracks, ego_speed_mps, ego_length_m, config)
-    reason = reason_to_wait(junction, tracks, ego_speed_mps, ego_length_m, config)
+        return _yield_inside(junction, tracks, ego_speed_mps, ego_length_m, config, unseen)
+    reason = reason_to_wait(junction, tracks, ego_speed_mps, ego_length_m, config, unseen)
     if reason is None:
         return None
     if junction.wait_at_m > 0 and junction.link_state == "g" and (config.wait_inside or past_m > 0):
@@ -185,19 +222,22 @@ def give_way(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_mps: 
         on_the_way = [i for i, f in enumerate(junction.foes)
                       if f.ego_conflict_s - conflict_reach_m(f.angle_rad, config) < junction.wait_at_m]
         if reason != "exit_blocked" and \
-                _foe_arriving(junction, on_the_way, tracks, ego_speed_mps, ego_length_m, config) is None:
+                _foe_arriving(junction, on_the_way, tracks, ego_speed_mps, ego_length_m, config, unseen) is None:
             return GiveWay(reason, junction.distance_m + junction.wait_at_m)
+    if reason == "view_blocked":  # creep up to short of the first conflict zone: the ego sees more from there
+        creep_m = min(f.ego_conflict_s - conflict_reach_m(f.angle_rad, config) for f in junction.foes)
+        return GiveWay(reason, junction.distance_m + max(creep_m - config.crossing_clearance_m, 0.0))
     return GiveWay(reason, junction.distance_m)
 
 
 def _yield_inside(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_mps: float, ego_length_m: float,
-                  config: GapAcceptance) -> GiveWay | None:
+                  config: GapAcceptance, unseen: Unseen) -> GiveWay | None:
     past_m = -junction.distance_m
     for i, foe in enumerate(junction.foes):
         to_zone_m = foe.ego_conflict_s - conflict_reach_m(foe.angle_rad, config) - past_m - config.crossing_clearance_m
         if to_zone_m <= 0 or ego_speed_mps ** 2 / (2.0 * to_zone_m) > config.yellow_stop_decel_mps2:
             continue  # behind the ego, or too close to stop for: committed
-        reason = _foe_arriving(junction, [i], tracks, ego_speed_mps, ego_length_m, config)
+        reason = _foe_arriving(junction, [i], tracks, ego_speed_mps, ego_length_m, config, unseen)
         if reason is not None:
             return GiveWay(reason, to_zone_m)
     return None

@@ -153,7 +153,7 @@ class EpisodeRunner:
                                   aborted=out.aborted, emergency_braking=out.emergency_braking,
                                   degraded=world_model.perception_degraded, minimal_risk=out.minimal_risk,
                                   actuator_fault=world_model.actuator_fault is not None,
-                                  giving_way=out.giving_way is not None, gap_ahead_m=gap_ahead_m)
+                                  giving_way=out.giving_way, gap_ahead_m=gap_ahead_m)
         if self.replay is not None:
             self.replay.on_tick(world_model, truth, out)
         if self.evaluator is not None:

@@ -22,7 +22,8 @@ METRIC_KEYS = (
     "episodes", "distance_km", "duration_s", "goal_reached_rate", "time_to_goal_s", "collisions", "collisions_at_fault",
     "collisions_by_reason", "sumo_lane_contacts",
     "collisions_per_100km", "mean_speed_mps", "lane_changes_per_km", "aborted_lane_changes", "overrides_per_km",
-    "overrides_by_reason", "tactical_decisions", "choice_replaced_share", "choices_replaced_by_reason",
+    "overrides_by_reason", "give_way_s_by_reason", "tactical_decisions", "choice_replaced_share",
+    "choices_replaced_by_reason",
     "aeb_activations", "degraded_s", "actuator_fault_s", "minimal_risk_maneuvers",
     "red_light_violations", "reroutes",
     "rms_jerk_long_mps3", "rms_jerk_lat_mps3",
@@ -86,6 +87,7 @@ class EpisodeSummary:
     collisions_by_kind: dict[str, int] = field(default_factory=dict)  # "kind" or "kind (at fault)"
     speed_counts: tuple[int, ...] = ()  # ticks per speed bin (SPEED_BIN_MPS wide)
     headway_counts: tuple[int, ...] = ()  # ticks with a track ahead (moving faster than 1 m/s), per headway bin
+    give_way_s: dict[str, float] = field(default_factory=dict)  # time under a give-way, by its reason
 
 
 @dataclass
@@ -102,6 +104,7 @@ class MetricsRecorder:
     actuator_fault_s: float = 0.0
     minimal_risk_maneuvers: int = 0
     overrides: Counter = field(default_factory=Counter)
+    give_way_s: Counter = field(default_factory=Counter)
     jerk_long_sq_sum: float = 0.0
     jerk_lat_sq_sum: float = 0.0
     jerk_samples: int = 0
@@ -117,17 +120,18 @@ class MetricsRecorder:
     _prev: EgoState | None = None
     _braking: bool = False
     _minimal_risk: bool = False
-    _giving_way: bool = False
+    _giving_way: str | None = None
     _prev_lat_accel: float | None = None
     _first_side: dict = field(default_factory=dict)
     _last_side: dict = field(default_factory=dict)
 
     def on_tick(self, ego: EgoState, tracking_error_m: float | None, decision, command, ground_truth: GroundTruth,
                 aborted: bool = False, emergency_braking: bool = False, degraded: bool = False,
-                minimal_risk: bool = False, actuator_fault: bool = False, giving_way: bool = False,
+                minimal_risk: bool = False, actuator_fault: bool = False, giving_way: str | None = None,
                 gap_ahead_m: float | None = None) -> None:
         """Record the ego's state before this tick's command, the tick's decision, command and overrides;
-        ``gap_ahead_m``: to the track ahead in the ego's lane, bumper to bumper, if there is one."""
+        ``giving_way``: the reason of the give-way in force, if one is; ``gap_ahead_m``: to the track ahead in the
+        ego's lane, bumper to bumper, if there is one."""
         dt = self.dt_s
         self.speed_counts[min(int(max(ego.speed_mps, 0.0) / SPEED_BIN_MPS), SPEED_BINS - 1)] += 1
         if gap_ahead_m is not None and ego.speed_mps > 1.0:
@@ -168,8 +172,10 @@ class MetricsRecorder:
             self.minimal_risk_maneuvers += 1
             self.overrides["minimal_risk"] += 1
         self._minimal_risk = minimal_risk
-        if giving_way and not self._giving_way:
-            self.overrides["give_way"] += 1
+        if giving_way is not None:
+            self.give_way_s[giving_way] += dt
+            if self._giving_way is None:
+                self.overrides["give_way"] += 1
         self._giving_way = giving_way
         if command.solve_ms is not None:
             self.solve_ms.append(command.solve_ms)
@@ -208,7 +214,8 @@ class MetricsRecorder:
             reroutes=reroutes, tactical_decisions=self.tactical_decisions,
             choices_replaced={k: v for k, v in replaced.items() if v},
             collisions_by_kind=dict(Counter(f"{c.kind} (at fault)" if c.ego_at_fault else c.kind for c in collisions)),
-            speed_counts=tuple(self.speed_counts), headway_counts=tuple(self.headway_counts))
+            speed_counts=tuple(self.speed_counts), headway_counts=tuple(self.headway_counts),
+            give_way_s=dict(self.give_way_s))
 
 
 def _per_km(count: float, km: float) -> float | None:
@@ -241,8 +248,10 @@ def summarize(episodes: Iterable[EpisodeSummary]) -> dict[str, Any]:
     overrides: Counter = Counter()
     replaced: Counter = Counter()
     collided: Counter = Counter()
+    give_way_s: Counter = Counter()
     for e in eps:
         overrides.update(e.overrides_by_reason)
+        give_way_s.update(e.give_way_s)
         replaced.update(e.choices_replaced)
         collided.update(e.collisions_by_kind)
     decisions = sum(e.tactical_decisions for e in eps)
@@ -265,6 +274,7 @@ def summarize(episodes: Iterable[EpisodeSummary]) -> dict[str, Any]:
         "aborted_lane_changes": sum(e.aborted_lane_changes for e in eps),
         "overrides_per_km": _per_km(sum(overrides.values()), km),
         "overrides_by_reason": dict(sorted(overrides.items())),
+        "give_way_s_by_reason": {k: round(v, 6) for k, v in sorted(give_way_s.items())},
         "tactical_decisions": decisions,
         "choice_replaced_share": sum(replaced.values()) / decisions if decisions else None,
         "choices_replaced_by_reason": dict(sorted(replaced.items())),

@@ -16,8 +16,19 @@ def truth(xy, speed=20.0, length=4.5, width=1.8, t=0.0):
 
 
 def test_fields_of_view_limit_range_and_angle():
-    gt = truth([[150.0, 0.0], [170.0, 0.0], [-90.0, 0.0], [-120.0, 0.0], [0.0, 20.0], [0.0, 40.0]])
-    assert visible(gt, np.zeros(2), 0.0, SensorConfig()).tolist() == [True, False, True, False, True, False]
+    gt = truth([[240.0, 0.0], [260.0, 0.0], [-90.0, 0.0], [-120.0, 0.0], [0.0, 20.0], [-40.0, 30.0], [10.0, 150.0],
+                [10.0, -150.0], [10.0, 170.0]])
+    # the last three: cross traffic 150 m off to either side is the front corner radars' (160 m), 170 m is beyond them
+    assert visible(gt, np.zeros(2), 0.0, SensorConfig()).tolist() == \
+        [True, False, True, False, True, False, True, True, False]
+
+
+def test_the_coverage_hides_what_lies_wholly_behind_a_nearer_object():
+    coverage = SensorConfig().coverage
+    points = np.array([[40.0, 0.0], [40.0, 6.0], [5.0, 0.0]])
+    hidden = coverage.hidden(points, np.full(3, 1.8), np.zeros(2), 0.0, np.array([[10.0, 0.0]]), np.array([2.5]))
+    assert hidden.tolist() == [True, False, False]  # behind the truck; beside its shadow; in front of it
+    assert not coverage.hidden(points, np.full(3, 1.8), np.zeros(2), 0.0, np.zeros((0, 2)), np.zeros(0)).any()
 
 
 def test_a_car_wholly_behind_a_truck_is_occluded_but_one_beside_it_is_not():

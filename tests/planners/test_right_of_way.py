@@ -9,6 +9,7 @@ import pytest
 from hierarchy.types import FoePath, JunctionAhead, LanePath, Track
 from planners.right_of_way import (
     GapAcceptance,
+    conflict_reach_m,
     crossing_in_path,
     crossing_speed_mps,
     give_way,
@@ -130,6 +131,31 @@ def test_once_the_egos_green_is_over_traffic_entering_on_its_own_green_lets_it_c
     assert reason_to_wait(replace(waiting, phase_over=True), (approaching,), 0.0, 4.7) is None
     in_the_junction = car(10.0, 1.75, -8.0)
     assert reason_to_wait(replace(waiting, phase_over=True), (in_the_junction,), 0.0, 4.7) == "foe_in_junction"
+
+
+def test_where_a_car_may_be_unseen_the_ego_waits_as_for_one_at_the_speed_limit_and_creeps_up_to_see():
+    j, config = junction(), GapAcceptance()
+    foe = j.foes[0]
+    reach = conflict_reach_m(foe.angle_rad, config)
+    clear_s = time_to_cover_s(2.0 + foe.ego_conflict_s + reach + 4.7, 0.0, config.start_accel_mps2,
+                              crossing_speed_mps(j, config))
+
+    def unseen_arriving_in(arrives_s):  # the front of a car not seen, at the lane's speed limit
+        return (foe.conflict_s - reach - 13.9 * arrives_s,)
+
+    assert reason_to_wait(j, (), 0.0, 4.7, unseen=unseen_arriving_in(clear_s + 0.5)) == "view_blocked"
+    assert reason_to_wait(j, (), 0.0, 4.7, unseen=unseen_arriving_in(clear_s + 1.5)) is None
+    assert reason_to_wait(j, (), 0.0, 4.7, unseen=(None,)) is None  # it sees all it needs
+    close = unseen_arriving_in(1.0)
+    assert reason_to_wait(replace(j, foe_link_states=("r",)), (), 0.0, 4.7, unseen=close) is None  # red: none comes
+    assert reason_to_wait(replace(j, distance_m=-3.0, phase_over=True), (), 0.0, 4.7, unseen=close) is None  # clears
+    assert reason_to_wait(replace(j, distance_m=60.0), (), 10.0, 4.7, unseen=close) is None  # far: it will see more
+    assert reason_to_wait(j, (), 0.0, 4.7, GapAcceptance(check_view=False), unseen=close) is None
+    wait = give_way(j, (), 0.0, 4.7, unseen=close)  # creeps past the line to short of the oncoming lane's zone
+    assert wait.reason == "view_blocked"
+    assert wait.stop_m == pytest.approx(2.0 + foe.ego_conflict_s - reach - config.crossing_clearance_m)
+    inside = give_way(replace(j, distance_m=-2.0), (), 0.0, 4.7, unseen=close)  # crept in: waits there
+    assert inside.reason == "view_blocked" and inside.stop_m < foe.ego_conflict_s - reach - 2.0
 
 
 def test_a_track_crossing_the_path_ahead_inside_the_junction_stops_the_ego_short_of_it():

@@ -12,8 +12,10 @@ import subprocess
 import numpy as np
 import pytest
 
-from hierarchy.types import Track
-from planners.right_of_way import give_way, reason_to_wait
+from hierarchy.types import SensorCoverage, Track
+from perception.sensor import DEFAULT_FIELDS_OF_VIEW
+from planners.right_of_way import GapAcceptance, conflict_reach_m, give_way, reason_to_wait
+from planners.unseen_traffic import EgoView, UnseenTraffic
 from scenarios.binaries import sumo_binary
 from scenarios.scenario import Scenario
 from scenarios.world import SumoWorld, lane_following_pose
@@ -42,16 +44,21 @@ def build_net(folder, junction_type: str, lanes: int = 1):
 
 def junction_seen_on(net, route: tuple[str, ...], depart_lane: int = 0):
     """The JunctionAhead the world reports once the ego is 30 m short of the junction."""
+    return approach(net, route, depart_lane)[0]
+
+
+def approach(net, route: tuple[str, ...], depart_lane: int = 0, short_m: float = 30.0):
+    """The JunctionAhead the world reports once the ego is ``short_m`` short of the junction, and its pose there."""
     scenario = Scenario("crafted", net, route_files=(net.parent / "none.rou.xml",), ego_route=route,
                         ego_depart_lane=depart_lane, ego_depart_pos_m=10.0, ego_depart_speed_mps=10.0, warmup_s=0.0)
     with SumoWorld(scenario, route, seed=1) as world:
         world.start()
         for _ in range(200):
             junction = world.route_context().junction
-            if junction is not None and junction.distance_m <= 30.0:
-                return junction
+            if junction is not None and junction.distance_m <= short_m:
+                return junction, world.ego_pose
             world.step(lane_following_pose(world, 10.0))
-    raise AssertionError("the ego never came within 30 m of the junction")
+    raise AssertionError(f"the ego never came within {short_m} m of the junction")
 
 
 def car_on(foe, s_m: float, speed_mps: float) -> Track:
@@ -87,6 +94,22 @@ def test_the_minor_road_yields_to_the_major_one_and_not_the_other_way(nets):
     # the major-road ego does not wait for the minor road
     from_south = next(f for f in major.foes if f.path.lane_ids[0].startswith("s_in"))
     assert reason_to_wait(major, (car_on(from_south, from_south.conflict_s - 20.0, 10.0),), 8.0, 4.7) is None
+
+
+def test_on_the_minor_road_the_ego_needs_to_see_far_enough_along_the_major_one(nets):
+    """With the front corner radars the major road is in view far enough 20 m short of the line at 10 m/s; without
+    them (front and side cones only: what the sensor had before) a car may come unseen and the ego waits."""
+    minor, pose = approach(nets["priority"], ("s_in", "n_out"), short_m=20.0)
+    config = GapAcceptance()
+    zone_s = tuple(f.conflict_s - conflict_reach_m(f.angle_rad, config) for f in minor.foes)
+    view_of = {}
+    for name, cones in (("default", DEFAULT_FIELDS_OF_VIEW),
+                        ("no corner radars", tuple(f for f in DEFAULT_FIELDS_OF_VIEW if "corner" not in f.name))):
+        unseen = UnseenTraffic()
+        unseen.update(minor, zone_s, (), EgoView(SensorCoverage(cones), np.array([pose.x, pose.y]), pose.yaw), 0.0)
+        view_of[name] = tuple(unseen.nearest_s(i) for i in range(len(minor.foes)))
+    assert reason_to_wait(minor, (), 10.0, 4.7, config, unseen=view_of["default"]) is None
+    assert reason_to_wait(minor, (), 10.0, 4.7, config, unseen=view_of["no corner radars"]) == "view_blocked"
 
 
 def test_right_before_left_yields_to_the_right_only(nets):

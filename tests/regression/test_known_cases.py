@@ -33,6 +33,7 @@ from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import run_episode
 from hierarchy.supervisor import SupervisorConfig
 from perception.pipeline import PerceptionConfig
+from perception.sensor import DEFAULT_FIELDS_OF_VIEW, SensorConfig
 from perception.tracker import TrackerConfig
 from planners.right_of_way import GapAcceptance
 
@@ -40,6 +41,8 @@ SOAK_CASES = [("highway", "dqn", 3001412, 1600.0), ("highway", "random", 3001625
               ("highway-exit", "dqn", 3001638, 1000.0), ("highway-exit", "random", 3001703, 1000.0),
               ("highway", "dqn", 3001815, 600.0)]
 LEFT_TURNS = [("fsm", 3001964), ("dqn", 3001144), ("dqn", 3001744), ("random", 3001149)]
+SOAKED_FIELDS_OF_VIEW = tuple(replace(f, range_m=160.0) if f.name == "front_long" else f
+                              for f in DEFAULT_FIELDS_OF_VIEW if "corner" not in f.name)
 MERGE_QUEUE = dict(scenario="highway", seed=88000, density_veh_h_lane=1600.0, duration_s=120.0)
 
 
@@ -65,7 +68,8 @@ def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
     result = run_episode(config)
     assert [c for c in result.collisions if c.ego_at_fault] == []
     assert result.metrics["overrides_by_reason"].get("give_way", 0) >= 1  # it waited for the oncoming car
-    blind = GapAcceptance(lane_match_m=1e-6, crossing_lookahead_m=1e-6)  # matches no track, looks at no crossing
+    # matches no track, looks at no crossing, assumes nothing where it cannot see
+    blind = GapAcceptance(lane_match_m=1e-6, crossing_lookahead_m=1e-6, check_view=False)
     blind_to_right_of_way = SupervisorConfig(gap_acceptance=blind)
     (collision,) = run_episode(replace(config, safety=blind_to_right_of_way)).collisions
     assert collision.kind == "right_of_way" and collision.ego_at_fault
@@ -74,7 +78,9 @@ def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
 
 @pytest.mark.parametrize("scenario,policy,seed,density", [c for c in SOAK_CASES if c[2] in (3001638, 3001703)])
 def test_a_lane_level_contact_of_bodies_apart_is_counted_apart_not_as_a_collision(scenario, policy, seed, density):
-    as_soaked = PerceptionConfig(tracker=TrackerConfig(motion_model="cv"))  # the tracker of the soak: the same trace
+    # the sensor and tracker of the soak (no corner radars, a 160-m front radar, constant-velocity filters): its trace
+    as_soaked = PerceptionConfig(sensor=SensorConfig(fields_of_view=SOAKED_FIELDS_OF_VIEW),
+                                 tracker=TrackerConfig(motion_model="cv"))
     result = run_episode(RunConfig(scenario=scenario, policy=policy, seed=seed, density_veh_h_lane=density,
                                    duration_s=60.0, random_faults=True, sensing=as_soaked))
     assert result.collisions == () and result.metrics["sumo_lane_contacts"] == 1
