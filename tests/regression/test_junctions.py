@@ -18,6 +18,4 @@ def test_fsm_and_dqn_reach_their_destinations_without_fault_in_about_sumos_time(
         mine = figures[f"{scenario}/{policy}"]
         assert mine["goal_reached_rate"] >= 0.95, (policy, mine)
         assert mine["collisions_at_fault"] == 0 and mine["red_light_violations"] == 0, (policy, mine)
-        # 1.13-1.23 on 12 seeds; on these 8 the town's fsm 1.27: slowing for view, one episode (6103) misses a
-        # green by a second and waits out the red (on 16 more seeds the view costs 0.3 %)
-        assert mine["time_to_goal_over_sumo"] <= 1.35, (policy, mine)
+        assert mine["time_to_goal_over_sumo"] <= 1.25, (policy, mine)  # 1.12-1.13 measured on 12 seeds
