@@ -72,23 +72,29 @@ class UnseenTraffic:
             self._grids = [self._grid(foe, s) for foe, s in zip(junction.foes, zone_s)]
         dt = 0.0 if self._t is None else t - self._t
         self._t = t
-        c = self.config
-        xy = np.concatenate([g.xy for g in self._grids]) if self._grids else np.zeros((0, 2))
+        for foe, grid in zip(junction.foes, self._grids):
+            self._move_on(grid, foe.path.speed_limit_mps * dt)
+        # only the cells that may hold a car need looking at: a clear one stays clear whatever is seen now
+        cells = [np.flatnonzero(g.unknown) for g in self._grids]
+        xy = np.concatenate([g.xy[k] for g, k in zip(self._grids, cells)]) if self._grids else np.zeros((0, 2))
         if not len(xy):
             return
+        c = self.config
         seen = view.coverage.in_cones(xy, view.ego_xy, view.ego_yaw, c.range_factor, c.angle_margin_rad)
         track_xy = np.array([tr.mean[:2] for tr in tracks]).reshape(-1, 2)
         track_width = np.array([tr.width_m for tr in tracks])
+        width = np.full(len(xy), c.car_width_m)
+        hidden = view.coverage.hidden(xy, width, view.ego_xy, view.ego_yaw, track_xy, track_width)
         start = 0
-        for foe, grid in zip(junction.foes, self._grids):
-            part = slice(start, start + len(grid.s))
-            start += len(grid.s)
-            self._move_on(grid, foe.path.speed_limit_mps * dt)
-            # tracks on this path hide nothing on it that matters: a car behind them arrives after them
-            others = np.abs(foe.path.project(track_xy)[1]) > c.lane_match_m if len(tracks) else np.zeros(0, bool)
-            hidden = view.coverage.hidden(grid.xy, np.full(len(grid.s), c.car_width_m), view.ego_xy, view.ego_yaw,
-                                          track_xy[others], track_width[others])
-            grid.unknown &= hidden | ~seen[part]
+        for foe, grid, k in zip(junction.foes, self._grids, cells):
+            part = slice(start, start + len(k))
+            start += len(k)
+            if hidden[part].any():  # tracks on this path hide nothing on it that matters: a car behind arrives after
+                others = np.abs(foe.path.project(track_xy)[1]) > c.lane_match_m
+                if not others.all():
+                    hidden[part] = view.coverage.hidden(xy[part], width[part], view.ego_xy, view.ego_yaw,
+                                                        track_xy[others], track_width[others])
+            grid.unknown[k[seen[part] & ~hidden[part]]] = False
 
     def nearest_s(self, index: int) -> float | None:
         """The farthest-downstream place on foe ``index``'s path where a car not seen may now be (its front, one cell
