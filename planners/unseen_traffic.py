@@ -25,7 +25,7 @@ from hierarchy.types import FoePath, JunctionAhead, SensorCoverage, Track
 
 @dataclass(frozen=True)
 class UnseenTrafficConfig:
-    grid_m: float = 150.0  # how far up each foe path, from its conflict zone, the grid reaches
+    grid_m: float = 250.0  # how far up each foe path, from its conflict zone, the grid reaches (the front radar's range)
     cell_m: float = 2.0
     range_factor: float = 0.9  # what the sensors see for sure: their cones shrunk in range ...
     angle_margin_rad: float = 0.1  # ... and angle (the health monitors' margins)
