@@ -137,6 +137,9 @@ def build_parser() -> argparse.ArgumentParser:
     osm.add_argument("--out", type=Path, required=True, help="directory for the net and the .toml scenario")
     osm.add_argument("--name", default=None, help="scenario name (default: the file's stem)")
     osm.add_argument("--density", type=float, default=100.0, help="traffic per lane entering the net, veh/h")
+    osm.add_argument("--urban", action="store_true",
+                     help="urban speed limits (50 km/h) on roads without maxspeed below motorways (default: SUMO's "
+                          "rural typemap, 100 km/h on a primary road)")
     return parser
 
 
@@ -170,7 +173,7 @@ def _add_backend_options(parser: argparse.ArgumentParser) -> None:
 def cmd_import_osm(args: argparse.Namespace) -> int:
     from scenarios.osm import import_osm
 
-    scenario = import_osm(args.osm_file, args.out, args.name, args.density)
+    scenario = import_osm(args.osm_file, args.out, args.name, args.density, urban=args.urban)
     print(f"wrote {scenario} and its net; run it with: drivestack run --scenario {scenario} --policy fsm")
     return 0
 

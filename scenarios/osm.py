@@ -26,13 +26,15 @@ NETCONVERT_OSM_OPTIONS = (
 )
 
 
-def osm_net(osm_file: Path, net_file: Path) -> None:
-    """netconvert an OSM file into a SUMO net with SUMO's OSM typemap."""
-    typemap = sumo_home() / "data" / "typemap" / "osmNetconvert.typ.xml"
+def osm_net(osm_file: Path, net_file: Path, urban: bool = False) -> None:
+    """netconvert an OSM file into a SUMO net with SUMO's OSM typemap; ``urban``: with its German urban speeds on top
+    (50 km/h on roads without a ``maxspeed`` below motorways; the plain typemap gives a primary road 100 km/h)."""
+    names = ("osmNetconvert.typ.xml", "osmNetconvertUrbanDe.typ.xml") if urban else ("osmNetconvert.typ.xml",)
+    typemaps = [sumo_home() / "data" / "typemap" / n for n in names]
     cmd = [str(sumo_binary("netconvert")), "--osm-files", str(osm_file), "--output-file", str(net_file),
            *NETCONVERT_OSM_OPTIONS]
-    if typemap.is_file():
-        cmd += ["--type-files", str(typemap)]
+    if all(t.is_file() for t in typemaps):
+        cmd += ["--type-files", ",".join(str(t) for t in typemaps)]
     done = subprocess.run(cmd, capture_output=True, text=True)
     if done.returncode != 0 or not net_file.is_file():
         raise ScenarioError(f"netconvert could not build a net from {osm_file}:\n{(done.stderr or done.stdout).strip()}")
@@ -60,7 +62,7 @@ def ego_origin(road: Road) -> str:
 
 
 def import_osm(osm_file: Path | str, out_dir: Path | str, name: str | None = None,
-               density_veh_h_lane: float = 100.0, duration_s: float = 180.0) -> Path:
+               density_veh_h_lane: float = 100.0, duration_s: float = 180.0, urban: bool = False) -> Path:
     """Build a scenario from ``osm_file`` into ``out_dir``; returns its ``.toml`` (see the module docstring)."""
     osm_file, out_dir = Path(osm_file), Path(out_dir)
     root = parse_xml(osm_file, "OSM")
@@ -71,7 +73,7 @@ def import_osm(osm_file: Path | str, out_dir: Path | str, name: str | None = Non
     name = name or osm_file.stem.split(".")[0]
     with tempfile.TemporaryDirectory(prefix="drivestack-osm-") as tmp:
         net_file = Path(tmp) / f"{name}.net.xml"
-        osm_net(osm_file, net_file)
+        osm_net(osm_file, net_file, urban)
         road = Road(net_file)
         origin = ego_origin(road)
         first = road.net.getEdge(origin)

@@ -33,8 +33,17 @@ SMALL_TOWN = """<?xml version="1.0" encoding="UTF-8"?>
 def imported(tmp_path_factory):
     folder = tmp_path_factory.mktemp("osm")
     (folder / "small.osm").write_text(SMALL_TOWN)
-    assert main(["import-osm", str(folder / "small.osm"), "--out", str(folder / "out"), "--density", "80"]) == 0
+    assert main(["import-osm", str(folder / "small.osm"), "--out", str(folder / "out"), "--density", "80",
+                 "--urban"]) == 0
     return folder / "out" / "small.toml"
+
+
+def test_main_street_is_a_50_kmh_road_with_urban_speeds_and_a_100_kmh_one_without(imported, tmp_path):
+    (tmp_path / "small.osm").write_text(SMALL_TOWN)
+    rural = import_osm(tmp_path / "small.osm", tmp_path / "rural")
+    for toml, speed_mps in ((imported, 13.89), (rural, 27.78)):
+        main_street = Road(toml.parent / "small.net.xml").net.getEdge("10#1")
+        assert main_street.getSpeed() == pytest.approx(speed_mps, abs=0.01)
 
 
 def test_the_import_builds_a_net_with_the_signal_and_the_priority_junction(imported):
