@@ -28,7 +28,7 @@ vehicle, at most 8 m/s^2 by the front one.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -260,8 +260,7 @@ class SafetySupervisor:
         view does not count or the perception sees everything). The grids are kept up to date from 30 m before
         the view counts, so that what the ego saw on its way in is remembered."""
         junction, ga = world.route.junction, self.config.gap_acceptance
-        if world.sensor_coverage is None or not view_matters(replace(junction, distance_m=junction.distance_m - 30.0),
-                                                             world.ego.speed_mps, ga):
+        if world.sensor_coverage is None or not view_matters(junction, world.ego.speed_mps, ga, early_m=30.0):
             return None
         zone_s = tuple(f.conflict_s - conflict_reach_m(f.angle_rad, ga) for f in junction.foes)
         view = EgoView(world.sensor_coverage, np.array([world.ego.x, world.ego.y]), world.ego.yaw)

@@ -177,11 +177,11 @@ def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track,
     return None
 
 
-def view_matters(junction: JunctionAhead, ego_speed_mps: float, config: GapAcceptance) -> bool:
-    """Whether what the ego cannot see counts now: near enough to the line that it must decide, and not while it
-    clears the junction after its own green."""
+def view_matters(junction: JunctionAhead, ego_speed_mps: float, config: GapAcceptance, early_m: float = 0.0) -> bool:
+    """Whether what the ego cannot see counts now (or ``early_m`` before it does): near enough to the line that it
+    must decide, and not while it clears the junction after its own green."""
     return config.check_view and not junction.phase_over and \
-        junction.distance_m <= ego_speed_mps ** 2 / (2.0 * config.view_check_decel_mps2) + 5.0
+        junction.distance_m - early_m <= ego_speed_mps ** 2 / (2.0 * config.view_check_decel_mps2) + 5.0
 
 
 def _unseen_car_arrival_s(foe: FoePath, unseen_s: float, reach_m: float, state: str, config: GapAcceptance) -> float:
