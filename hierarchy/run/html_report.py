@@ -93,19 +93,21 @@ def per_seed_figure(report: Mapping[str, Any]):
 
 
 def _by_reason_plot(report: Mapping[str, Any]) -> str:
-    """Collisions (by kind, at fault or not), overrides and replaced choices per policy, stacked by reason."""
+    """Collisions (by kind, at fault or not), overrides, replaced choices and time giving way per policy, stacked by
+    reason."""
     import matplotlib.pyplot as plt
 
     names = list(report["policies"])
-    fig, axes = plt.subplots(1, 3, figsize=(15, 3.6))
-    for ax, key in zip(axes, ("collisions_by_reason", "overrides_by_reason", "choices_replaced_by_reason")):
-        reasons = sorted({r for n in names for r in report["policies"][n][key]})
+    keys = ("collisions_by_reason", "overrides_by_reason", "choices_replaced_by_reason", "give_way_s_by_reason")
+    fig, axes = plt.subplots(1, len(keys), figsize=(20, 3.6))
+    for ax, key in zip(axes, keys):
+        reasons = sorted({r for n in names for r in report["policies"][n].get(key, {})})
         bottom = np.zeros(len(names))
         for k, reason in enumerate(reasons):
             counts = np.array([report["policies"][n][key].get(reason, 0) for n in names], dtype=float)
             ax.bar(names, counts, bottom=bottom, label=reason, color=plt.cm.tab20(k % 20))
             bottom += counts
-        ax.set_title(f"{key} (counts over all episodes)", fontsize=9)
+        ax.set_title(f"{key} ({'seconds' if key.endswith('_s_by_reason') else 'counts'} over all episodes)", fontsize=9)
         ax.tick_params(axis="x", labelrotation=15, labelsize=7)
         if reasons:
             ax.legend(fontsize=7)
