@@ -29,7 +29,8 @@ from hierarchy.run.evaluation import evaluate
 DIRECTIONS = {
     "collisions_at_fault": False, "collisions": False, "mean_speed_mps": True, "goal_reached_rate": True,
     "time_to_goal_s": False, "rms_jerk_lat_mps3": False, "rms_jerk_long_mps3": False, "peak_lat_accel_mps2": False,
-    "lane_changes_per_km": False, "overrides_per_km": False, "aborted_lane_changes": False,
+    "lane_changes_per_km": False, "overtakes_on_right_per_km": False, "overrides_per_km": False,
+    "aborted_lane_changes": False,
     "choice_replaced_share": False, "red_light_violations": False, "minimal_risk_maneuvers": False,
     "aeb_activations": False, "controller_fallbacks": False, "tracking_rms_m": False,
 }

@@ -21,7 +21,8 @@ from perception.metrics import PerceptionStats
 METRIC_KEYS = (
     "episodes", "distance_km", "duration_s", "goal_reached_rate", "time_to_goal_s", "collisions", "collisions_at_fault",
     "collisions_by_reason", "sumo_lane_contacts",
-    "collisions_per_100km", "mean_speed_mps", "lane_changes_per_km", "aborted_lane_changes", "overrides_per_km",
+    "collisions_per_100km", "mean_speed_mps", "lane_changes_per_km", "overtakes_on_right_per_km", "time_share_by_lane",
+    "aborted_lane_changes", "overrides_per_km",
     "overrides_by_reason", "give_way_s_by_reason", "tactical_decisions", "choice_replaced_share",
     "choices_replaced_by_reason",
     "aeb_activations", "degraded_s", "actuator_fault_s", "minimal_risk_maneuvers",
@@ -35,7 +36,8 @@ METRIC_KEYS = (
 SPEED_BIN_MPS, SPEED_BINS = 1.0, 40  # 0 to 40 m/s; the last bin holds everything faster
 HEADWAY_BIN_S, HEADWAY_BINS = 0.25, 16  # 0 to 4 s; the last bin holds everything longer
 
-SCALAR_METRIC_KEYS = tuple(k for k in METRIC_KEYS if not k.endswith("_by_reason"))  # the others are counts by reason
+# the others are counts (or seconds) by reason and shares by lane
+SCALAR_METRIC_KEYS = tuple(k for k in METRIC_KEYS if not k.endswith(("_by_reason", "_by_lane")))
 
 # measurements of the machine, not of the run: the only metrics that differ between two runs of one seed
 TIMING_KEYS = ("mpc_solve_ms_p50", "mpc_solve_ms_p99")
@@ -88,6 +90,8 @@ class EpisodeSummary:
     speed_counts: tuple[int, ...] = ()  # ticks per speed bin (SPEED_BIN_MPS wide)
     headway_counts: tuple[int, ...] = ()  # ticks with a track ahead (moving faster than 1 m/s), per headway bin
     give_way_s: dict[str, float] = field(default_factory=dict)  # time under a give-way, by its reason
+    overtakes_on_right: int = 0  # vehicles passed while they drove in a lane left of the ego's, on its edge
+    lane_ticks: dict[int, int] = field(default_factory=dict)  # ticks per lane index (0 = rightmost)
 
 
 @dataclass
@@ -105,6 +109,8 @@ class MetricsRecorder:
     minimal_risk_maneuvers: int = 0
     overrides: Counter = field(default_factory=Counter)
     give_way_s: Counter = field(default_factory=Counter)
+    lane_ticks: Counter = field(default_factory=Counter)
+    overtakes_on_right: int = 0
     jerk_long_sq_sum: float = 0.0
     jerk_lat_sq_sum: float = 0.0
     jerk_samples: int = 0
@@ -180,15 +186,22 @@ class MetricsRecorder:
         if command.solve_ms is not None:
             self.solve_ms.append(command.solve_ms)
         self.controller_fallbacks += int(command.fallback)
+        if ego.lane_index is not None and not (ego.lane_id or "").startswith(":"):
+            self.lane_ticks[ego.lane_index] += 1
         self._record_sides(ego, ground_truth)
 
     def _record_sides(self, ego: EgoState, gt: GroundTruth) -> None:
-        """Which vehicles are ahead of the ego (along its heading) and which behind, for overtakes."""
+        """Which vehicles are ahead of the ego (along its heading) and which behind, for overtakes; a vehicle the ego
+        passes while it drives in a lane left of the ego's on the same edge is an overtake on the right."""
         if not len(gt):
             return
         ahead = (gt.xy[:, 0] - ego.x) * math.cos(ego.yaw) + (gt.xy[:, 1] - ego.y) * math.sin(ego.yaw) > 0
-        for vid, is_ahead in zip(gt.ids, ahead):
+        edge, _, index = (ego.lane_id or "").rpartition("_")
+        for vid, is_ahead, lane_id in zip(gt.ids, ahead, gt.lane_ids):
             self._first_side.setdefault(vid, bool(is_ahead))
+            if self._last_side.get(vid) and not is_ahead and edge and not edge.startswith(":"):
+                other_edge, _, other_index = lane_id.rpartition("_")
+                self.overtakes_on_right += other_edge == edge and int(other_index) > int(index)
             self._last_side[vid] = bool(is_ahead)
 
     def finish(self, outcome: str, collisions: Sequence, red_light_violations: int,
@@ -215,7 +228,8 @@ class MetricsRecorder:
             choices_replaced={k: v for k, v in replaced.items() if v},
             collisions_by_kind=dict(Counter(f"{c.kind} (at fault)" if c.ego_at_fault else c.kind for c in collisions)),
             speed_counts=tuple(self.speed_counts), headway_counts=tuple(self.headway_counts),
-            give_way_s=dict(self.give_way_s))
+            give_way_s=dict(self.give_way_s), overtakes_on_right=self.overtakes_on_right,
+            lane_ticks=dict(self.lane_ticks))
 
 
 def _per_km(count: float, km: float) -> float | None:
@@ -249,7 +263,9 @@ def summarize(episodes: Iterable[EpisodeSummary]) -> dict[str, Any]:
     replaced: Counter = Counter()
     collided: Counter = Counter()
     give_way_s: Counter = Counter()
+    lane_ticks: Counter = Counter()
     for e in eps:
+        lane_ticks.update(e.lane_ticks)
         overrides.update(e.overrides_by_reason)
         give_way_s.update(e.give_way_s)
         replaced.update(e.choices_replaced)
@@ -271,6 +287,8 @@ def summarize(episodes: Iterable[EpisodeSummary]) -> dict[str, Any]:
         "collisions_per_100km": _per_km(100.0 * collisions, km),
         "mean_speed_mps": km * 1000.0 / duration if duration > 0 else None,
         "lane_changes_per_km": _per_km(sum(e.lane_changes for e in eps), km),
+        "overtakes_on_right_per_km": _per_km(sum(e.overtakes_on_right for e in eps), km),
+        "time_share_by_lane": {str(k): v / sum(lane_ticks.values()) for k, v in sorted(lane_ticks.items())},
         "aborted_lane_changes": sum(e.aborted_lane_changes for e in eps),
         "overrides_per_km": _per_km(sum(overrides.values()), km),
         "overrides_by_reason": dict(sorted(overrides.items())),

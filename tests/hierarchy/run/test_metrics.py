@@ -1,8 +1,11 @@
 import math
+from dataclasses import replace
 
+import numpy as np
 import pytest
 
-from hierarchy.run.metrics import METRIC_KEYS, EpisodeSummary, PerceptionStats, summarize
+from hierarchy.run.metrics import METRIC_KEYS, EpisodeSummary, MetricsRecorder, PerceptionStats, summarize
+from hierarchy.types import Command, EgoState, GroundTruth
 
 
 def summary(**changes):
@@ -74,3 +77,21 @@ def test_no_distance_gives_null_rates_not_a_division_error():
 def test_empty_input_is_an_error():
     with pytest.raises(ValueError, match="at least one episode"):
         summarize([])
+
+
+def test_passing_a_car_in_a_lane_to_the_left_is_an_overtake_on_the_right_and_lane_time_is_shared():
+    recorder = MetricsRecorder(dt_s=0.1)
+    cars = ("left_of_ego", "right_of_ego", "other_edge")
+    for k in range(20):  # the ego at 30 m/s passes three cars at 20 m/s, 10 m ahead of it at first
+        ego_x = 30.0 * 0.1 * k
+        ego = EgoState(ego_x, -1.6, 0.0, 30.0, lane_id="e_1" if k < 15 else "e_0", lane_index=1 if k < 15 else 0)
+        xy = np.array([[10.0 + 2.0 * k, 1.6], [10.0 + 2.0 * k, -4.8], [10.0 + 2.0 * k, 20.0]])
+        truth = GroundTruth(0.1 * k, cars, xy, np.zeros(3), np.full(3, 20.0), np.full(3, 4.5), np.full(3, 1.8),
+                            ("e_2", "e_0", "f_2"), np.array([ego_x, -1.6]), 0.0)
+        recorder.on_tick(ego, None, None, Command(0.0, 0.0), truth)
+    episode = recorder.finish("time_limit", (), 0)
+    assert episode.overtakes_on_right == 1  # the car in e_2 only: e_0 was on its right, f_2 on another edge
+    metrics = summarize([replace(episode, distance_m=1000.0)])
+    assert metrics["overtakes_on_right_per_km"] == 1.0
+    assert metrics["time_share_by_lane"] == {"0": 0.25, "1": 0.75}
+
