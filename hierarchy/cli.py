@@ -17,6 +17,7 @@ from hierarchy.run.episode import run_episode
 from hierarchy.run.replay import REPLAY_SUFFIXES, ReplayRecorder, check_replay_path, write_replay
 from hierarchy.run.report import check_writable, csv_text, format_metrics, write_atomic
 from hierarchy.run.workers import exit_on_sigterm
+from hierarchy.supervisor import SupervisorConfig
 from scenarios.errors import ScenarioError, SumoStartError
 from scenarios.road import Road
 from scenarios.scenario import load_scenario
@@ -84,6 +85,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--scenario", default="highway", help="built-in name (highway, highway-exit, intersection, "
                                                            "town) or a .toml / .sumocfg file")
     run.add_argument("--policy", default="keep-lane", help="tactical policy spec (as for eval --policies)")
+    _add_keep_right_option(run)
     run.add_argument("--controller", default="osqp",
                      help=f"tracking controller: {', '.join(CONTROLLERS)} (OSQP LTV-MPC, CasADi NMPC, the pure-pursuit "
                           f"baseline), or module:attribute of your own")
@@ -152,6 +154,13 @@ def _add_batch_options(parser: argparse.ArgumentParser, episodes: int) -> None:
     parser.add_argument("--workers", type=int, default=1, help="worker processes (one SUMO each)")
     _add_backend_options(parser)
     parser.add_argument("--supervisor", default="safety", choices=SUPERVISORS)
+    _add_keep_right_option(parser)
+
+
+def _add_keep_right_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--keep-right", action="store_true",
+                        help="keep-right rules, enforced by the supervisor: no overtaking on the right, back to the "
+                             "right when the lane there is free (default: free lane choice)")
 
 
 def _batch_config(args: argparse.Namespace) -> RunConfig:
@@ -159,7 +168,8 @@ def _batch_config(args: argparse.Namespace) -> RunConfig:
     if args.episodes < 1 or args.workers < 1:
         raise ValueError("--episodes and --workers must be at least 1")
     return RunConfig(scenario=scenario_of(args), seed=args.seed, duration_s=args.duration,
-                     density_veh_h_lane=args.density, supervisor=args.supervisor, **_faults_of(args))
+                     density_veh_h_lane=args.density, supervisor=args.supervisor,
+                     safety=SupervisorConfig(keep_right=args.keep_right), **_faults_of(args))
 
 
 def _add_backend_options(parser: argparse.ArgumentParser) -> None:
@@ -230,7 +240,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     config = RunConfig(scenario=scenario_of(args), policy=args.policy, controller=args.controller,
                        perception=args.perception, seed=args.seed,
                        duration_s=args.duration,
-                       density_veh_h_lane=args.density, world=world, **_faults_of(args))
+                       density_veh_h_lane=args.density, world=world,
+                       safety=SupervisorConfig(keep_right=args.keep_right), **_faults_of(args))
     for option, path in (("--json", args.json), ("--record", args.record), ("--fcd", args.fcd)):
         if path is not None:
             check_writable(path, option)

@@ -174,6 +174,11 @@ class Stack:
             # where the ego waits becomes the planner's stop line (a red light there already stops the ego)
             planned = replace(world, route=replace(world.route, distance_to_stop_m=wait.stop_m))
             giving_way = wait.reason
+        speed_cap = getattr(self.supervisor, "speed_cap_mps", None)  # optional: keep-right rules
+        cap = speed_cap(world) if speed_cap is not None else None
+        if cap is not None:
+            paths = {k: replace(p, speed_limit_mps=min(p.speed_limit_mps, cap)) for k, p in planned.lanes.paths.items()}
+            planned = replace(planned, lanes=replace(planned.lanes, paths=paths))
         trajectory = self.planner.plan(planned, maneuver)
         command = self.controller.control(world.ego, trajectory)
         minimal_risk_decel = self.supervisor.minimal_risk_decel_mps2(world)

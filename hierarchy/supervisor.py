@@ -12,6 +12,14 @@ before the ego is across, when it slows into a queue;
 automatic emergency braking overrides the controller when the time to collision with
 the leader falls below its threshold. Every override carries its reason.
 
+Keep-right rules (``keep_right``, off by default: free lane choice): no overtaking on the
+right - the ego's speed is capped so that it can still slow to the speed of the nearest car
+ahead in a lane to its left by the time it reaches it (braking at ``keep_right_decel_mps2``);
+where that car is slower than ``congestion_speed_mps`` the ego may pass it
+``congestion_pass_mps`` faster - and back to the right when the lane there is free: a proposal
+to keep the lane becomes a change to the right when that change passes every check and the
+right lane has no car ahead within ``keep_right_free_headway_s`` at the ego's speed.
+
 While perception is degraded the tracks cannot be trusted: the ego brakes as hard as it
 must to stop short of where the last leader seen before the fault could at worst have
 stopped (braking at ``front_brake_max_mps2`` from its last speed; with no leader, short of
@@ -95,9 +103,16 @@ class SupervisorConfig:
     clear_ahead_m: float = 100.0
     stop_line_reach_m: float = 3.0  # a stop this close to the line counts as the full stop a stop sign asks for
     standstill_gap_m: float = 3.0
+    keep_right: bool = False  # keep-right rules (see the module docstring); False: free lane choice
+    keep_right_decel_mps2: float = 1.5
+    keep_right_lookahead_m: float = 120.0
+    congestion_speed_mps: float = 16.7  # 60 km/h
+    congestion_pass_mps: float = 5.6  # 20 km/h
+    keep_right_free_headway_s: float = 8.0
 
     def __post_init__(self) -> None:
-        require_finite(self, (f.name for f in fields(self) if f.name not in ("gap_acceptance", "unseen_traffic")))
+        require_finite(self, (f.name for f in fields(self) if f.name not in ("gap_acceptance", "unseen_traffic",
+                                                                             "keep_right")))
 
 
 def rss_safe_distance(rear_speed_mps: float, front_speed_mps: float, response_s: float, accel_mps2: float,
@@ -198,12 +213,41 @@ class SafetySupervisor:
     def review(self, world: WorldModel, proposed: Maneuver) -> Decision:
         reason = self.rejection(world, proposed)
         if reason is None:
+            if proposed is Maneuver.KEEP_LANE and self._right_lane_is_free(world):
+                return Decision(proposed, Maneuver.CHANGE_RIGHT, decided_by="supervisor", override_reason="keep_right")
             return Decision(proposed=proposed, approved=proposed)
         if self.fallback is not None:
             alternative = self.fallback.act(world)
             if alternative is not proposed and self.rejection(world, alternative) is None:
                 return Decision(proposed, alternative, decided_by="fallback", override_reason=reason)
         return Decision(proposed, Maneuver.KEEP_LANE, decided_by="supervisor", override_reason=reason)
+
+    def _right_lane_is_free(self, world: WorldModel) -> bool:
+        """Under keep-right rules: a change to the right would pass every check and nothing drives ahead there within
+        the free headway."""
+        c = self.config
+        if not c.keep_right or self.rejection(world, Maneuver.CHANGE_RIGHT) is not None:
+            return False
+        ahead, _ = world.neighbours(-1)
+        return ahead is None or ahead.gap_m > c.keep_right_free_headway_s * world.ego.speed_mps
+
+    def speed_cap_mps(self, world: WorldModel) -> float | None:
+        """Under keep-right rules, the highest speed at which the ego does not overtake on the right (see the module
+        docstring), or None."""
+        c = self.config
+        if not c.keep_right:
+            return None
+        cap = None
+        for offset in (o for o in world.lanes.paths if o > 0):
+            ahead, _ = world.neighbours(offset)
+            if ahead is None or ahead.gap_m > c.keep_right_lookahead_m:
+                continue
+            v_left = ahead.track.speed_mps
+            if v_left < c.congestion_speed_mps:
+                v_left += c.congestion_pass_mps
+            v = (v_left ** 2 + 2.0 * c.keep_right_decel_mps2 * max(ahead.gap_m + ahead.track.length_m, 0.0)) ** 0.5
+            cap = v if cap is None else min(cap, v)
+        return cap
 
     def should_abort(self, world: WorldModel, target_offset: int) -> bool:
         """A running lane change whose target-lane gap has closed to under half the safe distance.

@@ -159,3 +159,24 @@ def test_at_a_stop_sign_the_ego_stops_at_the_line_before_it_goes(straight_world)
     assert supervisor.give_way(at(-1.0, 3.0)) is None  # inside: never stops there
     assert supervisor.give_way(at(40.0, 8.0)) == GiveWay("stop_sign", 40.0)  # the next one asks again
     assert supervisor.give_way(at(40.0, 8.0, state="G")) is None  # priority: nothing to wait for on an empty road
+
+
+def test_keep_right_caps_the_speed_behind_a_car_on_the_left_and_sends_the_ego_right_when_the_lane_is_free(
+        straight_world):
+    rules, free_choice = SafetySupervisor(SupervisorConfig(keep_right=True)), SafetySupervisor()
+    left_car = staged(straight_world, [(560.0, 2 * LANE_WIDTH_M, 20.0)])  # 60 m ahead in the lane to the left
+    ahead, _ = left_car.neighbours(1)
+    cap = rules.speed_cap_mps(left_car)  # it can still slow to 20 m/s at 1.5 m/s^2 by the time it is level
+    assert cap == pytest.approx(np.sqrt(20.0 ** 2 + 2 * 1.5 * (ahead.gap_m + ahead.track.length_m)))
+    assert cap < EGO.speed_mps and free_choice.speed_cap_mps(left_car) is None
+    queue_on_the_left = staged(straight_world, [(520.0, 2 * LANE_WIDTH_M, 5.0)])  # congestion: may pass 5.6 faster
+    ahead, _ = queue_on_the_left.neighbours(1)
+    assert rules.speed_cap_mps(queue_on_the_left) == pytest.approx(
+        np.sqrt(10.6 ** 2 + 2 * 1.5 * (ahead.gap_m + ahead.track.length_m)))
+
+    empty = staged(straight_world, [])
+    back_right = rules.review(empty, Maneuver.KEEP_LANE)
+    assert back_right.approved is Maneuver.CHANGE_RIGHT and back_right.override_reason == "keep_right"
+    assert free_choice.review(empty, Maneuver.KEEP_LANE).approved is Maneuver.KEEP_LANE
+    right_lane_busy = staged(straight_world, [(600.0, 0.0, 20.0)])  # 100 m ahead there: within 8 s at 25 m/s
+    assert rules.review(right_lane_busy, Maneuver.KEEP_LANE).approved is Maneuver.KEEP_LANE
