@@ -133,6 +133,7 @@ def build_parser() -> argparse.ArgumentParser:
                           help="steps between saves of the training state (default: at every evaluation)")
     training.add_argument("--resume", action="store_true", help="continue from OUT/state.pt")
     training.add_argument("--out", type=Path, default=Path("runs/train"))
+    _add_keep_right_option(training)
     _add_fault_options(training)
     osm = commands.add_parser("import-osm", help="build a scenario (net, random-trip traffic, .toml) from an OSM file")
     osm.add_argument("osm_file", type=Path, help="an OpenStreetMap XML extract (.osm)")
@@ -194,7 +195,7 @@ def cmd_train(args: argparse.Namespace) -> int:
 
     if args.resume and not (args.out / "state.pt").exists():
         raise ValueError(f"--resume: no training state in {args.out} (expected {args.out / 'state.pt'})")
-    env = EnvConfig(scenario=args.scenario, **_faults_of(args))
+    env = EnvConfig(scenario=args.scenario, keep_right=args.keep_right, **_faults_of(args))
     config = TrainConfig(steps=args.steps, workers=args.workers, seed=args.seed, env=env,
                          eval_every=args.eval_every, eval_episodes=args.eval_episodes,
                          checkpoint_every=args.checkpoint_every, backend=args.backend, ray_address=args.address)

@@ -26,6 +26,7 @@ from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import EpisodeRunner
 from hierarchy.run.replay import frame_of, lane_outlines, render_rgb
 from hierarchy.stack import StackConfig, TickOutput
+from hierarchy.supervisor import SupervisorConfig
 from hierarchy.types import Decision, Maneuver, WorldModel
 from hierarchy.validation import reject_unknown_keys
 from planners.tactical.observation import ObservationConfig, observe
@@ -37,6 +38,7 @@ class EnvConfig:
     episode_s: float = 60.0
     density_range: tuple[float, float] = (400.0, 1200.0)
     supervisor: bool = True
+    keep_right: bool = False  # keep-right rules enforced by the supervisor (hierarchy/supervisor.py)
     tactical_period_s: float = 0.5
     controller: str = "osqp"
     perception: str = "tracker"
@@ -94,7 +96,8 @@ class DriveStackEnv(gym.Env):
         c = self.config
         return RunConfig(scenario=c.scenario, seed=seed, duration_s=c.episode_s, density_veh_h_lane=density,
                          warmup_s=c.warmup_s, controller=c.controller, perception=c.perception,
-                         supervisor="safety" if c.supervisor else "none", faults=c.faults,
+                         supervisor="safety" if c.supervisor else "none",
+                         safety=SupervisorConfig(keep_right=c.keep_right), faults=c.faults,
                          random_faults=c.random_faults, random_fault_kinds=c.random_fault_kinds,
                          stack=StackConfig(tactical_period_s=1e9))  # the environment sets the decision rate
 
