@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING
 from hierarchy.rl.env import DriveStackEnv, EnvConfig
 from hierarchy.run.config import RunConfig
 from hierarchy.run.evaluation import evaluate
+from hierarchy.supervisor import SupervisorConfig
 
 if TYPE_CHECKING:  # the training configuration and the learner, for annotations only
     from hierarchy.rl.training import TrainConfig
@@ -25,7 +26,7 @@ EVAL_SEED_START = TRAINING_SEED_LIMIT + 1
 def evaluation_base(config: TrainConfig, density: float) -> RunConfig:
     """The first held-out evaluation episode at ``density``; episode k runs seed ``EVAL_SEED_START + k``."""
     return RunConfig(scenario=config.env.scenario, seed=EVAL_SEED_START, duration_s=config.eval_duration_s,
-                     density_veh_h_lane=density)
+                     density_veh_h_lane=density, safety=SupervisorConfig(keep_right=config.env.keep_right))
 
 
 def evaluate_policies(config: TrainConfig, policies: list[str]) -> dict[str, dict[float, dict]]:
