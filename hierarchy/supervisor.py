@@ -14,7 +14,7 @@ the leader falls below its threshold. Every override carries its reason.
 
 Keep-right rules (``keep_right``, off by default: free lane choice): no overtaking on the
 right - the ego's speed is capped so that it can still slow to the speed of the nearest car
-ahead in a lane to its left by the time it reaches it (braking at ``keep_right_decel_mps2``);
+ahead in each lane to its left by the time it reaches it (braking at ``keep_right_decel_mps2``);
 where that car is slower than ``congestion_speed_mps`` the ego may pass it
 ``congestion_pass_mps`` faster - and back to the right when the lane there is free: a proposal
 to keep the lane becomes a change to the right when that change passes every check and the
@@ -238,7 +238,7 @@ class SafetySupervisor:
         if not c.keep_right:
             return None
         cap = None
-        for offset in (o for o in world.lanes.paths if o > 0):
+        for offset in range(1, world.lanes.lane_count - world.lanes.lane_index):  # every lane to the left
             ahead, _ = world.neighbours(offset)
             if ahead is None or ahead.gap_m > c.keep_right_lookahead_m:
                 continue

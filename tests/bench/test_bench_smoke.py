@@ -17,6 +17,7 @@ BENCH = Path(__file__).resolve().parents[2] / "bench"
     ("perception.py", ("per_tick_ms", "track_rmse_m", "raw_rmse_m", "nees_mean")),
     ("soak.py", ("episodes", "collisions_at_fault", "at_fault_per_1000_episodes")),
     ("junctions.py", ("collisions_at_fault", "goal_reached_rate")),
+    ("lane_rules.py", ("episodes_per_policy", "duration_s")),
     ("stack_profile.py", ("ticks_per_s",)),
     ("versions.py", ("stack_ticks_per_s", "world_steps_per_s", "stack_this_over_baseline")),
     ("training.py", ("env_steps_per_s_1_worker", "env_steps_per_s_2_workers", "learner_updates_per_s", "ours_train_s",
@@ -38,6 +39,10 @@ def test_benchmark_smoke(tmp_path, script, keys):
         assert set(figures["goal_reached_rate"]) == {f"{s}/{p}" for s in ("town", "intersection")
                                                      for p in ("sumo", "fsm", "dqn")}
         assert (tmp_path / "junctions.png").stat().st_size > 1000
+    if script == "lane_rules.py":
+        assert set(figures["by_setting_and_density"]) == {"free/800", "keep_right/800"}
+        assert figures["by_setting_and_density"]["keep_right/800"]["fsm"]["overtakes_on_right_per_km"] == 0.0
+        assert (tmp_path / "lane_rules.png").stat().st_size > 1000
     if script == "sumo_throughput.py":
         assert [row["density_veh_h_lane"] for row in figures["scaling"]] == [400.0, 1200.0]
         assert figures["scaling"][0]["mean_vehicles"] < figures["scaling"][1]["mean_vehicles"]
