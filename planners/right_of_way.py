@@ -81,6 +81,11 @@ def conflict_reach_m(angle_rad: float, config: GapAcceptance) -> float:
     return min(config.clearance_m / max(math.sin(angle_rad), 1e-3), config.max_conflict_reach_m)
 
 
+def ego_zone_start_m(foe: FoePath, config: GapAcceptance) -> float:
+    """Where the conflict zone with ``foe`` begins on the ego's connection, metres past its stop line."""
+    return foe.ego_conflict_s - conflict_reach_m(foe.angle_rad, config)
+
+
 def _on_path(track: Track, path: LanePath, config: GapAcceptance) -> tuple[bool, float]:
     """Whether the track drives along ``path`` (close to its centre line, heading its way), and its arc length."""
     s, _ = path.project(track.mean[None, :2])
@@ -220,12 +225,12 @@ def give_way(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_mps: 
         if past_m > 0:  # inside already: wait at the waiting point
             return GiveWay(reason, max(junction.wait_at_m - past_m, 0.0))
         on_the_way = [i for i, f in enumerate(junction.foes)
-                      if f.ego_conflict_s - conflict_reach_m(f.angle_rad, config) < junction.wait_at_m]
+                      if ego_zone_start_m(f, config) < junction.wait_at_m]
         if reason != "exit_blocked" and \
                 _foe_arriving(junction, on_the_way, tracks, ego_speed_mps, ego_length_m, config, unseen) is None:
             return GiveWay(reason, junction.distance_m + junction.wait_at_m)
     if reason == "view_blocked":  # creep up to short of the first conflict zone: the ego sees more from there
-        creep_m = min(f.ego_conflict_s - conflict_reach_m(f.angle_rad, config) for f in junction.foes)
+        creep_m = min(ego_zone_start_m(f, config) for f in junction.foes)
         return GiveWay(reason, junction.distance_m + max(creep_m - config.crossing_clearance_m, 0.0))
     return GiveWay(reason, junction.distance_m)
 
@@ -234,7 +239,7 @@ def _yield_inside(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_
                   config: GapAcceptance, unseen: Unseen) -> GiveWay | None:
     past_m = -junction.distance_m
     for i, foe in enumerate(junction.foes):
-        to_zone_m = foe.ego_conflict_s - conflict_reach_m(foe.angle_rad, config) - past_m - config.crossing_clearance_m
+        to_zone_m = ego_zone_start_m(foe, config) - past_m - config.crossing_clearance_m
         if to_zone_m <= 0 or ego_speed_mps ** 2 / (2.0 * to_zone_m) > config.yellow_stop_decel_mps2:
             continue  # behind the ego, or too close to stop for: committed
         reason = _foe_arriving(junction, [i], tracks, ego_speed_mps, ego_length_m, config, unseen)
