@@ -22,7 +22,6 @@ import json
 import sys
 import time
 from contextlib import nullcontext
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -31,18 +30,15 @@ import numpy as np
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
 from bench.common import bench_parser, save_figure, write_figures  # noqa: E402
+from bench.learners import sb3_learn  # noqa: E402
 from hierarchy.rl.env import DriveStackEnv, EnvConfig  # noqa: E402
 from hierarchy.rl.evaluation import (  # noqa: E402
     EVAL_SEED_START,
     evaluate_policies,
-    evaluation_base,
     greedy_return,
     selection_score,
 )
-from hierarchy.rl.sb3 import sb3_policy  # noqa: E402
 from hierarchy.rl.training import TrainConfig, train  # noqa: E402
-from hierarchy.run.episode import run_episode  # noqa: E402
-from hierarchy.run.metrics import summarize  # noqa: E402
 from planners.tactical.dqn.checkpoint import load_checkpoint  # noqa: E402
 from planners.tactical.dqn.learner import DQNConfig, DQNLearner  # noqa: E402
 
@@ -86,50 +82,9 @@ def updates_per_s(count: int) -> float:
     return count / (time.perf_counter() - start)
 
 
-class _Sb3Evaluation:
-    """SB3 callback: every ``every`` steps, the greedy model against the FSM on our held-out evaluation."""
-
-    def __init__(self, config: TrainConfig, fsm: dict, every: int):
-        from stable_baselines3.common.callbacks import BaseCallback
-
-        outer = self
-        self.config, self.fsm, self.every, self.rows = config, fsm, every, []
-        self.eval_wall_s, self.started = 0.0, time.perf_counter()
-
-        class Callback(BaseCallback):
-            def _on_step(self) -> bool:
-                if self.num_timesteps // outer.every > len(outer.rows):
-                    outer.evaluate(self.model, self.num_timesteps)
-                return True
-
-        self.callback = Callback()
-
-    def evaluate(self, model, step: int) -> None:
-        began = time.perf_counter()
-        train_s = began - self.started - self.eval_wall_s
-        c, policy = self.config, sb3_policy(model, self.config.env.observation)
-        results = {}
-        for density in c.eval_densities_veh_h_lane:  # evaluate_policies' episodes, in this process: SB3 is here
-            base = evaluation_base(c, density)
-            results[density] = summarize([run_episode(replace(base, seed=base.seed + k), policy).summary
-                                          for k in range(c.eval_episodes)])
-        self.eval_wall_s += time.perf_counter() - began
-        self.rows.append({"step": step, "train_wall_s": train_s, "eval_score_mps": selection_score(results, self.fsm)})
-
-
-def sb3_run(config: TrainConfig, fsm: dict, seeds: list[int]) -> tuple[float, float, list[dict]]:
+def sb3_run(config: TrainConfig, fsm: dict, seeds: list[int], out: Path) -> tuple[float, float, list[dict]]:
     """SB3's DQN with its defaults on the same environment, step budget and evaluation: return, wall time, curve."""
-    from stable_baselines3 import DQN
-    from stable_baselines3.common.env_util import make_vec_env
-    from stable_baselines3.common.vec_env import SubprocVecEnv
-
-    envs = make_vec_env(lambda: DriveStackEnv(config.env), n_envs=config.workers, seed=config.seed,
-                        vec_env_cls=SubprocVecEnv, vec_env_kwargs={"start_method": "spawn"})
-    evaluation = _Sb3Evaluation(config, fsm, config.eval_every)
-    model = DQN("MlpPolicy", envs, seed=config.seed, verbose=0)
-    model.learn(total_timesteps=config.steps, callback=evaluation.callback)
-    wall = time.perf_counter() - evaluation.started - evaluation.eval_wall_s
-    envs.close()
+    model, rows, wall = sb3_learn("dqn", config, fsm, out)
     env, total = DriveStackEnv(config.env), 0.0
     try:
         for seed in seeds:
@@ -141,7 +96,7 @@ def sb3_run(config: TrainConfig, fsm: dict, seeds: list[int]) -> tuple[float, fl
                 done = terminated or truncated
     finally:
         env.close()
-    return total / len(seeds), wall, evaluation.rows
+    return total / len(seeds), wall, rows
 
 
 def ours_run(config: TrainConfig, seeds: list[int], out: Path) -> tuple[float, float, list[dict]]:
@@ -204,7 +159,7 @@ def main() -> None:
                "learner_updates_per_s": updates_per_s(updates), "budget_steps": budget}
     figures["ours_return"], figures["ours_train_s"], ours = ours_run(config, seeds, args.out / "training_ours")
     fsm = {float(d): m for d, m in json.loads((args.out / "training_ours" / "fsm.json").read_text()).items()}
-    figures["sb3_return"], figures["sb3_train_s"], sb3 = sb3_run(config, fsm, seeds)
+    figures["sb3_return"], figures["sb3_train_s"], sb3 = sb3_run(config, fsm, seeds, args.out / "training_sb3")
     for name, rows in (("ours", ours), ("sb3", sb3)):
         figures[f"{name}_at_fsm_level"] = first_at_fsm_level(rows)
         figures[f"{name}_late_margin_mps"] = mean_score_late(rows)

@@ -89,7 +89,7 @@ def _mean_over(results: dict[float, dict], key: str) -> float:
 class DQNTrainer:
     """The learner, its replay buffer and normaliser, the parallel environments and the counters of one training run."""
 
-    def __init__(self, config: TrainConfig, out: Path, resume: bool = False):
+    def __init__(self, config: TrainConfig, out: Path, resume: bool = False, fsm: dict[float, dict] | None = None):
         self.config, self.out = config, out
         out.mkdir(parents=True, exist_ok=True)
         c = config.dqn
@@ -107,7 +107,7 @@ class DQNTrainer:
         if self.train_wall_s is None:  # a fresh run, or a state written before it kept the training time
             self.train_wall_s = (self.log.rows[-1].get("train_wall_s") or 0.0) if self.log.rows else 0.0
         (out / "config.json").write_text(json.dumps(asdict(config), indent=2, default=str) + "\n")
-        self.fsm = self._fsm_reference(resume)
+        self.fsm = self._fsm_reference(resume, fsm)
         self.env_steps_since = self.updates_since = 0
         self._since = time.perf_counter()  # start of the training time not yet added to train_wall_s
 
@@ -152,10 +152,13 @@ class DQNTrainer:
                                {"step": self.step, "seed": self.config.seed, "scenario": self.config.env.scenario,
                                 **(extra or {})})
 
-    def _fsm_reference(self, resume: bool) -> dict[float, dict]:
-        """The FSM's metrics on the held-out seeds: measured once per training run, kept in ``fsm.json``."""
+    def _fsm_reference(self, resume: bool, given: dict[float, dict] | None) -> dict[float, dict]:
+        """The FSM's metrics on the held-out seeds: measured once per training run (or given, by runs that share the
+        evaluation), kept in ``fsm.json``."""
         path = self.out / "fsm.json"
-        if resume and path.exists():
+        if given is not None:
+            fsm = given
+        elif resume and path.exists():
             fsm = {float(d): m for d, m in json.loads(path.read_text()).items()}
         else:
             fsm = evaluate_policies(self.config, ["fsm"])["fsm"]
@@ -333,9 +336,11 @@ def backend_session(config: TrainConfig) -> AbstractContextManager:
     return ray_session(num_cpus=2 * config.workers, address=config.ray_address)
 
 
-def train(config: TrainConfig, out: Path, resume: bool = False, progress: bool = True) -> dict:
-    """Train with the default callbacks; returns a summary (steps, wall time, final and best evaluation)."""
+def train(config: TrainConfig, out: Path, resume: bool = False, progress: bool = True,
+          fsm: dict[float, dict] | None = None) -> dict:
+    """Train with the default callbacks; returns a summary (steps, wall time, final and best evaluation). ``fsm``: the
+    FSM's metrics on this evaluation, when already measured."""
     with backend_session(config):
-        trainer = DQNTrainer(config, out, resume)
+        trainer = DQNTrainer(config, out, resume, fsm)
         return trainer.learn([EvaluationCallback(config.eval_every),
                               StateCallback(config.checkpoint_every or config.eval_every)], progress)

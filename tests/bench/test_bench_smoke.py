@@ -20,14 +20,16 @@ BENCH = Path(__file__).resolve().parents[2] / "bench"
     ("lane_rules.py", ("episodes_per_policy", "duration_s")),
     ("stack_profile.py", ("ticks_per_s",)),
     ("versions.py", ("stack_ticks_per_s", "world_steps_per_s", "stack_this_over_baseline")),
+    ("ablation.py", ("budget_steps", "training_seeds", "fsm_mean_speed_mps")),
     ("training.py", ("env_steps_per_s_1_worker", "env_steps_per_s_2_workers", "learner_updates_per_s", "ours_train_s",
                      "sb3_train_s")),
 ])
 def test_benchmark_smoke(tmp_path, script, keys):
     out = tmp_path / "figures.json"
-    extra = {"mpc.py": [], "perception.py": [], "versions.py": ["--baseline", "HEAD"]}.get(script, ["--out", str(tmp_path)])
+    extra = {"mpc.py": [], "perception.py": [], "versions.py": ["--baseline", "HEAD"],
+             "ablation.py": ["--out", str(tmp_path), "--runs", str(tmp_path / "runs")]}.get(script, ["--out", str(tmp_path)])
     subprocess.run([sys.executable, str(BENCH / script), "--smoke", "--json", str(out), *extra], check=True,
-                   capture_output=True, timeout=300)
+                   capture_output=True, timeout=900 if script == "ablation.py" else 300)
     figures = json.loads(out.read_text())
     for key in keys:
         values = figures[key].values() if isinstance(figures[key], dict) else [figures[key]]
@@ -52,6 +54,12 @@ def test_benchmark_smoke(tmp_path, script, keys):
             assert abs(sum(profile["share"].values()) - 1.0) < 1e-6 and min(profile["per_tick_ms"].values()) >= 0.0
             assert profile["per_tick_ms"]["sumo_step"] > 0 and profile["per_tick_ms"]["controller"] > 0
         assert (tmp_path / "stack_profile.png").stat().st_size > 1000
+    if script == "ablation.py":  # every variant trained and evaluated twice, and the curves drawn
+        assert list(figures["variants"]) == ["dqn", "double", "dueling", "prioritized", "3-step", "sarsa",
+                                             "expected-sarsa", "boltzmann", "ours", "sb3-dqn", "sb3-ppo"]
+        for variant in figures["variants"].values():
+            assert variant["steps"] == [10, 20] and all(map(math.isfinite, variant["margin_mean_mps"]))
+        assert (tmp_path / "ablation.png").stat().st_size > 1000
     if script == "training.py":
         assert (tmp_path / "training_vs_sb3.png").stat().st_size > 1000
         assert [len(figures["curves"][name]) for name in ("ours", "sb3")] == [1, 1]
