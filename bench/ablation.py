@@ -5,8 +5,9 @@
 Variants of our learner (``DQNConfig``), each one part added to plain DQN (Mnih et al. 2015: Q-learning targets from
 the target network, an MLP head, uniform replay, 1-step returns, epsilon-greedy): Double targets, the dueling head,
 prioritised replay, 3-step returns, SARSA and expected-SARSA targets, Boltzmann exploration; then all four of
-Double, dueling, prioritised and 3-step together (``ours``, the shipped learner's configuration); and as external
-references Stable-Baselines3's DQN and PPO on the same environment. The exploration's epsilon falls over the first
+Double, dueling, prioritised and 3-step together (``ours``, the shipped learner's configuration); tabular Q-learning on a
+discretised observation (``planners.tactical.tabular``); and as external references Stable-Baselines3's DQN and PPO
+on the same environment. The exploration's epsilon falls over the first
 half of the budget, in every variant alike.
 
 Every run is evaluated as the training command evaluates (``hierarchy.rl.evaluation``): the greedy policy on the
@@ -34,11 +35,14 @@ from tqdm import tqdm
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
 from bench.common import bench_parser, save_figure, write_figures  # noqa: E402
-from bench.learners import evaluation_row, sb3_learn  # noqa: E402
+from bench.learners import sb3_learn  # noqa: E402
 from hierarchy.rl.env import EnvConfig  # noqa: E402
-from hierarchy.rl.evaluation import evaluate_policies  # noqa: E402
+from hierarchy.rl.evaluation import evaluate_policies, evaluation_row  # noqa: E402
+from hierarchy.rl.tabular import train_tabular  # noqa: E402
 from hierarchy.rl.training import TrainConfig, train  # noqa: E402
-from planners.tactical.dqn.learner import DQNConfig, ExplorationSchedule  # noqa: E402
+from planners.tactical.dqn.learner import DQNConfig  # noqa: E402
+from planners.tactical.exploration import ExplorationSchedule  # noqa: E402
+from planners.tactical.tabular import TabularQConfig  # noqa: E402
 
 PLAIN_DQN = {"target": "q_learning", "dueling": False, "prioritized": False, "n_step": 1}
 OURS = {"target": "double", "dueling": True, "prioritized": True, "n_step": 3}
@@ -53,12 +57,13 @@ VARIANTS: dict[str, dict] = {
     "expected-sarsa": {"target": "expected_sarsa"},
     "boltzmann": {"exploration": "boltzmann"},
     "ours": OURS,
+    "tabular-q": {},
     "sb3-dqn": {},
     "sb3-ppo": {},
 }
 PANELS = {"parts added to plain DQN": ("dqn", "double", "dueling", "prioritized", "3-step", "ours"),
-          "targets, exploration, references": ("dqn", "sarsa", "expected-sarsa", "boltzmann", "ours", "sb3-dqn",
-                                               "sb3-ppo")}
+          "targets, exploration, other learners": ("dqn", "sarsa", "expected-sarsa", "boltzmann", "ours", "tabular-q",
+                                                   "sb3-dqn", "sb3-ppo")}
 ROW_COLUMNS = ("step", "train_wall_s", "eval_mean_speed_mps", "eval_collisions_at_fault", "fsm_mean_speed_mps",
                "eval_score_mps")
 T_95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262}
@@ -72,6 +77,11 @@ def dqn_config(variant: str, budget: int, smoke: bool = False) -> DQNConfig:
     small = {"batch_size": 16, "learning_starts": 10} if smoke else {"learning_starts": min(1_000, budget // 6)}
     return replace(DQNConfig(), **parts, **small,
                    exploration=ExplorationSchedule(kind=kind, decay_steps=max(1, budget // 2)))
+
+
+def tabular_config(budget: int) -> TabularQConfig:
+    """The Q-table with the same exploration schedule as the DQN variants."""
+    return TabularQConfig(exploration=ExplorationSchedule(decay_steps=max(1, budget // 2)))
 
 
 def sb3_options(variant: str, budget: int, workers: int, smoke: bool) -> dict:
@@ -93,7 +103,9 @@ def run_variant(variant: str, config: TrainConfig, fsm: dict[float, dict], out: 
         kept = json.loads(done.read_text())
         if kept["key"] == key:
             return kept["rows"]
-    if variant.startswith("sb3-"):
+    if variant == "tabular-q":
+        rows = train_tabular(config, tabular_config(config.steps), out, fsm, progress=False)
+    elif variant.startswith("sb3-"):
         options = sb3_options(variant, config.steps, config.workers, smoke)
         _, rows, _ = sb3_learn(variant.removeprefix("sb3-"), config, fsm, out, **options)
     else:
@@ -139,7 +151,7 @@ def plot(summary: dict[str, dict], keep_lane_margin_mps: float, path: Path) -> N
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 3, figsize=(17, 5), gridspec_kw={"width_ratios": [1, 1, 0.8]})
-    others = iter(plt.cm.tab10.colors)
+    others = iter(plt.cm.tab20.colors[::2] + plt.cm.tab20.colors[1::2])  # the dark ten first
     colours = {name: "k" if name == "ours" else next(others) for name in VARIANTS}
     for ax, (title, names) in zip(axes, PANELS.items()):
         for name in (n for n in names if n in summary):

@@ -11,23 +11,11 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-import numpy as np
-
 from hierarchy.rl.env import DriveStackEnv
-from hierarchy.rl.evaluation import evaluate_policies, selection_score
+from hierarchy.rl.evaluation import evaluate_policies, evaluation_row
 from hierarchy.rl.training import TrainConfig
 
 SB3_ALGORITHMS = ("dqn", "ppo")
-
-
-def evaluation_row(step: int, train_wall_s: float, results: dict[float, dict], fsm: dict[float, dict]) -> dict:
-    """One evaluation as a progress row: mean speed and at-fault collisions over the densities, the FSM's, the
-    selection score."""
-    return {"step": step, "train_wall_s": train_wall_s,
-            "eval_mean_speed_mps": float(np.mean([m["mean_speed_mps"] for m in results.values()])),
-            "eval_collisions_at_fault": float(np.mean([m["collisions_at_fault"] for m in results.values()])),
-            "fsm_mean_speed_mps": float(np.mean([m["mean_speed_mps"] for m in fsm.values()])),
-            "eval_score_mps": selection_score(results, fsm)}
 
 
 class Sb3Evaluation:

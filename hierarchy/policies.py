@@ -66,7 +66,8 @@ class SumoReferenceDriver:
 
 BUILT_IN_POLICIES = ("keep-lane", "fsm", "random", "dqn", "sumo")
 ENTRY_POINT_GROUP = "drivestack.policies"  # installable packages add names here: NAME = "module:factory"
-SPEC_FORMS = "a registered name, NAME:ARGUMENT (dqn:PATH, sb3:PATH), module:attribute, a policy object or a function"
+SPEC_FORMS = ("a registered name, NAME:ARGUMENT (dqn:PATH, sb3:PATH, tabular:PATH), module:attribute, a policy object "
+              "or a function")
 PolicySpec = str | TacticalPolicy | Callable
 
 
@@ -109,6 +110,10 @@ def _policy_from_string(spec: str, seed: int) -> TacticalPolicy:
         from planners.tactical.dqn.policy import SHIPPED_WEIGHTS, DQNPolicy
 
         return DQNPolicy(argument or SHIPPED_WEIGHTS)
+    if name == "tabular" and argument:
+        from planners.tactical.tabular import TabularPolicy
+
+        return TabularPolicy(argument)
     plugins = registered_policies()
     if name in plugins:
         try:

@@ -9,6 +9,8 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from hierarchy.rl.env import DriveStackEnv, EnvConfig
 from hierarchy.run.config import RunConfig
 from hierarchy.run.evaluation import evaluate
@@ -46,6 +48,16 @@ def selection_score(dqn: dict[float, dict], fsm: dict[float, dict]) -> float:
     if any(m["collisions_at_fault"] for m in dqn.values()):
         return -math.inf
     return min(dqn[d]["mean_speed_mps"] - fsm[d]["mean_speed_mps"] for d in dqn)
+
+
+def evaluation_row(step: int, train_wall_s: float, results: dict[float, dict], fsm: dict[float, dict]) -> dict:
+    """One evaluation as a row of ``progress.csv``: mean speed and at-fault collisions over the densities, the FSM's
+    mean speed, the selection score."""
+    return {"step": step, "train_wall_s": train_wall_s,
+            "eval_mean_speed_mps": float(np.mean([m["mean_speed_mps"] for m in results.values()])),
+            "eval_collisions_at_fault": float(np.mean([m["collisions_at_fault"] for m in results.values()])),
+            "fsm_mean_speed_mps": float(np.mean([m["mean_speed_mps"] for m in fsm.values()])),
+            "eval_score_mps": selection_score(results, fsm)}
 
 
 def greedy_return(learner: DQNLearner, normalizer: RunningNormalizer, env: EnvConfig, seeds: list[int]) -> float:

@@ -35,7 +35,7 @@ import torch
 from tqdm import tqdm
 
 from hierarchy.rl.env import DriveStackEnv, EnvConfig
-from hierarchy.rl.evaluation import TRAINING_SEED_LIMIT, evaluate_policies, selection_score
+from hierarchy.rl.evaluation import TRAINING_SEED_LIMIT, evaluate_policies, evaluation_row, selection_score
 from hierarchy.rl.log import TrainingLog
 from hierarchy.rl.ray_envs import RayVectorEnv
 from hierarchy.run.backends import BACKENDS, import_ray, ray_session
@@ -298,15 +298,13 @@ class EvaluationCallback:
             trainer.best_score = score
             trainer.save_checkpoint("best", {"eval": dqn, "fsm": trainer.fsm})
         c, returns, losses = trainer.config.dqn, trainer.returns, trainer.losses
-        trainer.log.write({"step": trainer.step, "episodes": trainer.episodes, "train_wall_s": trainer.train_wall_s,
+        trainer.log.write({**evaluation_row(trainer.step, trainer.train_wall_s, dqn, trainer.fsm),
+                           "episodes": trainer.episodes,
                            "return_mean_20": float(np.mean(returns[-20:])) if returns else None,
                            "loss_mean": float(np.mean(losses)) if losses else None,
                            "epsilon": c.exploration.epsilon(trainer.step),
                            "env_steps_per_s": trainer.env_steps_since / elapsed,
-                           "updates_per_s": trainer.updates_since / elapsed,
-                           "eval_mean_speed_mps": _mean_over(dqn, "mean_speed_mps"),
-                           "eval_collisions_at_fault": _mean_over(dqn, "collisions_at_fault"),
-                           "fsm_mean_speed_mps": _mean_over(trainer.fsm, "mean_speed_mps"), "eval_score_mps": score})
+                           "updates_per_s": trainer.updates_since / elapsed})
         trainer.log.plot(trainer.out / "learning_curve.png")
         trainer.bar.set_postfix(eval_speed=f"{_mean_over(dqn, 'mean_speed_mps'):.2f}",
                                 fsm=f"{_mean_over(trainer.fsm, 'mean_speed_mps'):.2f}")
