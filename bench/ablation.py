@@ -5,10 +5,11 @@
 Variants of our learner (``DQNConfig``), each one part added to plain DQN (Mnih et al. 2015: Q-learning targets from
 the target network, an MLP head, uniform replay, 1-step returns, epsilon-greedy): Double targets, the dueling head,
 prioritised replay, 3-step returns, SARSA and expected-SARSA targets, Boltzmann exploration; then all four of
-Double, dueling, prioritised and 3-step together (``ours``, the shipped learner's configuration); tabular Q-learning on a
-discretised observation (``planners.tactical.tabular``); and as external references Stable-Baselines3's DQN and PPO
-on the same environment. The exploration's epsilon falls over the first
-half of the budget, in every variant alike.
+Double, dueling, prioritised and 3-step together (``ours``, the shipped learner's configuration); the same on a
+LIDAR-like observation (``lidar-cnn``: range and closing speed in 16 sectors around the ego, built from the tracks,
+read by a 1D CNN, in place of the per-lane gaps); tabular Q-learning on a discretised observation
+(``planners.tactical.tabular``); and as external references Stable-Baselines3's DQN and PPO on the same environment.
+The exploration's epsilon falls over the first half of the budget, in every variant alike.
 
 Every run is evaluated as the training command evaluates (``hierarchy.rl.evaluation``): the greedy policy on the
 held-out seeds at 600 and 1,000 veh/h/lane beside the FSM on the same episodes, every ``budget / 4`` steps. The
@@ -42,6 +43,7 @@ from hierarchy.rl.tabular import train_tabular  # noqa: E402
 from hierarchy.rl.training import TrainConfig, train  # noqa: E402
 from planners.tactical.dqn.learner import DQNConfig  # noqa: E402
 from planners.tactical.exploration import ExplorationSchedule  # noqa: E402
+from planners.tactical.observation import ObservationConfig  # noqa: E402
 from planners.tactical.tabular import TabularQConfig  # noqa: E402
 
 PLAIN_DQN = {"target": "q_learning", "dueling": False, "prioritized": False, "n_step": 1}
@@ -57,13 +59,16 @@ VARIANTS: dict[str, dict] = {
     "expected-sarsa": {"target": "expected_sarsa"},
     "boltzmann": {"exploration": "boltzmann"},
     "ours": OURS,
+    "lidar-cnn": {**OURS, "scan_cnn": True},
     "tabular-q": {},
     "sb3-dqn": {},
     "sb3-ppo": {},
 }
 PANELS = {"parts added to plain DQN": ("dqn", "double", "dueling", "prioritized", "3-step", "ours"),
-          "targets, exploration, other learners": ("dqn", "sarsa", "expected-sarsa", "boltzmann", "ours", "tabular-q",
-                                                   "sb3-dqn", "sb3-ppo")}
+          "targets, exploration, other learners": ("dqn", "sarsa", "expected-sarsa", "boltzmann", "ours", "lidar-cnn",
+                                                   "tabular-q", "sb3-dqn", "sb3-ppo")}
+# the LIDAR-like observation: the scan of the tracks around the ego in place of the per-lane gaps and uncertainties
+SCAN_OBSERVATION = ObservationConfig(features=("ego", "lanes", "lidar", "route", "perception"))
 ROW_COLUMNS = ("step", "train_wall_s", "eval_mean_speed_mps", "eval_collisions_at_fault", "fsm_mean_speed_mps",
                "eval_score_mps")
 T_95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262}
@@ -203,6 +208,8 @@ def main() -> None:
     by_variant: dict[str, list[list[dict]]] = {v: [] for v in args.variants}
     for variant, seed in tqdm(jobs, desc="ablation runs"):
         config = replace(base, seed=seed, dqn=dqn_config(variant, budget, smoke))
+        if variant == "lidar-cnn":
+            config = replace(config, env=replace(base.env, observation=SCAN_OBSERVATION))
         by_variant[variant].append(run_variant(variant, config, fsm, runs_dir / variant / f"seed{seed}", smoke))
     for variant, runs in by_variant.items():
         summary[variant] = summarize_variant(runs)

@@ -46,6 +46,7 @@ from planners.tactical.dqn.normalizer import RunningNormalizer
 from planners.tactical.dqn.policy import observation_spec
 from planners.tactical.dqn.replay import NStepAccumulator, PrioritizedReplayBuffer, ReplayBuffer
 from planners.tactical.learned import ACTIONS
+from planners.tactical.observation import LIDAR_SECTORS
 from scenarios.world import check_seed
 
 
@@ -94,7 +95,9 @@ class DQNTrainer:
         out.mkdir(parents=True, exist_ok=True)
         c = config.dqn
         size = config.env.observation.size
-        self.learner = DQNLearner(size, len(ACTIONS), c, seed=derive_seed(config.seed, "exploration"))
+        observation = config.env.observation
+        scan = (observation.offset_of("lidar"), LIDAR_SECTORS) if "lidar" in observation.features else None
+        self.learner = DQNLearner(size, len(ACTIONS), c, seed=derive_seed(config.seed, "exploration"), scan=scan)
         buffer_cls = PrioritizedReplayBuffer if c.prioritized else ReplayBuffer
         self.buffer = buffer_cls(c.buffer_size, size, len(ACTIONS), **({"alpha": c.priority_alpha} if c.prioritized else {}))
         self.normalizer = RunningNormalizer(size)
@@ -146,9 +149,8 @@ class DQNTrainer:
 
     def save_checkpoint(self, name: str, extra: dict | None = None) -> Path:
         """The greedy policy as a checkpoint ``out/name`` (``dqn:out/name`` runs it)."""
-        c = self.config.dqn
         return save_checkpoint(self.out / name, self.learner.online, self.normalizer,
-                               observation_spec(self.config.env.observation), ACTIONS, c.hidden, c.dueling,
+                               observation_spec(self.config.env.observation), ACTIONS,
                                {"step": self.step, "seed": self.config.seed, "scenario": self.config.env.scenario,
                                 **(extra or {})})
 

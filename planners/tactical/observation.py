@@ -11,24 +11,31 @@ roughly in [-1, 1]):
 - ``route`` (2): the lane offset the route requires (/ 2, clipped) and the distance left
   to make it (/ 1000 m, clipped; 1 when none is needed);
 - ``uncertainty`` (6): position standard deviation of those six neighbours (/ 2 m, clipped; 0 when absent);
-- ``perception`` (1): 1 when perception is degraded.
+- ``perception`` (1): 1 when perception is degraded;
+- ``lidar`` (32, not in the default set): a LIDAR-like scan of the tracks in 16 sectors of 22.5 deg around the
+  ego (sector 0 straight ahead, counter-clockwise): the nearest track's centre distance (/ range; 1 when none),
+  then its closing speed (/ speed scale, positive when nearing; 0 when none), for a 1D-CNN Q-network
+  (``DQNConfig.scan_cnn``).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from hierarchy.types import WorldModel
 
-FEATURE_SIZES = {"ego": 2, "lanes": 2, "gaps": 12, "route": 2, "uncertainty": 6, "perception": 1}
+LIDAR_SECTORS = 16
+FEATURE_SIZES = {"ego": 2, "lanes": 2, "gaps": 12, "route": 2, "uncertainty": 6, "perception": 1, "lidar": 2 * LIDAR_SECTORS}
+DEFAULT_FEATURES = ("ego", "lanes", "gaps", "route", "uncertainty", "perception")
 LANE_ORDER = (1, 0, -1)  # left, current, right
 
 
 @dataclass(frozen=True)
 class ObservationConfig:
-    features: tuple[str, ...] = tuple(FEATURE_SIZES)
+    features: tuple[str, ...] = DEFAULT_FEATURES
     sensor_range_m: float = 150.0
     speed_scale_mps: float = 33.3
 
@@ -42,6 +49,12 @@ class ObservationConfig:
     @property
     def size(self) -> int:
         return sum(FEATURE_SIZES[f] for f in self.features)
+
+    def offset_of(self, feature: str) -> int:
+        """Where ``feature``'s elements start in the vector; a ValueError when it is not in it."""
+        if feature not in self.features:
+            raise ValueError(f"the observation has no '{feature}' feature (features: {list(self.features)})")
+        return sum(FEATURE_SIZES[f] for f in self.features[:self.features.index(feature)])
 
     def names(self) -> list[str]:
         """One name per element of the vector, for checkpoints and debugging."""
@@ -78,4 +91,25 @@ def observe(world: WorldModel, config: ObservationConfig = ObservationConfig()) 
                           for offset in LANE_ORDER for n in neighbours[offset]])
         elif feature == "perception":
             parts.append([float(world.perception_degraded)])
+        elif feature == "lidar":
+            parts.append(lidar_scan(world, r, v_scale))
     return np.asarray([x for part in parts for x in part], dtype=np.float32)
+
+
+def lidar_scan(world: WorldModel, range_m: float, speed_scale_mps: float) -> list[float]:
+    """The ``lidar`` feature: per sector around the ego the nearest track's distance, then its closing speed."""
+    ego, width = world.ego, 2.0 * math.pi / LIDAR_SECTORS
+    ranges, closing = [1.0] * LIDAR_SECTORS, [0.0] * LIDAR_SECTORS
+    ego_vx, ego_vy = ego.speed_mps * math.cos(ego.yaw), ego.speed_mps * math.sin(ego.yaw)
+    for track in world.tracks:
+        x, y, vx, vy = (float(v) for v in track.mean[:4])
+        dx, dy = x - ego.x, y - ego.y
+        distance = math.hypot(dx, dy)
+        if distance >= range_m or distance < 1e-6:
+            continue
+        sector = int(((math.atan2(dy, dx) - ego.yaw + width / 2) % (2.0 * math.pi)) // width) % LIDAR_SECTORS
+        if distance / range_m < ranges[sector]:
+            ranges[sector] = distance / range_m
+            nearing = -((vx - ego_vx) * dx + (vy - ego_vy) * dy) / distance
+            closing[sector] = min(max(nearing / speed_scale_mps, -1.0), 1.0)
+    return ranges + closing

@@ -56,7 +56,8 @@ def test_benchmark_smoke(tmp_path, script, keys):
         assert (tmp_path / "stack_profile.png").stat().st_size > 1000
     if script == "ablation.py":  # every variant trained and evaluated twice, and the curves drawn
         assert list(figures["variants"]) == ["dqn", "double", "dueling", "prioritized", "3-step", "sarsa",
-                                             "expected-sarsa", "boltzmann", "ours", "tabular-q", "sb3-dqn", "sb3-ppo"]
+                                             "expected-sarsa", "boltzmann", "ours", "lidar-cnn", "tabular-q", "sb3-dqn",
+                                             "sb3-ppo"]
         for variant in figures["variants"].values():
             assert variant["steps"] == [10, 20] and all(map(math.isfinite, variant["margin_mean_mps"]))
         assert (tmp_path / "ablation.png").stat().st_size > 1000

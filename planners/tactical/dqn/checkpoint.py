@@ -42,12 +42,12 @@ class Checkpoint:
 
 
 def save_checkpoint(path: str | Path, network: QNetwork, normalizer: RunningNormalizer, observation: dict[str, Any],
-                    actions: list[str], hidden: tuple[int, ...], dueling: bool, training: dict[str, Any]) -> Path:
+                    actions: list[str], training: dict[str, Any]) -> Path:
     """Write both files (each whole or not at all); returns the weights path."""
     weights, meta_path = _paths(path)
     weights.parent.mkdir(parents=True, exist_ok=True)
     meta = {"format": FORMAT_VERSION, "library": library_version(), "observation": observation, "actions": actions,
-            "network": {"hidden": list(hidden), "dueling": dueling}, "normalizer": normalizer.state(),
+            "network": network.architecture(), "normalizer": normalizer.state(),
             "training": training}
     tmp_weights, tmp_meta = weights.with_name(weights.name + ".tmp"), meta_path.with_name(meta_path.name + ".tmp")
     torch.save(network.state_dict(), tmp_weights)
@@ -72,7 +72,11 @@ def load_checkpoint(path: str | Path) -> Checkpoint:
     if meta.get("format") != FORMAT_VERSION:
         raise CheckpointError(f"checkpoint {meta_path} has format {meta.get('format')}, this library reads "
                               f"{FORMAT_VERSION}")
-    network = QNetwork(size, len(actions), tuple(net["hidden"]), bool(net["dueling"]))
+    try:  # checkpoints written before the scan network name only hidden and dueling
+        network = QNetwork(size, len(actions), tuple(net["hidden"]), bool(net["dueling"]),
+                           tuple(net["scan"]) if net.get("scan") else None, int(net.get("scan_channels", 16)))
+    except (KeyError, TypeError, ValueError) as err:
+        raise CheckpointError(f"checkpoint description {meta_path}: network {net} cannot be built: {err}") from err
     try:
         state = torch.load(weights, map_location="cpu", weights_only=True)
     except Exception as err:  # noqa: BLE001 - torch raises many kinds for a damaged file

@@ -45,6 +45,7 @@ class DQNConfig:
     priority_alpha: float = 0.6
     priority_beta_start: float = 0.4
     exploration: ExplorationSchedule = ExplorationSchedule(decay_steps=20_000)
+    scan_cnn: bool = False  # read the observation's 'lidar' scan with a 1D CNN (QNetwork's scan)
 
     def __post_init__(self) -> None:
         if self.target not in TARGETS:
@@ -88,13 +89,18 @@ def td_targets(rewards: torch.Tensor, discounts: torch.Tensor, next_q_online: to
 class DQNLearner:
     """Online and target networks, the optimiser and action selection."""
 
-    def __init__(self, observation_size: int, action_count: int, config: DQNConfig = DQNConfig(), seed: int = 0):
+    def __init__(self, observation_size: int, action_count: int, config: DQNConfig = DQNConfig(), seed: int = 0,
+                 scan: tuple[int, int] | None = None):
+        """``scan``: where the observation's scan lies (start, sectors), for ``config.scan_cnn``."""
+        if config.scan_cnn and scan is None:
+            raise ValueError("DQNConfig.scan_cnn needs an observation with the 'lidar' feature")
         self.config = config
         torch.manual_seed(seed)
         self.generator = torch.Generator().manual_seed(seed)
         self.rng = np.random.default_rng(seed)
-        self.online = QNetwork(observation_size, action_count, config.hidden, config.dueling)
-        self.target = QNetwork(observation_size, action_count, config.hidden, config.dueling)
+        scan = scan if config.scan_cnn else None
+        self.online = QNetwork(observation_size, action_count, config.hidden, config.dueling, scan)
+        self.target = QNetwork(observation_size, action_count, config.hidden, config.dueling, scan)
         self.target.load_state_dict(self.online.state_dict())
         self.optimizer = torch.optim.Adam(self.online.parameters(), lr=config.learning_rate)
         self.updates = 0

@@ -22,7 +22,7 @@ def write(path, hidden=(32, 32), size=OBS.size, spec=None):
     network = QNetwork(size, 3, hidden, True)
     normalizer = RunningNormalizer(size)
     normalizer.update(np.random.default_rng(0).normal(size=(50, size)))
-    save_checkpoint(path, network, normalizer, spec or observation_spec(OBS), ACTIONS, hidden, True, {"step": 1})
+    save_checkpoint(path, network, normalizer, spec or observation_spec(OBS), ACTIONS, {"step": 1})
     return network
 
 
