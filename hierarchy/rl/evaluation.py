@@ -7,13 +7,16 @@ runs seed ``EVAL_SEED_START + k``, so no evaluation episode was ever trained on.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from hierarchy.rl.env import DriveStackEnv, EnvConfig
+from hierarchy.run.backends import run_episodes
 from hierarchy.run.config import RunConfig
-from hierarchy.run.evaluation import evaluate
+from hierarchy.run.evaluation import check_policies, episode_job
+from hierarchy.run.metrics import summarize
 from hierarchy.supervisor import SupervisorConfig
 
 if TYPE_CHECKING:  # the training configuration and the learner, for annotations only
@@ -32,14 +35,18 @@ def evaluation_base(config: TrainConfig, density: float) -> RunConfig:
 
 
 def evaluate_policies(config: TrainConfig, policies: list[str]) -> dict[str, dict[float, dict]]:
-    """Metrics of each policy at each evaluation density, on the held-out seeds."""
+    """Metrics of each policy at each evaluation density, on the held-out seeds (every episode in one pool)."""
+    workers = max(1, min(config.workers, 2))
+    check_policies(policies, EVAL_SEED_START, to_workers=workers > 1 or config.backend == "ray")
+    cases = [(density, p) for density in config.eval_densities_veh_h_lane for p in policies]
+    n = config.eval_episodes
+    jobs = [replace(evaluation_base(config, density), policy=p, seed=EVAL_SEED_START + k)
+            for density, p in cases for k in range(n)]
+    summaries = [summary for _, summary, _ in run_episodes(episode_job, jobs, workers, config.backend,
+                                                           config.ray_address)]
     results: dict[str, dict[float, dict]] = {p: {} for p in policies}
-    for density in config.eval_densities_veh_h_lane:
-        base = evaluation_base(config, density)
-        report = evaluate(base, policies, config.eval_episodes, workers=max(1, min(config.workers, 2)), progress=False,
-                          backend=config.backend, address=config.ray_address)
-        for p in policies:
-            results[p][density] = report["policies"][p]
+    for i, (density, p) in enumerate(cases):
+        results[p][density] = summarize(summaries[i * n:(i + 1) * n])
     return results
 
 

@@ -16,7 +16,8 @@ from hierarchy.run.episode import RunConfig, run_episode
 from hierarchy.run.metrics import EpisodeSummary, distributions, summarize
 
 
-def _episode(config: RunConfig) -> tuple[int, EpisodeSummary, float | None]:
+def episode_job(config: RunConfig) -> tuple[int, EpisodeSummary, float | None]:
+    """One episode as a worker's job: its seed, summary and the traffic's mean speed."""
     result = run_episode(config)
     return config.seed, result.summary, result.traffic_mean_speed_mps
 
@@ -52,7 +53,7 @@ def evaluate(base: RunConfig, policies: Sequence[PolicySpec], episodes: int, wor
     jobs = [replace(base, policy=p, seed=s) for p in policies for s in seeds]
     results = []
     with tqdm(total=len(jobs), desc="episodes", disable=not progress) as bar:
-        for done in run_episodes(_episode, jobs, workers, backend, address):
+        for done in run_episodes(episode_job, jobs, workers, backend, address):
             results.append(done)
             bar.update()
     by_policy = {label: results[i * episodes:(i + 1) * episodes] for i, label in enumerate(labels)}  # in job order
