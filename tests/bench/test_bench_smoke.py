@@ -21,13 +21,15 @@ BENCH = Path(__file__).resolve().parents[2] / "bench"
     ("stack_profile.py", ("ticks_per_s",)),
     ("versions.py", ("stack_ticks_per_s", "world_steps_per_s", "stack_this_over_baseline")),
     ("ablation.py", ("budget_steps", "training_seeds", "fsm_mean_speed_mps")),
+    ("hyperparameters.py", ("budget_steps",)),
     ("training.py", ("env_steps_per_s_1_worker", "env_steps_per_s_2_workers", "learner_updates_per_s", "ours_train_s",
                      "sb3_train_s")),
 ])
 def test_benchmark_smoke(tmp_path, script, keys):
     out = tmp_path / "figures.json"
-    extra = {"mpc.py": [], "perception.py": [], "versions.py": ["--baseline", "HEAD"],
-             "ablation.py": ["--out", str(tmp_path), "--runs", str(tmp_path / "runs")]}.get(script, ["--out", str(tmp_path)])
+    with_runs = ["--out", str(tmp_path), "--runs", str(tmp_path / "runs")]
+    extra = {"mpc.py": [], "perception.py": [], "versions.py": ["--baseline", "HEAD"], "ablation.py": with_runs,
+             "hyperparameters.py": with_runs}.get(script, ["--out", str(tmp_path)])
     subprocess.run([sys.executable, str(BENCH / script), "--smoke", "--json", str(out), *extra], check=True,
                    capture_output=True, timeout=900 if script == "ablation.py" else 300)
     figures = json.loads(out.read_text())
@@ -61,6 +63,11 @@ def test_benchmark_smoke(tmp_path, script, keys):
         for variant in figures["variants"].values():
             assert variant["steps"] == [10, 20] and all(map(math.isfinite, variant["margin_mean_mps"]))
         assert (tmp_path / "ablation.png").stat().st_size > 1000
+    if script == "hyperparameters.py":  # two trials searched, the best and the defaults trained again
+        assert len(figures["trials"]) == 2 and set(figures["best_params"]) == {
+            "learning_rate", "gamma", "n_step", "tau", "batch_size", "hidden", "exploration_share"}
+        assert set(figures["confirm_mps"]) == {"best", "defaults"}
+        assert (tmp_path / "hyperparameters.png").stat().st_size > 1000
     if script == "training.py":
         assert (tmp_path / "training_vs_sb3.png").stat().st_size > 1000
         assert [len(figures["curves"][name]) for name in ("ours", "sb3")] == [1, 1]
