@@ -100,14 +100,28 @@ def sb3_options(variant: str, budget: int, workers: int, smoke: bool) -> dict:
             "target_update_interval": min(1_000, budget)}
 
 
-def run_variant(variant: str, config: TrainConfig, fsm: dict[float, dict], out: Path, smoke: bool) -> list[dict]:
-    """Train ``variant`` once (or read the rows a previous run with the same configuration left in ``out``)."""
-    done = out / "rows.json"
-    key = json.loads(json.dumps({"variant": variant, "config": asdict(config)}, default=str))
-    if done.exists():
-        kept = json.loads(done.read_text())
-        if kept["key"] == key:
-            return kept["rows"]
+def kept(path: Path, key: dict):
+    """What ``path`` holds for ``key`` (written by ``keep``), or None."""
+    if path.exists():
+        stored = json.loads(path.read_text())
+        if stored["key"] == json.loads(json.dumps(key, default=str)):
+            return stored["value"]
+    return None
+
+
+def keep(path: Path, key: dict, value) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps({"key": json.loads(json.dumps(key, default=str)), "value": value}, indent=1) + "\n")
+
+
+def run_variant(variant: str, config: TrainConfig, fsm: dict[float, dict], out: Path, smoke: bool,
+                train_missing: bool = True) -> list[dict] | None:
+    """Train ``variant`` once (or read the rows a previous run with the same configuration left in ``out``; None when
+    there are none and ``train_missing`` is off)."""
+    done, key = out / "rows.json", {"variant": variant, "config": asdict(config)}
+    rows = kept(done, key)
+    if rows is not None or not train_missing:
+        return rows
     if variant == "tabular-q":
         rows = train_tabular(config, tabular_config(config.steps), out, fsm, progress=False)
     elif variant.startswith("sb3-"):
@@ -117,7 +131,7 @@ def run_variant(variant: str, config: TrainConfig, fsm: dict[float, dict], out: 
         train(config, out, progress=False, fsm=fsm)
         with (out / "progress.csv").open() as f:
             rows = [{k: float(row[k]) for k in ROW_COLUMNS} for row in csv.DictReader(f)]
-    done.write_text(json.dumps({"key": key, "rows": rows}, indent=1) + "\n")
+    keep(done, key, rows)
     return rows
 
 
@@ -146,7 +160,8 @@ def summarize_variant(runs: list[list[dict]]) -> dict:
             "at_fault_evaluations": [sum(row["eval_collisions_at_fault"] > 0 for row in rows) for rows in runs],
             "final_margin_mps": final, "final_margin_ci95_mps": half, "final_margin_percent": 100 * final / fsm,
             "final_at_fault": sum(rows[-1]["eval_collisions_at_fault"] > 0 for rows in runs),
-            "steps_to_fsm": reached, "train_wall_s": [rows[-1]["train_wall_s"] for rows in runs]}
+            "steps_to_fsm": reached, "train_wall_s": [rows[-1]["train_wall_s"] for rows in runs],
+            "training_seeds_done": len(runs)}
 
 
 def plot(summary: dict[str, dict], keep_lane_margin_mps: float, path: Path) -> None:
@@ -192,6 +207,7 @@ def main() -> None:
     parser.add_argument("--variants", nargs="+", choices=list(VARIANTS), default=list(VARIANTS))
     parser.add_argument("--runs", type=Path, default=Path("runs/ablation"), help="each run's rows and checkpoints")
     parser.add_argument("--out", type=Path, default=Path("runs/bench"), help="ablation.png goes here")
+    parser.add_argument("--report-only", action="store_true", help="report the runs done so far, train none")
     args = parser.parse_args()
     smoke = args.smoke
     budget, seeds = (20, 1) if smoke else (args.budget, args.training_seeds)
@@ -199,7 +215,11 @@ def main() -> None:
                        eval_episodes=1 if smoke else 4, eval_duration_s=10.0 if smoke else 90.0,
                        eval_densities_veh_h_lane=(600.0,) if smoke else (600.0, 1000.0))
     runs_dir = args.runs / ("smoke" if smoke else f"budget{budget}")
-    references = evaluate_policies(base, ["fsm", "keep-lane"])
+    references = kept(runs_dir / "references.json", asdict(base))
+    if references is None:
+        references = evaluate_policies(base, ["fsm", "keep-lane"])
+        keep(runs_dir / "references.json", asdict(base), references)
+    references = {p: {float(d): m for d, m in by_density.items()} for p, by_density in references.items()}
     fsm = references["fsm"]
     keep_lane = evaluation_row(0, 0.0, references["keep-lane"], fsm)
     summary = {}
@@ -210,9 +230,12 @@ def main() -> None:
         config = replace(base, seed=seed, dqn=dqn_config(variant, budget, smoke))
         if variant == "lidar-cnn":
             config = replace(config, env=replace(base.env, observation=SCAN_OBSERVATION))
-        by_variant[variant].append(run_variant(variant, config, fsm, runs_dir / variant / f"seed{seed}", smoke))
+        rows = run_variant(variant, config, fsm, runs_dir / variant / f"seed{seed}", smoke, not args.report_only)
+        if rows is not None:
+            by_variant[variant].append(rows)
     for variant, runs in by_variant.items():
-        summary[variant] = summarize_variant(runs)
+        if runs:
+            summary[variant] = summarize_variant(runs)
     keep_lane_margin = margin(keep_lane)
     plot(summary, keep_lane_margin, args.out / "ablation.png")
     write_figures({"budget_steps": budget, "training_seeds": seeds, "evaluation": {
