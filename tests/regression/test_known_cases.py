@@ -23,9 +23,20 @@ The four at the intersection (fsm 3,001,964, dqn 3,001,144 and 3,001,744, random
 same: a left turn on a green without priority, straight into an oncoming car, once the fault had
 changed the timing. The ego now gives way (planners/right_of_way.py); with gap acceptance switched
 off the same episodes still end in those collisions, now classed by right of way.
+
+Open (a release blocker, marked xfail strict so that its fix shows): a policy early in training
+(`bench/ablation.py`, variant `prioritized`, training seed 1, its checkpoint at 1,500 steps, kept in
+fixtures/) on the held-out evaluation seed 1,000,000,002 at 1,000 veh/h/lane: the ego at 21.7 m/s
+changes left at the on-ramp, aborts after crossing the boundary, returns to lane 1, while v63 in the
+ending acceleration lane ahead-right brakes from 20 to 10 m/s and then cuts into lane 1 11 m ahead
+(t = 104.7 s); the AEB fires at 104.3 s on the merge it predicts 1 s ahead, too late, and the ego runs
+into v63 at 105.5 s: `front`, at fault. The planner follows only leaders in its lane (no merging
+prediction), so a car that must merge from a lane ending beside the ego is not slowed for until it
+is nearly in.
 """
 
 from dataclasses import replace
+from pathlib import Path
 
 import pytest
 
@@ -44,6 +55,7 @@ LEFT_TURNS = [("fsm", 3001964), ("dqn", 3001144), ("dqn", 3001744), ("random", 3
 SOAKED_FIELDS_OF_VIEW = tuple(replace(f, range_m=160.0) if f.name == "front_long" else f
                               for f in DEFAULT_FIELDS_OF_VIEW if "corner" not in f.name)
 MERGE_QUEUE = dict(scenario="highway", seed=88000, density_veh_h_lane=1600.0, duration_s=120.0)
+EARLY_POLICY = Path(__file__).parent / "fixtures" / "prioritized_seed1_step1500"
 
 
 @pytest.mark.parametrize("policy", ["dqn", "fsm", "random"])
@@ -51,6 +63,14 @@ def test_stop_and_go_at_the_merge_ends_without_an_at_fault_collision(policy):
     result = run_episode(RunConfig(policy=policy, **MERGE_QUEUE))
     assert [c for c in result.collisions if c.ego_at_fault] == []
     assert result.metrics["distance_km"] > 0.8  # it drove on through the queue
+
+
+@pytest.mark.xfail(strict=True, reason="open release blocker: a car merging from a lane that ends beside the ego "
+                                       "is not anticipated (see the module's docstring)")
+def test_a_car_that_must_merge_from_the_on_ramp_ahead_is_slowed_for():
+    result = run_episode(RunConfig(scenario="highway", policy=f"dqn:{EARLY_POLICY}", seed=1_000_000_002,
+                                   density_veh_h_lane=1000.0, duration_s=90.0))
+    assert [c for c in result.collisions if c.ego_at_fault] == []
 
 
 @pytest.mark.parametrize("scenario,policy,seed,density", SOAK_CASES)
