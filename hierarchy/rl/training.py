@@ -93,9 +93,8 @@ class DQNTrainer:
     def __init__(self, config: TrainConfig, out: Path, resume: bool = False, fsm: dict[float, dict] | None = None):
         self.config, self.out = config, out
         out.mkdir(parents=True, exist_ok=True)
-        c = config.dqn
-        size = config.env.observation.size
-        observation = config.env.observation
+        c, observation = config.dqn, config.env.observation
+        size = observation.size
         scan = (observation.offset_of("lidar"), LIDAR_SECTORS) if "lidar" in observation.features else None
         self.learner = DQNLearner(size, len(ACTIONS), c, seed=derive_seed(config.seed, "exploration"), scan=scan)
         buffer_cls = PrioritizedReplayBuffer if c.prioritized else ReplayBuffer
