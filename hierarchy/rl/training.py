@@ -35,7 +35,7 @@ import torch
 from tqdm import tqdm
 
 from hierarchy.rl.env import DriveStackEnv, EnvConfig
-from hierarchy.rl.evaluation import TRAINING_SEED_LIMIT, evaluate_policies, evaluation_row, selection_score
+from hierarchy.rl.evaluation import TRAINING_SEED_LIMIT, evaluate_policies, evaluation_row
 from hierarchy.rl.log import TrainingLog
 from hierarchy.rl.ray_envs import RayVectorEnv
 from hierarchy.run.backends import BACKENDS, import_ray, ray_session
@@ -294,12 +294,13 @@ class EvaluationCallback:
             return
         elapsed = trainer.pause_clock()
         dqn = trainer.evaluate()
-        score = selection_score(dqn, trainer.fsm)
+        row = evaluation_row(trainer.step, trainer.train_wall_s, dqn, trainer.fsm)
+        score = row["eval_score_mps"]
         if score > trainer.best_score:
             trainer.best_score = score
             trainer.save_checkpoint("best", {"eval": dqn, "fsm": trainer.fsm})
         c, returns, losses = trainer.config.dqn, trainer.returns, trainer.losses
-        trainer.log.write({**evaluation_row(trainer.step, trainer.train_wall_s, dqn, trainer.fsm),
+        trainer.log.write({**row,
                            "episodes": trainer.episodes,
                            "return_mean_20": float(np.mean(returns[-20:])) if returns else None,
                            "loss_mean": float(np.mean(losses)) if losses else None,

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from planners.tactical.exploration import ExplorationSchedule
+from planners.tactical.exploration import ExplorationSchedule, choose_actions
 from planners.tactical.learned import ACTIONS, ObservationPolicy
 from planners.tactical.observation import ObservationConfig
 
@@ -91,16 +91,7 @@ class TabularQLearner:
         """An action per row: the allowed action of highest value (ties to the first), or exploration."""
         masks = np.asarray(masks, dtype=bool)
         q = np.where(masks, self.q[self.discretiser.states(observations)], -np.inf)
-        best = q.argmax(axis=1)
-        if greedy:
-            return best
-        schedule = self.config.exploration
-        if schedule.kind == "boltzmann":
-            p = np.where(masks, np.exp((q - q.max(axis=1, keepdims=True)) / schedule.temperature), 0.0)
-            return np.array([self.rng.choice(len(ACTIONS), p=row / row.sum()) for row in p])
-        explore = self.rng.random(len(best)) < schedule.epsilon(step)
-        random = np.array([self.rng.choice(np.flatnonzero(m)) for m in masks])
-        return np.where(explore, random, best)
+        return choose_actions(q, masks, self.config.exploration, step, self.rng, greedy)
 
     def update(self, observation: np.ndarray, action: int, reward: float, next_observation: np.ndarray,
                next_mask: np.ndarray, terminated: bool) -> float:

@@ -19,7 +19,7 @@ import torch
 import torch.nn.functional as F
 
 from planners.tactical.dqn.network import QNetwork
-from planners.tactical.exploration import ExplorationSchedule
+from planners.tactical.exploration import ExplorationSchedule, choose_actions
 
 TARGETS = ("double", "q_learning", "expected_sarsa", "sarsa")
 
@@ -112,18 +112,7 @@ class DQNLearner:
         with torch.no_grad():
             q = self.online(torch.as_tensor(observations, dtype=torch.float32))
         q = masked(q, torch.as_tensor(masks)).numpy()
-        best = q.argmax(axis=1)
-        if greedy:
-            return best
-        schedule = self.config.exploration
-        if schedule.kind == "boltzmann":
-            logits = (q - q.max(axis=1, keepdims=True)) / schedule.temperature
-            p = np.where(masks, np.exp(logits), 0.0)
-            p /= p.sum(axis=1, keepdims=True)
-            return np.array([self.rng.choice(self.action_count, p=row) for row in p])
-        explore = self.rng.random(len(best)) < schedule.epsilon(step)
-        random = np.array([self.rng.choice(np.flatnonzero(m)) for m in masks])
-        return np.where(explore, random, best)
+        return choose_actions(q, masks, self.config.exploration, step, self.rng, greedy)
 
     def update(self, batch: dict[str, np.ndarray], weights: np.ndarray, epsilon: float = 0.0) -> tuple[float, np.ndarray]:
         """One gradient step; returns the loss and the TD errors (for priorities)."""
