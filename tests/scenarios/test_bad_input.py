@@ -1,5 +1,6 @@
 """Every bad input gives a clear error naming the file or value, and leaves no SUMO running."""
 
+import os
 import subprocess
 
 import libsumo
@@ -14,8 +15,9 @@ HIGHWAY_NET = SCENARIO_DIR / "highway" / "highway.net.xml"
 
 
 def no_sumo_left():
+    """Neither libsumo nor a SUMO child of this test process is left running (other test workers may run their own)."""
     assert not libsumo.simulation.isLoaded()
-    assert subprocess.run(["pgrep", "-x", "sumo"], capture_output=True).returncode == 1
+    assert subprocess.run(["pgrep", "-x", "-P", str(os.getpid()), "sumo"], capture_output=True).returncode == 1
 
 
 def write_scenario(tmp_path, text):
