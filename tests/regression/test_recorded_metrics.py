@@ -1,16 +1,21 @@
-"""The same seed gives the same metrics as recorded, bit for bit: refactors must not change behaviour.
+"""The same seed gives the same metrics as recorded: refactors must not change behaviour.
 
-``recorded_metrics.json`` holds the reproducible metrics, collisions and a digest of the ego's
-trace of a few short episodes (every built-in scenario, each controller family, both
-perceptions, with and without the supervisor) and the rewards of one Gymnasium rollout.
-A deliberate change of behaviour re-records it (``python -m tests.regression.test_recorded_metrics``)
-and says why in its commit.
+``recorded_metrics.json`` holds the reproducible metrics, collisions and the ego's trace (sampled
+once a second, with the exact sequence of its lanes) of a few short episodes (every built-in
+scenario, each controller family, both perceptions, with and without the supervisor) and the
+rewards of one Gymnasium rollout. On one machine a run repeats bit for bit; across CPUs numpy's and
+torch's vector kernels differ in the last bits (AVX-512 against AVX2), so numbers are compared to
+1e-6 relative (this AVX2 machine's run and the recording made on another CPU differed by less
+than 1e-11 relative in 40 s), and everything discrete (outcome, collisions, lanes, counts) exactly. A deliberate change of
+behaviour re-records it (``python -m tests.regression.test_recorded_metrics``) and says why in its
+commit.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -37,19 +42,38 @@ EPISODES = [
 ENV_SEED, ENV_ACTIONS = 4, [1, 0, 0, 2, 0, 1, 0, 0, 0, 2] * 5
 
 
-def trace_digest(trace: EgoTrace) -> str:
-    digest = hashlib.sha256()
-    for column in (trace.t, trace.x, trace.y, trace.yaw, trace.speed_mps, trace.d_m):
-        digest.update(np.ascontiguousarray(column, dtype=float).tobytes())
-    digest.update("|".join(trace.lane_ids).encode())
-    return digest.hexdigest()
+TRACE_EVERY_TICKS = 10
+REL_TOLERANCE, ABS_TOLERANCE = 1e-6, 1e-9
+
+
+def trace_record(trace: EgoTrace) -> dict:
+    """The ego's trace once a second, and a digest of the lanes it drove in at every tick."""
+    sampled = {name: [float(v) for v in np.asarray(getattr(trace, name))[::TRACE_EVERY_TICKS]]
+               for name in ("t", "x", "y", "yaw", "speed_mps", "d_m")}
+    return {**sampled, "lane_ids_sha256": hashlib.sha256("|".join(trace.lane_ids).encode()).hexdigest()}
+
+
+def assert_close(got, expected, where: str = "") -> None:
+    """Equal in structure and in everything but floats, which agree to the tolerances above."""
+    if isinstance(expected, float) and isinstance(got, (int, float)) and not isinstance(got, bool):
+        assert math.isclose(got, expected, rel_tol=REL_TOLERANCE, abs_tol=ABS_TOLERANCE), f"{where}: {got} != {expected}"
+    elif isinstance(expected, dict):
+        assert isinstance(got, dict) and got.keys() == expected.keys(), f"{where}: keys {got} != {expected}"
+        for key in expected:
+            assert_close(got[key], expected[key], f"{where}.{key}")
+    elif isinstance(expected, list):
+        assert isinstance(got, list) and len(got) == len(expected), f"{where}: {got} != {expected}"
+        for i, (g, e) in enumerate(zip(got, expected)):
+            assert_close(g, e, f"{where}[{i}]")
+    else:
+        assert got == expected, f"{where}: {got!r} != {expected!r}"
 
 
 def episode_record(spec: dict) -> dict:
     result = run_episode(RunConfig(**spec))
     return {"config": spec, "outcome": result.outcome, "metrics": reproducible_part(result.metrics),
             "collisions": [[c.t, c.other_id, c.kind, c.ego_at_fault] for c in result.collisions],
-            "trace_sha256": trace_digest(result.trace)}
+            "trace": trace_record(result.trace)}
 
 
 def env_record() -> dict:
@@ -78,11 +102,21 @@ def recorded() -> dict:
 def test_episode_metrics_are_as_recorded(index):
     expected = recorded()["episodes"][index]
     assert expected["config"] == EPISODES[index]
-    assert json.loads(json.dumps(episode_record(EPISODES[index]))) == expected
+    assert_close(json.loads(json.dumps(episode_record(EPISODES[index]))), expected, "episode")
 
 
 def test_environment_rewards_are_as_recorded():
-    assert json.loads(json.dumps(env_record())) == recorded()["env"]
+    assert_close(json.loads(json.dumps(env_record())), recorded()["env"], "env")
+
+
+def test_the_comparison_fails_on_a_change_of_behaviour():
+    episode = recorded()["episodes"][0]
+    assert_close(json.loads(json.dumps(episode)), episode)
+    for changed in ({**episode, "outcome": "collision"},
+                    {**episode, "metrics": {**episode["metrics"], "mean_speed_mps": episode["metrics"]["mean_speed_mps"] + 1e-4}},
+                    {**episode, "trace": {**episode["trace"], "x": episode["trace"]["x"][:-1]}}):
+        with pytest.raises(AssertionError):
+            assert_close(changed, episode)
 
 
 if __name__ == "__main__":
