@@ -212,6 +212,7 @@ class LanePath:
     lane_index: int
     ego_s: float = 0.0
     ego_d: float = 0.0
+    dead_end: bool = False  # the lane stops where the path does, with no way on (an acceleration lane, a lane drop)
     segments: _Segments | None = field(default=None, repr=False, compare=False)  # filled on first use; copies made
     # with ``dataclasses.replace`` afterwards share it
 
@@ -415,6 +416,11 @@ class WorldModel:
     def lane_ends_before_goal(self, offset: int = 0) -> bool:
         """Whether the lane ``offset`` ends before the route's goal (an acceleration lane, a lane drop)."""
         return self.lane_left_m(offset) + 1.0 < self.route.distance_to_goal_m
+
+    def lane_is_dropped(self, offset: int = 0) -> bool:
+        """Whether the lane ``offset`` stops ahead with no way on, so that cars in it must change out of it
+        (an acceleration lane, a lane drop; not a lane that turns off the route)."""
+        return self.lanes.paths[offset].dead_end and self.lane_ends_before_goal(offset)
 
     def neighbours(self, offset: int, merging_horizon_s: float = 0.0) -> tuple[Neighbour | None, Neighbour | None]:
         """The nearest tracks ahead and behind in the lane ``offset`` lanes to the left (negative: right).

@@ -189,17 +189,18 @@ class Road:
             back += prev_lane.getLength()
             current, i = prev_lane, i - 1
         # forwards: follow the connection into the next route edge, keeping the lane's place
-        ahead, i, current = 0.0, route_index, lane
+        ahead, i, current, dead_end = 0.0, route_index, lane, False
         while ahead < ahead_m and i < len(route) - 1:
             options = [c for c in current.getOutgoing() if c.getTo().getID() == route[i + 1]]
             if not options:
+                dead_end = not current.getOutgoing()
                 break
             conn = min(options, key=lambda c: abs(c.getToLane().getIndex() - current.getIndex()))
             pieces += self.via_lanes(conn)
             current, i = conn.getToLane(), i + 1
             pieces.append(current.getID())
             ahead += current.getLength()
-        return replace(self.path_through(pieces, lane_id), lane_index=lane.getIndex())
+        return replace(self.path_through(pieces, lane_id), lane_index=lane.getIndex(), dead_end=dead_end)
 
     def path_through(self, lane_ids: list[str], lane_id: str | None = None) -> LanePath:
         """One path along consecutive lanes (joined where they meet), with the width and speed limit of ``lane_id``

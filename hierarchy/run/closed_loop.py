@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -57,9 +57,7 @@ class SyntheticRoad:
             index = nearest + offset
             if 0 <= index < len(self.lanes):
                 s, d = projections[index]
-                lane = self.lanes[index]
-                paths[offset] = LanePath(lane.lane_id, lane.lane_ids, lane.xy, lane.s, lane.width_m,
-                                         lane.speed_limit_mps, index, float(s[0]), float(d[0]))
+                paths[offset] = replace(self.lanes[index], lane_index=index, ego_s=float(s[0]), ego_d=float(d[0]))
         return LaneGeometry(nearest, len(self.lanes), paths)
 
 

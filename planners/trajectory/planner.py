@@ -16,7 +16,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from hierarchy.types import LanePath, Maneuver, Trajectory, WorldModel
+from hierarchy.types import LanePath, Maneuver, Neighbour, Trajectory, WorldModel
 from hierarchy.validation import require_finite
 from planners.trajectory.frenet import FrenetFrame
 from planners.trajectory.idm import IDMParams, idm_accel
@@ -42,12 +42,27 @@ class TrajectoryConfig:
     idm: IDMParams = field(default_factory=IDMParams)
     clearing_accel_mps2: float = 2.5  # inside a junction entered without priority: clear it briskly
     clearing_lat_accel_mps2: float = 3.0
+    merge_anticipation_s: float = 4.0  # a car ahead whose lane beside the ego's ends within this (at its speed) merges
 
     def __post_init__(self) -> None:
         if not (self.dt_s > 0 and self.horizon_s >= 2 * self.dt_s):
             raise ValueError(f"TrajectoryConfig: need dt_s > 0 and horizon_s >= 2 dt_s, got {self.dt_s}, {self.horizon_s}")
         require_finite(self, ("max_lat_accel_mps2", "lane_change_lat_accel_mps2", "lane_change_lat_jerk_mps3",
                               "max_stop_decel_mps2"))
+
+
+def merging_leaders(world: WorldModel, offset: int, anticipation_s: float) -> list[Neighbour]:
+    """Cars ahead in a lane beside the lane ``offset`` that stops with no way on (an acceleration lane, a lane
+    drop), so near its end that they must merge into it within ``anticipation_s``: leaders already."""
+    found = []
+    for beside in (offset - 1, offset + 1):
+        if beside == 0 or not world.lanes.has_lane(beside) or not world.lane_is_dropped(beside):
+            continue
+        ahead = world.neighbours(beside)[0]
+        if ahead is not None and world.lane_left_m(beside) - ahead.track.s < \
+                max(ahead.track.speed_mps, 1.0) * anticipation_s:
+            found.append(ahead)
+    return found
 
 
 def curve_speed_limit(frame: FrenetFrame, ego_s: float, preview_m: float, max_lat_accel_mps2: float,
@@ -124,7 +139,8 @@ class FrenetPlanner:
     def _speed_profile(self, world: WorldModel, path: LanePath, offset: int, frame: FrenetFrame):
         c = self.config
         # during a lane change, mind the leader in the origin lane too
-        leaders = [n for n in (world.neighbours(offset)[0], world.neighbours(0)[0] if offset else None) if n is not None]
+        leaders = [n for n in (world.neighbours(offset)[0], world.neighbours(0)[0] if offset else None,
+                               *merging_leaders(world, offset, c.merge_anticipation_s)) if n is not None]
         nearest = min(leaders, key=lambda n: n.gap_m, default=None)
         gap, leader_speed = (nearest.gap_m, nearest.track.speed_mps) if nearest is not None else (np.inf, 0.0)
         to_path_end = world.lane_left_m(offset)

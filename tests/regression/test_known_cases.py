@@ -24,15 +24,15 @@ same: a left turn on a green without priority, straight into an oncoming car, on
 changed the timing. The ego now gives way (planners/right_of_way.py); with gap acceptance switched
 off the same episodes still end in those collisions, now classed by right of way.
 
-Open (a release blocker, marked xfail strict so that its fix shows): a policy early in training
-(`bench/ablation.py`, variant `prioritized`, training seed 1, its checkpoint at 1,500 steps, kept in
-fixtures/) on the held-out evaluation seed 1,000,000,002 at 1,000 veh/h/lane: the ego at 21.7 m/s
-changes left at the on-ramp, aborts after crossing the boundary, returns to lane 1, while v63 in the
-ending acceleration lane ahead-right brakes from 20 to 10 m/s and then cuts into lane 1 11 m ahead
-(t = 104.7 s); the AEB fires at 104.3 s on the merge it predicts 1 s ahead, too late, and the ego runs
-into v63 at 105.5 s: `front`, at fault. The planner follows only leaders in its lane (no merging
-prediction), so a car that must merge from a lane ending beside the ego is not slowed for until it
-is nearly in.
+A policy early in training (`bench/ablation.py`, variant `prioritized`, training seed 1, its
+checkpoint at 1,500 steps, kept in fixtures/) on the held-out evaluation seed 1,000,000,002 at
+1,000 veh/h/lane: the ego at 21.7 m/s changed left at the on-ramp, aborted after crossing the
+boundary and returned to lane 1, while v63 in the ending acceleration lane ahead-right braked from
+20 to 10 m/s and then cut into lane 1 11 m ahead (t = 104.7 s); the AEB fired at 104.3 s on the merge
+it predicts 1 s ahead, too late, and the ego ran into v63 at 105.5 s: `front`, at fault. The planner
+followed only leaders in its lane. Now a car ahead in a lane beside the ego's that stops with no way
+on (an acceleration lane, a lane drop; not a lane that turns off the route at a junction), so near its
+end that it must merge within 4 s, is a leader already (`planners.trajectory.planner.merging_leaders`).
 """
 
 from dataclasses import replace
@@ -65,8 +65,6 @@ def test_stop_and_go_at_the_merge_ends_without_an_at_fault_collision(policy):
     assert result.metrics["distance_km"] > 0.8  # it drove on through the queue
 
 
-@pytest.mark.xfail(strict=True, reason="open release blocker: a car merging from a lane that ends beside the ego "
-                                       "is not anticipated (see the module's docstring)")
 def test_a_car_that_must_merge_from_the_on_ramp_ahead_is_slowed_for():
     result = run_episode(RunConfig(scenario="highway", policy=f"dqn:{EARLY_POLICY}", seed=1_000_000_002,
                                    density_veh_h_lane=1000.0, duration_s=90.0))

@@ -112,8 +112,8 @@ def test_environment_rewards_are_as_recorded():
 def test_the_comparison_fails_on_a_change_of_behaviour():
     episode = recorded()["episodes"][0]
     assert_close(json.loads(json.dumps(episode)), episode)
-    for changed in ({**episode, "outcome": "collision"},
-                    {**episode, "metrics": {**episode["metrics"], "mean_speed_mps": episode["metrics"]["mean_speed_mps"] + 1e-4}},
+    faster = {**episode["metrics"], "mean_speed_mps": episode["metrics"]["mean_speed_mps"] + 1e-4}
+    for changed in ({**episode, "outcome": "collision"}, {**episode, "metrics": faster},
                     {**episode, "trace": {**episode["trace"], "x": episode["trace"]["x"][:-1]}}):
         with pytest.raises(AssertionError):
             assert_close(changed, episode)

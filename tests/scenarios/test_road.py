@@ -42,6 +42,13 @@ def test_lane_path_is_continuous_through_junctions(highway):
     assert path.length_m > 1000 + 300
 
 
+def test_only_a_lane_with_no_way_on_is_a_dead_end(highway):
+    assert highway.lane_path("merge_0", THROUGH, 1).dead_end  # the acceleration lane
+    assert not highway.lane_path("diverge_0", THROUGH, 3).dead_end  # turns off to the off-ramp
+    assert not highway.lane_path("diverge_1", THROUGH, 3).dead_end  # runs on
+    assert not highway.lane_path("main_out_0", THROUGH, 4).dead_end  # the route's end
+
+
 def test_projection_is_signed_left_positive(highway):
     path = highway.lane_path("main_in_1", THROUGH, 0)
     y = path.xy[0, 1]

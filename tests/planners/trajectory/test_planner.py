@@ -96,3 +96,31 @@ def test_a_replanned_lane_change_starts_from_how_the_ego_moves_not_from_the_old_
     reference = planner.plan(straight_world(ego, t=0.1), Maneuver.KEEP_LANE)
     assert np.all(np.diff(reference.y) >= -1e-9)  # never to the right
     assert reference.yaw[0] > 0.0
+
+
+def on_ramp_world(ramp_end_x, track_x, track_speed, dead_end=True):
+    """The ego in lane 1 at x = 0 and 22 m/s; a car in lane 0 (ending at ``ramp_end_x``: with no way on, or turning
+    off the route) ahead of it."""
+    road = SyntheticRoad.straight(lane_count=3, length_m=2000.0)
+    ramp = road.lanes[0]
+    keep = ramp.xy[:, 0] < ramp_end_x
+    xy = np.vstack([ramp.xy[keep], [[ramp_end_x, 0.0]]])
+    road = SyntheticRoad((replace(ramp, xy=xy, s=np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))]),
+                                  dead_end=dead_end),
+                          *road.lanes[1:]))
+    lanes = road.geometry(0.0, LANE_WIDTH_M)
+    path = lanes.ego_lane
+    ego = EgoState(0.0, LANE_WIDTH_M, 0.0, 22.0, lane_id=path.lane_id, lane_index=1, s=path.ego_s, d=path.ego_d)
+    tracks = assign_lanes([track_at(0, track_x, 0.0, track_speed)], lanes, path.ego_s, 1.0)
+    return WorldModel(0.0, ego, tracks, lanes, RouteContext(("e",)))
+
+
+def test_a_slower_car_that_must_merge_from_an_ending_lane_ahead_is_slowed_for():
+    planner = FrenetPlanner(TrajectoryConfig(horizon_s=4.0))
+    must_merge = planner.plan(on_ramp_world(ramp_end_x=60.0, track_x=25.0, track_speed=12.0), Maneuver.KEEP_LANE)
+    assert must_merge.speed_mps[-1] < 20.0  # it lets the car in
+    # its lane runs on for long, or it is behind, or its lane turns off the route there (a turn lane at a junction)
+    for ramp_end_x, track_x, dead_end in ((600.0, 25.0, True), (60.0, -30.0, True), (60.0, 25.0, False)):
+        free = FrenetPlanner(TrajectoryConfig(horizon_s=4.0)).plan(on_ramp_world(ramp_end_x, track_x, 12.0, dead_end),
+                                                                   Maneuver.KEEP_LANE)
+        assert free.speed_mps[-1] >= 21.9
