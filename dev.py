@@ -58,7 +58,9 @@ def main(argv: list[str]) -> int:
             print(layering.stdout + layering.stderr, file=sys.stderr)
             return layering.returncode
         workers = ["-n", "2", "--dist", "worksteal"] if not any(a.startswith("-n") for a in argv[1:]) else []
-        return subprocess.run([str(BIN / "python"), "-m", "pytest", *workers, *argv[1:]], cwd=ROOT).returncode
+        # the slowest tests listed, so that the suite's time budget shows where it goes
+        return subprocess.run([str(BIN / "python"), "-m", "pytest", *workers, "--durations=15", *argv[1:]],
+                              cwd=ROOT).returncode
     return 0
 
 

@@ -53,13 +53,14 @@ class TrajectoryConfig:
 
 def merging_leaders(world: WorldModel, offset: int, anticipation_s: float) -> list[Neighbour]:
     """Cars ahead in a lane beside the lane ``offset`` that stops with no way on (an acceleration lane, a lane
-    drop), so near its end that they must merge into it within ``anticipation_s``: leaders already."""
+    drop), so near its end that they must merge into it within ``anticipation_s``: leaders already. A car not
+    yet clear ahead of the ego's front (gap <= 0) can only merge behind it and is not braked for."""
     found = []
     for beside in (offset - 1, offset + 1):
         if beside == 0 or not world.lanes.has_lane(beside) or not world.lane_is_dropped(beside):
             continue
         ahead = world.neighbours(beside)[0]
-        if ahead is not None and world.lane_left_m(beside) - ahead.track.s < \
+        if ahead is not None and ahead.gap_m > 0.0 and world.lane_left_m(beside) - ahead.track.s < \
                 max(ahead.track.speed_mps, 1.0) * anticipation_s:
             found.append(ahead)
     return found

@@ -119,8 +119,9 @@ def test_a_slower_car_that_must_merge_from_an_ending_lane_ahead_is_slowed_for():
     planner = FrenetPlanner(TrajectoryConfig(horizon_s=4.0))
     must_merge = planner.plan(on_ramp_world(ramp_end_x=60.0, track_x=25.0, track_speed=12.0), Maneuver.KEEP_LANE)
     assert must_merge.speed_mps[-1] < 20.0  # it lets the car in
-    # its lane runs on for long, or it is behind, or its lane turns off the route there (a turn lane at a junction)
-    for ramp_end_x, track_x, dead_end in ((600.0, 25.0, True), (60.0, -30.0, True), (60.0, 25.0, False)):
+    # its lane runs on for long, or it is behind or alongside, or its lane turns off the route (a turn lane)
+    for ramp_end_x, track_x, dead_end in ((600.0, 25.0, True), (60.0, -30.0, True), (40.0, 2.0, True),
+                                          (60.0, 25.0, False)):
         free = FrenetPlanner(TrajectoryConfig(horizon_s=4.0)).plan(on_ramp_world(ramp_end_x, track_x, 12.0, dead_end),
                                                                    Maneuver.KEEP_LANE)
         assert free.speed_mps[-1] >= 21.9
