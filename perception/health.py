@@ -4,8 +4,8 @@ Three monitors watch what reaches the tracker, frame by frame:
 
 - ``frozen``: frames that are no newer than the last one (a frozen or replaying sensor);
 - ``dropout``: most of the confirmed tracks the sensor must see get no detection, frame after
-  frame (a blind sensor), or ``window_miss_rate`` of them over ``window_frames`` with three or
-  more tracks expected on average (a partly blind one); a confirmed track is expected when it
+  frame (a blind sensor), or ``window_miss_rate`` of them over ``window_frames`` with
+  ``window_min_expected`` or more tracks expected on average (a partly blind one); a confirmed track is expected when it
   was updated within ``expected_within_s`` and its prediction lies well inside a field of view,
   unoccluded;
 - ``noise``: the mean normalised innovation squared (NIS) of the associated detections over
@@ -42,11 +42,13 @@ class HealthConfig:
     recover_s: float = 1.0
     window_frames: int = 20  # frames of the miss and scatter rates (partial faults)
     window_miss_rate: float = 0.55  # missed / expected over the window that counts as a partial dropout
+    window_min_expected: float = 2.0  # tracks expected per frame on average before the miss rate counts (a few
+    # tracks may turn away); as a partial dropout loses tracks, fewer are expected, so it must not be set high
     window_scatter_rate: float = 0.35  # unassociated / detections over the window that counts as noise
 
     def __post_init__(self) -> None:
         require_finite(self, ("dropout_miss_share", "scattered_share", "expected_within_s", "nis_mean_limit",
-                              "recover_s"))
+                              "recover_s", "window_min_expected"))
         if not (self.dropout_miss_share <= 1 and self.scattered_share <= 1):
             raise ValueError("HealthConfig: dropout_miss_share and scattered_share must lie in (0, 1]")
         if min(self.stale_frames, self.dropout_frames, self.nis_window) < 1:
@@ -95,7 +97,7 @@ class PerceptionHealth:
         noisy = len(self._nis) == c.nis_window and float(np.mean(self._nis)) > c.nis_mean_limit
         self._window.append((expected, missed, detections, detections - len(nis)))
         expected_n, missed_n, detections_n, unassociated_n = (sum(column) for column in zip(*self._window))
-        miss_rate = missed_n / expected_n if expected_n >= 3 * c.window_frames else 0.0  # a few tracks may turn away
+        miss_rate = missed_n / expected_n if expected_n >= c.window_min_expected * c.window_frames else 0.0
         scatter_rate = unassociated_n / detections_n if detections_n >= 2 * c.window_frames else 0.0
         # a noisy sensor also makes tracks miss, but its detections still come, scattered: noise first
         if noisy or self._scattered_frames >= c.dropout_frames or scatter_rate >= c.window_scatter_rate:

@@ -43,6 +43,7 @@ import pytest
 from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import run_episode
 from hierarchy.supervisor import SupervisorConfig
+from perception.health import HealthConfig
 from perception.pipeline import PerceptionConfig
 from perception.sensor import DEFAULT_FIELDS_OF_VIEW, SensorConfig
 from perception.tracker import TrackerConfig
@@ -77,6 +78,19 @@ def test_the_soaks_highway_cases_end_without_an_at_fault_collision(scenario, pol
                                    duration_s=60.0, random_faults=True))
     assert [c for c in result.collisions if c.ego_at_fault] == []
     assert result.metrics["degraded_s"] > 0.0  # its fault was there and seen
+
+
+def test_a_partial_dropout_that_thins_the_tracks_out_is_noticed():
+    # 73 % of the detections lost from 14 s: the monitor needed three tracks expected per frame, and as the
+    # tracks died fewer were expected (53-59 over 20 frames, 60 needed); the ego changed lanes into a car it had lost
+    config = RunConfig(scenario="highway", policy="random", seed=3001115, density_veh_h_lane=600.0, duration_s=60.0,
+                       random_faults=True)
+    result = run_episode(config)
+    assert [c for c in result.collisions if c.ego_at_fault] == []
+    assert result.metrics["degraded_s"] > 20.0  # the fault lasts 25.3 s
+    three_per_frame = TrackerConfig(health=HealthConfig(window_min_expected=3.0))
+    as_before = replace(config, sensing=PerceptionConfig(tracker=three_per_frame))
+    assert [c.ego_at_fault for c in run_episode(as_before).collisions] == [True]
 
 
 @pytest.mark.parametrize("policy,seed", LEFT_TURNS)
