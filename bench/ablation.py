@@ -211,7 +211,8 @@ def main() -> None:
     args = parser.parse_args()
     smoke = args.smoke
     budget, seeds = (20, 1) if smoke else (args.budget, args.training_seeds)
-    base = TrainConfig(steps=budget, workers=2, env=EnvConfig(episode_s=60.0), eval_every=budget // (2 if smoke else 4),
+    base = TrainConfig(steps=budget, workers=1 if smoke else 2, env=EnvConfig(episode_s=60.0),
+                       eval_every=budget // (2 if smoke else 4),
                        eval_episodes=1 if smoke else 4, eval_duration_s=10.0 if smoke else 90.0,
                        eval_densities_veh_h_lane=(600.0,) if smoke else (600.0, 1000.0))
     runs_dir = args.runs / ("smoke" if smoke else f"budget{budget}")

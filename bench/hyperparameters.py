@@ -101,7 +101,7 @@ def main() -> None:
     args = parser.parse_args()
     smoke = args.smoke
     trials, budget, confirm_seeds = (2, 20, 1) if smoke else (args.trials, args.budget, args.confirm_seeds)
-    base = TrainConfig(steps=budget, workers=2, env=EnvConfig(episode_s=60.0), eval_every=budget,
+    base = TrainConfig(steps=budget, workers=1 if smoke else 2, env=EnvConfig(episode_s=60.0), eval_every=budget,
                        eval_episodes=1 if smoke else 4, eval_duration_s=10.0 if smoke else 90.0,
                        eval_densities_veh_h_lane=(600.0,) if smoke else (600.0, 1000.0))
     fsm = evaluate_policies(base, ["fsm"])["fsm"]
