@@ -414,7 +414,8 @@ class WorldModel:
         return path.length_m - path.ego_s
 
     def lane_ends_before_goal(self, offset: int = 0) -> bool:
-        """Whether the lane ``offset`` ends before the route's goal (an acceleration lane, a lane drop)."""
+        """Whether the lane ``offset`` ends before the route's goal (an acceleration lane, a lane drop, or a lane
+        that turns off the route)."""
         return self.lane_left_m(offset) + 1.0 < self.route.distance_to_goal_m
 
     def lane_is_dropped(self, offset: int = 0) -> bool:

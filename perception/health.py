@@ -5,9 +5,9 @@ Three monitors watch what reaches the tracker, frame by frame:
 - ``frozen``: frames that are no newer than the last one (a frozen or replaying sensor);
 - ``dropout``: most of the confirmed tracks the sensor must see get no detection, frame after
   frame (a blind sensor), or ``window_miss_rate`` of them over ``window_frames`` with
-  ``window_min_expected`` or more tracks expected on average (a partly blind one); a confirmed track is expected when it
-  was updated within ``expected_within_s`` and its prediction lies well inside a field of view,
-  unoccluded;
+  ``window_min_expected`` or more tracks expected on average (a partly blind one); a confirmed
+  track is expected when it was updated within ``expected_within_s`` and its prediction lies well
+  inside a field of view, unoccluded;
 - ``noise``: the mean normalised innovation squared (NIS) of the associated detections over
   a window exceeds ``nis_mean_limit`` (a consistent filter's mean is 4, the degrees of freedom),
   or, frame after frame, most detections fit no track at all, or ``window_scatter_rate`` of them
