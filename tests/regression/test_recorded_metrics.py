@@ -6,9 +6,9 @@ scenario, each controller family, both perceptions, with and without the supervi
 rewards of one Gymnasium rollout. On one machine a run repeats bit for bit; across CPUs numpy's and
 torch's vector kernels differ in the last bits (AVX-512 against AVX2), so numbers are compared to
 1e-6 relative (this AVX2 machine's run and the recording made on another CPU differed by less
-than 1e-11 relative in 40 s), and everything discrete (outcome, collisions, lanes, counts) exactly. A deliberate change of
-behaviour re-records it (``python -m tests.regression.test_recorded_metrics``) and says why in its
-commit.
+than 1e-11 relative in 40 s), and everything discrete (outcome, collisions, lanes, counts)
+exactly. A deliberate change of behaviour re-records it
+(``python -m tests.regression.test_recorded_metrics``) and says why in its commit.
 """
 
 from __future__ import annotations

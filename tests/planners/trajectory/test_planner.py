@@ -6,7 +6,7 @@ import pytest
 
 from hierarchy.run.closed_loop import LANE_WIDTH_M, SyntheticRoad
 from hierarchy.stack import assign_lanes
-from hierarchy.types import EgoState, Maneuver, RouteContext, Track, WorldModel
+from hierarchy.types import EgoState, LanePath, Maneuver, RouteContext, Track, WorldModel
 from planners.trajectory.frenet import FrenetFrame
 from planners.trajectory.planner import FrenetPlanner, TrajectoryConfig
 from planners.trajectory.quintic import Quintic, lane_change_duration_s
@@ -105,9 +105,8 @@ def on_ramp_world(ramp_end_x, track_x, track_speed, dead_end=True):
     ramp = road.lanes[0]
     keep = ramp.xy[:, 0] < ramp_end_x
     xy = np.vstack([ramp.xy[keep], [[ramp_end_x, 0.0]]])
-    road = SyntheticRoad((replace(ramp, xy=xy, s=np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))]),
-                                  dead_end=dead_end),
-                          *road.lanes[1:]))
+    ending = LanePath.of_polyline(ramp.lane_id, xy, ramp.width_m, ramp.speed_limit_mps, ramp.lane_index)
+    road = SyntheticRoad((replace(ending, dead_end=dead_end), *road.lanes[1:]))
     lanes = road.geometry(0.0, LANE_WIDTH_M)
     path = lanes.ego_lane
     ego = EgoState(0.0, LANE_WIDTH_M, 0.0, 22.0, lane_id=path.lane_id, lane_index=1, s=path.ego_s, d=path.ego_d)
