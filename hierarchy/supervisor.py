@@ -266,8 +266,10 @@ class SafetySupervisor:
         return self.gap_is_safe(world, target_offset, margin=c.abort_gap_factor) is not None
 
     def emergency_brake(self, world: WorldModel) -> bool:
-        """AEB: brake fully while the time to collision with the leader is short (with hysteresis)."""
-        ahead, _ = world.neighbours(0, 0.5 * self.config.merging_horizon_s)
+        """AEB: brake fully while the time to collision with the leader, or a track the ego's body overlaps, is short
+        (with hysteresis)."""
+        ahead = min((n for n in (world.neighbours(0, 0.5 * self.config.merging_horizon_s)[0], world.leader_in_path())
+                     if n is not None), key=lambda n: n.gap_m, default=None)
         if ahead is None or ahead.closing_speed_mps <= 0.0:
             self._braking = False
             return False

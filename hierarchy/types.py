@@ -423,6 +423,21 @@ class WorldModel:
         (an acceleration lane, a lane drop; not a lane that turns off the route)."""
         return self.lanes.paths[offset].dead_end and self.lane_ends_before_goal(offset)
 
+    def leader_in_path(self, margin_m: float = 0.1) -> Neighbour | None:
+        """The nearest track ahead on the ego's road whose width overlaps the ego's, whatever lane either is
+        assigned to: while the ego straddles a lane line (a change begun or given up) its body is in both lanes."""
+        key = ("in_path", margin_m)
+        if key not in self._neighbours:
+            ego_d, half_ego = self.ego.d, 0.5 * self.ego_width_m + margin_m
+            ahead = None
+            for track in self.tracks:
+                if track.lane_index is not None and track.s >= 0.0 and (ahead is None or track.s < ahead.s) \
+                        and abs(track.d - ego_d) < half_ego + 0.5 * track.width_m:
+                    ahead = track
+            self._neighbours[key] = None if ahead is None else Neighbour(
+                ahead, ahead.s - 0.5 * (ahead.length_m + self.ego_length_m), self.ego.speed_mps - ahead.speed_mps)
+        return self._neighbours[key]
+
     def neighbours(self, offset: int, merging_horizon_s: float = 0.0) -> tuple[Neighbour | None, Neighbour | None]:
         """The nearest tracks ahead and behind in the lane ``offset`` lanes to the left (negative: right).
 

@@ -40,6 +40,9 @@ class TrajectoryConfig:
     max_decel_mps2: float = 8.0
     max_curvature_1pm: float = 0.2
     idm: IDMParams = field(default_factory=IDMParams)
+    # on roads limited to urban speeds: queues discharge at a signal's green as SUMO's drivers do
+    urban_idm: IDMParams = field(default_factory=lambda: IDMParams(time_headway_s=1.0, max_accel_mps2=2.0))
+    urban_speed_limit_mps: float = 16.7  # 60 km/h
     clearing_accel_mps2: float = 2.5  # inside a junction entered without priority: clear it briskly
     clearing_lat_accel_mps2: float = 3.0
     merge_anticipation_s: float = 4.0  # a car ahead whose lane beside the ego's ends within this (at its speed) merges
@@ -141,7 +144,8 @@ class FrenetPlanner:
         c = self.config
         # during a lane change, mind the leader in the origin lane too
         leaders = [n for n in (world.neighbours(offset)[0], world.neighbours(0)[0] if offset else None,
-                               *merging_leaders(world, offset, c.merge_anticipation_s)) if n is not None]
+                               world.leader_in_path(), *merging_leaders(world, offset, c.merge_anticipation_s))
+                   if n is not None]
         nearest = min(leaders, key=lambda n: n.gap_m, default=None)
         gap, leader_speed = (nearest.gap_m, nearest.track.speed_mps) if nearest is not None else (np.inf, 0.0)
         to_path_end = world.lane_left_m(offset)
@@ -153,7 +157,9 @@ class FrenetPlanner:
             gap, leader_speed = to_stop, 0.0
         junction = world.route.junction
         clearing = junction is not None and junction.distance_m < 0.0  # inside a junction entered giving way
-        idm = replace(c.idm, max_accel_mps2=c.clearing_accel_mps2) if clearing else c.idm
+        idm = c.urban_idm if path.speed_limit_mps <= c.urban_speed_limit_mps else c.idm
+        if clearing:
+            idm = replace(idm, max_accel_mps2=c.clearing_accel_mps2)
         desired = min(path.speed_limit_mps, c.max_speed_mps,
                       curve_speed_limit(frame, path.ego_s, c.curve_preview_m,
                                         c.clearing_lat_accel_mps2 if clearing else c.max_lat_accel_mps2,

@@ -111,6 +111,13 @@ def test_emergency_braking_on_a_low_time_to_collision_with_hysteresis(straight_w
     assert not supervisor.emergency_brake(far)
 
 
+def test_emergency_braking_for_a_car_that_a_straddling_ego_overlaps(straight_world):
+    stopped_next_lane = [(530.0, 2 * LANE_WIDTH_M, 0.0)]  # 25 m ahead in the lane to the left, standing
+    straddling = staged(straight_world, stopped_next_lane, ego=EgoState(500.0, LANE_WIDTH_M + 1.7, 0.0, 25.0))
+    assert straddling.neighbours(0)[0] is None
+    assert SafetySupervisor().emergency_brake(straddling)
+    assert not SafetySupervisor().emergency_brake(staged(straight_world, stopped_next_lane))  # the ego centred
+
 def test_bad_config_is_named():
     with pytest.raises(ValueError, match="SupervisorConfig.ego_response_s must be a finite number > 0"):
         SupervisorConfig(ego_response_s=0.0)

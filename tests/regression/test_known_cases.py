@@ -33,6 +33,12 @@ it predicts 1 s ahead, too late, and the ego ran into v63 at 105.5 s: `front`, a
 followed only leaders in its lane. Now a car ahead in a lane beside the ego's that stops with no way
 on (an acceleration lane, a lane drop; not a lane that turns off the route at a junction), so near its
 end that it must merge within 4 s, is a leader already (`planners.trajectory.planner.merging_leaders`).
+
+town, fsm, seed 6115, found when the planner took urban car-following parameters: the ego changed left
+behind a car braking for a red light, slowed below walking pace half over the line, was assigned to the new
+lane (no leader there) and accelerated into the car it still overlapped in the old one (`front`, at fault).
+A track ahead whose width overlaps the ego's is now a leader whatever lane either is assigned to, for the
+planner and the AEB (`WorldModel.leader_in_path`).
 """
 
 from dataclasses import replace
@@ -43,11 +49,14 @@ import pytest
 from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import run_episode
 from hierarchy.supervisor import SupervisorConfig
+from hierarchy.types import WorldModel
 from perception.health import HealthConfig
 from perception.pipeline import PerceptionConfig
 from perception.sensor import DEFAULT_FIELDS_OF_VIEW, SensorConfig
 from perception.tracker import TrackerConfig
 from planners.right_of_way import GapAcceptance
+from planners.trajectory.idm import IDMParams
+from planners.trajectory.planner import TrajectoryConfig
 
 SOAK_CASES = [("highway", "dqn", 3001412, 1600.0), ("highway", "random", 3001625, 600.0),
               ("highway-exit", "dqn", 3001638, 1000.0), ("highway-exit", "random", 3001703, 1000.0),
@@ -80,7 +89,7 @@ def test_the_soaks_highway_cases_end_without_an_at_fault_collision(scenario, pol
     assert result.metrics["degraded_s"] > 0.0  # its fault was there and seen
 
 
-def test_a_partial_dropout_that_thins_the_tracks_out_is_noticed():
+def test_a_partial_dropout_that_thins_the_tracks_out_is_noticed(monkeypatch):
     # 73 % of the detections lost from 14 s: the monitor needed three tracks expected per frame, and as the
     # tracks died fewer were expected (53-59 over 20 frames, 60 needed); the ego changed lanes into a car it had lost
     config = RunConfig(scenario="highway", policy="random", seed=3001115, density_veh_h_lane=600.0, duration_s=60.0,
@@ -90,8 +99,20 @@ def test_a_partial_dropout_that_thins_the_tracks_out_is_noticed():
     assert result.metrics["degraded_s"] > 20.0  # the fault lasts 25.3 s
     three_per_frame = TrackerConfig(health=HealthConfig(window_min_expected=3.0))
     as_before = replace(config, sensing=PerceptionConfig(tracker=three_per_frame))
+    assert run_episode(as_before).metrics["degraded_s"] < 20.0  # noticed late
+    # and the collision it led to, now also stopped by the AEB on the car the changing ego overlaps as it reappears
+    monkeypatch.setattr(WorldModel, "leader_in_path", lambda self, margin_m=0.0: None)
     assert [c.ego_at_fault for c in run_episode(as_before).collisions] == [True]
 
+
+def test_a_lane_change_given_up_over_the_line_minds_the_car_in_the_lane_it_straddles(monkeypatch):
+    # town, fsm, seed 6115: a change left begun behind a car braking for a red light ended over the lane line at
+    # walking pace; assigned to the new lane, the ego saw no leader there and drove into the car it still overlapped
+    config = RunConfig(scenario="town", policy="fsm", seed=6115, duration_s=35.0)
+    result = run_episode(config)
+    assert [c for c in result.collisions if c.ego_at_fault] == []
+    monkeypatch.setattr(WorldModel, "leader_in_path", lambda self, margin_m=0.0: None)
+    assert [c.ego_at_fault for c in run_episode(config).collisions] == [True]
 
 @pytest.mark.parametrize("policy,seed", LEFT_TURNS)
 def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
@@ -103,7 +124,8 @@ def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
     # matches no track, looks at no crossing, assumes nothing where it cannot see
     blind = GapAcceptance(lane_match_m=1e-6, crossing_lookahead_m=1e-6, check_view=False)
     blind_to_right_of_way = SupervisorConfig(gap_acceptance=blind)
-    (collision,) = run_episode(replace(config, safety=blind_to_right_of_way)).collisions
+    as_found = TrajectoryConfig(urban_idm=IDMParams())  # the car-following these were found with: the same timing
+    (collision,) = run_episode(replace(config, safety=blind_to_right_of_way, planner=as_found)).collisions
     assert collision.kind == "right_of_way" and collision.ego_at_fault
     assert "gives way ('g')" in collision.rule
 

@@ -124,3 +124,35 @@ def test_a_slower_car_that_must_merge_from_an_ending_lane_ahead_is_slowed_for():
         free = FrenetPlanner(TrajectoryConfig(horizon_s=4.0)).plan(on_ramp_world(ramp_end_x, track_x, 12.0, dead_end),
                                                                    Maneuver.KEEP_LANE)
         assert free.speed_mps[-1] >= 21.9
+
+
+def test_a_car_in_the_next_lane_that_a_straddling_ego_overlaps_is_a_leader(straight_world):
+    """The ego's body over the lane line (a change begun, or given up) is in both lanes: a standing car in the other
+    lane ahead stops it; the same car beside a centred ego does not (town, fsm, seed 6115: hit from behind)."""
+    def plan(ego_y: float):
+        ego = EgoState(0.0, ego_y, 0.0, 12.0)
+        world = straight_world(ego)
+        car = track_at(0, 30.0, 2 * LANE_WIDTH_M, 0.0)
+        tracks = assign_lanes([car], world.lanes, world.lanes.ego_lane.ego_s, 1.0)
+        world = straight_world(ego, tracks)
+        return world, FrenetPlanner(TrajectoryConfig(horizon_s=8.0)).plan(world, Maneuver.KEEP_LANE)
+
+    straddling, ref = plan(LANE_WIDTH_M + 1.7)
+    assert straddling.neighbours(0)[0] is None and straddling.leader_in_path() is not None  # the lane's own is clear
+    assert ref.speed_mps[-1] < 0.5 and ref.x[-1] < 30.0 - 0.5 * (4.5 + 4.7)
+    centred, ref = plan(LANE_WIDTH_M)
+    assert centred.leader_in_path() is None and ref.speed_mps[-1] > 11.0
+
+
+def test_on_a_road_limited_to_urban_speeds_the_ego_pulls_away_as_briskly_as_a_queue_discharges():
+    """The urban car-following (1.0 s headway, 2.0 m/s^2) below 60 km/h; the highway's (1.5 s, 1.5 m/s^2) above."""
+    def start_accel(speed_limit_mps: float) -> float:
+        lanes = SyntheticRoad.straight(speed_limit_mps=speed_limit_mps).geometry(0.0, LANE_WIDTH_M)
+        path = lanes.ego_lane
+        ego = EgoState(0.0, LANE_WIDTH_M, 0.0, 0.0, 0.0, 0.0, path.lane_id, lanes.lane_index, path.ego_s, path.ego_d)
+        ref = FrenetPlanner().plan(WorldModel(0.0, ego, (), lanes, RouteContext(("e",))), Maneuver.KEEP_LANE)
+        return float(ref.speed_mps[1] - ref.speed_mps[0]) / 0.1
+
+    config = TrajectoryConfig()
+    assert start_accel(13.89) == pytest.approx(config.urban_idm.max_accel_mps2, rel=0.01)
+    assert start_accel(33.3) == pytest.approx(config.idm.max_accel_mps2, rel=0.01)
