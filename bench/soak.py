@@ -1,7 +1,7 @@
 """Fault soak: many episodes over scenarios x densities x random faults x policies; at-fault collisions.
 
     python bench/soak.py --episodes 1000 --workers 2 --json runs/bench/soak.json [--out runs/bench/soak]
-                         [--faults random-all]
+                         [--faults random-all] [--scenarios town:100,intersection:300]
 
 Episode i runs seed ``--seed + i`` with one random fault drawn from that seed (kind, start, length,
 magnitude: ``hierarchy.faults.random_faults``; of the sensor, or with ``--faults random-all`` also of
@@ -16,6 +16,7 @@ ego SUMO could not insert (traffic too dense at its departure), which is not cou
 
 from __future__ import annotations
 
+import argparse
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -56,10 +57,19 @@ class SoakEpisode:
                 f"--density {self.density:g} --duration {self.duration_s:g} --faults {self.faults}")
 
 
-def plan(episodes: int, first_seed: int, duration_s: float, faults: str = "random") -> list[SoakEpisode]:
+def plan(episodes: int, first_seed: int, duration_s: float, faults: str = "random",
+         scenarios: tuple[tuple[str, float], ...] = SCENARIOS) -> list[SoakEpisode]:
     """Episode i: seed first_seed + i, the i-th scenario and density and policy of the grids in turn."""
-    return [SoakEpisode(*SCENARIOS[i % len(SCENARIOS)], POLICIES[(i // len(SCENARIOS)) % len(POLICIES)],
+    return [SoakEpisode(*scenarios[i % len(scenarios)], POLICIES[(i // len(scenarios)) % len(POLICIES)],
                         first_seed + i, duration_s, faults) for i in range(episodes)]
+
+
+def scenario_grid(text: str) -> tuple[tuple[str, float], ...]:
+    """``town:100,intersection:300`` as (scenario, veh/h/lane) pairs."""
+    try:
+        return tuple((name, float(density)) for name, density in (item.split(":") for item in text.split(",")))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected NAME:DENSITY[,NAME:DENSITY...], got {text!r}") from None
 
 
 def run(episode: SoakEpisode):
@@ -99,9 +109,12 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=Path("runs/bench/soak"))
     parser.add_argument("--faults", choices=["random", "random-all"], default="random",
                         help="random: sensor faults; random-all: sensor, solver and actuator faults")
+    parser.add_argument("--scenarios", type=scenario_grid, default=SCENARIOS, metavar="NAME:DENSITY,...",
+                        help="the scenario grid (default: "
+                             + ",".join(f"{name}:{density:g}" for name, density in SCENARIOS) + ")")
     args = parser.parse_args()
     episodes = plan(3 if args.smoke else args.episodes, 3_000_000 + args.seed, 15.0 if args.smoke else args.duration,
-                    args.faults)
+                    args.faults, args.scenarios)
     results = []
     with tqdm(total=len(episodes), desc="soak", disable=not sys.stderr.isatty()) as bar:
         for done in run_in_workers(run, episodes, args.workers):
