@@ -26,7 +26,10 @@ stopped (braking at ``front_brake_max_mps2`` from its last speed; with no leader
 ``clear_ahead_m``), and once the fault has lasted ``minimal_risk_after_s`` it stops in its
 lane at ``controlled_stop_decel_mps2`` or harder (the minimal-risk maneuver). An actuator fault
 forbids lane changes and starts that stop at once; with the steering stuck, at
-``stuck_steering_stop_decel_mps2``, for the ego drifts sideways until it stands.
+``stuck_steering_stop_decel_mps2``, for the ego drifts sideways until it stands. The stop never
+ends inside a junction: with one ahead that the ego can still stop for at
+``junction_stop_decel_mps2``, it stops at its line; one it cannot stop for, or is inside, it
+clears first (braking meanwhile only for the last leader seen).
 
 RSS parameters (Shalev-Shwartz et al. 2017, "On a formal model of safe and scalable
 self-driving cars"): response time 0.5 s for the ego and 1.0 s for others, at most
@@ -98,6 +101,7 @@ class SupervisorConfig:
     minimal_risk_after_s: float = 1.0
     controlled_stop_decel_mps2: float = 2.0
     stuck_steering_stop_decel_mps2: float = 6.0
+    junction_stop_decel_mps2: float = 6.0  # the minimal-risk stop brakes up to this to stop short of a junction
     gap_acceptance: GapAcceptance = field(default_factory=GapAcceptance)
     unseen_traffic: UnseenTrafficConfig = field(default_factory=UnseenTrafficConfig)
     clear_ahead_m: float = 100.0
@@ -332,8 +336,23 @@ class SafetySupervisor:
             self._degraded_since = world.t
         odometer, worst_stop_m = self._last_healthy or (self._odometer_m, 0.0)
         room_m = worst_stop_m - (self._odometer_m - odometer) - c.standstill_gap_m
-        needed = max(v ** 2 / (2.0 * max(room_m, 0.1)), actuator_stop or 0.0)
+        stop = actuator_stop or 0.0
         if world.t - self._degraded_since >= c.minimal_risk_after_s - 1e-9:
-            needed = max(needed, c.controlled_stop_decel_mps2)
+            stop = max(stop, c.controlled_stop_decel_mps2)
+        needed = max(v ** 2 / (2.0 * max(room_m, 0.1)), self._stop_outside_junctions(world, stop))
         return needed if needed > 0.0 else None  # at a standstill after the delay: holds the brake
+
+    def _stop_outside_junctions(self, world: WorldModel, decel_mps2: float) -> float:
+        """The minimal-risk stop's braking, so that the ego stands outside junctions: at the line of the one ahead
+        when it can stop there at ``junction_stop_decel_mps2``; none until it has cleared one it cannot stop for."""
+        junction, v = world.route.junction, world.ego.speed_mps
+        if decel_mps2 <= 0.0 or junction is None or v < 0.1 or world.actuator_fault == "steering":
+            return decel_mps2  # with the steering stuck the ego drifts sideways: it stops at once wherever it is
+        if junction.distance_m < 0.0:
+            return 0.0  # inside: clear it
+        to_line_decel = v ** 2 / (2.0 * max(junction.distance_m, 0.1))
+        if to_line_decel > self.config.junction_stop_decel_mps2:
+            return 0.0  # too close to stop short of it: clear it
+        stands_beyond_m = v ** 2 / (2.0 * decel_mps2)
+        return max(decel_mps2, to_line_decel) if stands_beyond_m > junction.distance_m else decel_mps2
 

@@ -423,7 +423,7 @@ class WorldModel:
         (an acceleration lane, a lane drop; not a lane that turns off the route)."""
         return self.lanes.paths[offset].dead_end and self.lane_ends_before_goal(offset)
 
-    def leader_in_path(self, margin_m: float = 0.1) -> Neighbour | None:
+    def leader_in_path(self, margin_m: float = 0.3) -> Neighbour | None:
         """The nearest track ahead on the ego's road whose width overlaps the ego's, whatever lane either is
         assigned to: while the ego straddles a lane line (a change begun or given up) its body is in both lanes."""
         key = ("in_path", margin_m)

@@ -25,7 +25,7 @@ COLLISION_RULES = {
     "cut_in": "the ego moved sideways into it, its body past its lane's edge or the other inside the lane",
     "hit_from_behind": "hit from behind",
     "hit_from_side": "hit from the side (the other came into the ego's lane, or the ego kept still sideways)",
-    "hit_while_standing": "the ego stood still; the other drove across into it",
+    "hit_while_standing": "the ego stood still; the other drove across or towards it into it",
     "into_standing": "the ego drove into a vehicle that stood still beside or ahead of its centre",
 }
 
@@ -83,8 +83,9 @@ def classify_collision(ego_xy: np.ndarray, ego_yaw: float, ego_lateral_speed_mps
     """Kind of a collision and whether the ego is at fault.
 
     The ego is at fault when it hit something in its front quadrant (``front``) - unless it
-    stood still (below 0.3 m/s) and the other drove across into it (``hit_while_standing``:
-    moving faster than 1 m/s, more than 45 degrees off the ego's heading) - or when it moved
+    stood still (below 0.3 m/s) and the other drove across or towards it (``hit_while_standing``:
+    moving faster than 1 m/s, more than 45 degrees off the ego's heading, or closing on the ego's
+    centre faster than 1 m/s, as a car turning past a car at its stop line) - or when it moved
     sideways into the other vehicle (``cut_in``, lateral speed towards it above 0.3 m/s) -
     unless the other was the one coming into the ego's lane: its centre beyond the lane's edge
     on its side while the ego's body kept inside that edge. A moving ego that touches a vehicle
@@ -99,7 +100,8 @@ def classify_collision(ego_xy: np.ndarray, ego_yaw: float, ego_lateral_speed_mps
     if forward > abs(left):
         if ego_speed_mps < STANDING_MPS and other_velocity is not None and np.hypot(*other_velocity) > 1.0:
             across = abs(math.remainder(math.atan2(other_velocity[1], other_velocity[0]) - ego_yaw, math.tau))
-            if math.pi / 4 < across < 3 * math.pi / 4:
+            towards_ego_mps = -float(np.dot(other_velocity, rel)) / max(float(np.hypot(*rel)), 1e-6)
+            if math.pi / 4 < across < 3 * math.pi / 4 or towards_ego_mps > 1.0:
                 return "hit_while_standing", False
         return "front", True
     other_stands = other_velocity is not None and np.hypot(*other_velocity) < STANDING_MPS

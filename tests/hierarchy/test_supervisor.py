@@ -187,3 +187,25 @@ def test_keep_right_caps_the_speed_behind_a_car_on_the_left_and_sends_the_ego_ri
     assert free_choice.review(empty, Maneuver.KEEP_LANE).approved is Maneuver.KEEP_LANE
     right_lane_busy = staged(straight_world, [(600.0, 0.0, 20.0)])  # 100 m ahead there: within 8 s at 25 m/s
     assert rules.review(right_lane_busy, Maneuver.KEEP_LANE).approved is Maneuver.KEEP_LANE
+
+
+def test_the_minimal_risk_stop_never_ends_inside_a_junction(straight_world):
+    """Blind: it stops at the line of a junction it can stop for (6 m/s^2 at most), clears one it cannot stop for
+    or is inside, and stops as usual when the junction is beyond its stopping distance (town soak, 3,002,112)."""
+    from dataclasses import replace
+
+    from hierarchy.types import JunctionAhead
+
+    def blind_at(distance_m, speed_mps=13.0):
+        supervisor = SafetySupervisor()
+        world = staged(straight_world, [], ego=EgoState(500.0, LANE_WIDTH_M, 0.0, speed_mps), t=0.0)
+        supervisor.minimal_risk_decel_mps2(world)  # healthy: nothing ahead within clear_ahead_m
+        world = replace(world, t=1.5, perception_degraded=True,
+                        route=replace(world.route, junction=JunctionAhead(distance_m, "g", 12.0)))
+        supervisor.minimal_risk_decel_mps2(replace(world, t=0.1))
+        return supervisor.minimal_risk_decel_mps2(world)
+
+    assert blind_at(25.0) == pytest.approx(13.0 ** 2 / (2 * 25.0))  # at the line: 3.4 m/s^2, not 2
+    assert blind_at(100.0) == pytest.approx(SupervisorConfig().controlled_stop_decel_mps2)  # stands before it anyway
+    assert blind_at(12.0) < 1.5  # 7 m/s^2 to stop short: clear it, braking only for the last leader seen
+    assert blind_at(-3.0) < 1.5  # inside: clear it

@@ -85,6 +85,11 @@ def test_a_standing_ego_driven_into_from_across_is_not_at_fault_a_slow_or_follow
     same_way = 6.0 * np.array([math.cos(yaw), math.sin(yaw)])  # reversing into the ego counts as ahead and along
     assert classify_collision(np.zeros(2), yaw, 0.0, ahead, ego_speed_mps=0.0, other_velocity=same_way) == \
         ("front", True)
+    # a car oncoming past the ego standing at its stop line (town, soak seed 3,002,152): towards it, not across
+    assert classify_collision(np.zeros(2), yaw, 0.0, ahead, ego_speed_mps=0.0, other_velocity=-same_way) == \
+        ("hit_while_standing", False)
+    assert classify_collision(np.zeros(2), yaw, 0.0, ahead, ego_speed_mps=2.0, other_velocity=-same_way) == \
+        ("front", True)
 
 
 @pytest.mark.parametrize("yaw", HEADINGS)
