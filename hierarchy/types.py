@@ -96,6 +96,7 @@ class Track:
     d: float = 0.0
     age_s: float = 0.0
     last_update_s: float = 0.0
+    heading_rad: float = math.nan  # the way it last moved (faster than a walk); nan: never seen moving
 
     @property
     def position(self) -> np.ndarray:

@@ -33,5 +33,6 @@ class GroundTruthOracle:
             first = self._first_seen.setdefault(sumo_id, t)
             tracks.append(Track(track_id=track_id, mean=np.concatenate([gt.xy[i], velocity[i]]),
                                 covariance=_ZERO_COVARIANCE, length_m=float(gt.length_m[i]),
-                                width_m=float(gt.width_m[i]), age_s=t - first, last_update_s=t))
+                                width_m=float(gt.width_m[i]), age_s=t - first, last_update_s=t,
+                                heading_rad=float(gt.yaw[i])))
         return tracks

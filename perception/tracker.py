@@ -40,6 +40,7 @@ class TrackerConfig:
     confirm_window: int = 4
     coast_s: float = 1.5
     size_smoothing: float = 0.2
+    heading_min_speed_mps: float = 1.0  # a track faster than this shows its heading; a standing one keeps its last
     health: HealthConfig = field(default_factory=HealthConfig)
     motion_model: str = "imm"
     imm: ImmConfig = field(default_factory=ImmConfig)
@@ -67,6 +68,7 @@ class MultiObjectTracker:
         modes = self.config.imm.modes
         self.xm, self.Pm, self.mu = np.zeros((0, modes, 4)), np.zeros((0, modes, 4, 4)), np.zeros((0, modes))
         self.size = np.zeros((0, 2))
+        self.heading = np.zeros(0)
         self.ids = np.zeros(0, dtype=int)
         self.born = np.zeros(0)
         self.updated = np.zeros(0)
@@ -84,7 +86,7 @@ class MultiObjectTracker:
         return self.health.degraded
 
     def _keep(self, mask: np.ndarray) -> None:
-        for name in ("x", "P", "xm", "Pm", "mu", "size", "ids", "born", "updated", "hits", "frames", "confirmed"):
+        for name in ("x", "P", "xm", "Pm", "mu", "size", "heading", "ids", "born", "updated", "hits", "frames", "confirmed"):
             setattr(self, name, getattr(self, name)[mask])
 
     def step(self, frame: DetectionFrame | None,
@@ -115,6 +117,7 @@ class MultiObjectTracker:
             self.size[assigned_tracks] += c.size_smoothing * (size[assigned_dets] - self.size[assigned_tracks])
             self.updated[assigned_tracks] = frame.t
             hit[assigned_tracks] = True
+            self._remember_headings()
         self.health.on_frame(frame.t, len(z), int(expected.sum()), int((expected & ~hit).sum()), nis)
         self.hits = np.hstack([self.hits[:, 1:], hit[:, None]])
         self.frames += 1
@@ -130,6 +133,11 @@ class MultiObjectTracker:
         fresh = ~near_a_track & ~self._near_confirmed(z)
         fresh[assigned_dets] = False
         self._start_tracks(np.flatnonzero(fresh), z, size, R, frame.t)
+
+    def _remember_headings(self) -> None:
+        """Each moving track's heading; a track that stops keeps the way it last moved (its body still lies so)."""
+        moving = np.hypot(self.x[:, 2], self.x[:, 3]) > self.config.heading_min_speed_mps
+        self.heading[moving] = np.arctan2(self.x[moving, 3], self.x[moving, 2])
 
     def _predict(self, dt: float) -> None:
         c = self.config
@@ -192,6 +200,7 @@ class MultiObjectTracker:
         self.Pm = np.concatenate([self.Pm, np.broadcast_to(R, (n, modes, 4, 4))])
         self.mu = np.vstack([self.mu, np.broadcast_to(self.config.imm.initial_probabilities(), (n, modes))])
         self.size = np.vstack([self.size, size[detections]])
+        self.heading = np.concatenate([self.heading, np.full(n, np.nan)])
         self.ids = np.concatenate([self.ids, self._next_id + np.arange(n)])
         self._next_id += n
         self.born = np.concatenate([self.born, np.full(n, t)])
@@ -214,6 +223,7 @@ class MultiObjectTracker:
         else:
             x, P = kalman.predict(self.x[index], self.P[index], t - self.t, c.accel_variance_m2ps4)
         return [Track(track_id=int(self.ids[i]), mean=x[k], covariance=P[k], length_m=float(self.size[i, 0]),
-                      width_m=float(self.size[i, 1]), age_s=t - float(self.born[i]), last_update_s=float(self.updated[i]))
+                      width_m=float(self.size[i, 1]), age_s=t - float(self.born[i]), last_update_s=float(self.updated[i]),
+                      heading_rad=float(self.heading[i]))
                 for k, i in enumerate(index)]
 

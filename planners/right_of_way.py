@@ -273,13 +273,27 @@ def _foe_of(track: Track, foes: tuple[FoePath, ...], config: GapAcceptance) -> i
     return None
 
 
+def _reaches_into(track: Track, area_xy: np.ndarray) -> bool:
+    """Whether the track's body may lie partly inside the area: its centre, either end along its known heading, or
+    (standing, never seen moving, so lying any way) a point half its length from its centre in one of 8 directions."""
+    centre = track.mean[:2]
+    if math.isfinite(track.heading_rad):
+        angles = np.array([track.heading_rad, track.heading_rad + math.pi])
+    else:
+        angles = np.arange(8) * (math.pi / 4)
+    ends = centre + 0.5 * track.length_m * np.stack([np.cos(angles), np.sin(angles)], axis=1)
+    return bool(inside_polygon(np.vstack([centre, ends]), area_xy).any())
+
+
 def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, ego_width_m: float,
                      tracks: tuple[Track, ...], junction: JunctionAhead | None,
                      config: GapAcceptance = GapAcceptance()) -> GiveWay | None:
     """Stop short of a track inside the junction, on no lane of the ego's, that moves across the ego's path ahead
     and will be in the ego's way when the ego gets there, or stands in it; None when every such track passes clear.
 
-    A standing track's body lies along the foe connection it stands on (else along the ego's path), widened by
+    A standing track's body lies along the foe connection it stands on, else the way it last moved, else (never seen
+    moving) any way: a disc of its half diagonal; one whose centre is outside the junction counts when its body may
+    reach in. Widened by
     twice its position's standard deviation. While the ego clears after its green, a track that entered on its
     own green and can still stop short of the ego's path must let the ego clear. Tracks still outside the junction
     are the gap acceptance's."""
@@ -288,8 +302,7 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
     across = [t for t in tracks if t.lane_index is None]
     if not across:
         return None
-    across = [t for t, inside in zip(across, inside_polygon(np.array([t.mean[:2] for t in across]),
-                                                            junction.area_xy)) if inside]
+    across = [t for t in across if _reaches_into(t, junction.area_xy)]
     states = junction.foe_link_states or ("G",) * len(junction.foes)
     clearing = clearing_after_its_green(junction)
     steps = np.arange(0.0, config.crossing_horizon_s + 1e-9, 0.25)
@@ -304,10 +317,14 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
             half_across_m, half_along_m = track.length_m / 2, track.width_m / 2  # it lies across the path
         else:
             points = track.mean[None, :2]
-            turned = 0.0 if foe is None else _heading_at(junction.foes[foe].path, points) - _heading_at(path, points)
-            cos_t, sin_t = abs(math.cos(turned)), abs(math.sin(turned))
-            half_across_m = 0.5 * (track.length_m * sin_t + track.width_m * cos_t)
-            half_along_m = 0.5 * (track.length_m * cos_t + track.width_m * sin_t)
+            lies = _heading_at(junction.foes[foe].path, points) if foe is not None else track.heading_rad
+            if math.isfinite(lies):
+                turned = lies - _heading_at(path, points)
+                cos_t, sin_t = abs(math.cos(turned)), abs(math.sin(turned))
+                half_across_m = 0.5 * (track.length_m * sin_t + track.width_m * cos_t)
+                half_along_m = 0.5 * (track.length_m * cos_t + track.width_m * sin_t)
+            else:  # never seen moving: it may lie any way
+                half_across_m = half_along_m = 0.5 * math.hypot(track.length_m, track.width_m)
             clearance += 2.0 * math.sqrt(float(np.max(np.linalg.eigvalsh(track.covariance[:2, :2]))))
         s, d = path.project(points)
         corridor = ego_width_m / 2 + half_across_m + clearance

@@ -132,3 +132,14 @@ def test_the_filter_is_consistent_where_its_model_is_true():
     assert low <= nees_at_the_end(targets, steps=60) <= high
     # the test has power: the same filter 2.5 times over-confident is far outside the interval
     assert nees_at_the_end(targets, steps=60, covariance_scale=1 / 2.5) > 2 * high
+
+
+def test_a_track_that_stops_keeps_the_heading_it_moved_in_and_one_never_seen_moving_has_none():
+    tracker = MultiObjectTracker()
+    speeds = np.concatenate([np.full(10, 8.0), np.linspace(8.0, 0.0, 21), np.zeros(20)])  # north, braking, standing
+    northings = 10.0 + np.concatenate([[0.0], np.cumsum(0.05 * (speeds[1:] + speeds[:-1]))])
+    frames = [frame(0.1 * k, [[0.0, y]], velocity=(0.0, v)) for k, (y, v) in enumerate(zip(northings, speeds))]
+    (track,) = drive(tracker, frames)[-1]
+    assert track.speed_mps < 0.5 and abs(track.heading_rad - np.pi / 2) < 0.1
+    (parked,) = drive(MultiObjectTracker(), [frame(0.1 * k, [[30.0, 0.0]], velocity=(0.0, 0.0)) for k in range(10)])[-1]
+    assert np.isnan(parked.heading_rad)

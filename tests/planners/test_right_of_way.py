@@ -185,9 +185,10 @@ def test_a_car_standing_across_the_path_inside_the_junction_stops_the_ego_one_be
     assert wait.stop_m < ego_s_at_it - path.ego_s - 2.35 - 0.9  # short of its body, which lies across the path
     beside = Track(6, np.array([16.0, 1.75, 0.0, 0.0]), np.eye(4) * 0.01, lane_index=None)  # 4 m clear of the path
     assert crossing_in_path(path, 3.0, 4.7, 1.85, (beside,), inside) is None
-    # 2.6 m left of the turn's centre line (radius 12 about (0, 10.25)), on no foe lane: lies along the path
+    # 2.6 m left of the turn's centre line (radius 12 about (0, 10.25)), on no foe lane, stopped after driving along
+    # the turn (60 degrees round it): lies along the path
     uncertain = replace(across, mean=np.array([9.4 * math.sin(math.pi / 3), 10.25 - 9.4 * math.cos(math.pi / 3), 0, 0]),
-                        covariance=np.eye(4) * 0.25)
+                        covariance=np.eye(4) * 0.25, heading_rad=math.pi / 3)
     assert crossing_in_path(path, 3.0, 4.7, 1.85, (replace(uncertain, covariance=np.eye(4) * 0.01),), inside) is None
     assert crossing_in_path(path, 3.0, 4.7, 1.85, (uncertain,), inside) is not None  # 2 sigma = 1 m wider
 
@@ -201,3 +202,17 @@ def test_after_its_green_the_ego_clears_once_past_the_waiting_point_but_yields_a
     past_it = replace(after_green, distance_m=-6.0)
     assert reason_to_wait(past_it, (slow_inside,), 2.0, 4.7) is None
     assert reason_to_wait(past_it, (fast_inside,), 2.0, 4.7) == "foe_in_junction"
+
+
+def test_a_long_vehicle_standing_with_its_centre_outside_the_junction_counts_where_its_body_reaches_in():
+    """A 12-m truck's centre outside the junction, its front across the ego's path (town soak, 3,002,540): it counts
+    lying the way it last moved, or any way when never seen moving; lying along its own road clear of the path, not."""
+    area = np.array([[0.0, -5.0], [20.0, -5.0], [20.0, 15.0], [0.0, 15.0]])
+    straight = LanePath.of_polyline(":s_0", np.array([[-50.0, -1.75], [60.0, -1.75]]), 3.5, 13.9)
+    path, inside = replace(straight, ego_s=48.0), replace(junction(), area_xy=area)
+    truck = Track(7, np.array([12.0, -8.0, 0.0, 0.0]), np.eye(4) * 0.01, length_m=12.0, width_m=2.5, lane_index=None)
+    came_north = replace(truck, heading_rad=math.pi / 2)  # its front at y = -2, over the ego's path
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (came_north,), inside).reason == "crossing_traffic"
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (truck,), inside).reason == "crossing_traffic"  # never seen moving
+    along_its_road = replace(truck, heading_rad=0.0)  # from x = 6 to 18 at y = -8: outside, 6 m clear of the path
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (along_its_road,), inside) is None
