@@ -34,6 +34,16 @@ followed only leaders in its lane. Now a car ahead in a lane beside the ego's th
 on (an acceleration lane, a lane drop; not a lane that turns off the route at a junction), so near its
 end that it must merge within 4 s, is a leader already (`planners.trajectory.planner.merging_leaders`).
 
+The first fault soak of the town and the intersection (600 episodes, seeds 3,002,000-599): 8 at fault.
+A minimal-risk stop that ended inside a junction, then drove on when the sensor recovered (town random
+3,002,112, fsm 3,002,522): the stop now ends at the line, or after the junction. Cars standing half over a
+lane line passed with 0.1 m to spare by the estimate and touched (fsm 3,002,282, dqn 3,002,524, intersection
+dqn 3,002,057): the overlap leader keeps 0.3 m. A car oncoming past the ego standing at its stop line (dqn
+3,002,152) was booked as the ego's fault (`front`): it is `hit_while_standing`. A 12-m truck standing with its
+centre outside the junction and its front across the ego's left turn, first seen after a dropout (fsm
+3,002,540): a standing track never seen moving may lie any way. One is open: fsm 3,002,408, the same truck
+geometry, matched to a foe path that lies along the ego's (see docs/reliability.md).
+
 town, fsm, seed 6115, found when the planner took urban car-following parameters: the ego changed left
 behind a car braking for a red light, slowed below walking pace half over the line, was assigned to the new
 lane (no leader there) and accelerated into the car it still overlapped in the old one (`front`, at fault).
@@ -61,6 +71,11 @@ from planners.trajectory.planner import TrajectoryConfig
 SOAK_CASES = [("highway", "dqn", 3001412, 1600.0), ("highway", "random", 3001625, 600.0),
               ("highway-exit", "dqn", 3001638, 1000.0), ("highway-exit", "random", 3001703, 1000.0),
               ("highway", "dqn", 3001815, 600.0)]
+# the first soak of the town (bench/soak.py --episodes 600 --seed 2000 --scenarios town:100,intersection:300)
+JUNCTION_SOAK_CASES = [("intersection", "dqn", 3002057, 300.0), ("town", "random", 3002112, 100.0),
+                       ("town", "dqn", 3002152, 100.0), ("town", "fsm", 3002282, 100.0),
+                       ("town", "fsm", 3002522, 100.0), ("town", "dqn", 3002524, 100.0),
+                       ("town", "fsm", 3002540, 100.0)]
 LEFT_TURNS = [("fsm", 3001964), ("dqn", 3001144), ("dqn", 3001744), ("random", 3001149)]
 SOAKED_FIELDS_OF_VIEW = tuple(replace(f, range_m=160.0) if f.name == "front_long" else f
                               for f in DEFAULT_FIELDS_OF_VIEW if "corner" not in f.name)
@@ -81,8 +96,8 @@ def test_a_car_that_must_merge_from_the_on_ramp_ahead_is_slowed_for():
     assert [c for c in result.collisions if c.ego_at_fault] == []
 
 
-@pytest.mark.parametrize("scenario,policy,seed,density", SOAK_CASES)
-def test_the_soaks_highway_cases_end_without_an_at_fault_collision(scenario, policy, seed, density):
+@pytest.mark.parametrize("scenario,policy,seed,density", SOAK_CASES + JUNCTION_SOAK_CASES)
+def test_the_soaks_cases_end_without_an_at_fault_collision(scenario, policy, seed, density):
     result = run_episode(RunConfig(scenario=scenario, policy=policy, seed=seed, density_veh_h_lane=density,
                                    duration_s=60.0, random_faults=True))
     assert [c for c in result.collisions if c.ego_at_fault] == []
