@@ -425,8 +425,9 @@ class WorldModel:
         return self.lanes.paths[offset].dead_end and self.lane_ends_before_goal(offset)
 
     def leader_in_path(self, margin_m: float = 0.3) -> Neighbour | None:
-        """The nearest track ahead on the ego's road whose width overlaps the ego's, whatever lane either is
-        assigned to: while the ego straddles a lane line (a change begun or given up) its body is in both lanes."""
+        """The nearest track ahead on the ego's road whose width, with ``margin_m`` beside each body, overlaps the
+        ego's, whatever lane either is assigned to: straddling a lane line (a change begun or given up) the ego's
+        body is in both lanes."""
         key = ("in_path", margin_m)
         if key not in self._neighbours:
             ego_d, half_ego = self.ego.d, 0.5 * self.ego_width_m + margin_m
@@ -435,9 +436,11 @@ class WorldModel:
                 if track.lane_index is not None and track.s >= 0.0 and (ahead is None or track.s < ahead.s) \
                         and abs(track.d - ego_d) < half_ego + 0.5 * track.width_m:
                     ahead = track
-            self._neighbours[key] = None if ahead is None else Neighbour(
-                ahead, ahead.s - 0.5 * (ahead.length_m + self.ego_length_m), self.ego.speed_mps - ahead.speed_mps)
+            self._neighbours[key] = None if ahead is None else self._ahead(ahead)
         return self._neighbours[key]
+
+    def _ahead(self, track: Track) -> Neighbour:
+        return Neighbour(track, track.s - 0.5 * (track.length_m + self.ego_length_m), self.ego.speed_mps - track.speed_mps)
 
     def neighbours(self, offset: int, merging_horizon_s: float = 0.0) -> tuple[Neighbour | None, Neighbour | None]:
         """The nearest tracks ahead and behind in the lane ``offset`` lanes to the left (negative: right).
@@ -473,12 +476,10 @@ class WorldModel:
                     ahead = track
             elif behind is None or track.s > behind.s:
                 behind = track
-        v = self.ego.speed_mps
         return (
-            None if ahead is None else Neighbour(ahead, ahead.s - 0.5 * (ahead.length_m + self.ego_length_m),
-                                                 v - ahead.speed_mps),
+            None if ahead is None else self._ahead(ahead),
             None if behind is None else Neighbour(behind, -behind.s - 0.5 * (behind.length_m + self.ego_length_m),
-                                                  behind.speed_mps - v),
+                                                  behind.speed_mps - self.ego.speed_mps),
         )
 
 

@@ -293,10 +293,9 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
 
     A standing track's body lies along the foe connection it stands on, else the way it last moved, else (never seen
     moving) any way: a disc of its half diagonal; one whose centre is outside the junction counts when its body may
-    reach in. Widened by
-    twice its position's standard deviation. While the ego clears after its green, a track that entered on its
-    own green and can still stop short of the ego's path must let the ego clear. Tracks still outside the junction
-    are the gap acceptance's."""
+    reach in. Widened by twice its position's standard deviation. While the ego clears after its green, a track that
+    entered on its own green and can still stop short of the ego's path must let the ego clear. Tracks still outside
+    the junction are the gap acceptance's."""
     if junction is None or junction.area_xy is None:
         return None
     across = [t for t in tracks if t.lane_index is None]
