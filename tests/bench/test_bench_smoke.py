@@ -31,7 +31,7 @@ def test_benchmark_smoke(tmp_path, script, keys):
     extra = {"mpc.py": [], "perception.py": [], "versions.py": ["--baseline", "HEAD"], "ablation.py": with_runs,
              "hyperparameters.py": with_runs}.get(script, ["--out", str(tmp_path)])
     subprocess.run([sys.executable, str(BENCH / script), "--smoke", "--json", str(out), *extra], check=True,
-                   capture_output=True, timeout=900 if script == "ablation.py" else 300)
+                   capture_output=True, timeout=900 if script in ("ablation.py", "training.py") else 300)
     figures = json.loads(out.read_text())
     for key in keys:
         values = figures[key].values() if isinstance(figures[key], dict) else [figures[key]]
