@@ -285,23 +285,84 @@ def _reaches_into(track: Track, area_xy: np.ndarray) -> bool:
     return bool(inside_polygon(np.vstack([centre, ends]), area_xy).any())
 
 
+def boxes_overlap(centres: np.ndarray, headings: np.ndarray, half_size: tuple[float, float],
+                  centre: np.ndarray, heading: float, other_half_size: tuple[float, float]) -> np.ndarray:
+    """Which of the (n,) boxes at ``centres`` (n, 2) turned to ``headings`` (half length, half width ``half_size``)
+    overlap the one box at ``centre`` turned to ``heading`` (separating-axis test)."""
+    u = np.stack([np.cos(headings), np.sin(headings)], axis=1)
+    v = np.stack([-u[:, 1], u[:, 0]], axis=1)
+    u2 = np.array([math.cos(heading), math.sin(heading)])
+    v2 = np.array([-u2[1], u2[0]])
+    offset = centre[None, :] - centres
+    separated = np.zeros(len(centres), dtype=bool)
+    for axis in (u, v, np.broadcast_to(u2, u.shape), np.broadcast_to(v2, u.shape)):
+        reach = half_size[0] * np.abs(np.sum(u * axis, axis=1)) + half_size[1] * np.abs(np.sum(v * axis, axis=1)) \
+            + other_half_size[0] * np.abs(axis @ u2) + other_half_size[1] * np.abs(axis @ v2)
+        separated |= np.abs(np.sum(offset * axis, axis=1)) > reach
+    return ~separated
+
+
+def travel_to_standing_m(path: LanePath, ego_length_m: float, ego_width_m: float, track: Track, heading_rad: float,
+                         clearance_m: float, lookahead_m: float, step_m: float = 0.25) -> float | None:
+    """How far the ego may drive along ``path`` before its body, widened by ``clearance_m`` on every side, meets a
+    standing track's box lying along ``heading_rad`` (nan: it may lie any way, a square of its half diagonal turned
+    with the ego); None when the ego's sweep stays clear of it within ``lookahead_m``, or it is beside or behind the
+    ego already (the ego drives away from it)."""
+    centre = track.mean[:2]
+    travel = np.arange(0.0, min(lookahead_m, path.length_m - path.ego_s) + 1e-9, step_m)
+    if len(travel) == 0:
+        return None
+    x, y, yaw = path.pose_at(path.ego_s + travel)
+    ego_half = (ego_length_m / 2 + clearance_m, ego_width_m / 2 + clearance_m)
+    centres = np.stack([x, y], axis=1)
+    if math.isfinite(heading_rad):
+        meets = boxes_overlap(centres, yaw, ego_half, centre, heading_rad, (track.length_m / 2, track.width_m / 2))
+    else:
+        r = 0.5 * math.hypot(track.length_m, track.width_m)
+        local = centre[None, :] - centres
+        along = local[:, 0] * np.cos(yaw) + local[:, 1] * np.sin(yaw)
+        beside = -local[:, 0] * np.sin(yaw) + local[:, 1] * np.cos(yaw)
+        meets = (np.abs(along) < ego_half[0] + r) & (np.abs(beside) < ego_half[1] + r)
+    if not meets.any():
+        return None
+    k = int(np.argmax(meets))
+    if k == 0 and float(path.project(centre[None, :])[0][0]) < path.ego_s:
+        return None
+    return float(travel[k - 1]) if k > 0 else 0.0
+
+
+def short_of_conflict_zones(junction: JunctionAhead, travel_m: float, ego_length_m: float,
+                            config: GapAcceptance) -> float:
+    """Where the ego, stopping ``travel_m`` ahead for something standing in its way, stops instead so as not to
+    stand in a conflict zone it is not in yet: short of the first such zone (a standing ego there would hold up
+    the traffic on that connection, which may be what the thing in its way waits for)."""
+    past_m = -junction.distance_m
+    stop_front_m = past_m + travel_m
+    for foe in junction.foes:
+        start_m = ego_zone_start_m(foe, config)
+        end_m = foe.ego_conflict_s + conflict_reach_m(foe.angle_rad, config)
+        if past_m < start_m < stop_front_m and stop_front_m - ego_length_m < end_m:
+            travel_m = min(travel_m, max(start_m - config.crossing_clearance_m - past_m, 0.0))
+    return travel_m
+
+
 def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, ego_width_m: float,
                      tracks: tuple[Track, ...], junction: JunctionAhead | None,
                      config: GapAcceptance = GapAcceptance()) -> GiveWay | None:
     """Stop short of a track inside the junction, on no lane of the ego's, that moves across the ego's path ahead
-    and will be in the ego's way when the ego gets there, or stands in it; None when every such track passes clear.
+    and will be in the ego's way when the ego gets there, or stands where the ego's body would sweep; None when
+    every such track passes clear; for a standing one, short of any conflict zone the ego would stand in on the way.
 
-    A standing track's body lies along the foe connection it stands on, else the way it last moved, else (never seen
-    moving) any way: a disc of its half diagonal; one whose centre is outside the junction counts when its body may
-    reach in. Widened by twice its position's standard deviation. While the ego clears after its green, a track that
-    entered on its own green and can still stop short of the ego's path must let the ego clear. Tracks still outside
-    the junction are the gap acceptance's."""
+    A standing track's box lies along the foe connection it stands on, else the way it last moved, else (never seen
+    moving) any way; one whose centre is outside the junction counts when its body may reach in. Clearance beside
+    it grows by twice its position's standard deviation. While the ego clears after its green, a track that entered
+    on its own green and can still stop short of the ego's path must let the ego clear. Tracks still outside the
+    junction are the gap acceptance's."""
     if junction is None or junction.area_xy is None:
         return None
-    across = [t for t in tracks if t.lane_index is None]
+    across = [t for t in tracks if t.lane_index is None and _reaches_into(t, junction.area_xy)]
     if not across:
         return None
-    across = [t for t in across if _reaches_into(t, junction.area_xy)]
     states = junction.foe_link_states or ("G",) * len(junction.foes)
     clearing = clearing_after_its_green(junction)
     steps = np.arange(0.0, config.crossing_horizon_s + 1e-9, 0.25)
@@ -310,30 +371,18 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
     for track in across:
         moving = track.speed_mps > config.moving_mps
         foe = _foe_of(track, junction.foes, config) if clearing or not moving else None  # only these ask
-        clearance = config.crossing_clearance_m
         if moving:
+            clearance = config.crossing_clearance_m
             points = track.mean[:2] + steps[:, None] * track.mean[2:4]
-            half_across_m, half_along_m = track.length_m / 2, track.width_m / 2  # it lies across the path
-        else:
-            points = track.mean[None, :2]
-            lies = _heading_at(junction.foes[foe].path, points) if foe is not None else track.heading_rad
-            if math.isfinite(lies):
-                turned = lies - _heading_at(path, points)
-                cos_t, sin_t = abs(math.cos(turned)), abs(math.sin(turned))
-                half_across_m = 0.5 * (track.length_m * sin_t + track.width_m * cos_t)
-                half_along_m = 0.5 * (track.length_m * cos_t + track.width_m * sin_t)
-            else:  # never seen moving: it may lie any way
-                half_across_m = half_along_m = 0.5 * math.hypot(track.length_m, track.width_m)
-            clearance += 2.0 * math.sqrt(float(np.max(np.linalg.eigvalsh(track.covariance[:2, :2]))))
-        s, d = path.project(points)
-        corridor = ego_width_m / 2 + half_across_m + clearance
-        in_way = (np.abs(d) < corridor) & (s > front_s - 2 * half_along_m) \
-            & (s < front_s + config.crossing_lookahead_m) & (s < path.length_m)
-        if not in_way.any():
-            continue
-        k = int(np.argmax(in_way))
-        gap = float(s[k]) - front_s - half_along_m - clearance
-        if moving:
+            half_along_m = track.width_m / 2  # it lies across the path
+            s, d = path.project(points)
+            corridor = ego_width_m / 2 + track.length_m / 2 + clearance
+            in_way = (np.abs(d) < corridor) & (s > front_s - 2 * half_along_m) \
+                & (s < front_s + config.crossing_lookahead_m) & (s < path.length_m)
+            if not in_way.any():
+                continue
+            k = int(np.argmax(in_way))
+            gap = float(s[k]) - front_s - half_along_m - clearance
             enters_s = float(steps[k])
             if clearing and foe is not None and states[foe] in ("g", "G") and \
                     track.speed_mps / (2.0 * max(enters_s, 0.05)) <= config.yellow_stop_decel_mps2:
@@ -344,5 +393,15 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
             arrive_s = gap / ego_speed_mps if ego_speed_mps > 0.1 else math.inf
             if clear_s + config.margin_s < enters_s or arrive_s > passed_s + config.margin_s:
                 continue
+        else:
+            lies = _heading_at(junction.foes[foe].path, track.mean[None, :2]) if foe is not None \
+                else track.heading_rad
+            clearance = config.crossing_clearance_m \
+                + 2.0 * math.sqrt(float(np.max(np.linalg.eigvalsh(track.covariance[:2, :2]))))
+            gap = travel_to_standing_m(path, ego_length_m, ego_width_m, track, lies, clearance,
+                                       config.crossing_lookahead_m)
+            if gap is None:
+                continue
+            gap = short_of_conflict_zones(junction, gap, ego_length_m, config)
         stop = max(gap, 0.0) if stop is None else min(stop, max(gap, 0.0))
     return None if stop is None else GiveWay("crossing_traffic", stop)

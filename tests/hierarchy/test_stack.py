@@ -113,6 +113,15 @@ def test_tracks_are_assigned_to_lanes_relative_to_the_ego():
     assert out[1].s == -20.0
 
 
+def test_lane_assignment_keeps_what_the_tracker_knows_of_a_track():
+    # it dropped the heading a standing track last moved in, so the junction checks saw every one as never seen moving
+    lanes = STRAIGHT.geometry(100.0, LANE_WIDTH_M)
+    parked = Track(4, np.array([120.0, 0.0, 0.0, 0.0]), np.eye(4), 12.0, 2.5, age_s=3.0, last_update_s=7.0,
+                   heading_rad=0.4)
+    (out,) = assign_lanes([parked], lanes, lanes.ego_lane.ego_s, 1.0)
+    assert (out.heading_rad, out.length_m, out.width_m, out.age_s, out.last_update_s) == (0.4, 12.0, 2.5, 3.0, 7.0)
+
+
 def test_policy_registry_names_the_known_policies():
     import pytest
 

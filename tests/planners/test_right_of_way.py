@@ -12,9 +12,11 @@ from planners.right_of_way import (
     conflict_reach_m,
     crossing_in_path,
     crossing_speed_mps,
+    ego_zone_start_m,
     give_way,
     reason_to_wait,
     time_to_cover_s,
+    travel_to_standing_m,
 )
 
 # The ego's stop line is at x = 0 (it drives east in y = -1.75); its connection turns left on a 12 m
@@ -185,9 +187,9 @@ def test_a_car_standing_across_the_path_inside_the_junction_stops_the_ego_one_be
     assert wait.stop_m < ego_s_at_it - path.ego_s - 2.35 - 0.9  # short of its body, which lies across the path
     beside = Track(6, np.array([16.0, 1.75, 0.0, 0.0]), np.eye(4) * 0.01, lane_index=None)  # 4 m clear of the path
     assert crossing_in_path(path, 3.0, 4.7, 1.85, (beside,), inside) is None
-    # 2.6 m left of the turn's centre line (radius 12 about (0, 10.25)), on no foe lane, stopped after driving along
-    # the turn (60 degrees round it): lies along the path
-    uncertain = replace(across, mean=np.array([9.4 * math.sin(math.pi / 3), 10.25 - 9.4 * math.cos(math.pi / 3), 0, 0]),
+    # 3 m left of the turn's centre line (radius 12 about (0, 10.25)), on no foe lane, stopped after driving along
+    # the turn (60 degrees round it): lies along the path, its corners clear of the ego's widened swept body
+    uncertain = replace(across, mean=np.array([9.0 * math.sin(math.pi / 3), 10.25 - 9.0 * math.cos(math.pi / 3), 0, 0]),
                         covariance=np.eye(4) * 0.25, heading_rad=math.pi / 3)
     assert crossing_in_path(path, 3.0, 4.7, 1.85, (replace(uncertain, covariance=np.eye(4) * 0.01),), inside) is None
     assert crossing_in_path(path, 3.0, 4.7, 1.85, (uncertain,), inside) is not None  # 2 sigma = 1 m wider
@@ -216,3 +218,41 @@ def test_a_long_vehicle_standing_with_its_centre_outside_the_junction_counts_whe
     assert crossing_in_path(path, 3.0, 4.7, 1.85, (truck,), inside).reason == "crossing_traffic"  # never seen moving
     along_its_road = replace(truck, heading_rad=0.0)  # from x = 6 to 18 at y = -8: outside, 6 m clear of the path
     assert crossing_in_path(path, 3.0, 4.7, 1.85, (along_its_road,), inside) is None
+
+
+TURN_AND_EXIT = LanePath.of_polyline(":c_0", np.vstack([TURN.xy, [[12.0, 40.0]]]), 3.5, 13.9)
+
+
+def test_a_truck_whose_front_corner_reaches_into_the_turning_ego_s_sweep_is_in_its_way():
+    """Town soak, fsm 3,002,408: a 12-m truck waiting along the lane beside the ego's exit, its centre 3 m from the
+    ego's path (clear by centre offsets: 0.93 + 1.25 + 0.7 m), its front corner where the turning ego's rear swings."""
+    path = replace(TURN_AND_EXIT, ego_s=1.0)
+    truck = Track(8, np.array([9.0, 10.5, 0.0, 0.0]), np.eye(4) * 0.01, length_m=12.0, width_m=2.5, lane_index=None)
+    south = -math.pi / 2
+    assert path.project(truck.mean[None, :2])[1][0] == pytest.approx(3.0)
+    touching = travel_to_standing_m(path, 4.7, 1.85, truck, south, 0.0, 40.0)
+    assert touching is not None and 8.0 < touching < 10.0  # on the curve, short of the straight exit
+    assert travel_to_standing_m(path, 4.7, 1.85, truck, south, 0.5, 40.0) < touching
+    a_metre_west = replace(truck, mean=np.array([8.0, 10.5, 0.0, 0.0]))
+    assert travel_to_standing_m(path, 4.7, 1.85, a_metre_west, south, 0.0, 40.0) is None
+    assert travel_to_standing_m(path, 4.7, 1.85, a_metre_west, south, 0.5, 40.0) is not None
+    behind = Track(9, np.array([-3.5, -1.75, 0.0, 0.0]), np.eye(4) * 0.01, lane_index=None)  # 0.1 m behind: it drives away
+    assert travel_to_standing_m(path, 4.7, 1.85, behind, 0.0, 0.5, 40.0) is None
+
+
+def test_for_a_truck_standing_in_its_way_the_ego_waits_short_of_the_conflict_zones_it_would_stand_in():
+    """The same truck waited for the oncoming traffic the ego, stopped just short of the truck, then held up: the ego
+    waits short of the oncoming lane's conflict zone instead; inside that zone already, just short of the truck."""
+    area = np.array([[0.0, -5.0], [20.0, -5.0], [20.0, 15.0], [0.0, 15.0]])
+    truck = Track(8, np.array([9.0, 10.5, 0.0, 0.0]), np.eye(4) * 0.01, length_m=12.0, width_m=2.5, lane_index=None,
+                  heading_rad=-math.pi / 2)
+    config = GapAcceptance()
+    at_waiting_point = replace(junction(), distance_m=-1.0, area_xy=area)
+    zone_start_m = ego_zone_start_m(at_waiting_point.foes[0], config)
+    wait = crossing_in_path(replace(TURN_AND_EXIT, ego_s=1.0), 0.0, 4.7, 1.85, (truck,), at_waiting_point)
+    assert wait.stop_m == pytest.approx(zone_start_m - config.crossing_clearance_m - 1.0)
+    in_zone = replace(at_waiting_point, distance_m=-(zone_start_m + 1.0))
+    path = replace(TURN_AND_EXIT, ego_s=zone_start_m + 1.0)
+    clearance = config.crossing_clearance_m + 2.0 * 0.1
+    assert crossing_in_path(path, 0.0, 4.7, 1.85, (truck,), in_zone).stop_m == \
+        pytest.approx(travel_to_standing_m(path, 4.7, 1.85, truck, -math.pi / 2, clearance, 40.0))

@@ -75,7 +75,7 @@ SOAK_CASES = [("highway", "dqn", 3001412, 1600.0), ("highway", "random", 3001625
 JUNCTION_SOAK_CASES = [("intersection", "dqn", 3002057, 300.0), ("town", "random", 3002112, 100.0),
                        ("town", "dqn", 3002152, 100.0), ("town", "fsm", 3002282, 100.0),
                        ("town", "fsm", 3002522, 100.0), ("town", "dqn", 3002524, 100.0),
-                       ("town", "fsm", 3002540, 100.0)]
+                       ("town", "fsm", 3002408, 100.0), ("town", "fsm", 3002540, 100.0)]
 LEFT_TURNS = [("fsm", 3001964), ("dqn", 3001144), ("dqn", 3001744), ("random", 3001149)]
 SOAKED_FIELDS_OF_VIEW = tuple(replace(f, range_m=160.0) if f.name == "front_long" else f
                               for f in DEFAULT_FIELDS_OF_VIEW if "corner" not in f.name)
