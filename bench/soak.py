@@ -9,7 +9,8 @@ the MPC solver and the actuators), on a scenario, density and
 policy taken in turn from the grids below, in worker processes (one SUMO each). Figures:
 at-fault collisions per 1,000 episodes and per 100,000 km, all collisions, time with
 perception degraded, with an actuator fault declared, minimal-risk maneuvers, by policy; every episode with an at-fault
-collision is listed with a one-line command that reproduces it, and so is every episode whose
+collision is listed with a one-line command that reproduces it (and every collision at all, with the rule
+that booked it, so the classifier's calls can be checked), and so is every episode whose
 ego SUMO could not insert (traffic too dense at its departure), which is not counted. ``soak_by_policy.png``
 (in ``--out``) shows the per-policy figures.
 """
@@ -73,12 +74,13 @@ def scenario_grid(text: str) -> tuple[tuple[str, float], ...]:
 
 
 def run(episode: SoakEpisode):
-    """The episode's summary and its at-fault collisions; no summary when the ego could not even be inserted."""
+    """The episode's summary and its collisions; no summary when the ego could not even be inserted."""
     try:
         result = run_episode(episode.config())
     except ScenarioError as err:  # traffic too dense at the ego's departure: no episode, counted apart
         return episode, None, str(err)
-    return episode, result.summary, [(c.t, c.other_id, c.kind) for c in result.collisions if c.ego_at_fault]
+    return episode, result.summary, [{"t": c.t, "other": c.other_id, "kind": c.kind, "ego_at_fault": c.ego_at_fault,
+                                      "rule": c.rule} for c in result.collisions]
 
 
 def plot(by_policy: dict, path: Path) -> None:
@@ -137,13 +139,15 @@ def main() -> None:
             "actuator_fault_share": m["actuator_fault_s"] / m["duration_s"],
             "minimal_risk_per_episode": m["minimal_risk_maneuvers"] / n,
             "mean_speed_mps": m["mean_speed_mps"]}
-    at_fault = [{"command": e.command(), "collisions": hits} for e, _, hits in results if hits]
+    collided = [{"command": e.command(), "collisions": hits} for e, _, hits in results if hits]
+    at_fault = [{"command": c["command"], "collisions": [h for h in c["collisions"] if h["ego_at_fault"]]}
+                for c in collided if any(h["ego_at_fault"] for h in c["collisions"])]
     args.out.mkdir(parents=True, exist_ok=True)
     plot(by_policy, args.out / "soak_by_policy.png")
     total = sum(p["collisions_at_fault"] for p in by_policy.values())
     write_figures({"episodes": len(results), "collisions_at_fault": total,
                    "at_fault_per_1000_episodes": 1000.0 * total / len(results), "by_policy": by_policy,
-                   "at_fault_episodes": at_fault, "not_started": not_started}, args.json)
+                   "at_fault_episodes": at_fault, "collision_episodes": collided, "not_started": not_started}, args.json)
 
 
 if __name__ == "__main__":

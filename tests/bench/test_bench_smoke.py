@@ -39,6 +39,9 @@ def test_benchmark_smoke(tmp_path, script, keys):
     if script == "soak.py":
         assert figures["episodes"] == 3 and (tmp_path / "soak_by_policy.png").stat().st_size > 1000
         assert all(e["command"].startswith(".venv/bin/drivestack run") for e in figures["at_fault_episodes"])
+        listed = [h for e in figures["collision_episodes"] for h in e["collisions"]]
+        assert len(listed) == sum(p["collisions"] for p in figures["by_policy"].values())
+        assert sum(h["ego_at_fault"] for h in listed) == figures["collisions_at_fault"]
     if script == "junctions.py":
         assert set(figures["goal_reached_rate"]) == {f"{s}/{p}" for s in ("town", "intersection")
                                                      for p in ("sumo", "fsm", "dqn")}

@@ -1,6 +1,6 @@
 """Junctions in real traffic: fsm and dqn reach their destinations with no collision at fault and no red light run,
 in a time reported against SUMO's own driver on the same seeds (the issue's acceptance; figures on 24 seeds in
-docs/junctions.md, where the intersection is 20 of 24: these 8 seeds are among its easier ones)"""
+docs/junctions.md, where the intersection is 21 of 24: these 8 seeds are among its easier ones)"""
 
 import pytest
 
