@@ -22,11 +22,6 @@ from planners.trajectory.planner import FrenetPlanner, TrajectoryConfig
 LANE_WIDTH_M = 3.5
 
 
-def _lane_path(lane_id: str, index: int, xy: np.ndarray, speed_limit_mps: float) -> LanePath:
-    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
-    return LanePath(lane_id, (lane_id,), xy, s, LANE_WIDTH_M, speed_limit_mps, index)
-
-
 @dataclass(frozen=True)
 class SyntheticRoad:
     """Lanes as polylines, lane 0 rightmost; the ego's lane is the one it is nearest to."""
@@ -36,8 +31,9 @@ class SyntheticRoad:
     @classmethod
     def straight(cls, lane_count: int = 3, length_m: float = 3000.0, speed_limit_mps: float = 33.3) -> SyntheticRoad:
         """Parallel lanes along +x from x = -100 m, lane i centred at y = i * 3.5 m."""
-        return cls(tuple(_lane_path(f"lane_{i}", i, np.array([[-100.0, i * LANE_WIDTH_M], [length_m, i * LANE_WIDTH_M]]),
-                                    speed_limit_mps) for i in range(lane_count)))
+        centre_lines = [np.array([[-100.0, i * LANE_WIDTH_M], [length_m, i * LANE_WIDTH_M]]) for i in range(lane_count)]
+        return cls(tuple(LanePath.of_polyline(f"lane_{i}", xy, LANE_WIDTH_M, speed_limit_mps, i)
+                         for i, xy in enumerate(centre_lines)))
 
     @classmethod
     def turn(cls, radius_m: float, angle_rad: float = math.pi / 2, straight_m: float = 80.0,
@@ -47,7 +43,7 @@ class SyntheticRoad:
         arc = np.stack([radius_m * np.sin(phi), radius_m * (1 - np.cos(phi))], axis=1)
         end, heading = arc[-1], np.array([math.cos(angle_rad), math.sin(angle_rad)])
         xy = np.vstack([[[-straight_m, 0.0]], arc, [end + straight_m * heading]])
-        return cls((_lane_path("turn_0", 0, xy, speed_limit_mps),))
+        return cls((LanePath.of_polyline("turn_0", xy, LANE_WIDTH_M, speed_limit_mps),))
 
     def geometry(self, x: float, y: float) -> LaneGeometry:
         projections = [lane.project(np.array([[x, y]])) for lane in self.lanes]
