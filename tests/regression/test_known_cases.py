@@ -56,6 +56,7 @@ from pathlib import Path
 
 import pytest
 
+from hierarchy.faults import FAULT_KINDS
 from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import run_episode
 from hierarchy.supervisor import SupervisorConfig
@@ -102,6 +103,21 @@ def test_the_soaks_cases_end_without_an_at_fault_collision(scenario, policy, see
                                    duration_s=60.0, random_faults=True))
     assert [c for c in result.collisions if c.ego_at_fault] == []
     assert result.metrics["degraded_s"] > 0.0  # its fault was there and seen
+
+
+# the first junction soak with every fault kind (bench/soak.py --episodes 600 --seed 4000 --faults random-all
+# --scenarios town:100,intersection:300): four at-fault collisions, each after a sensor fault (frozen or noisy); open
+OPEN_JUNCTION_CASES = [("town", "dqn", 3004086, 100.0), ("town", "random", 3004178, 100.0),
+                       ("intersection", "random", 3004467, 300.0), ("town", "random", 3004586, 100.0)]
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="open release blockers: at-fault collisions after a sensor fault, not yet fixed")
+@pytest.mark.parametrize("scenario,policy,seed,density", OPEN_JUNCTION_CASES)
+def test_the_all_faults_soaks_cases_end_without_an_at_fault_collision(scenario, policy, seed, density):
+    result = run_episode(RunConfig(scenario=scenario, policy=policy, seed=seed, density_veh_h_lane=density,
+                                   duration_s=60.0, random_faults=True, random_fault_kinds=FAULT_KINDS))
+    assert [c for c in result.collisions if c.ego_at_fault] == []
 
 
 def test_a_partial_dropout_that_thins_the_tracks_out_is_noticed(monkeypatch):
