@@ -2,7 +2,9 @@
 
 The ``SafetySupervisor`` checks every proposed maneuver for legality (the lane exists,
 the route allows it; in a queue, slower than ``min_lane_change_speed_mps``, only the route may
-ask for a lane change: there it means metres of creeping sideways across two lanes), safety
+ask for a lane change: there it means metres of creeping sideways across two lanes, and only with
+``slow_lane_change_room_m`` free ahead, lest it stop across the line with its tail in the lane it
+leaves, before a red light or the target lane's queue), safety
 (gap acceptance on tracks inflated by their uncertainty: an RSS safe longitudinal distance to
 the new leader and follower, and a floor on the time to collision) and certainty (no lane
 change on degraded perception or on too uncertain tracks in the target lane). A rejected
@@ -21,15 +23,17 @@ to keep the lane becomes a change to the right when that change passes every che
 right lane has no car ahead within ``keep_right_free_headway_s`` at the ego's speed.
 
 While perception is degraded the tracks cannot be trusted: the ego brakes as hard as it
-must to stop short of where the last leader seen before the fault could at worst have
-stopped (braking at ``front_brake_max_mps2`` from its last speed; with no leader, short of
-``clear_ahead_m``), and once the fault has lasted ``minimal_risk_after_s`` it stops in its
-lane at ``controlled_stop_decel_mps2`` or harder (the minimal-risk maneuver). An actuator fault
-forbids lane changes and starts that stop at once; with the steering stuck, at
-``stuck_steering_stop_decel_mps2``, for the ego drifts sideways until it stands. The stop never
-ends inside a junction: with one ahead that the ego can still stop for at
-``junction_stop_decel_mps2``, it stops at its line; one it cannot stop for, or is inside, it
-clears first (braking meanwhile only for the last leader seen).
+must to stop short of where the leader seen before the fault could at worst have stopped
+(braking at ``front_brake_max_mps2`` from its last speed; with no leader, short of
+``clear_ahead_m``; the nearest such place over the last ``fault_noticed_late_s`` before the fault
+was noticed, for a fault may corrupt the tracks before its monitor flags it), and once the fault
+has lasted ``minimal_risk_after_s`` it stops in its lane at ``controlled_stop_decel_mps2`` or
+harder (the minimal-risk maneuver). An actuator fault forbids lane changes and starts that stop
+at once; with the steering stuck, at ``stuck_steering_stop_decel_mps2``, for the ego drifts
+sideways until it stands. The stop never ends inside a junction: with one ahead that the ego can
+still stop for at ``junction_stop_decel_mps2``, it stops at its line; one it cannot stop for, or
+is inside, it clears first, until its tail is ``junction_clear_margin_m`` out (braking meanwhile
+only for the last leader seen).
 
 RSS parameters (Shalev-Shwartz et al. 2017, "On a formal model of safe and scalable
 self-driving cars"): response time 0.5 s for the ego and 1.0 s for others, at most
@@ -39,6 +43,8 @@ vehicle, at most 8 m/s^2 by the front one.
 
 from __future__ import annotations
 
+import math
+from collections import deque
 from dataclasses import dataclass, field, fields
 
 import numpy as np
@@ -98,10 +104,13 @@ class SupervisorConfig:
     abort_gap_factor: float = 0.5
     merging_horizon_s: float = 2.0
     min_lane_change_speed_mps: float = 5.0
+    slow_lane_change_room_m: float = 20.0  # slower than that, a lane change starts only with this much room ahead
     minimal_risk_after_s: float = 1.0
+    fault_noticed_late_s: float = 1.0  # the health monitor may flag a fault this late: the tracks before are suspect
     controlled_stop_decel_mps2: float = 2.0
     stuck_steering_stop_decel_mps2: float = 6.0
     junction_stop_decel_mps2: float = 6.0  # the minimal-risk stop brakes up to this to stop short of a junction
+    junction_clear_margin_m: float = 2.0  # it stops only once its tail is this far out of the junction
     gap_acceptance: GapAcceptance = field(default_factory=GapAcceptance)
     unseen_traffic: UnseenTrafficConfig = field(default_factory=UnseenTrafficConfig)
     clear_ahead_m: float = 100.0
@@ -115,8 +124,17 @@ class SupervisorConfig:
     keep_right_free_headway_s: float = 8.0
 
     def __post_init__(self) -> None:
-        require_finite(self, (f.name for f in fields(self) if f.name not in ("gap_acceptance", "unseen_traffic",
-                                                                             "keep_right")))
+        may_be_zero = ("slow_lane_change_room_m", "fault_noticed_late_s", "junction_clear_margin_m")
+        require_finite(self, (f.name for f in fields(self)
+                              if f.name not in ("gap_acceptance", "unseen_traffic", "keep_right", *may_be_zero)))
+        require_finite(self, may_be_zero, strict=False)
+
+
+def room_to_change_lanes_m(world: WorldModel, offset: int) -> float:
+    """How far the ego can drive on while it changes ``offset`` lanes: to the stop line of a red or amber light, or
+    to the nearest track ahead in the target lane."""
+    ahead, _ = world.neighbours(offset)
+    return min(world.route.distance_to_stop_m, math.inf if ahead is None else ahead.gap_m)
 
 
 def rss_safe_distance(rear_speed_mps: float, front_speed_mps: float, response_s: float, accel_mps2: float,
@@ -152,8 +170,10 @@ class SafetySupervisor:
     def reset(self) -> None:
         self._braking = False
         self._odometer_m, self._last_t = 0.0, None
-        self._last_healthy: tuple[float, float] | None = None  # (odometer, worst-case stop of the leader ahead)
+        # (t, odometer, worst-case stop of the leader ahead) on the healthy ticks of the last fault_noticed_late_s
+        self._healthy: deque[tuple[float, float, float]] = deque()
         self._degraded_since: float | None = None
+        self._in_junction_at_m = -math.inf  # the odometer when the ego's front was last inside a junction
         self._stopped_at_line = False  # at the stop sign or all-way stop ahead
         self.unseen.reset()
         reset_if_supported(self.fallback)
@@ -196,9 +216,12 @@ class SafetySupervisor:
             return "route_requires_other_side"
         if lane_ends_sooner(world, offset, c.lane_end_margin_m) and route.required_lane_offset * offset <= 0:
             return "target_lane_ends"
-        if world.ego.speed_mps < c.min_lane_change_speed_mps and route.required_lane_offset * offset <= 0:
-            # in a queue a lane change takes many metres of sideways creeping, straddling two lanes: only for the route
-            return "too_slow_for_lane_change"
+        if world.ego.speed_mps < c.min_lane_change_speed_mps:
+            if route.required_lane_offset * offset <= 0:
+                # in a queue a lane change takes many metres of sideways creeping, straddling two lanes: only for the route
+                return "too_slow_for_lane_change"
+            if room_to_change_lanes_m(world, offset) < c.slow_lane_change_room_m:
+                return "no_room_to_finish_lane_change"  # it would stop across the line, its tail in the lane it left
         if world.perception_degraded:
             return "perception_degraded"
         if world.actuator_fault is not None:
@@ -285,7 +308,7 @@ class SafetySupervisor:
     def give_way(self, world: WorldModel) -> GiveWay | None:
         """Whether and where the ego waits at the junction ahead (planners/right_of_way.py) or for a track crossing its
         path there, or None. Inside a junction only at a turn's waiting point or short of a conflict it can still stop
-        for.
+        for; inside one entered with priority only for a track in its path.
 
         At a stop sign or an all-way stop the ego first comes to a full stop at the line.
         """
@@ -299,8 +322,10 @@ class SafetySupervisor:
             self._stopped_at_line = world.ego.speed_mps < 0.1 and junction.distance_m <= c.stop_line_reach_m
             if not self._stopped_at_line:
                 return GiveWay("stop_sign", junction.distance_m)
-        wait = right_of_way(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, c.gap_acceptance,
-                            self._unseen_traffic(world))
+        entered_with_priority = junction.distance_m < 0.0 and not junction.gives_way  # nothing to yield to inside
+        wait = None if entered_with_priority else \
+            right_of_way(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, c.gap_acceptance,
+                         self._unseen_traffic(world))
         crossing = crossing_in_path(world.lanes.ego_lane, world.ego.speed_mps, world.ego_length_m, world.ego_width_m,
                                     world.tracks, junction, c.gap_acceptance)
         return min((w for w in (wait, crossing) if w is not None), key=lambda w: w.stop_m, default=None)
@@ -323,19 +348,24 @@ class SafetySupervisor:
         if self._last_t is not None:
             self._odometer_m += v * (world.t - self._last_t)
         self._last_t = world.t
+        junction = world.route.junction
+        if junction is not None and junction.distance_m < 0.0:
+            self._in_junction_at_m = self._odometer_m  # SUMO's lane is the front's: the tail is still inside after it
         actuator_stop = None if world.actuator_fault is None else \
             c.stuck_steering_stop_decel_mps2 if world.actuator_fault == "steering" else c.controlled_stop_decel_mps2
         if not world.perception_degraded:
             self._degraded_since = None
-            ahead, _ = world.neighbours(0)
-            worst_stop_m = c.clear_ahead_m if ahead is None else \
-                ahead.gap_m + ahead.track.speed_mps ** 2 / (2.0 * c.front_brake_max_mps2)
-            self._last_healthy = (self._odometer_m, worst_stop_m)
+            leaders = (n for n in (world.neighbours(0)[0], world.leader_in_path()) if n is not None)
+            worst_stop_m = min((n.gap_m + n.track.speed_mps ** 2 / (2.0 * c.front_brake_max_mps2) for n in leaders),
+                               default=c.clear_ahead_m)
+            self._healthy.append((world.t, self._odometer_m, worst_stop_m))
+            while world.t - self._healthy[0][0] > c.fault_noticed_late_s + 1e-9:
+                self._healthy.popleft()
             return actuator_stop
         if self._degraded_since is None:
             self._degraded_since = world.t
-        odometer, worst_stop_m = self._last_healthy or (self._odometer_m, 0.0)
-        room_m = worst_stop_m - (self._odometer_m - odometer) - c.standstill_gap_m
+        room_m = min((worst_stop_m - (self._odometer_m - odometer) for _, odometer, worst_stop_m in self._healthy),
+                     default=0.0) - c.standstill_gap_m
         stop = actuator_stop or 0.0
         if world.t - self._degraded_since >= c.minimal_risk_after_s - 1e-9:
             stop = max(stop, c.controlled_stop_decel_mps2)
@@ -344,12 +374,15 @@ class SafetySupervisor:
 
     def _stop_outside_junctions(self, world: WorldModel, decel_mps2: float) -> float:
         """The minimal-risk stop's braking, so that the ego stands outside junctions: at the line of the one ahead
-        when it can stop there at ``junction_stop_decel_mps2``; none until it has cleared one it cannot stop for."""
+        when it can stop there at ``junction_stop_decel_mps2``; none until its tail has cleared one it cannot stop
+        for."""
         junction, v = world.route.junction, world.ego.speed_mps
-        if decel_mps2 <= 0.0 or junction is None or v < 0.1 or world.actuator_fault == "steering":
+        if decel_mps2 <= 0.0 or v < 0.1 or world.actuator_fault == "steering":
             return decel_mps2  # with the steering stuck the ego drifts sideways: it stops at once wherever it is
-        if junction.distance_m < 0.0:
-            return 0.0  # inside: clear it
+        if self._odometer_m - self._in_junction_at_m < world.ego_length_m + self.config.junction_clear_margin_m:
+            return 0.0  # inside, or its tail is: clear it
+        if junction is None:
+            return decel_mps2
         to_line_decel = v ** 2 / (2.0 * max(junction.distance_m, 0.1))
         if to_line_decel > self.config.junction_stop_decel_mps2:
             return 0.0  # too close to stop short of it: clear it

@@ -151,7 +151,7 @@ class SumoWorld:
         self._junction_maps: dict[tuple[str, str], JunctionAhead] = {}
         self._has_junctions = any(j.getType() not in ("dead_end", "internal") for j in self.road.net.getNodes())
         self._junction: JunctionAhead | None = None  # the junction ahead as of the last step on a normal lane
-        self._in_junction_giving_way: JunctionAhead | None = None  # the junction the ego is in, entered giving way
+        self._in_junction: JunctionAhead | None = None  # the junction the ego is in, as it met it at the line
         self._junction_inside: JunctionAhead | None = None
         self.collisions: list[CollisionEvent] = []
         self.sumo_lane_contacts: set[str] = set()  # vehicles SUMO's lane check had touch the ego while they did not
@@ -300,23 +300,28 @@ class SumoWorld:
         self._check_collisions()
 
     def _note_junction(self, lane_before: str) -> None:
-        """Remember the junction the ego enters on a link that gives way, until it leaves it; inside, at a turn's
-        waiting point, the junction as the ego sees it there (``_junction_inside``)."""
+        """Remember the junction the ego enters as it met it at the line, until it leaves it; inside, the junction as
+        the ego sees it there (``_junction_inside``)."""
         inside = self._ego_lane.startswith(":")
         if inside and not lane_before.startswith(":"):
-            entered = self._junction
-            self._in_junction_giving_way = entered if entered is not None and entered.gives_way else None
+            self._in_junction = self._junction
         elif not inside:
-            self._in_junction_giving_way = None
+            self._in_junction = None
         if not inside:
             self._junction = self.junction_ahead()
-        self._junction_inside = self._waiting_inside() if inside else None
+        self._junction_inside = self._seen_inside() if inside else None
 
-    def _waiting_inside(self) -> JunctionAhead | None:
-        """The junction the ego is in, entered without priority (``distance_m``: minus how far past the stop line):
-        live signal states, and traffic that had a red light when the ego entered must let it clear (only such
-        vehicles already inside count)."""
-        entered = self._in_junction_giving_way
+    @property
+    def _in_junction_giving_way(self) -> JunctionAhead | None:
+        """The junction the ego is in, when it entered it on a link that gives way (for the fault attribution)."""
+        entered = self._in_junction
+        return entered if entered is not None and entered.gives_way else None
+
+    def _seen_inside(self) -> JunctionAhead | None:
+        """The junction the ego is in (``distance_m``: minus how far past the stop line), whatever its entry's
+        priority, so the check for what stands or crosses in its path runs there: live signal states, and traffic
+        that had a red light when the ego entered must let it clear (only such vehicles already inside count)."""
+        entered = self._in_junction
         if entered is None:
             return None
         past_m = self._ego_lane_pos + (0.0 if self._ego_lane == entered.wait_lane else entered.wait_at_m)

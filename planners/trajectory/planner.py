@@ -156,7 +156,7 @@ class FrenetPlanner:
         if to_stop < gap and speed0 ** 2 / (2.0 * max(to_stop, 0.1)) <= c.max_stop_decel_mps2:
             gap, leader_speed = to_stop, 0.0
         junction = world.route.junction
-        clearing = junction is not None and junction.distance_m < 0.0  # inside a junction entered giving way
+        clearing = junction is not None and junction.distance_m < 0.0 and junction.gives_way  # entered giving way
         idm = c.urban_idm if path.speed_limit_mps <= c.urban_speed_limit_mps else c.idm
         if clearing:
             idm = replace(idm, max_accel_mps2=c.clearing_accel_mps2)

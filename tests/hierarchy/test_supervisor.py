@@ -209,3 +209,60 @@ def test_the_minimal_risk_stop_never_ends_inside_a_junction(straight_world):
     assert blind_at(100.0) == pytest.approx(SupervisorConfig().controlled_stop_decel_mps2)  # stands before it anyway
     assert blind_at(12.0) < 1.5  # 7 m/s^2 to stop short: clear it, braking only for the last leader seen
     assert blind_at(-3.0) < 1.5  # inside: clear it
+
+
+def test_the_minimal_risk_stop_waits_until_the_tail_is_out_of_the_junction(straight_world):
+    """SUMO puts the ego on the lane its front is on: out of the junction by the lane, its tail is still inside
+    (town soak 3,004,086, where a turning truck clipped it); it stops once the tail is 2 m out."""
+    from dataclasses import replace
+
+    from hierarchy.types import JunctionAhead
+
+    supervisor, ego = SafetySupervisor(), EgoState(500.0, LANE_WIDTH_M, 0.0, 3.0)
+    inside = staged(straight_world, [], ego=ego, t=0.0)
+    supervisor.minimal_risk_decel_mps2(replace(inside, route=replace(inside.route,
+                                                                     junction=JunctionAhead(-5.0, "G", 12.0))))
+
+    def blind_at(t):
+        return supervisor.minimal_risk_decel_mps2(replace(staged(straight_world, [], ego=ego, t=t),
+                                                          perception_degraded=True))
+
+    assert blind_at(0.5) < 0.5 and blind_at(1.5) < 0.5  # 4.5 m on: the tail is 0.2 m out
+    assert blind_at(2.5) == pytest.approx(SupervisorConfig().controlled_stop_decel_mps2)  # 7.5 m on: out
+
+
+def test_a_fault_noticed_late_keeps_the_stop_to_the_leader_seen_just_before_it(straight_world):
+    """The last healthy ticks' tracks may be corrupt already (intersection soak 3,004,467: under strong noise the
+    car ahead seemed to turn out of the lane just before the fault was flagged): the stop keeps to the nearest
+    place a leader seen in the last ``fault_noticed_late_s`` could have stopped."""
+    from dataclasses import replace
+
+    ego = EgoState(500.0, LANE_WIDTH_M, 0.0, 4.0)
+
+    def blind_decel(config=SupervisorConfig()):
+        supervisor = SafetySupervisor(config)
+        supervisor.minimal_risk_decel_mps2(staged(straight_world, [(512.0, LANE_WIDTH_M, 1.0)], ego=ego, t=0.0))
+        supervisor.minimal_risk_decel_mps2(staged(straight_world, [], ego=ego, t=0.5))  # the leader seems gone
+        return supervisor.minimal_risk_decel_mps2(replace(staged(straight_world, [], ego=ego, t=0.6),
+                                                          perception_degraded=True))
+
+    # 7.4 m bumper to bumper at t = 0, the leader could stop within 1 / 16 m, the ego has covered 2.4 m since
+    assert blind_decel() == pytest.approx(4.0 ** 2 / (2 * (7.4 + 1.0 / 16 - 2.4 - 3.0)), rel=0.02)
+    assert blind_decel(SupervisorConfig(fault_noticed_late_s=0.0)) < 0.5  # the last tick alone: nothing ahead
+
+
+def test_slow_a_lane_change_for_the_route_starts_only_with_room_to_finish_it(straight_world):
+    """At walking pace the change takes many metres; 9 m before a red light the ego would stop across the line
+    with its tail in the lane it left (town soak 3,004,178)."""
+    from hierarchy.types import RouteContext
+
+    supervisor, slow = SafetySupervisor(), EgoState(500.0, LANE_WIDTH_M, 0.0, 2.0)
+
+    def change_right(stop_m, vehicles=()):
+        route = RouteContext(("e",), required_lane_offset=-1, distance_to_mandatory_change_m=60.0,
+                             distance_to_stop_m=stop_m)
+        return supervisor.review(staged(straight_world, list(vehicles), ego=slow, route=route), Maneuver.CHANGE_RIGHT)
+
+    assert change_right(9.0).override_reason == "no_room_to_finish_lane_change"
+    assert change_right(40.0).approved is Maneuver.CHANGE_RIGHT
+    assert change_right(40.0, [(515.0, 0.0, 0.5)]).override_reason == "no_room_to_finish_lane_change"  # a queue there

@@ -96,6 +96,20 @@ def test_the_minor_road_yields_to_the_major_one_and_not_the_other_way(nets):
     assert reason_to_wait(major, (car_on(from_south, from_south.conflict_s - 20.0, 10.0),), 8.0, 4.7) is None
 
 
+def test_inside_a_junction_entered_with_priority_the_world_still_gives_the_junction(nets):
+    """So that what stands in the ego's path through it is checked (town soak 3,004,086); it asks no yielding."""
+    scenario = Scenario("crafted", nets["priority"], route_files=(nets["priority"].parent / "none.rou.xml",),
+                        ego_route=("w_in", "e_out"), ego_depart_lane=0, ego_depart_pos_m=90.0, ego_depart_speed_mps=10.0,
+                        warmup_s=0.0)
+    with SumoWorld(scenario, scenario.ego_route, seed=1) as world:
+        world.start()
+        while not world.ego_lane_id.startswith(":"):
+            world.step(lane_following_pose(world, 10.0))
+        inside = world.route_context().junction
+    assert inside is not None and inside.distance_m < 0.0 and not inside.gives_way and inside.area_xy is not None
+    assert give_way(inside, (), 10.0, 4.7) is None
+
+
 def test_on_the_minor_road_the_ego_needs_to_see_far_enough_along_the_major_one(nets):
     """With the front corner radars the major road is in view far enough 20 m short of the line at 10 m/s; without
     them (front and side cones only: what the sensor had before) a car may come unseen and the ego waits."""

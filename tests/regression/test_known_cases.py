@@ -68,6 +68,7 @@ from perception.tracker import TrackerConfig
 from planners.right_of_way import GapAcceptance
 from planners.trajectory.idm import IDMParams
 from planners.trajectory.planner import TrajectoryConfig
+from scenarios.world import SumoWorld
 
 SOAK_CASES = [("highway", "dqn", 3001412, 1600.0), ("highway", "random", 3001625, 600.0),
               ("highway-exit", "dqn", 3001638, 1000.0), ("highway-exit", "random", 3001703, 1000.0),
@@ -106,18 +107,54 @@ def test_the_soaks_cases_end_without_an_at_fault_collision(scenario, policy, see
 
 
 # the first junction soak with every fault kind (bench/soak.py --episodes 600 --seed 4000 --faults random-all
-# --scenarios town:100,intersection:300): four at-fault collisions, each after a sensor fault (frozen or noisy); open
-OPEN_JUNCTION_CASES = [("town", "dqn", 3004086, 100.0), ("town", "random", 3004178, 100.0),
-                       ("intersection", "random", 3004467, 300.0), ("town", "random", 3004586, 100.0)]
+# --scenarios town:100,intersection:300): four at-fault collisions, each after a sensor fault (frozen or noisy)
+ALL_FAULTS_CASES = {"inside_with_priority": ("town", "dqn", 3004086, 100.0),
+                    "slow_change_before_red": ("town", "random", 3004178, 100.0),
+                    "noticed_late": ("intersection", "random", 3004467, 300.0),
+                    "standing_in_the_turn": ("town", "random", 3004586, 100.0)}
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="open release blockers: at-fault collisions after a sensor fault, not yet fixed")
-@pytest.mark.parametrize("scenario,policy,seed,density", OPEN_JUNCTION_CASES)
-def test_the_all_faults_soaks_cases_end_without_an_at_fault_collision(scenario, policy, seed, density):
-    result = run_episode(RunConfig(scenario=scenario, policy=policy, seed=seed, density_veh_h_lane=density,
-                                   duration_s=60.0, random_faults=True, random_fault_kinds=FAULT_KINDS))
-    assert [c for c in result.collisions if c.ego_at_fault] == []
+def all_faults_case(name: str, **changes) -> list[bool]:
+    """Who was at fault in each collision of the all-faults soak's episode ``name``."""
+    scenario, policy, seed, density = ALL_FAULTS_CASES[name]
+    config = RunConfig(scenario=scenario, policy=policy, seed=seed, density_veh_h_lane=density, duration_s=60.0,
+                       random_faults=True, random_fault_kinds=FAULT_KINDS)
+    return [c.ego_at_fault for c in run_episode(replace(config, **changes)).collisions]
+
+
+@pytest.fixture
+def blind_to_what_stands_in_priority_junctions(monkeypatch):
+    """The world as it was: inside a junction entered with priority it gave the stack no junction."""
+    seen_inside = SumoWorld._seen_inside
+    monkeypatch.setattr(SumoWorld, "_seen_inside",
+                        lambda self: None if self._in_junction_giving_way is None else seen_inside(self))
+
+
+@pytest.mark.parametrize("name", ["inside_with_priority", "standing_in_the_turn"])
+def test_inside_a_junction_entered_with_priority_the_ego_minds_what_stands_in_its_turn(
+        name, request):
+    # 3,004,086: the ego stood in the junction through a frozen sensor and, on recovery, drove into a car standing
+    # 4 m ahead and 2.6 m left of its turn; 3,004,586: the same turn under strong noise. No check looked: the
+    # world gave the junction inside only when entered giving way
+    assert True not in all_faults_case(name)
+    request.getfixturevalue("blind_to_what_stands_in_priority_junctions")
+    assert all_faults_case(name)[-1:] == [True]
+
+
+def test_slow_the_ego_changes_lanes_only_with_room_to_finish_the_change():
+    # 3,004,178: after a frozen sensor, 9 m short of a red light, the ego changed lanes for its route at walking
+    # pace, stopped at the line 38 degrees across it with its tail in the lane it left, and the truck behind there
+    # drove into it at the green (cut_in)
+    assert True not in all_faults_case("slow_change_before_red")
+    assert all_faults_case("slow_change_before_red", safety=SupervisorConfig(slow_lane_change_room_m=0.0)) == [True]
+
+
+def test_the_stop_on_a_fault_noticed_late_keeps_to_the_leader_seen_before_it():
+    # 3,004,467: under 8.6 times the sensor noise the queue's last car, 7 m ahead at 1 m/s, seemed to turn
+    # across the lane and lost its lane; the ego lost its leader and accelerated, and the monitor flagged the
+    # fault 0.3 s later: the stop kept to "no leader" and the ego ran into the car
+    assert True not in all_faults_case("noticed_late")
+    assert all_faults_case("noticed_late", safety=SupervisorConfig(fault_noticed_late_s=0.0)) == [True]
 
 
 def test_a_partial_dropout_that_thins_the_tracks_out_is_noticed(monkeypatch):
