@@ -200,9 +200,11 @@ def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
 
 @pytest.mark.parametrize("scenario,policy,seed,density", [c for c in SOAK_CASES if c[2] in (3001638, 3001703)])
 def test_a_lane_level_contact_of_bodies_apart_is_counted_apart_not_as_a_collision(scenario, policy, seed, density):
-    # the sensor and tracker of the soak (no corner radars, a 160-m front radar, constant-velocity filters): its trace
+    # the sensor and tracker of the soak (no corner radars, a 160-m front radar, constant-velocity filters), and its
+    # minimal-risk stop (on the last healthy tick's leader alone): its trace
     as_soaked = PerceptionConfig(sensor=SensorConfig(fields_of_view=SOAKED_FIELDS_OF_VIEW),
                                  tracker=TrackerConfig(motion_model="cv"))
     result = run_episode(RunConfig(scenario=scenario, policy=policy, seed=seed, density_veh_h_lane=density,
-                                   duration_s=60.0, random_faults=True, sensing=as_soaked))
+                                   duration_s=60.0, random_faults=True, sensing=as_soaked,
+                                   safety=SupervisorConfig(fault_noticed_late_s=0.0)))
     assert result.collisions == () and result.metrics["sumo_lane_contacts"] == 1
