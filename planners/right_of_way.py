@@ -28,6 +28,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
+from hierarchy.geometry import boxes_overlap
 from hierarchy.types import FoePath, GiveWay, JunctionAhead, LanePath, Track
 from hierarchy.validation import require_finite
 
@@ -283,23 +284,6 @@ def _reaches_into(track: Track, area_xy: np.ndarray) -> bool:
         angles = np.arange(8) * (math.pi / 4)
     ends = centre + 0.5 * track.length_m * np.stack([np.cos(angles), np.sin(angles)], axis=1)
     return bool(inside_polygon(np.vstack([centre, ends]), area_xy).any())
-
-
-def boxes_overlap(centres: np.ndarray, headings: np.ndarray, half_size: tuple[float, float],
-                  centre: np.ndarray, heading: float, other_half_size: tuple[float, float]) -> np.ndarray:
-    """Which of the (n,) boxes at ``centres`` (n, 2) turned to ``headings`` (half length, half width ``half_size``)
-    overlap the one box at ``centre`` turned to ``heading`` (separating-axis test)."""
-    u = np.stack([np.cos(headings), np.sin(headings)], axis=1)
-    v = np.stack([-u[:, 1], u[:, 0]], axis=1)
-    u2 = np.array([math.cos(heading), math.sin(heading)])
-    v2 = np.array([-u2[1], u2[0]])
-    offset = centre[None, :] - centres
-    separated = np.zeros(len(centres), dtype=bool)
-    for axis in (u, v, np.broadcast_to(u2, u.shape), np.broadcast_to(v2, u.shape)):
-        reach = half_size[0] * np.abs(np.sum(u * axis, axis=1)) + half_size[1] * np.abs(np.sum(v * axis, axis=1)) \
-            + other_half_size[0] * np.abs(axis @ u2) + other_half_size[1] * np.abs(axis @ v2)
-        separated |= np.abs(np.sum(offset * axis, axis=1)) > reach
-    return ~separated
 
 
 def travel_to_standing_m(path: LanePath, ego_length_m: float, ego_width_m: float, track: Track, heading_rad: float,

@@ -30,27 +30,6 @@ COLLISION_RULES = {
 }
 
 
-def box_corners(x: float, y: float, yaw: float, length_m: float, width_m: float) -> np.ndarray:
-    """Corners (4, 2) of a vehicle box centred at (x, y)."""
-    c, s = math.cos(yaw), math.sin(yaw)
-    half = np.array([[1, 1], [1, -1], [-1, -1], [-1, 1]]) * [length_m / 2, width_m / 2]
-    return np.array([x, y]) + half @ np.array([[c, s], [-s, c]])
-
-
-_NEXT_CORNER = [1, 2, 3, 0]
-
-
-def boxes_overlap(a: np.ndarray, b: np.ndarray) -> bool:
-    """Separating-axis test of two convex quadrilaterals given by their corners."""
-    for box in (a, b):
-        edges = box[_NEXT_CORNER] - box
-        axes = np.stack([-edges[:, 1], edges[:, 0]], axis=1)
-        pa, pb = a @ axes.T, b @ axes.T
-        if np.any((pa.max(axis=0) < pb.min(axis=0)) | (pb.max(axis=0) < pa.min(axis=0))):
-            return False
-    return True
-
-
 @dataclass(frozen=True)
 class EgoInLane:
     """Where the ego's box lies in its lane when it collides: for who cut in on whom."""

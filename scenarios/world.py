@@ -15,10 +15,11 @@ from pathlib import Path
 import numpy as np
 import traci.constants as tc
 
+from hierarchy.geometry import boxes_overlap
 from hierarchy.types import FoePath, GroundTruth, JunctionAhead, LaneGeometry, LanePath, RouteContext, wrap_angle
 from hierarchy.validation import require_finite
 from scenarios.binaries import sumo_binary
-from scenarios.collision import COLLISION_RULES, CollisionEvent, EgoInLane, box_corners, boxes_overlap, classify_collision
+from scenarios.collision import COLLISION_RULES, CollisionEvent, EgoInLane, classify_collision
 from scenarios.demand import EGO_TYPE_ID, write_demand
 from scenarios.errors import ScenarioError, SumoStartError
 from scenarios.road import Road
@@ -383,22 +384,22 @@ class SumoWorld:
             return
         seen = {c.other_id for c in self.collisions}
         pose, c = self._pose, self.config
-        ego_box = box_corners(pose.x, pose.y, pose.yaw, c.ego_length_m, c.ego_width_m)
-        touching_box = box_corners(pose.x, pose.y, pose.yaw, c.ego_length_m + 2 * c.contact_margin_m,
-                                   c.ego_width_m + 2 * c.contact_margin_m)
-        boxes = {truth.ids[i]: box_corners(*truth.xy[i], truth.yaw[i], truth.length_m[i], truth.width_m[i])
-                 for i in near}
+        ego_xy, half = np.array([pose.x, pose.y]), (c.ego_length_m / 2, c.ego_width_m / 2)
+        boxes = (truth.xy[near], truth.yaw[near], np.stack([truth.length_m[near], truth.width_m[near]], axis=1) / 2)
+        ids = [truth.ids[i] for i in near]
+        touching = dict(zip(ids, boxes_overlap(*boxes, ego_xy, pose.yaw,
+                                               (half[0] + c.contact_margin_m, half[1] + c.contact_margin_m))))
         for hit in ego_hits:
             other = hit.victim if hit.collider == EGO_ID else hit.collider
             if other in seen or other not in self._context:
                 continue
-            if other in boxes and boxes_overlap(touching_box, boxes[other]):
+            if touching.get(other, False):
                 self._record_collision(other, "sumo")
                 seen.add(other)
             else:
                 self.sumo_lane_contacts.add(other)
-        for other, box in boxes.items():
-            if other not in seen and boxes_overlap(ego_box, box):
+        for other, overlaps in zip(ids, boxes_overlap(*boxes, ego_xy, pose.yaw, half)):
+            if other not in seen and overlaps:
                 self._record_collision(other, "box")
                 seen.add(other)
 

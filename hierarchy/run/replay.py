@@ -16,8 +16,8 @@ from typing import Any
 
 import numpy as np
 
+from hierarchy.geometry import box_corners
 from hierarchy.types import GroundTruth, WorldModel
-from scenarios.collision import box_corners
 from scenarios.road import Road
 
 REPLAY_SUFFIXES = (".gif", ".mp4")

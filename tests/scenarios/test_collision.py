@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from scenarios.collision import EgoInLane, box_corners, boxes_overlap, classify_collision
+from scenarios.collision import EgoInLane, classify_collision
 
 HEADINGS = [0.0, 0.7, math.pi / 2, -2.5, math.pi]
 
@@ -63,16 +63,6 @@ def test_lane_clearance_counts_the_corners_of_a_box_turned_to_its_lane():
 def test_being_hit_from_behind_or_from_the_side_is_not_the_egos_fault(yaw):
     assert classify_collision(np.zeros(2), yaw, 0.0, place(yaw, -4.5, 0.5)) == ("hit_from_behind", False)
     assert classify_collision(np.zeros(2), yaw, 0.0, place(yaw, -1.0, -2.0)) == ("hit_from_side", False)
-
-
-def test_boxes_overlap_only_when_they_touch_including_rotated_ones():
-    ego = box_corners(0.0, 0.0, 0.0, 4.7, 1.85)
-    assert boxes_overlap(ego, box_corners(4.6, 0.0, 0.0, 4.5, 1.8))  # bumpers 0.1 m into each other
-    assert not boxes_overlap(ego, box_corners(4.7, 0.0, 0.0, 4.5, 1.8))  # 0.1 m apart
-    assert not boxes_overlap(ego, box_corners(0.0, 1.9, 0.0, 4.5, 1.8))  # side by side, 0.075 m apart
-    # a box turned 45 degrees whose axis-aligned hull overlaps the ego's but whose corner does not
-    assert not boxes_overlap(ego, box_corners(3.6, 2.2, math.pi / 4, 2.0, 2.0))
-    assert boxes_overlap(ego, box_corners(2.9, 1.6, math.pi / 4, 2.0, 2.0))
 
 
 @pytest.mark.parametrize("yaw", HEADINGS)

@@ -1,0 +1,34 @@
+"""Oriented vehicle boxes, shared by the collision check on ground truth and the planners' swept-body check."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def box_corners(x: float, y: float, yaw: float, length_m: float, width_m: float) -> np.ndarray:
+    """Corners (4, 2) of a vehicle box centred at (x, y), for drawing."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    half = np.array([[1, 1], [1, -1], [-1, -1], [-1, 1]]) * [length_m / 2, width_m / 2]
+    return np.array([x, y]) + half @ np.array([[c, s], [-s, c]])
+
+
+def boxes_overlap(centres: np.ndarray, headings: np.ndarray, half_sizes: np.ndarray | tuple[float, float],
+                  centre: np.ndarray, heading: float, other_half_size: tuple[float, float]) -> np.ndarray:
+    """Which of the (n,) boxes at ``centres`` (n, 2) turned to ``headings`` (half length and half width
+    ``half_sizes``: one pair for all, or (n, 2)) overlap the box at ``centre`` turned to ``heading``; boxes that
+    only touch overlap (separating-axis test)."""
+    centres = np.asarray(centres, dtype=float).reshape(-1, 2)
+    half_length, half_width = np.broadcast_to(np.asarray(half_sizes, dtype=float), (len(centres), 2)).T
+    u = np.stack([np.cos(headings), np.sin(headings)], axis=1)
+    v = np.stack([-u[:, 1], u[:, 0]], axis=1)
+    u2 = np.array([math.cos(heading), math.sin(heading)])
+    v2 = np.array([-u2[1], u2[0]])
+    offset = np.asarray(centre, dtype=float)[None, :] - centres
+    separated = np.zeros(len(centres), dtype=bool)
+    for axis in (u, v, np.broadcast_to(u2, u.shape), np.broadcast_to(v2, u.shape)):
+        reach = half_length * np.abs(np.sum(u * axis, axis=1)) + half_width * np.abs(np.sum(v * axis, axis=1)) \
+            + other_half_size[0] * np.abs(axis @ u2) + other_half_size[1] * np.abs(axis @ v2)
+        separated |= np.abs(np.sum(offset * axis, axis=1)) > reach
+    return ~separated

@@ -1,0 +1,33 @@
+"""Oriented vehicle boxes: the overlap test the collision check and the swept-body check share."""
+
+import math
+
+import numpy as np
+
+from hierarchy.geometry import box_corners, boxes_overlap
+
+EGO = (np.zeros(2), 0.0, (4.7 / 2, 1.85 / 2))
+
+
+def overlaps(x, y, yaw, length_m, width_m) -> bool:
+    return bool(boxes_overlap(np.array([[x, y]]), np.array([yaw]), (length_m / 2, width_m / 2), *EGO)[0])
+
+
+def test_boxes_overlap_only_when_they_touch_including_rotated_ones():
+    assert overlaps(4.6, 0.0, 0.0, 4.5, 1.8)  # bumpers 0.1 m into each other
+    assert not overlaps(4.7, 0.0, 0.0, 4.5, 1.8)  # 0.1 m apart
+    assert not overlaps(0.0, 1.9, 0.0, 4.5, 1.8)  # side by side, 0.075 m apart
+    # a box turned 45 degrees whose axis-aligned hull overlaps the ego's but whose corner does not
+    assert not overlaps(3.6, 2.2, math.pi / 4, 2.0, 2.0)
+    assert overlaps(2.9, 1.6, math.pi / 4, 2.0, 2.0)
+
+
+def test_many_boxes_with_their_own_sizes_at_once():
+    centres = np.array([[4.6, 0.0], [4.6, 0.0], [0.0, 1.9]])
+    sizes = np.array([[4.5, 1.8], [4.3, 1.8], [4.5, 2.0]]) / 2  # the second is 0.1 m shorter: apart
+    assert boxes_overlap(centres, np.zeros(3), sizes, *EGO).tolist() == [True, False, True]
+
+
+def test_box_corners_lie_at_half_length_and_half_width_from_the_centre():
+    corners = box_corners(1.0, 2.0, math.pi / 2, 4.0, 2.0)  # pointing north
+    assert np.allclose(sorted(map(tuple, corners.round(9))), [(0.0, 0.0), (0.0, 4.0), (2.0, 0.0), (2.0, 4.0)])
