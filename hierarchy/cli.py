@@ -264,9 +264,10 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"wrote the replay {args.record} ({len(replay.frames)} frames)")
     elif args.record is not None:
         tr = result.trace
-        rows = [("t_s", "x_m", "y_m", "yaw_rad", "speed_mps", "d_m", "lane_id")]
-        rows += [(f"{t:.1f}", f"{x:.3f}", f"{y:.3f}", f"{h:.5f}", f"{v:.3f}", f"{d:.3f}", lane)
-                 for t, x, y, h, v, d, lane in zip(tr.t, tr.x, tr.y, tr.yaw, tr.speed_mps, tr.d_m, tr.lane_ids)]
+        rows = [("t_s", "x_m", "y_m", "yaw_rad", "speed_mps", "d_m", "lane_id", "maneuver", "giving_way")]
+        rows += [(f"{t:.1f}", f"{x:.3f}", f"{y:.3f}", f"{h:.5f}", f"{v:.3f}", f"{d:.3f}", lane, maneuver, why)
+                 for t, x, y, h, v, d, lane, maneuver, why in zip(tr.t, tr.x, tr.y, tr.yaw, tr.speed_mps, tr.d_m,
+                                                                 tr.lane_ids, tr.maneuvers, tr.giving_way)]
         write_atomic(args.record, csv_text(rows))
     return 0
 

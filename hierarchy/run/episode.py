@@ -37,6 +37,8 @@ class EgoTrace:
     speed_mps: np.ndarray
     d_m: np.ndarray
     lane_ids: tuple[str, ...]
+    maneuvers: tuple[str, ...] = ()  # the maneuver in force ("" where SUMO drives the ego)
+    giving_way: tuple[str, ...] = ()  # why the ego waits at a junction where no red light stops it ("": it does not)
 
 
 @dataclass(frozen=True)
@@ -82,6 +84,8 @@ class EpisodeRunner:
         self.loop_wall_s = 0.0
         self._rows: list[tuple] = []
         self._lanes_seen: list[str] = []
+        self._maneuvers: list[str] = []
+        self._giving_way: list[str] = []
         self._traffic_speed_sum = 0.0
         self._traffic_speed_samples = 0
         self._pending: WorldModel | None = None
@@ -163,6 +167,8 @@ class EpisodeRunner:
             self._traffic_speed_samples += len(truth)
         self._rows.append((self.world.t, ego.x, ego.y, ego.yaw, ego.speed_mps, ego.d))
         self._lanes_seen.append(self.world.ego_lane_id)
+        self._maneuvers.append("" if out is None else out.maneuver.name.lower())
+        self._giving_way.append("" if out is None else out.giving_way or "")
         if self.sumo_drives:
             self.world.step(None)
         else:
@@ -209,7 +215,8 @@ class EpisodeRunner:
         summary = self.recorder.finish(self.outcome or "time_limit", world.collisions, world.red_light_violations,
                                        perception_stats, len(world.sumo_lane_contacts), world.reroutes, replaced)
         table = np.array(self._rows, dtype=float).reshape(-1, 6)
-        trace = EgoTrace(*table.T, lane_ids=tuple(self._lanes_seen))
+        trace = EgoTrace(*table.T, lane_ids=tuple(self._lanes_seen), maneuvers=tuple(self._maneuvers),
+                         giving_way=tuple(self._giving_way))
         traffic = self._traffic_speed_sum / self._traffic_speed_samples if self._traffic_speed_samples else None
         return EpisodeResult(summary, summarize([summary]), summary.outcome, tuple(world.collisions), trace,
                              self.loop_wall_s, traffic)

@@ -3,6 +3,8 @@
 import csv
 import json
 
+import pytest
+
 from hierarchy.cli import main
 from hierarchy.run.metrics import METRIC_KEYS
 
@@ -19,6 +21,18 @@ def test_run_writes_every_metric_and_the_ego_trace(tmp_path, capsys):
     assert "mean_speed_mps" in printed and "policy keep-lane, seed 3" in printed
     rows = list(csv.DictReader(record.open()))
     assert len(rows) == 80 and rows[0]["lane_id"].startswith("main_in")
+
+
+def test_the_ego_trace_says_why_the_ego_waits_at_a_junction(tmp_path):
+    out, record = tmp_path / "m.json", tmp_path / "ego.csv"
+    assert main(["run", "--scenario", "intersection", "--policy", "fsm", "--duration", "40", "--seed", "5",
+                 "--json", str(out), "--record", str(record)]) == 0
+    waits = json.loads(out.read_text())["give_way_s_by_reason"]
+    rows = list(csv.DictReader(record.open()))
+    assert waits and {r["maneuver"] for r in rows} <= {"keep_lane", "change_left", "change_right"}
+    for reason, seconds in waits.items():
+        assert sum(r["giving_way"] == reason for r in rows) * 0.1 == pytest.approx(seconds, abs=0.05)
+    assert {r["giving_way"] for r in rows} - {""} == set(waits)
 
 
 def test_unknown_scenario_is_a_clear_error(tmp_path, capsys):
