@@ -387,8 +387,9 @@ class SumoWorld:
         ego_xy, half = np.array([pose.x, pose.y]), (c.ego_length_m / 2, c.ego_width_m / 2)
         boxes = (truth.xy[near], truth.yaw[near], np.stack([truth.length_m[near], truth.width_m[near]], axis=1) / 2)
         ids = [truth.ids[i] for i in near]
-        touching = dict(zip(ids, boxes_overlap(*boxes, ego_xy, pose.yaw,
-                                               (half[0] + c.contact_margin_m, half[1] + c.contact_margin_m))))
+        touching = {} if not ego_hits else \
+            dict(zip(ids, boxes_overlap(*boxes, ego_xy, pose.yaw,
+                                        (half[0] + c.contact_margin_m, half[1] + c.contact_margin_m))))
         for hit in ego_hits:
             other = hit.victim if hit.collider == EGO_ID else hit.collider
             if other in seen or other not in self._context:
