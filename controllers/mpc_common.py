@@ -164,6 +164,12 @@ def lag_factors(params: VehicleParams, dt_s: float) -> tuple[float, float, float
     return e_s, g_s, e_a, g_a
 
 
+# a solved problem meets its bounds only to the solver's tolerance (OSQP: 1e-3 absolute plus 1e-3 relative to the
+# constraint values): at 1e-3 a solve of a start from a hard stop, 0.0011 m/s^2 over the limit, was thrown away.
+# The plant clips every request to its limits.
+LIMIT_TOLERANCE = 1e-2
+
+
 @dataclass
 class ControllerStats:
     """Counts of what the controller did; fallbacks are also flagged on each Command."""
@@ -222,8 +228,9 @@ class GuardedMpc:
         u = result.inputs
         lim = self.limits
         return bool(result.ok and u.shape == (self.config.horizon, 2) and np.all(np.isfinite(u))
-                    and np.all(np.abs(u[:, 0]) <= lim.steer_rad + 1e-3)
-                    and np.all((u[:, 1] >= lim.accel_min_mps2 - 1e-3) & (u[:, 1] <= lim.accel_max_mps2 + 1e-3)))
+                    and np.all(np.abs(u[:, 0]) <= lim.steer_rad + LIMIT_TOLERANCE)
+                    and np.all((u[:, 1] >= lim.accel_min_mps2 - LIMIT_TOLERANCE)
+                               & (u[:, 1] <= lim.accel_max_mps2 + LIMIT_TOLERANCE)))
 
     def control(self, ego: EgoState, trajectory: Trajectory) -> Command:
         z0 = initial_state(ego)

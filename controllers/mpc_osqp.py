@@ -7,7 +7,8 @@ and the QP is posed in deviations from the reference:
     min  sum_k e_k' Q_k e_k + du_k' R du_k + rate terms + w_s s_k
     s.t. e_{k+1} = A_k e_k + B_k du_k,  e_0 = z_0 - z_ref,0
          input bounds, steering-rate and jerk bounds on command changes,
-         speed >= -(braking left in the actuator) * lag (the plant's brakes hold at zero, the model's
+         speed >= -(braking left in the actuator) * lag, or lower where even the brake command's
+         fastest release at the jerk limit dips lower (the plant's brakes hold at zero, the model's
          do not), |lateral acceleration| <= a_max + s_k, s_k >= 0 (soft).
 
 Q_k weighs the lateral and longitudinal error in the reference's frame. The sparsity
@@ -247,6 +248,10 @@ class LtvMpcOsqp(GuardedMpc):
         # the plant's brakes hold it at zero, the linear model's do not: braking still in the actuator
         # would take its speed below zero by up to |a| * lag, which made the last metre of a stop infeasible
         lower[r:r + N] -= max(0.0, -z0[ACC]) * self.params.accel_lag_s
+        # with the brake command itself still to release at the jerk limit, the dip can be deeper (a stop braked
+        # hard to its last centimetres was infeasible): no lower than the fastest release reaches
+        np.minimum(lower[r:r + N], self._fastest_speed_error(e0, u_ref[:, 1], float(previous_input[1])) - 0.01,
+                   out=lower[r:r + N])
         a_max = self.config.max_lat_accel_mps2
         steer_state_ref = np.append(ref.steer[1:], ref.steer[-1])
         r = rows["lat"]
@@ -255,6 +260,19 @@ class LtvMpcOsqp(GuardedMpc):
         # linear cost of the rate terms
         change_next = np.vstack([change[1:], np.zeros((1, NU))])
         self._q[self.nz:self.nz + NU * N] = (2 * self._rate_weights * (change - change_next)).ravel()
+
+    def _fastest_speed_error(self, e0: np.ndarray, accel_ref: np.ndarray, previous_accel: float) -> np.ndarray:
+        """The speed error at steps 1..N with the acceleration command raised as fast as the jerk limit allows
+        (the highest speed the model can reach: its speed rows are only bounded below)."""
+        dt, step, high = self.config.dt_s, float(self._input_step[1]), float(self._input_high[1])
+        e_v, e_acc, command, reached = float(e0[V]), float(e0[ACC]), previous_accel, []
+        for ref_accel in accel_ref.tolist():
+            command = min(command + step, high)
+            du = command - ref_accel
+            e_v, e_acc = e_v + dt * self.g_a * e_acc + dt * (1.0 - self.g_a) * du, \
+                self.e_a * e_acc + (1.0 - self.e_a) * du
+            reached.append(e_v)
+        return np.array(reached)
 
     def _solve(self, z0: np.ndarray, ref: Reference, previous_input: np.ndarray) -> SolveResult:
         self._update(z0, ref, previous_input)

@@ -161,3 +161,26 @@ def test_a_reference_no_car_can_follow_degrades_to_the_fallback_without_a_crash(
         assert math.isfinite(command.steer_rad) and abs(command.steer_rad) <= PARAMS.max_steer_rad + 1e-6
     assert controller.stats.solves == 3
     assert sum([controller.stats.shifted_used, controller.stats.pure_pursuit_used]) == controller.stats.failures
+
+
+def speed_profile_reference(speeds_mps: np.ndarray, dt: float = 0.1) -> Trajectory:
+    """A straight reference along x driving the given speed at each sample."""
+    n = len(speeds_mps)
+    x = np.concatenate([[0.0], np.cumsum((speeds_mps[1:] + speeds_mps[:-1]) / 2 * dt)])
+    return Trajectory(t=np.arange(n) * dt, x=x, y=np.zeros(n), yaw=np.zeros(n), speed_mps=speeds_mps,
+                      curvature=np.zeros(n))
+
+
+def test_pulling_away_right_after_a_hard_stop_is_solved_with_the_brake_command_still_to_release():
+    # intersection fsm 6114: a stop braked at 4 m/s^2 to its last centimetres, then at once a reference pulling
+    # away; the brake command can rise only at the jerk limit, so the model's speed dips below zero first, and
+    # a floor at zero (less the braking left in the actuator alone) was infeasible
+    controller = LtvMpcOsqp(PARAMS)
+    stopping = speed_profile_reference(np.concatenate([[1.28, 0.48], np.zeros(29)]))
+    for _ in range(3):  # the brake command builds up at the jerk limit
+        braking = controller.control(EgoState(0.0, 0.0, 0.0, 1.28, accel_mps2=-2.1), stopping)
+    assert braking.accel_mps2 < -2.0 and not braking.fallback
+    pulling_away = speed_profile_reference(np.minimum(np.arange(31) * 0.25, 5.0))
+    command = controller.control(EgoState(0.0, 0.0, 0.0, 0.0), pulling_away)
+    assert not command.fallback, controller.stats.last_status
+    assert braking.accel_mps2 < command.accel_mps2 <= braking.accel_mps2 + PARAMS.max_jerk_mps3 * 0.1 + 1e-2
