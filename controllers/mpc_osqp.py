@@ -244,14 +244,12 @@ class LtvMpcOsqp(GuardedMpc):
         lower[r:r + NU * N] = (-step - change).ravel()
         upper[r:r + NU * N] = (step - change).ravel()
         r = rows["speed"]
-        lower[r:r + N] = -ref.speed[1:]
-        # the plant's brakes hold it at zero, the linear model's do not: braking still in the actuator
-        # would take its speed below zero by up to |a| * lag, which made the last metre of a stop infeasible
-        lower[r:r + N] -= max(0.0, -z0[ACC]) * self.params.accel_lag_s
-        # with the brake command itself still to release at the jerk limit, the dip can be deeper (a stop braked
-        # hard to its last centimetres was infeasible): no lower than the fastest release reaches
-        np.minimum(lower[r:r + N], self._fastest_speed_error(e0, u_ref[:, 1], float(previous_input[1])) - 0.01,
-                   out=lower[r:r + N])
+        # the plant's brakes hold it at zero, the linear model's do not: the braking still in the actuator (up to
+        # |a| * lag) and the brake command's release at the jerk limit (the fastest the model's speed can rise)
+        # take it below zero, which made a hard stop's last centimetres and a start right after one infeasible;
+        # 1 cm/s more keeps OSQP off a floor it can only touch (a start from standstill hit its iteration limit)
+        held = -ref.speed[1:] - max(0.0, -z0[ACC]) * self.params.accel_lag_s
+        lower[r:r + N] = np.minimum(held, self._fastest_speed_error(e0, u_ref[:, 1], float(previous_input[1]))) - 0.01
         a_max = self.config.max_lat_accel_mps2
         steer_state_ref = np.append(ref.steer[1:], ref.steer[-1])
         r = rows["lat"]

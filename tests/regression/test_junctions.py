@@ -19,3 +19,12 @@ def test_fsm_and_dqn_reach_their_destinations_without_fault_in_about_sumos_time(
         assert mine["goal_reached_rate"] >= 0.95, (policy, mine)
         assert mine["collisions_at_fault"] == 0 and mine["red_light_violations"] == 0, (policy, mine)
         assert mine["time_to_goal_over_sumo"] <= 1.25, (policy, mine)  # 1.12-1.13 measured on 12 seeds
+
+
+@pytest.mark.parametrize("seed", [6108, 6114])
+def test_the_mpc_does_not_fall_back_when_the_ego_pulls_away_from_a_stop(seed):
+    # 6114: a stop braked at 4 m/s^2 to its last centimetres, then at once a pull-away: the brake command still to
+    # release took the model's speed below its floor (primal infeasible, 4 fallbacks); 6108: a pull-away from
+    # standstill with the floor just touched ran into OSQP's iteration limit (1)
+    summary = _episode(("intersection", "fsm", seed, None))[3]  # (a shorter episode has other traffic)
+    assert summary.controller_fallbacks == 0
