@@ -111,6 +111,7 @@ class SupervisorConfig:
     stuck_steering_stop_decel_mps2: float = 6.0
     junction_stop_decel_mps2: float = 6.0  # the minimal-risk stop brakes up to this to stop short of a junction
     junction_clear_margin_m: float = 2.0  # it stops only once its tail is this far out of the junction
+    junction_stop_short_m: float = 2.0  # before a junction, it aims to stand this far short of the line
     gap_acceptance: GapAcceptance = field(default_factory=GapAcceptance)
     unseen_traffic: UnseenTrafficConfig = field(default_factory=UnseenTrafficConfig)
     clear_ahead_m: float = 100.0
@@ -124,7 +125,8 @@ class SupervisorConfig:
     keep_right_free_headway_s: float = 8.0
 
     def __post_init__(self) -> None:
-        may_be_zero = ("slow_lane_change_room_m", "fault_noticed_late_s", "junction_clear_margin_m")
+        may_be_zero = ("slow_lane_change_room_m", "fault_noticed_late_s", "junction_clear_margin_m",
+                       "junction_stop_short_m")
         require_finite(self, (f.name for f in fields(self)
                               if f.name not in ("gap_acceptance", "unseen_traffic", "keep_right", *may_be_zero)))
         require_finite(self, may_be_zero, strict=False)
@@ -383,9 +385,13 @@ class SafetySupervisor:
             return 0.0  # inside, or its tail is: clear it
         if junction is None:
             return decel_mps2
-        to_line_decel = v ** 2 / (2.0 * max(junction.distance_m, 0.1))
-        if to_line_decel > self.config.junction_stop_decel_mps2:
+        c = self.config
+        if v ** 2 / (2.0 * max(junction.distance_m, 0.1)) > c.junction_stop_decel_mps2:
             return 0.0  # too close to stop short of it: clear it
+        # short of the line, not at it: a stop at the line ended with the front a few centimetres in, where the
+        # stack, inside, drove on into the junction at the amber once the sensor came back (town soak 3,004,422)
+        aim_m = junction.distance_m - c.junction_stop_short_m
+        to_aim_decel = min(v ** 2 / (2.0 * max(aim_m, 0.1)), c.junction_stop_decel_mps2)
         stands_beyond_m = v ** 2 / (2.0 * decel_mps2)
-        return max(decel_mps2, to_line_decel) if stands_beyond_m > junction.distance_m else decel_mps2
+        return max(decel_mps2, to_aim_decel) if stands_beyond_m > aim_m else decel_mps2
 

@@ -190,8 +190,9 @@ def test_keep_right_caps_the_speed_behind_a_car_on_the_left_and_sends_the_ego_ri
 
 
 def test_the_minimal_risk_stop_never_ends_inside_a_junction(straight_world):
-    """Blind: it stops at the line of a junction it can stop for (6 m/s^2 at most), clears one it cannot stop for
-    or is inside, and stops as usual when the junction is beyond its stopping distance (town soak, 3,002,112)."""
+    """Blind: it stops short of the line of a junction it can stop for (6 m/s^2 at most; 2 m short where it can: one
+    stop at the line ended a few centimetres in, town soak 3,004,422), clears one it cannot stop for or is inside,
+    and stops as usual when the junction is beyond its stopping distance (town soak, 3,002,112)."""
     from dataclasses import replace
 
     from hierarchy.types import JunctionAhead
@@ -205,7 +206,8 @@ def test_the_minimal_risk_stop_never_ends_inside_a_junction(straight_world):
         supervisor.minimal_risk_decel_mps2(replace(world, t=0.1))
         return supervisor.minimal_risk_decel_mps2(world)
 
-    assert blind_at(25.0) == pytest.approx(13.0 ** 2 / (2 * 25.0))  # at the line: 3.4 m/s^2, not 2
+    assert blind_at(25.0) == pytest.approx(13.0 ** 2 / (2 * 23.0))  # 2 m short of the line: 3.7 m/s^2, not 2
+    assert blind_at(15.0) == pytest.approx(SupervisorConfig().junction_stop_decel_mps2)  # 5.6 to the line: 6 short
     assert blind_at(100.0) == pytest.approx(SupervisorConfig().controlled_stop_decel_mps2)  # stands before it anyway
     assert blind_at(12.0) < 1.5  # 7 m/s^2 to stop short: clear it, braking only for the last leader seen
     assert blind_at(-3.0) < 1.5  # inside: clear it

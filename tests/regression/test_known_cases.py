@@ -111,7 +111,8 @@ def test_the_soaks_cases_end_without_an_at_fault_collision(scenario, policy, see
 ALL_FAULTS_CASES = {"inside_with_priority": ("town", "dqn", 3004086, 100.0),
                     "slow_change_before_red": ("town", "random", 3004178, 100.0),
                     "noticed_late": ("intersection", "random", 3004467, 300.0),
-                    "standing_in_the_turn": ("town", "random", 3004586, 100.0)}
+                    "standing_in_the_turn": ("town", "random", 3004586, 100.0),
+                    "stopped_a_hair_inside": ("town", "dqn", 3004422, 100.0)}
 
 
 def all_faults_case(name: str, **changes) -> list[bool]:
@@ -138,7 +139,8 @@ def test_inside_a_junction_entered_with_priority_the_ego_minds_what_stands_in_it
     # world gave the junction inside only when entered giving way
     assert True not in all_faults_case(name)
     request.getfixturevalue("blind_to_what_stands_in_priority_junctions")
-    assert all_faults_case(name)[-1:] == [True]
+    # (and with the minimal-risk stop at the line, as then: 2 m short of it, 3,004,586 never enters the junction)
+    assert all_faults_case(name, safety=SupervisorConfig(junction_stop_short_m=0.0))[-1:] == [True]
 
 
 def test_slow_the_ego_changes_lanes_only_with_room_to_finish_the_change():
@@ -208,3 +210,11 @@ def test_a_lane_level_contact_of_bodies_apart_is_counted_apart_not_as_a_collisio
                                    duration_s=60.0, random_faults=True, sensing=as_soaked,
                                    safety=SupervisorConfig(fault_noticed_late_s=0.0)))
     assert result.collisions == () and result.metrics["sumo_lane_contacts"] == 1
+
+
+def test_the_minimal_risk_stop_leaves_the_front_on_the_approach():
+    # 3,004,422 (the all-faults soak's rerun): the stop for a frozen sensor aimed at the stop line and ended with the
+    # front a few centimetres past it; when the sensor came back at the amber the stack, "inside", drove on to clear
+    # the junction, into a truck turning left into the same exit (front). It now stands 2 m short of the line
+    assert True not in all_faults_case("stopped_a_hair_inside")
+    assert all_faults_case("stopped_a_hair_inside", safety=SupervisorConfig(junction_stop_short_m=0.0)) == [True]
