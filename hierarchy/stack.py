@@ -169,7 +169,10 @@ class Stack:
             maneuver = self._maneuver_now(world)
         wait = self.supervisor.give_way(world)
         planned, giving_way = world, None
-        if wait is not None and wait.stop_m < world.route.distance_to_stop_m:
+        if wait is not None and wait.in_the_way:
+            planned = replace(world, route=replace(world.route, distance_to_obstacle_m=wait.stop_m))
+            giving_way = wait.reason
+        elif wait is not None and wait.stop_m < world.route.distance_to_stop_m:
             # where the ego waits becomes the planner's stop line (a red light there already stops the ego)
             planned = replace(world, route=replace(world.route, distance_to_stop_m=wait.stop_m))
             giving_way = wait.reason

@@ -356,16 +356,20 @@ class JunctionAhead:
 
 @dataclass(frozen=True)
 class GiveWay:
-    """The ego waits at a junction: why, and where it stops (m ahead of its front)."""
+    """The ego waits at a junction: why, and where it stops (m ahead of its front); ``in_the_way``: for something in
+    its path, which it stops short of however hard it must brake (not a line it may pass when it cannot stop)."""
 
     reason: str
     stop_m: float
+    in_the_way: bool = False
 
 
 @dataclass(frozen=True)
 class RouteContext:
     """What the route asks of the ego: lane choice, the goal, a stop line at a red or amber signal ahead, and the
-    junction at the end of its lane."""
+    junction at the end of its lane. ``distance_to_stop_m`` is a line the ego stops at when it can; where it cannot
+    (an amber light too close) it drives on. ``distance_to_obstacle_m`` is something in its way inside the junction,
+    which it stops short of however hard it must brake (the supervisor sets both, from its give-way)."""
 
     edges: tuple[str, ...]
     required_lane_offset: int = 0
@@ -373,6 +377,7 @@ class RouteContext:
     distance_to_goal_m: float = float("inf")
     distance_to_stop_m: float = float("inf")
     junction: JunctionAhead | None = None
+    distance_to_obstacle_m: float = float("inf")
 
 
 @dataclass(frozen=True)

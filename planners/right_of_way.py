@@ -286,33 +286,52 @@ def _reaches_into(track: Track, area_xy: np.ndarray) -> bool:
     return bool(inside_polygon(np.vstack([centre, ends]), area_xy).any())
 
 
+@dataclass(frozen=True)
+class EgoSweep:
+    """The ego's body laid along its path every ``step_m`` from where it is, widened by a clearance on every side."""
+
+    travel_m: np.ndarray
+    centres: np.ndarray
+    yaw: np.ndarray
+    half_size: tuple[float, float]
+
+    @classmethod
+    def along(cls, path: LanePath, ego_length_m: float, ego_width_m: float, clearance_m: float, lookahead_m: float,
+              step_m: float = 0.25) -> EgoSweep:
+        travel = np.arange(0.0, min(lookahead_m, path.length_m - path.ego_s) + 1e-9, step_m)
+        x, y, yaw = path.pose_at(path.ego_s + travel)
+        return cls(travel, np.stack([x, y], axis=1), yaw, (ego_length_m / 2 + clearance_m, ego_width_m / 2 + clearance_m))
+
+    def first_meeting(self, centre: np.ndarray, heading_rad: float, half_size: tuple[float, float]) -> int | None:
+        """The first pose of the sweep at which the ego's body meets the box at ``centre`` lying along ``heading_rad``
+        (nan: any way, a square of its half diagonal turned with the ego); None when the sweep stays clear of it."""
+        if not len(self.travel_m):
+            return None
+        if math.isfinite(heading_rad):
+            meets = boxes_overlap(self.centres, self.yaw, self.half_size, centre, heading_rad, half_size)
+        else:
+            r = math.hypot(*half_size)
+            local = centre[None, :] - self.centres
+            along = local[:, 0] * np.cos(self.yaw) + local[:, 1] * np.sin(self.yaw)
+            beside = -local[:, 0] * np.sin(self.yaw) + local[:, 1] * np.cos(self.yaw)
+            meets = (np.abs(along) < self.half_size[0] + r) & (np.abs(beside) < self.half_size[1] + r)
+        return int(np.argmax(meets)) if meets.any() else None
+
+    def travel_before_m(self, pose: int) -> float:
+        """How far the ego may drive short of the sweep's ``pose``."""
+        return float(self.travel_m[pose - 1]) if pose > 0 else 0.0
+
+
 def travel_to_standing_m(path: LanePath, ego_length_m: float, ego_width_m: float, track: Track, heading_rad: float,
                          clearance_m: float, lookahead_m: float, step_m: float = 0.25) -> float | None:
     """How far the ego may drive along ``path`` before its body, widened by ``clearance_m`` on every side, meets a
-    standing track's box lying along ``heading_rad`` (nan: it may lie any way, a square of its half diagonal turned
-    with the ego); None when the ego's sweep stays clear of it within ``lookahead_m``, or it is beside or behind the
-    ego already (the ego drives away from it)."""
-    centre = track.mean[:2]
-    travel = np.arange(0.0, min(lookahead_m, path.length_m - path.ego_s) + 1e-9, step_m)
-    if len(travel) == 0:
+    standing track's box lying along ``heading_rad`` (nan: it may lie any way); None when the ego's sweep stays clear
+    of it within ``lookahead_m``, or it is beside or behind the ego already (the ego drives away from it)."""
+    sweep = EgoSweep.along(path, ego_length_m, ego_width_m, clearance_m, lookahead_m, step_m)
+    pose = sweep.first_meeting(track.mean[:2], heading_rad, (track.length_m / 2, track.width_m / 2))
+    if pose is None or pose == 0 and float(path.project(track.mean[None, :2])[0][0]) < path.ego_s:
         return None
-    x, y, yaw = path.pose_at(path.ego_s + travel)
-    ego_half = (ego_length_m / 2 + clearance_m, ego_width_m / 2 + clearance_m)
-    centres = np.stack([x, y], axis=1)
-    if math.isfinite(heading_rad):
-        meets = boxes_overlap(centres, yaw, ego_half, centre, heading_rad, (track.length_m / 2, track.width_m / 2))
-    else:
-        r = 0.5 * math.hypot(track.length_m, track.width_m)
-        local = centre[None, :] - centres
-        along = local[:, 0] * np.cos(yaw) + local[:, 1] * np.sin(yaw)
-        beside = -local[:, 0] * np.sin(yaw) + local[:, 1] * np.cos(yaw)
-        meets = (np.abs(along) < ego_half[0] + r) & (np.abs(beside) < ego_half[1] + r)
-    if not meets.any():
-        return None
-    k = int(np.argmax(meets))
-    if k == 0 and float(path.project(centre[None, :])[0][0]) < path.ego_s:
-        return None
-    return float(travel[k - 1]) if k > 0 else 0.0
+    return sweep.travel_before_m(pose)
 
 
 def short_of_conflict_zones(junction: JunctionAhead, travel_m: float, ego_length_m: float,
@@ -365,9 +384,16 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
                 & (s < front_s + config.crossing_lookahead_m) & (s < path.length_m)
             if not in_way.any():
                 continue
-            k = int(np.argmax(in_way))
-            gap = float(s[k]) - front_s - half_along_m - clearance
-            enters_s = float(steps[k])
+            # where its body meets the ego's sweep, not its centre: a 12-m truck turning into the ego's exit reached
+            # 6 m nearer than its centre (town soak 3,004,422 with the minimal-risk stop at the line)
+            sweep = EgoSweep.along(path, ego_length_m, ego_width_m, clearance, config.crossing_lookahead_m)
+            heading, half_size = math.atan2(track.mean[3], track.mean[2]), (track.length_m / 2, track.width_m / 2)
+            meetings = [(k, sweep.first_meeting(points[k], heading, half_size)) for k in np.flatnonzero(in_way)]
+            meetings = [(k, pose) for k, pose in meetings if pose is not None]
+            if not meetings:
+                continue
+            gap = min(sweep.travel_before_m(pose) for _, pose in meetings)
+            enters_s = float(steps[meetings[0][0]])
             if clearing and foe is not None and states[foe] in ("g", "G") and \
                     track.speed_mps / (2.0 * max(enters_s, 0.05)) <= config.yellow_stop_decel_mps2:
                 continue  # it entered on its fresh green and can stop (v^2 / 2d, d = v t): it lets the ego clear
@@ -388,4 +414,4 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
                 continue
             gap = short_of_conflict_zones(junction, gap, ego_length_m, config)
         stop = max(gap, 0.0) if stop is None else min(stop, max(gap, 0.0))
-    return None if stop is None else GiveWay("crossing_traffic", stop)
+    return None if stop is None else GiveWay("crossing_traffic", stop, in_the_way=True)

@@ -151,6 +151,8 @@ class FrenetPlanner:
         to_path_end = world.lane_left_m(offset)
         if world.lane_ends_before_goal(offset) and to_path_end < gap:
             gap, leader_speed = to_path_end, 0.0  # the lane ends before the goal
+        if world.route.distance_to_obstacle_m < gap:
+            gap, leader_speed = world.route.distance_to_obstacle_m, 0.0
         speed0 = world.ego.speed_mps
         to_stop = world.route.distance_to_stop_m
         if to_stop < gap and speed0 ** 2 / (2.0 * max(to_stop, 0.1)) <= c.max_stop_decel_mps2:

@@ -176,6 +176,22 @@ def test_a_track_crossing_the_path_ahead_inside_the_junction_stops_the_ego_short
     assert crossing_in_path(path, 6.0, 4.7, 1.85, (gone,), inside) is None
 
 
+def test_a_long_vehicle_crossing_into_the_path_stops_the_ego_short_of_its_body_not_its_centre():
+    """A 12-m truck heading south-west across the ego's way (town soak 3,004,422, the truck turning left into the
+    ego's exit): its front reaches the ego's path 6 m before its centre would. By its centre it stopped the ego later
+    than a car's 4.5-m body at the same place did; the stop is something in the way, braked for at any cost."""
+    area = np.array([[0.0, -5.0], [20.0, -5.0], [20.0, 15.0], [0.0, 15.0]])
+    straight = LanePath.of_polyline(":s_0", np.array([[-50.0, -1.75], [60.0, -1.75]]), 3.5, 13.9)
+    path, inside = replace(straight, ego_s=48.0), replace(junction(), area_xy=area)
+    south_west = -3 * math.pi / 4
+    velocity = [3.0 * math.cos(south_west), 3.0 * math.sin(south_west)]
+    car_there = Track(2, np.array([16.0, 8.0, *velocity]), np.eye(4) * 0.04, length_m=4.5, width_m=1.8, lane_index=None)
+    truck_there = replace(car_there, length_m=12.0, width_m=2.5)
+    car_wait = crossing_in_path(path, 3.0, 4.7, 1.85, (car_there,), inside)
+    truck_wait = crossing_in_path(path, 3.0, 4.7, 1.85, (truck_there,), inside)
+    assert truck_wait.in_the_way and truck_wait.stop_m < car_wait.stop_m - 3.0
+
+
 def test_a_car_standing_across_the_path_inside_the_junction_stops_the_ego_one_beside_it_does_not():
     area = np.array([[0.0, -5.0], [20.0, -5.0], [20.0, 15.0], [0.0, 15.0]])
     inside = replace(junction(), distance_m=-1.0, area_xy=area)

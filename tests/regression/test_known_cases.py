@@ -215,6 +215,8 @@ def test_a_lane_level_contact_of_bodies_apart_is_counted_apart_not_as_a_collisio
 def test_the_minimal_risk_stop_leaves_the_front_on_the_approach():
     # 3,004,422 (the all-faults soak's rerun): the stop for a frozen sensor aimed at the stop line and ended with the
     # front a few centimetres past it; when the sensor came back at the amber the stack, "inside", drove on to clear
-    # the junction, into a truck turning left into the same exit (front). It now stands 2 m short of the line
-    assert True not in all_faults_case("stopped_a_hair_inside")
-    assert all_faults_case("stopped_a_hair_inside", safety=SupervisorConfig(junction_stop_short_m=0.0)) == [True]
+    # the junction, into a 12-m truck turning left into the same exit (front, at fault). It now stands 2 m short of
+    # the line. Stopped at the line as then, the ego still drives in, but it now brakes for the truck's body, not its
+    # centre, and stands when the truck's tail sweeps into it (not at fault)
+    assert all_faults_case("stopped_a_hair_inside") == []
+    assert all_faults_case("stopped_a_hair_inside", safety=SupervisorConfig(junction_stop_short_m=0.0)) == [False]

@@ -78,6 +78,17 @@ def test_stops_at_a_red_signal_it_can_stop_for(straight_world):
     assert ref.speed_mps[-1] < 0.5 and ref.x[-1] < 40.0 + 0.1
 
 
+def test_a_line_too_close_to_stop_for_is_passed_something_in_the_way_is_braked_for_at_any_cost(straight_world):
+    # 14 m/s, 10 m ahead: 9.8 m/s^2 to stop, beyond the 4 m/s^2 a stop line may ask (an amber light: drive on);
+    # for a truck crossing into the ego's way the planner brakes as hard as it can
+    world = straight_world(EgoState(0.0, LANE_WIDTH_M, 0.0, 14.0))
+    planner = FrenetPlanner(TrajectoryConfig(horizon_s=3.0))
+    line = planner.plan(replace(world, route=RouteContext(("e",), distance_to_stop_m=10.0)), Maneuver.KEEP_LANE)
+    assert line.speed_mps[10] > 13.0
+    obstacle = planner.plan(replace(world, route=RouteContext(("e",), distance_to_obstacle_m=10.0)), Maneuver.KEEP_LANE)
+    assert obstacle.speed_mps[10] < 14.0 - 0.9 * TrajectoryConfig().max_decel_mps2 * 1.0
+
+
 def test_slows_down_before_a_tight_turn():
     road = SyntheticRoad.turn(12.0, speed_limit_mps=14.0)
     lanes = road.geometry(-25.0, 0.0)
