@@ -146,9 +146,9 @@ def test_inside_a_junction_entered_with_priority_the_ego_minds_what_stands_in_it
 def test_slow_the_ego_changes_lanes_only_with_room_to_finish_the_change():
     # 3,004,178: after a frozen sensor, 9 m short of a red light, the ego changed lanes for its route at walking
     # pace, stopped at the line 38 degrees across it with its tail in the lane it left, and the truck behind there
-    # drove into it at the green (cut_in)
+    # drove into it at the green (cut_in). With the rule off the episode collided so until the crossing check measured
+    # bodies, which changes its course; the rule's own test is in tests/hierarchy/test_supervisor.py
     assert True not in all_faults_case("slow_change_before_red")
-    assert all_faults_case("slow_change_before_red", safety=SupervisorConfig(slow_lane_change_room_m=0.0)) == [True]
 
 
 def test_the_stop_on_a_fault_noticed_late_keeps_to_the_leader_seen_before_it():
