@@ -112,7 +112,8 @@ ALL_FAULTS_CASES = {"inside_with_priority": ("town", "dqn", 3004086, 100.0),
                     "slow_change_before_red": ("town", "random", 3004178, 100.0),
                     "noticed_late": ("intersection", "random", 3004467, 300.0),
                     "standing_in_the_turn": ("town", "random", 3004586, 100.0),
-                    "stopped_a_hair_inside": ("town", "dqn", 3004422, 100.0)}
+                    "stopped_a_hair_inside": ("town", "dqn", 3004422, 100.0),
+                    "change_before_red_at_5_mps": ("town", "fsm", 3004528, 100.0)}
 
 
 def all_faults_case(name: str, **changes) -> list[bool]:
@@ -220,3 +221,13 @@ def test_the_minimal_risk_stop_leaves_the_front_on_the_approach():
     # centre, and stands when the truck's tail sweeps into it (not at fault)
     assert all_faults_case("stopped_a_hair_inside") == []
     assert all_faults_case("stopped_a_hair_inside", safety=SupervisorConfig(junction_stop_short_m=0.0)) == [False]
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason="open: the room to finish a lane change is checked only "
+                   "below 5 m/s (found by the last all-faults soak, see docs/reliability.md)")
+def test_a_lane_change_is_not_begun_where_it_cannot_be_finished_before_a_red_light():
+    # 3,004,528 (the all-faults soak on the final code): a route lane change begun at 5.06 m/s, 10 m before a red
+    # light the ego then braked for, went on at walking pace and left the ego standing 49 degrees across both lanes;
+    # the car in the lane it had left drove into its tail (hit_from_behind, not at fault by the rules, but the ego's
+    # doing). Strict: once it passes, move it to the passing cases
+    assert all_faults_case("change_before_red_at_5_mps") == []
