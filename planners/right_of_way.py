@@ -371,6 +371,7 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
     steps = np.arange(0.0, config.crossing_horizon_s + 1e-9, 0.25)
     front_s = path.ego_s + ego_length_m / 2
     stop: float | None = None
+    sweep: EgoSweep | None = None  # for the moving tracks (one clearance for all): built once, when first needed
     for track in across:
         moving = track.speed_mps > config.moving_mps
         foe = _foe_of(track, junction.foes, config) if clearing or not moving else None  # only these ask
@@ -386,7 +387,8 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
                 continue
             # where its body meets the ego's sweep, not its centre: a 12-m truck turning into the ego's exit reached
             # 6 m nearer than its centre (town soak 3,004,422 with the minimal-risk stop at the line)
-            sweep = EgoSweep.along(path, ego_length_m, ego_width_m, clearance, config.crossing_lookahead_m)
+            if sweep is None:
+                sweep = EgoSweep.along(path, ego_length_m, ego_width_m, clearance, config.crossing_lookahead_m)
             heading, half_size = math.atan2(track.mean[3], track.mean[2]), (track.length_m / 2, track.width_m / 2)
             meetings = [(k, sweep.first_meeting(points[k], heading, half_size)) for k in np.flatnonzero(in_way)]
             meetings = [(k, pose) for k, pose in meetings if pose is not None]
