@@ -4,7 +4,8 @@ The ``SafetySupervisor`` checks every proposed maneuver for legality (the lane e
 the route allows it; in a queue, slower than ``min_lane_change_speed_mps``, only the route may
 ask for a lane change: there it means metres of creeping sideways across two lanes, and only with
 ``slow_lane_change_room_m`` free ahead, lest it stop across the line with its tail in the lane it
-leaves, before a red light or the target lane's queue), safety
+leaves, before a red light or the target lane's queue; faster, a change starts only ``lane_change_room_s``
+of driving, and at least that room, before a red or amber line), safety
 (gap acceptance on tracks inflated by their uncertainty: an RSS safe longitudinal distance to
 the new leader and follower, and a floor on the time to collision) and certainty (no lane
 change on degraded perception or on too uncertain tracks in the target lane). A rejected
@@ -105,6 +106,7 @@ class SupervisorConfig:
     merging_horizon_s: float = 2.0
     min_lane_change_speed_mps: float = 5.0
     slow_lane_change_room_m: float = 20.0  # slower than that, a lane change starts only with this much room ahead
+    lane_change_room_s: float = 4.0  # at any speed, a lane change starts only this many seconds' drive before a red line
     minimal_risk_after_s: float = 1.0
     fault_noticed_late_s: float = 1.0  # the health monitor may flag a fault this late: the tracks before are suspect
     controlled_stop_decel_mps2: float = 2.0
@@ -125,7 +127,7 @@ class SupervisorConfig:
     keep_right_free_headway_s: float = 8.0
 
     def __post_init__(self) -> None:
-        may_be_zero = ("slow_lane_change_room_m", "fault_noticed_late_s", "junction_clear_margin_m",
+        may_be_zero = ("slow_lane_change_room_m", "lane_change_room_s", "fault_noticed_late_s", "junction_clear_margin_m",
                        "junction_stop_short_m")
         require_finite(self, (f.name for f in fields(self)
                               if f.name not in ("gap_acceptance", "unseen_traffic", "keep_right", *may_be_zero)))
@@ -224,6 +226,8 @@ class SafetySupervisor:
                 return "too_slow_for_lane_change"
             if room_to_change_lanes_m(world, offset) < c.slow_lane_change_room_m:
                 return "no_room_to_finish_lane_change"  # it would stop across the line, its tail in the lane it left
+        elif route.distance_to_stop_m < max(c.slow_lane_change_room_m, world.ego.speed_mps * c.lane_change_room_s):
+            return "no_room_to_finish_lane_change"  # braking for the red light, it would slow to a creep mid-change
         if world.perception_degraded:
             return "perception_degraded"
         if world.actuator_fault is not None:

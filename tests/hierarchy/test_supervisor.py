@@ -1,5 +1,7 @@
 """The safety supervisor on staged situations (synthetic straight lanes, tracks placed by hand)."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -268,3 +270,23 @@ def test_slow_a_lane_change_for_the_route_starts_only_with_room_to_finish_it(str
     assert change_right(9.0).override_reason == "no_room_to_finish_lane_change"
     assert change_right(40.0).approved is Maneuver.CHANGE_RIGHT
     assert change_right(40.0, [(515.0, 0.0, 0.5)]).override_reason == "no_room_to_finish_lane_change"  # a queue there
+
+
+def test_at_any_speed_a_lane_change_starts_only_with_room_to_finish_it_before_a_red_light(straight_world):
+    """Begun at 5.06 m/s 10 m before a red light, a change slowed to a creep under the braking and left the ego
+    standing across both lanes (town soak 3,004,528): the room it needs grows with the speed."""
+    from hierarchy.types import RouteContext
+
+    supervisor = SafetySupervisor()
+
+    def change_right(speed_mps, stop_m):
+        route = RouteContext(("e",), required_lane_offset=-1, distance_to_mandatory_change_m=80.0,
+                             distance_to_stop_m=stop_m)
+        world = staged(straight_world, [], ego=EgoState(500.0, LANE_WIDTH_M, 0.0, speed_mps), route=route)
+        return supervisor.review(world, Maneuver.CHANGE_RIGHT)
+
+    assert change_right(5.1, 10.0).override_reason == "no_room_to_finish_lane_change"
+    assert change_right(5.1, 25.0).approved is Maneuver.CHANGE_RIGHT
+    assert change_right(12.0, 40.0).override_reason == "no_room_to_finish_lane_change"
+    assert change_right(12.0, 60.0).approved is Maneuver.CHANGE_RIGHT
+    assert change_right(12.0, math.inf).approved is Maneuver.CHANGE_RIGHT  # green: no line to stop at

@@ -223,11 +223,10 @@ def test_the_minimal_risk_stop_leaves_the_front_on_the_approach():
     assert all_faults_case("stopped_a_hair_inside", safety=SupervisorConfig(junction_stop_short_m=0.0)) == [False]
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="open: the room to finish a lane change is checked only "
-                   "below 5 m/s (found by the last all-faults soak, see docs/reliability.md)")
 def test_a_lane_change_is_not_begun_where_it_cannot_be_finished_before_a_red_light():
-    # 3,004,528 (the all-faults soak on the final code): a route lane change begun at 5.06 m/s, 10 m before a red
-    # light the ego then braked for, went on at walking pace and left the ego standing 49 degrees across both lanes;
-    # the car in the lane it had left drove into its tail (hit_from_behind, not at fault by the rules, but the ego's
-    # doing). Strict: once it passes, move it to the passing cases
+    # 3,004,528 (the all-faults soak): a route lane change begun at 5.06 m/s, 10 m before a red light the ego then
+    # braked for, went on at walking pace and left the ego standing 49 degrees across both lanes; the car in the lane
+    # it had left drove into its tail (hit_from_behind, not at fault by the rules, but the ego's doing)
     assert all_faults_case("change_before_red_at_5_mps") == []
+    assert all_faults_case("change_before_red_at_5_mps",
+                           safety=SupervisorConfig(slow_lane_change_room_m=0.0, lane_change_room_s=0.0)) == [False]
