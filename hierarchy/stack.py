@@ -78,8 +78,7 @@ def assign_lanes(tracks: list[Track], lanes: LaneGeometry, ego_s: float, max_hea
     index = lanes.lane_index + np.rint(d / path.width_m).astype(int)
     valid = aligned & (index >= 0) & (index < lanes.lane_count)
     return tuple(
-        replace(t, lane_index=int(index[i]) if valid[i] else None, s=float(s[i] - ego_s), d=float(d[i]))
-        for i, t in enumerate(tracks))
+        t.placed(int(index[i]) if valid[i] else None, float(s[i] - ego_s), float(d[i])) for i, t in enumerate(tracks))
 
 
 class Stack:

@@ -8,6 +8,7 @@ metrics may read.
 from __future__ import annotations
 
 import enum
+import functools
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -110,6 +111,13 @@ class Track:
     def speed_mps(self) -> float:
         return float(np.hypot(self.mean[2], self.mean[3]))
 
+    def placed(self, lane_index: int | None, s: float, d: float) -> Track:
+        """This track with its lane and Frenet coordinates in the ego's lane frame (``dataclasses.replace``'s
+        result without its per-field work: every track is placed every tick)."""
+        track = object.__new__(Track)
+        track.__dict__.update(self.__dict__, lane_index=lane_index, s=s, d=d)
+        return track
+
     @property
     def position_sigma_m(self) -> float:
         """Standard deviation of the position along its most uncertain axis (m)."""
@@ -144,14 +152,18 @@ class SensorCoverage:
     def in_cones(self, xy: np.ndarray, ego_xy: np.ndarray, ego_yaw: float, range_factor: float = 1.0,
                  angle_margin_rad: float = 0.0) -> np.ndarray:
         """Mask of the (n, 2) points inside some cone, the cones shrunk by a range factor and an angle margin."""
+        mount, half_angle, range_m = self._cones
         rel = xy - ego_xy
         distance = np.hypot(rel[:, 0], rel[:, 1])
         bearing = np.arctan2(rel[:, 1], rel[:, 0]) - ego_yaw
-        inside = np.zeros(len(xy), dtype=bool)
-        for fov in self.fields_of_view:
-            off_axis = np.abs(wrap_angle(bearing - fov.mount_yaw_rad))
-            inside |= (distance <= range_factor * fov.range_m) & (off_axis <= fov.half_angle_rad - angle_margin_rad)
-        return inside
+        off_axis = np.abs(wrap_angle(bearing[:, None] - mount))
+        return np.any((distance[:, None] <= range_factor * range_m) & (off_axis <= half_angle - angle_margin_rad), axis=1)
+
+    @functools.cached_property
+    def _cones(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The cones' mounting yaws, half angles and ranges, as arrays (one row of tests per cone)."""
+        return tuple(np.array([getattr(f, name) for f in self.fields_of_view])
+                     for name in ("mount_yaw_rad", "half_angle_rad", "range_m"))
 
     def hidden(self, xy: np.ndarray, width_m: np.ndarray, ego_xy: np.ndarray, ego_yaw: float, occluder_xy: np.ndarray,
                occluder_width_m: np.ndarray) -> np.ndarray:
@@ -175,6 +187,9 @@ def _angular_extent(rel: np.ndarray, width_m: np.ndarray, ego_yaw: float) -> tup
     return np.arctan2(rel[:, 1], rel[:, 0]) - ego_yaw, distance, half_width
 
 
+SCALAR_PROJECTION_SEGMENTS = 40  # up to this many segments, one point is projected in plain floats
+
+
 @dataclass(frozen=True)
 class _Segments:
     """A polyline's segments, computed once per path: start points, vectors, squared lengths, lengths, headings."""
@@ -186,13 +201,29 @@ class _Segments:
     heading: np.ndarray
     x: np.ndarray  # the vertices' coordinates, each contiguous (for np.interp)
     y: np.ndarray
+    rows: tuple[tuple[float, float, float, float, float], ...]  # (start x, y, vector x, y, squared length) as floats
 
     @classmethod
     def of(cls, xy: np.ndarray) -> _Segments:
         start, vector = xy[:-1], xy[1:] - xy[:-1]
         length2 = np.maximum(np.einsum("ij,ij->i", vector, vector), 1e-12)
+        rows = tuple(zip(*start.T.tolist(), *vector.T.tolist(), length2.tolist()))
         return cls(start, vector, length2, np.sqrt(length2), np.arctan2(vector[:, 1], vector[:, 0]),
-                   np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1]))
+                   np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1]), rows)
+
+    def project_point(self, px: float, py: float) -> tuple[int, float, float, float]:
+        """The nearest segment to one point, the point's fraction along it, its squared distance and the cross
+        product that gives its side: ``LanePath.project``'s arithmetic in plain floats (numpy's calls cost more
+        than the few segments' sums)."""
+        best, best_u, best_dist2, best_cross = 0, 0.0, math.inf, 0.0
+        for k, (sx, sy, vx, vy, length2) in enumerate(self.rows):
+            rx, ry = px - sx, py - sy
+            u = min(max((rx * vx + ry * vy) / length2, 0.0), 1.0)
+            ex, ey = px - (sx + u * vx), py - (sy + u * vy)
+            dist2 = ex * ex + ey * ey
+            if dist2 < best_dist2:
+                best, best_u, best_dist2, best_cross = k, u, dist2, vx * ry - vy * rx
+        return best, best_u, best_dist2, best_cross
 
 
 @dataclass(frozen=True)
@@ -241,6 +272,11 @@ class LanePath:
         """Frenet (s, d) of points of shape (n, 2); d is positive to the left of the path."""
         points = np.atleast_2d(points)
         segments = self._segment_geometry()
+        if len(points) == 1 and len(segments.rows) <= SCALAR_PROJECTION_SEGMENTS:
+            best, u, dist2, cross = segments.project_point(float(points[0, 0]), float(points[0, 1]))
+            sign = 1.0 if cross > 0 else -1.0 if cross < 0 else 0.0
+            return (np.array([float(self.s[best]) + u * float(segments.length[best])]),
+                    np.array([sign * math.sqrt(dist2)]))
         start, seg = segments.start, segments.vector
         rel = points[:, None, :] - start[None, :, :]
         u = np.minimum(np.maximum(np.einsum("nij,ij->ni", rel, seg) / segments.length2, 0.0), 1.0)

@@ -11,6 +11,7 @@ covariance) and a frozen sensor (the last frame again and again, timestamp inclu
 
 from __future__ import annotations
 
+import functools
 import math
 from collections import deque
 from dataclasses import dataclass
@@ -61,7 +62,7 @@ class SensorConfig:
         if self.clutter_per_frame < 0 or self.latency_s < 0:
             raise ValueError("SensorConfig: clutter_per_frame and latency_s must be >= 0")
 
-    @property
+    @functools.cached_property
     def coverage(self) -> SensorCoverage:
         return SensorCoverage(self.fields_of_view, self.occlusion)
 
