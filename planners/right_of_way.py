@@ -253,7 +253,7 @@ def inside_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
     """Which of the (n, 2) ``points`` lie inside the closed ``polygon`` (even-odd rule)."""
     x, y = points[:, 0:1], points[:, 1:2]
     x0, y0 = polygon[:, 0], polygon[:, 1]
-    x1, y1 = np.roll(x0, -1), np.roll(y0, -1)
+    x1, y1 = np.append(x0[1:], x0[0]), np.append(y0[1:], y0[0])  # each vertex's successor
     straddles = (y0 > y) != (y1 > y)
     with np.errstate(divide="ignore", invalid="ignore"):
         x_cross = x0 + (y - y0) * (x1 - x0) / (y1 - y0)
@@ -272,6 +272,13 @@ def _foe_of(track: Track, foes: tuple[FoePath, ...], config: GapAcceptance) -> i
         if on and 0.0 < s < foe.path.length_m:
             return i
     return None
+
+
+def _near_box(track: Track, low: np.ndarray, high: np.ndarray) -> bool:
+    """Whether the track's centre lies within half its length of the box from ``low`` to ``high`` (else no part of
+    it can reach into an area inside that box)."""
+    x, y, reach = float(track.mean[0]), float(track.mean[1]), 0.5 * track.length_m + 1e-6  # rounding's margin
+    return low[0] - reach <= x <= high[0] + reach and low[1] - reach <= y <= high[1] + reach
 
 
 def _reaches_into(track: Track, area_xy: np.ndarray) -> bool:
@@ -363,7 +370,9 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
     junction are the gap acceptance's."""
     if junction is None or junction.area_xy is None:
         return None
-    across = [t for t in tracks if t.lane_index is None and _reaches_into(t, junction.area_xy)]
+    area_low, area_high = junction.area_xy.min(axis=0), junction.area_xy.max(axis=0)
+    across = [t for t in tracks if t.lane_index is None and _near_box(t, area_low, area_high)
+              and _reaches_into(t, junction.area_xy)]
     if not across:
         return None
     states = junction.foe_link_states or ("G",) * len(junction.foes)
