@@ -1,9 +1,9 @@
 """This checkout against an earlier revision: full-stack ticks/s and the world's steps/s, run in turn.
 
-    python bench/versions.py --baseline HEAD~1 --json runs/bench/versions.json
+    python bench/versions.py --baseline HEAD~1 --json runs/bench/versions.json [--scenario town --density 100]
 
-The baseline is checked out into a temporary git worktree; each round runs the same highway
-episode (fsm, 1,200 veh/h/lane, 60 s of warm-up, 60 s) and the same world-only loop once in the
+The baseline is checked out into a temporary git worktree; each round runs the same episode
+(fsm; by default the highway at 1,200 veh/h/lane, 60 s of warm-up, 60 s) and the same world-only loop once in the
 baseline and once here, each in a fresh process, so that the machine's drift (its speed moves
 within minutes here) falls on both alike. Reported: the medians and their ratios, this over the
 baseline (> 1 is faster). Only public calls both revisions have are used.
@@ -35,10 +35,10 @@ from scenarios.road import Road
 from scenarios.scenario import load_scenario
 from scenarios.world import SumoWorld, lane_following_pose
 
-result = run_episode(RunConfig(scenario="highway", policy="fsm", seed={seed}, duration_s={seconds},
-                               density_veh_h_lane=1200.0, warmup_s=60.0))
+result = run_episode(RunConfig(scenario={scenario!r}, policy="fsm", seed={seed}, duration_s={seconds},
+                               density_veh_h_lane={density}, warmup_s=60.0))
 stack = len(result.trace.t) / result.loop_wall_s
-scenario = load_scenario("highway", density_veh_h_lane=1200.0, warmup_s=60.0)
+scenario = load_scenario({scenario!r}, density_veh_h_lane={density}, warmup_s=60.0)
 road = Road(scenario.net_file)
 with SumoWorld(scenario, plan_ego_route(scenario, road), {seed}, road=road) as world:
     speed = world.start().speed_mps
@@ -53,9 +53,10 @@ print(json.dumps([stack, world_rate]))
 """
 
 
-def measure(root: Path, seed: int, seconds: float) -> tuple[float, float]:
+def measure(root: Path, seed: int, seconds: float, scenario: str, density: float) -> tuple[float, float]:
     """(full-stack ticks/s, world steps/s) of the code at ``root``, in a fresh process."""
-    code = MEASURE.format(root=str(root), seed=seed, seconds=seconds, steps=int(seconds * 10))
+    code = MEASURE.format(root=str(root), seed=seed, seconds=seconds, steps=int(seconds * 10), scenario=scenario,
+                          density=density)
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=root, check=True)
     stack, world = json.loads(done.stdout.strip().splitlines()[-1])
     return stack, world
@@ -65,6 +66,8 @@ def main() -> None:
     parser = bench_parser(__doc__.splitlines()[0])
     parser.add_argument("--baseline", default="HEAD~1", help="the git revision to compare with")
     parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--scenario", default="highway", help="a built-in scenario")
+    parser.add_argument("--density", type=float, default=1200.0, help="veh/h/lane")
     args = parser.parse_args()
     seconds, rounds = (3.0, 1) if args.smoke else (60.0, args.rounds)
     revision = subprocess.run(["git", "rev-parse", "--short", args.baseline], cwd=ROOT, capture_output=True,
@@ -76,13 +79,13 @@ def main() -> None:
         try:
             runs: dict[str, list[tuple[float, float]]] = {"baseline": [], "this": []}
             for _ in tqdm(range(rounds), desc="rounds"):
-                runs["baseline"].append(measure(baseline, args.seed, seconds))
-                runs["this"].append(measure(ROOT, args.seed, seconds))
+                runs["baseline"].append(measure(baseline, args.seed, seconds, args.scenario, args.density))
+                runs["this"].append(measure(ROOT, args.seed, seconds, args.scenario, args.density))
         finally:
             subprocess.run(["git", "worktree", "remove", "--force", str(baseline)], cwd=ROOT, capture_output=True)
     medians = {name: [statistics.median(r[k] for r in rows) for k in (0, 1)] for name, rows in runs.items()}
     write_figures({
-        "baseline": revision, "rounds": rounds,
+        "baseline": revision, "rounds": rounds, "scenario": args.scenario, "density_veh_h_lane": args.density,
         "stack_ticks_per_s": {name: m[0] for name, m in medians.items()},
         "world_steps_per_s": {name: m[1] for name, m in medians.items()},
         "stack_this_over_baseline": medians["this"][0] / medians["baseline"][0],
