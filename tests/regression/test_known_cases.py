@@ -183,7 +183,9 @@ def test_a_lane_change_given_up_over_the_line_minds_the_car_in_the_lane_it_strad
     result = run_episode(config)
     assert [c for c in result.collisions if c.ego_at_fault] == []
     monkeypatch.setattr(WorldModel, "leader_in_path", lambda self, margin_m=0.0: None)
-    assert [c.ego_at_fault for c in run_episode(config).collisions] == [True]
+    # and with no room asked for a lane change before a red light, as then (the room rules, later, stop that change)
+    as_then = replace(config, safety=SupervisorConfig(slow_lane_change_room_m=0.0, lane_change_room_s=0.0))
+    assert [c.ego_at_fault for c in run_episode(as_then).collisions] == [True]
 
 @pytest.mark.parametrize("policy,seed", LEFT_TURNS)
 def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
