@@ -274,16 +274,13 @@ def _foe_of(track: Track, foes: tuple[FoePath, ...], config: GapAcceptance) -> i
     return None
 
 
-def _near_box(track: Track, low: np.ndarray, high: np.ndarray) -> bool:
-    """Whether the track's centre lies within half its length of the box from ``low`` to ``high`` (else no part of
-    it can reach into an area inside that box)."""
+def _reaches_into(track: Track, area_xy: np.ndarray, area_low: np.ndarray, area_high: np.ndarray) -> bool:
+    """Whether the track's body may lie partly inside the area (within the box ``area_low`` to ``area_high``): its
+    centre, either end along its known heading, or (standing, never seen moving, so lying any way) a point half its
+    length from its centre in one of 8 directions. A centre farther than that from the box is out at once."""
     x, y, reach = float(track.mean[0]), float(track.mean[1]), 0.5 * track.length_m + 1e-6  # rounding's margin
-    return low[0] - reach <= x <= high[0] + reach and low[1] - reach <= y <= high[1] + reach
-
-
-def _reaches_into(track: Track, area_xy: np.ndarray) -> bool:
-    """Whether the track's body may lie partly inside the area: its centre, either end along its known heading, or
-    (standing, never seen moving, so lying any way) a point half its length from its centre in one of 8 directions."""
+    if not (area_low[0] - reach <= x <= area_high[0] + reach and area_low[1] - reach <= y <= area_high[1] + reach):
+        return False
     centre = track.mean[:2]
     if math.isfinite(track.heading_rad):
         angles = np.array([track.heading_rad, track.heading_rad + math.pi])
@@ -371,8 +368,7 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
     if junction is None or junction.area_xy is None:
         return None
     area_low, area_high = junction.area_xy.min(axis=0), junction.area_xy.max(axis=0)
-    across = [t for t in tracks if t.lane_index is None and _near_box(t, area_low, area_high)
-              and _reaches_into(t, junction.area_xy)]
+    across = [t for t in tracks if t.lane_index is None and _reaches_into(t, junction.area_xy, area_low, area_high)]
     if not across:
         return None
     states = junction.foe_link_states or ("G",) * len(junction.foes)
