@@ -37,6 +37,7 @@ from hierarchy.validation import require_finite
 class GapAcceptance:
     margin_s: float = 1.0
     start_accel_mps2: float = 2.0  # below the planner's clearing_accel_mps2 (2.5), with which the ego crosses
+    ego_max_accel_mps2: float = 3.0  # the plant's: the soonest the ego could reach a conflict zone
     foe_start_accel_mps2: float = 2.6  # how hard a foe below its lane's speed limit may speed up towards it
     lane_match_m: float = 2.5
     heading_match_rad: float = 0.8
@@ -87,25 +88,31 @@ def ego_zone_start_m(foe: FoePath, config: GapAcceptance) -> float:
     return foe.ego_conflict_s - conflict_reach_m(foe.angle_rad, config)
 
 
-def _on_path(track: Track, path: LanePath, config: GapAcceptance) -> tuple[bool, float]:
-    """Whether the track drives along ``path`` (close to its centre line, heading its way), and its arc length."""
+def _on_path(track: Track, path: LanePath, config: GapAcceptance, standing_any_way: bool = False) -> tuple[bool, float]:
+    """Whether the track drives along ``path`` (close to its centre line, heading its way; standing, the way it last
+    moved, unless ``standing_any_way``), and its arc length."""
     s, _ = path.project(track.mean[None, :2])
     x, y, heading = (float(v[0]) for v in path.pose_at(s))
     if math.hypot(track.mean[0] - x, track.mean[1] - y) > config.lane_match_m:  # beyond either end too
         return False, 0.0
     if track.speed_mps > config.moving_mps:
-        off = math.remainder(math.atan2(track.mean[3], track.mean[2]) - heading, math.tau)
-        if abs(off) > config.heading_match_rad:
-            return False, 0.0
+        track_heading = math.atan2(track.mean[3], track.mean[2])
+    elif standing_any_way:
+        track_heading = math.nan
+    else:
+        track_heading = track.heading_rad  # nan: never seen moving, it may lie any way
+    if math.isfinite(track_heading) and abs(math.remainder(track_heading - heading, math.tau)) > config.heading_match_rad:
+        return False, 0.0
     return True, float(s[0])
 
 
 def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: GapAcceptance,
-                          link_state: str = "G", ego_inside: bool = False) -> tuple[float, bool] | None:
-    """When the track's front reaches the conflict zone on ``foe`` (0: it is in it) and whether it is inside the
-    junction; None when it does not count (not on the path, past the conflict, too far, standing short of the
-    junction or stopping there at a red light, on a connection the ego need not yield to and not yet inside, or,
-    once the ego is inside clearing the junction, standing short of the conflict: it lets the moving ego pass)."""
+                          link_state: str = "G", ego_inside: bool = False) -> tuple[float, bool, float] | None:
+    """When the track's front reaches the conflict zone on ``foe`` (0: it is in it), whether it is inside the
+    junction, and when its rear leaves the zone at its speed (inf: standing); None when it does not count (not on
+    the path, past the conflict, too far, standing short of the junction or stopping there at a red light, on a
+    connection the ego need not yield to and not yet inside, or, once the ego is inside clearing the junction,
+    standing short of the conflict: it lets the moving ego pass)."""
     on, s = _on_path(track, foe.path, config)
     if not on or s - track.length_m / 2 > foe.conflict_s + reach_m:
         return None
@@ -120,14 +127,15 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: Ga
     if inside and not moving and not foe.yields_to_it:  # it waits for the ego (or for others)
         return None
     to_go = foe.conflict_s - reach_m - front
+    leaves_s = (foe.conflict_s + reach_m - (s - track.length_m / 2)) / track.speed_mps if moving else math.inf
     if to_go <= 0:
-        return 0.0, inside
+        return 0.0, inside, leaves_s
     if ego_inside and not moving:
         return None
     # a foe below its lane's speed limit may speed up to it (one pulling away at a green does)
     speed = track.speed_mps if moving else 0.0
     top_speed = max(foe.path.speed_limit_mps, speed)
-    return time_to_cover_s(to_go, speed, config.foe_start_accel_mps2, top_speed), inside
+    return time_to_cover_s(to_go, speed, config.foe_start_accel_mps2, top_speed), inside, leaves_s
 
 
 def clearing_after_its_green(junction: JunctionAhead) -> bool:
@@ -149,7 +157,7 @@ def _exit_blocked(junction: JunctionAhead, tracks: tuple[Track, ...], ego_length
     if junction.exit_lane is None:
         return False
     for track in (t for t in tracks if t.speed_mps <= config.moving_mps):
-        on, s = _on_path(track, junction.exit_lane, config)
+        on, s = _on_path(track, junction.exit_lane, config, standing_any_way=True)  # one turned into it blocks it too
         if on and s < ego_length_m + config.exit_room_m + track.length_m:
             return True
     return False
@@ -157,9 +165,10 @@ def _exit_blocked(junction: JunctionAhead, tracks: tuple[Track, ...], ego_length
 
 def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track, ...], ego_speed_mps: float,
                   ego_length_m: float, config: GapAcceptance, unseen: Unseen = None) -> str | None:
-    """'foe_in_junction' or 'foe_approaching' when a track reaches one of the ``foes``' conflicts too soon;
-    'view_blocked' when a car the sensors cannot see might (``unseen``: per foe, the nearest place on its path
-    where one may be)."""
+    """'foe_in_junction' or 'foe_approaching' when a track reaches one of the ``foes``' conflicts before the ego
+    would have cleared it plus ``margin_s`` and has not left it ``margin_s`` before the ego could be there (at
+    ``ego_max_accel_mps2``, the way SUMO's junction model compares the two vehicles' times); 'view_blocked' when a
+    car the sensors cannot see might (``unseen``: per foe, the nearest place on its path where one may be)."""
     top_speed = crossing_speed_mps(junction, config)
     states = junction.foe_link_states or ("G",) * len(junction.foes)
     clearing = clearing_after_its_green(junction)
@@ -170,13 +179,16 @@ def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track,
         reach = conflict_reach_m(foe.angle_rad, config)
         clear_s = time_to_cover_s(junction.distance_m + foe.ego_conflict_s + reach + ego_length_m, ego_speed_mps,
                                   config.start_accel_mps2, top_speed)
+        soonest_there_s = time_to_cover_s(junction.distance_m + foe.ego_conflict_s - reach, ego_speed_mps,
+                                          config.ego_max_accel_mps2)
         for track in tracks:
             arrival = arrival_at_conflict_s(track, foe, reach, config, states[i], junction.distance_m < 0.0)
             if arrival is None or (clearing and states[i] in ("g", "G")
                                    and (not arrival[1] or _can_stop_short(track, foe, reach, config))):
                 continue  # traffic entering on its own green must let the ego clear
-            if arrival[0] < clear_s + config.margin_s:
-                return "foe_in_junction" if arrival[1] else "foe_approaching"
+            arrives_s, inside, leaves_s = arrival
+            if arrives_s < clear_s + config.margin_s and leaves_s + config.margin_s >= soonest_there_s:
+                return "foe_in_junction" if inside else "foe_approaching"
         if unseen is not None and unseen[i] is not None and foe.yields_to_it and states[i] not in ("r", "u") \
                 and _unseen_car_arrival_s(foe, unseen[i], reach, states[i], config) < clear_s + config.margin_s:
             return "view_blocked"  # (on a red foe light nothing comes)

@@ -87,7 +87,32 @@ def test_who_does_not_count():
 
 
 def test_a_foe_inside_the_junction_before_the_conflict_makes_the_ego_wait():
-    assert reason_to_wait(junction(), (car(10.0, 1.75, -10.0),), 0.0, 4.7) == "foe_in_junction"
+    assert reason_to_wait(junction(), (car(10.0, 1.75, -3.0),), 0.0, 4.7) == "foe_in_junction"
+
+
+def test_a_foe_that_leaves_the_conflict_zone_a_margin_before_the_ego_could_reach_it_does_not_hold_it():
+    j, config = junction(), GapAcceptance()
+    foe = j.foes[0]
+    reach = conflict_reach_m(foe.angle_rad, config)
+    soonest_s = time_to_cover_s(2.0 + foe.ego_conflict_s - reach, 0.0, config.ego_max_accel_mps2)
+    zone_end_x = 214.0 - (foe.conflict_s + reach)  # where the oncoming car's rear leaves the conflict zone
+
+    def passing(leaves_s):  # at the lane's speed limit, so it does not speed up
+        return Track(1, np.array([zone_end_x - 2.25 + 13.9 * leaves_s, 1.75, -13.9, 0.0]), np.eye(4) * 0.04)
+
+    assert reason_to_wait(j, (passing(soonest_s - config.margin_s - 0.2),), 0.0, 4.7) is None
+    assert reason_to_wait(j, (passing(soonest_s - config.margin_s + 0.2),), 0.0, 4.7) == "foe_approaching"
+
+
+def test_a_car_standing_in_the_junction_counts_on_a_foe_lane_only_if_it_stood_still_heading_that_lane_s_way():
+    # standing in the conflict zone, 0.5 m off the oncoming lane's centre line (in a seed-6115 case it was a car
+    # ahead of the ego at the left turn's waiting point, heading north-east, taken for a standing oncoming car)
+    where = np.array([8.0, 2.25, 0.0, 0.0])
+    headed = {"west, the lane's way": math.pi, "never seen moving": math.nan, "north-east, across it": 0.6}
+    waits = {name: reason_to_wait(junction(), (Track(1, where, np.eye(4) * 0.04, heading_rad=h),), 0.0, 4.7)
+             for name, h in headed.items()}
+    assert waits == {"west, the lane's way": "foe_in_junction", "never seen moving": "foe_in_junction",
+                     "north-east, across it": None}
 
 
 def test_with_priority_only_the_exit_counts():
@@ -119,7 +144,7 @@ def test_a_turn_with_a_waiting_point_waits_inside_once_its_way_there_is_clear():
 
 def test_at_amber_or_red_a_foe_that_can_stop_does_not_count_one_that_cannot_does():
     far = car(60.0, 1.75, -13.9)  # 46 m from the line: stops at 2.1 m/s^2
-    close = car(22.0, 1.75, -13.9)  # 8 m: would need 12 m/s^2
+    close = car(26.0, 1.75, -13.9)  # 12 m: would need 8 m/s^2
     for state in "yr":
         j = replace(junction(), foe_link_states=(state,))
         assert reason_to_wait(j, (far,), 0.0, 4.7) is None

@@ -144,7 +144,7 @@ def test_a_permissive_left_yields_to_oncoming_traffic_and_may_wait_inside(nets):
     assert 0.0 < oncoming.ego_conflict_s < left.crossing_m and oncoming.angle_rad > 0.5  # crossed, not merged
     assert left.wait_at_m > 0.0 and left.wait_lane.startswith(":c")  # SUMO's internal junction: a waiting point
     close = car_on(oncoming, oncoming.conflict_s - 3.0 * 13.9, 13.9)
-    wait = give_way(left, (close,), 0.0, 4.7)
+    wait = give_way(left, (close,), 10.0, 4.7)  # approaching at 10 m/s: it would be there as the car passes
     assert wait.reason == "foe_approaching"
     assert wait.stop_m == pytest.approx(left.distance_m + left.wait_at_m)  # nothing in its way up to that point
     straight = junction_seen_on(nets["traffic_light"], ("w_in", "e_out"))
