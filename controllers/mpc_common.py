@@ -64,11 +64,13 @@ class MpcConfig:
     max_shifted_steps: int = 5
     standstill_speed_mps: float = 0.1
     standstill_hold_decel_mps2: float = 0.3
+    standstill_lookahead_s: float = 1.0  # held while the reference stays stopped this long; re-checked every tick
 
     def __post_init__(self) -> None:
         if not (isinstance(self.horizon, int) and self.horizon >= 2):
             raise ValueError(f"MpcConfig.horizon must be an integer >= 2, got {self.horizon!r}")
-        require_finite(self, ("dt_s", "max_lat_accel_mps2", "standstill_speed_mps", "standstill_hold_decel_mps2"))
+        require_finite(self, ("dt_s", "max_lat_accel_mps2", "standstill_speed_mps", "standstill_hold_decel_mps2",
+                              "standstill_lookahead_s"))
         if self.time_budget_ms is not None and not self.time_budget_ms > 0:
             raise ValueError(f"MpcConfig.time_budget_ms must be > 0 or None, got {self.time_budget_ms}")
         if self.accel_bounds_mps2 is not None and not self.accel_bounds_mps2[0] < self.accel_bounds_mps2[1]:
@@ -269,12 +271,14 @@ class GuardedMpc:
         return self._apply(np.array([command.steer_rad, command.accel_mps2]), True, solve_ms)
 
     def _standing_still(self, z0: np.ndarray, ref: Reference) -> bool:
-        """Stopped, and the reference stays stopped over the horizon.
+        """Stopped, and the reference stays stopped for ``standstill_lookahead_s``.
 
         At standstill the linearised bicycle has no lateral dynamics and no brake hold, so the QP
-        is degenerate there: OSQP then ran into its iteration limit on most such steps."""
+        is degenerate there: OSQP then ran into its iteration limit on most such steps, and on one
+        whose reference crept off only at the horizon's end (0.14 m/s after 2.5 s)."""
         limit = self.config.standstill_speed_mps
-        return bool(z0[3] < limit and np.max(ref.speed) < limit)
+        ahead = ref.speed[:int(round(self.config.standstill_lookahead_s / self.config.dt_s)) + 1]
+        return bool(z0[3] < limit and np.max(ahead) < limit)
 
     def _hold(self, previous: np.ndarray) -> Command:
         """Hold the brakes and the wheel where it is until the reference moves again; no solve, not a fallback."""

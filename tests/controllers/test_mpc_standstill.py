@@ -34,6 +34,16 @@ def test_a_stopped_car_with_a_stopped_reference_holds_its_brakes_without_a_solve
     assert controller.stats.standstill_holds == 1 and controller.stats.solves == 0
 
 
+def test_a_reference_that_creeps_off_only_beyond_the_lookahead_is_held_not_solved():
+    # intersection fsm 6115: queued 1.8 m behind a standing car, the reference crept off 1.1 s ahead to 0.14 m/s at
+    # the horizon's end, and OSQP, posed at v = 0, ran into its iteration limit: a fallback
+    controller = LtvMpcOsqp(PARAMS)
+    creeping = np.clip(0.13 * (0.1 * np.arange(40) - 1.1), 0.0, 0.14)
+    assert controller.config.standstill_lookahead_s < 2.5 and creeping[:26].max() > controller.config.standstill_speed_mps
+    command = controller.control(EgoState(0.0, 0.0, 0.0, 0.0), straight_reference(0.0, creeping))
+    assert not command.fallback and controller.stats.solves == 0 and controller.stats.standstill_holds == 1
+
+
 def test_a_hard_stop_is_solved_to_the_end_not_a_fallback():
     # braking at 4 m/s^2 to the end, re-planned from the current speed every step as the planner does: near
     # the stop the linear model's speed dips below zero under the braking left in the actuator's lag
@@ -59,6 +69,6 @@ def test_held_then_moving_off_follows_the_reference_without_a_fallback(name):
         command = controller.control(state, straight_reference(t, speeds, state.x))
         assert not command.fallback, (t, controller.stats.last_status)
         plant.step(command, 0.1)
-    assert controller.stats.standstill_holds >= 14  # held until the reference moves within the 2.5-s horizon
+    assert controller.stats.standstill_holds >= 30  # held until the reference moves within standstill_lookahead_s
     assert plant.state.speed_mps > 3.0 and plant.state.x > 4.0
     assert abs(plant.state.y) < 0.05
