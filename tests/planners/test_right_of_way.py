@@ -120,6 +120,8 @@ def test_with_priority_only_the_exit_counts():
     assert reason_to_wait(junction("G"), (oncoming_close,), 8.0, 4.7) is None
     queue_on_the_exit = car(12.0, 14.0, 0.0, 0.0)  # standing 4 m into the exit lane: no room for the ego
     assert reason_to_wait(junction("G"), (queue_on_the_exit,), 8.0, 4.7) == "exit_blocked"
+    still_turned = Track(1, np.array([12.0, 14.0, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=0.3)  # stopped mid-turn
+    assert reason_to_wait(junction("G"), (still_turned,), 8.0, 4.7) == "exit_blocked"
     assert reason_to_wait(junction("G"), (car(12.0, 40.0, 0.0, 0.0),), 8.0, 4.7) is None
 
 
