@@ -114,7 +114,8 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: Ga
     connection the ego need not yield to and not yet inside, or, once the ego is inside clearing the junction,
     standing short of the conflict: it lets the moving ego pass)."""
     on, s = _on_path(track, foe.path, config)
-    if not on or s - track.length_m / 2 > foe.conflict_s + reach_m:
+    rear, zone_end = s - track.length_m / 2, foe.conflict_s + reach_m
+    if not on or rear > zone_end:
         return None
     front = s + track.length_m / 2
     inside = front >= foe.entry_s
@@ -127,7 +128,7 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: Ga
     if inside and not moving and not foe.yields_to_it:  # it waits for the ego (or for others)
         return None
     to_go = foe.conflict_s - reach_m - front
-    leaves_s = (foe.conflict_s + reach_m - (s - track.length_m / 2)) / track.speed_mps if moving else math.inf
+    leaves_s = (zone_end - rear) / track.speed_mps if moving else math.inf
     if to_go <= 0:
         return 0.0, inside, leaves_s
     if ego_inside and not moving:
