@@ -73,9 +73,18 @@ class GroundTruth:
     lane_ids: tuple[str, ...]
     ego_xy: np.ndarray = field(default_factory=lambda: np.zeros(2))
     ego_yaw: float = 0.0
+    indicators: np.ndarray | None = None  # each vehicle's turn signal: LEFT, RIGHT or 0 (None: all 0)
 
     def __len__(self) -> int:
         return len(self.ids)
+
+    @property
+    def turn_signals(self) -> np.ndarray:
+        """Each vehicle's turn signal (LEFT, RIGHT, 0), all 0 where the source gives none."""
+        return np.zeros(len(self.ids), dtype=int) if self.indicators is None else self.indicators
+
+
+LEFT, RIGHT = 1, -1  # a turn signal's side (0: none)
 
 
 @dataclass(frozen=True)
@@ -98,6 +107,8 @@ class Track:
     age_s: float = 0.0
     last_update_s: float = 0.0
     heading_rad: float = math.nan  # the way it last moved (faster than a walk); nan: never seen moving
+    indicator: int = 0  # the turn signal it shows (LEFT, RIGHT, 0: none) ...
+    indicator_on_s: float = 0.0  # ... and for how long without a break
 
     @property
     def position(self) -> np.ndarray:
@@ -348,7 +359,9 @@ class FoePath:
     the two meet at ``conflict_s`` on it and ``ego_conflict_s`` beyond the ego's stop line, at
     ``angle_rad`` (pi/2 square across; a merge where the paths join without crossing has 0).
     ``yields_to_it``: the ego's connection gives way to this one (else only a foe already
-    inside the junction counts).
+    inside the junction counts). ``indicators_away``: the turn signals with which a car on the
+    foe's approach lane takes another of its connections, one that does not meet the ego's, and
+    cannot mean a lane change (no lane for cars lies on that side).
     """
 
     path: LanePath
@@ -358,6 +371,7 @@ class FoePath:
     angle_rad: float
     yields_to_it: bool = True
     link: tuple[str, str] = ("", "")  # (approach lane, first internal lane): the key of its signal state
+    indicators_away: frozenset[int] = frozenset()
 
 
 @dataclass(frozen=True)

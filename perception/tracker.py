@@ -9,7 +9,10 @@ among pairs inside the chi-square gate. A new track is tentative until it has be
 updated in M of its last N frames; a confirmed track coasts on predictions through
 missed frames up to ``coast_s`` and is then deleted. Frames whose measurements are not
 finite are dropped row by row and counted; a frame that is no newer than the last one
-(a frozen sensor) is not used. ``perception.health`` watches every frame and says when
+(a frozen sensor) is not used. A turn signal read on a track starts a run that lasts while
+it is not read dark for longer than ``indicator_hold_s`` (a blinker's dark half, a missed
+reading); a track shows the signal, and how long its run has lasted, within that hold of the
+last reading that saw it lit. ``perception.health`` watches every frame and says when
 perception is degraded (frozen, blind or noisy sensor).
 """
 
@@ -41,6 +44,7 @@ class TrackerConfig:
     coast_s: float = 1.5
     size_smoothing: float = 0.2
     heading_min_speed_mps: float = 1.0  # a track faster than this shows its heading; a standing one keeps its last
+    indicator_hold_s: float = 0.5
     health: HealthConfig = field(default_factory=HealthConfig)
     motion_model: str = "imm"
     imm: ImmConfig = field(default_factory=ImmConfig)
@@ -51,7 +55,7 @@ class TrackerConfig:
         if not 1 <= self.confirm_hits <= self.confirm_window:
             raise ValueError(f"TrackerConfig: need 1 <= confirm_hits <= confirm_window, got "
                              f"{self.confirm_hits} of {self.confirm_window}")
-        require_finite(self, ("accel_variance_m2ps4", "gate_chi2", "coast_s"))
+        require_finite(self, ("accel_variance_m2ps4", "gate_chi2", "coast_s", "indicator_hold_s"))
 
 
 class MultiObjectTracker:
@@ -69,6 +73,7 @@ class MultiObjectTracker:
         self.xm, self.Pm, self.mu = np.zeros((0, modes, 4)), np.zeros((0, modes, 4, 4)), np.zeros((0, modes))
         self.size = np.zeros((0, 2))
         self.heading = np.zeros(0)
+        self.indicator, self.indicator_since, self.indicator_seen = np.zeros(0, dtype=int), np.zeros(0), np.zeros(0)
         self.ids = np.zeros(0, dtype=int)
         self.born = np.zeros(0)
         self.updated = np.zeros(0)
@@ -86,7 +91,8 @@ class MultiObjectTracker:
         return self.health.degraded
 
     def _keep(self, mask: np.ndarray) -> None:
-        for name in ("x", "P", "xm", "Pm", "mu", "size", "heading", "ids", "born", "updated", "hits", "frames", "confirmed"):
+        for name in ("x", "P", "xm", "Pm", "mu", "size", "heading", "indicator", "indicator_since", "indicator_seen",
+                     "ids", "born", "updated", "hits", "frames", "confirmed"):
             setattr(self, name, getattr(self, name)[mask])
 
     def step(self, frame: DetectionFrame | None,
@@ -103,6 +109,7 @@ class MultiObjectTracker:
         finite = np.all(np.isfinite(frame.z), axis=1) & np.all(np.isfinite(frame.size), axis=1)
         self.rejected_measurements += int(np.count_nonzero(~finite))
         z, size, R = frame.z[finite], frame.size[finite], frame.covariance
+        indicators = frame.indicators[finite] if frame.indicators is not None else np.zeros(len(z), dtype=int)
         c = self.config
         if self.t is not None and len(self.x):
             self._predict(frame.t - self.t)
@@ -118,6 +125,7 @@ class MultiObjectTracker:
             self.updated[assigned_tracks] = frame.t
             hit[assigned_tracks] = True
             self._remember_headings()
+            self._read_indicators(assigned_tracks, indicators[assigned_dets], frame.t)
         self.health.on_frame(frame.t, len(z), int(expected.sum()), int((expected & ~hit).sum()), nis)
         self.hits = np.hstack([self.hits[:, 1:], hit[:, None]])
         self.frames += 1
@@ -132,7 +140,18 @@ class MultiObjectTracker:
         # a detection inside a track's gate, or within birth_clearance_m of a confirmed track, is no new object
         fresh = ~near_a_track & ~self._near_confirmed(z)
         fresh[assigned_dets] = False
-        self._start_tracks(np.flatnonzero(fresh), z, size, R, frame.t)
+        self._start_tracks(np.flatnonzero(fresh), z, size, indicators, R, frame.t)
+
+    def _read_indicators(self, tracks: np.ndarray, readings: np.ndarray, t: float) -> None:
+        """A signal read continues the track's run of it, or starts one (none before, or the other side); read
+        dark more than ``indicator_hold_s`` after it was last read lit, the run ends. Frames that miss the track
+        (occluded behind the car ahead in a queue) neither continue nor end it."""
+        lit = readings != 0
+        starts = lit & (readings != self.indicator[tracks])
+        self.indicator_since[tracks[starts]] = t
+        self.indicator[tracks[lit]] = readings[lit]
+        self.indicator_seen[tracks[lit]] = t
+        self.indicator[tracks[~lit & (t - self.indicator_seen[tracks] > self.config.indicator_hold_s)]] = 0
 
     def _remember_headings(self) -> None:
         """Each moving track's heading; a track that stops keeps the way it last moved (its body still lies so)."""
@@ -186,7 +205,8 @@ class MultiObjectTracker:
         older = self.born[None, :] < self.born[:, None]
         return np.any(close & older & self.confirmed[None, :], axis=1)
 
-    def _start_tracks(self, detections: np.ndarray, z: np.ndarray, size: np.ndarray, R: np.ndarray, t: float) -> None:
+    def _start_tracks(self, detections: np.ndarray, z: np.ndarray, size: np.ndarray, indicators: np.ndarray,
+                      R: np.ndarray, t: float) -> None:
         n = len(detections)
         if not n:
             return
@@ -201,6 +221,9 @@ class MultiObjectTracker:
         self.mu = np.vstack([self.mu, np.broadcast_to(self.config.imm.initial_probabilities(), (n, modes))])
         self.size = np.vstack([self.size, size[detections]])
         self.heading = np.concatenate([self.heading, np.full(n, np.nan)])
+        self.indicator = np.concatenate([self.indicator, indicators[detections]])
+        self.indicator_since = np.concatenate([self.indicator_since, np.full(n, t)])
+        self.indicator_seen = np.concatenate([self.indicator_seen, np.full(n, t)])
         self.ids = np.concatenate([self.ids, self._next_id + np.arange(n)])
         self._next_id += n
         self.born = np.concatenate([self.born, np.full(n, t)])
@@ -222,8 +245,10 @@ class MultiObjectTracker:
                                             c.accel_variance_m2ps4, c.imm))
         else:
             x, P = kalman.predict(self.x[index], self.P[index], t - self.t, c.accel_variance_m2ps4)
+        lit = (self.indicator[index] != 0) & (t - self.indicator_seen[index] <= c.indicator_hold_s + 1e-9)
         return [Track(track_id=int(self.ids[i]), mean=x[k], covariance=P[k], length_m=float(self.size[i, 0]),
                       width_m=float(self.size[i, 1]), age_s=t - float(self.born[i]), last_update_s=float(self.updated[i]),
-                      heading_rad=float(self.heading[i]))
+                      heading_rad=float(self.heading[i]), indicator=int(self.indicator[i]) if lit[k] else 0,
+                      indicator_on_s=t - float(self.indicator_since[i]) if lit[k] else 0.0)
                 for k, i in enumerate(index)]
 

@@ -6,7 +6,11 @@ goes only when every vehicle on a connection it yields to reaches the conflict p
 ``margin_s`` after the ego would have cleared it (from where it is, at ``start_accel_mps2``),
 and the exit lane has room for the ego beyond the junction. A vehicle already inside the
 junction counts on any connection that meets the ego's; one standing short of the junction (at
-a red light, in a queue) does not. Timing to the conflict point, not to the far side of the
+a red light, in a queue) does not, nor one queued behind such a car. A car that has signalled a
+turn for ``indicator_trust_s``, where its lane's turn that way leads away from the ego's path and
+the signal cannot mean a lane change, is taken at its word while it is slow enough to make the
+turn, also by the check on tracks moving across the ego's path inside the junction (whose
+straight-line prediction a turning car would cross). Timing to the conflict point, not to the far side of the
 junction, is what lets a left turn go through a gap in the oncoming traffic; where the net has
 a waiting point inside the junction (SUMO's internal junction), a left turn waits there and
 clears when its green ends (``give_way``). Wherever its link has priority, only the exit's room
@@ -40,6 +44,7 @@ class GapAcceptance:
     ego_max_accel_mps2: float = 3.0  # the plant's: the soonest the ego could reach a conflict zone
     foe_start_accel_mps2: float = 2.6  # how hard a foe below its lane's speed limit may speed up towards it
     lane_match_m: float = 2.5
+    blocking_match_m: float = 1.0  # a car standing this near a lane's centre line blocks the lane behind it
     heading_match_rad: float = 0.8
     lookahead_m: float = 150.0
     moving_mps: float = 0.5
@@ -54,6 +59,8 @@ class GapAcceptance:
     crossing_clearance_m: float = 0.5  # beside both bodies, when a crossing track is in the ego's way
     check_view: bool = True  # count a car where the sensors cannot see
     view_check_decel_mps2: float = 3.0  # the view is checked from where the ego stops at the line braking at this
+    indicator_trust_s: float = 4.0  # a turn signal shown this long is no lane change's (traffic's last 3 s)
+    turning_speed_mps: float = 8.0  # the fastest a car takes a turn at a junction
 
     def __post_init__(self) -> None:
         require_finite(self, (f.name for f in fields(self) if f.name not in ("wait_inside", "check_view")))
@@ -88,12 +95,13 @@ def ego_zone_start_m(foe: FoePath, config: GapAcceptance) -> float:
     return foe.ego_conflict_s - conflict_reach_m(foe.angle_rad, config)
 
 
-def _on_path(track: Track, path: LanePath, config: GapAcceptance, standing_any_way: bool = False) -> tuple[bool, float]:
-    """Whether the track drives along ``path`` (close to its centre line, heading its way; standing, the way it last
-    moved, unless ``standing_any_way``), and its arc length."""
+def _on_path(track: Track, path: LanePath, config: GapAcceptance, standing_any_way: bool = False,
+             match_m: float | None = None) -> tuple[bool, float]:
+    """Whether the track drives along ``path`` (within ``match_m``, by default ``lane_match_m``, of its centre line,
+    heading its way; standing, the way it last moved, unless ``standing_any_way``), and its arc length."""
     s, _ = path.project(track.mean[None, :2])
     x, y, heading = (float(v[0]) for v in path.pose_at(s))
-    if math.hypot(track.mean[0] - x, track.mean[1] - y) > config.lane_match_m:  # beyond either end too
+    if math.hypot(track.mean[0] - x, track.mean[1] - y) > (config.lane_match_m if match_m is None else match_m):
         return False, 0.0
     if track.speed_mps > config.moving_mps:
         track_heading = math.atan2(track.mean[3], track.mean[2])
@@ -107,12 +115,14 @@ def _on_path(track: Track, path: LanePath, config: GapAcceptance, standing_any_w
 
 
 def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: GapAcceptance,
-                          link_state: str = "G", ego_inside: bool = False) -> tuple[float, bool, float] | None:
+                          link_state: str = "G", ego_inside: bool = False,
+                          queue_rear_s: float = -math.inf) -> tuple[float, bool, float] | None:
     """When the track's front reaches the conflict zone on ``foe`` (0: it is in it), whether it is inside the
     junction, and when its rear leaves the zone at its speed (inf: standing); None when it does not count (not on
-    the path, past the conflict, too far, standing short of the junction or stopping there at a red light, on a
-    connection the ego need not yield to and not yet inside, or, once the ego is inside clearing the junction,
-    standing short of the conflict: it lets the moving ego pass)."""
+    the path, past the conflict, too far, turning away from it, queued behind a car standing short of the conflict
+    (its front short of ``queue_rear_s``, that car's rear: it cannot get there first), standing short of the
+    junction or stopping there at a red light, on a connection the ego need not yield to and not yet inside, or,
+    once the ego is inside clearing the junction, standing short of the conflict: it lets the moving ego pass)."""
     on, s = _on_path(track, foe.path, config)
     rear, zone_end = s - track.length_m / 2, foe.conflict_s + reach_m
     if not on or rear > zone_end:
@@ -120,6 +130,8 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: Ga
     front = s + track.length_m / 2
     inside = front >= foe.entry_s
     moving = track.speed_mps > config.moving_mps
+    if front < queue_rear_s or turning_away(track, foe, front, config):
+        return None
     if not inside and (not moving or not foe.yields_to_it or foe.entry_s - front > config.lookahead_m):
         return None
     if not inside and link_state in ("y", "r") and \
@@ -137,6 +149,27 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: Ga
     speed = track.speed_mps if moving else 0.0
     top_speed = max(foe.path.speed_limit_mps, speed)
     return time_to_cover_s(to_go, speed, config.foe_start_accel_mps2, top_speed), inside, leaves_s
+
+
+def turning_away(track: Track, foe: FoePath, front_s: float, config: GapAcceptance) -> bool:
+    """Whether the track, its front at ``front_s`` on the foe's path, signals a turn its approach lane takes away
+    from the ego's path (``FoePath.indicators_away``), has for ``indicator_trust_s``, and is slow enough to make the
+    turn (``turning_speed_mps`` once in the junction, braking at ``yellow_stop_decel_mps2`` until then)."""
+    if track.indicator not in foe.indicators_away or track.indicator_on_s < config.indicator_trust_s:
+        return False
+    to_entry_m = max(foe.entry_s - front_s, 0.0)
+    return track.speed_mps ** 2 <= config.turning_speed_mps ** 2 + 2.0 * config.yellow_stop_decel_mps2 * to_entry_m
+
+
+def standing_queue_rear_s(foe: FoePath, reach_m: float, tracks: tuple[Track, ...], config: GapAcceptance) -> float:
+    """The rear, as arc length on the foe's path, of the foremost car standing in its lane (within
+    ``blocking_match_m`` of its centre line) short of the conflict zone (-inf: none): a car behind it, even
+    creeping, seen or not, reaches the zone only after it."""
+    zone_start = foe.conflict_s - reach_m
+    rears = [s - t.length_m / 2 for t in tracks if t.speed_mps <= config.moving_mps
+             for on, s in (_on_path(t, foe.path, config, match_m=config.blocking_match_m),)
+             if on and s + t.length_m / 2 < zone_start]
+    return max(rears, default=-math.inf)
 
 
 def clearing_after_its_green(junction: JunctionAhead) -> bool:
@@ -182,17 +215,19 @@ def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track,
                                   config.start_accel_mps2, top_speed)
         soonest_there_s = time_to_cover_s(junction.distance_m + foe.ego_conflict_s - reach, ego_speed_mps,
                                           config.ego_max_accel_mps2)
+        queue_rear = standing_queue_rear_s(foe, reach, tracks, config)
         for track in tracks:
-            arrival = arrival_at_conflict_s(track, foe, reach, config, states[i], junction.distance_m < 0.0)
+            arrival = arrival_at_conflict_s(track, foe, reach, config, states[i], junction.distance_m < 0.0, queue_rear)
             if arrival is None or (clearing and states[i] in ("g", "G")
                                    and (not arrival[1] or _can_stop_short(track, foe, reach, config))):
                 continue  # traffic entering on its own green must let the ego clear
             arrives_s, inside, leaves_s = arrival
             if arrives_s < clear_s + config.margin_s and leaves_s + config.margin_s >= soonest_there_s:
                 return "foe_in_junction" if inside else "foe_approaching"
-        if unseen is not None and unseen[i] is not None and foe.yields_to_it and states[i] not in ("r", "u") \
+        if unseen is not None and unseen[i] is not None and unseen[i] >= queue_rear and foe.yields_to_it \
+                and states[i] not in ("r", "u") \
                 and _unseen_car_arrival_s(foe, unseen[i], reach, states[i], config) < clear_s + config.margin_s:
-            return "view_blocked"  # (on a red foe light nothing comes)
+            return "view_blocked"  # (on a red foe light nothing comes; behind a standing car nothing comes first)
     return None
 
 
@@ -276,6 +311,16 @@ def inside_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
 def _heading_at(path: LanePath, point: np.ndarray) -> float:
     """The heading of ``path`` where the (1, 2) ``point`` projects onto it."""
     return float(path.pose_at(path.project(point)[0])[2][0])
+
+
+def _turns_away_from_all(track: Track, foes: tuple[FoePath, ...], config: GapAcceptance) -> bool:
+    """Whether the track drives on some foe's path and, by its turn signal, turns away from the ego's
+    (``turning_away``)."""
+    for foe in foes:
+        on, s = _on_path(track, foe.path, config)
+        if on and turning_away(track, foe, s + track.length_m / 2, config):
+            return True
+    return False
 
 
 def _foe_of(track: Track, foes: tuple[FoePath, ...], config: GapAcceptance) -> int | None:
@@ -376,7 +421,8 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
     A standing track's box lies along the foe connection it stands on, else the way it last moved, else (never seen
     moving) any way; one whose centre is outside the junction counts when its body may reach in. Clearance beside
     it grows by twice its position's standard deviation. While the ego clears after its green, a track that entered
-    on its own green and can still stop short of the ego's path must let the ego clear. Tracks still outside the
+    on its own green and can still stop short of the ego's path must let the ego clear. A moving track that signals
+    a turn away from the ego's path (``turning_away``) is taken at its word here too. Tracks still outside the
     junction are the gap acceptance's."""
     if junction is None or junction.area_xy is None:
         return None
@@ -394,6 +440,8 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
         moving = track.speed_mps > config.moving_mps
         foe = _foe_of(track, junction.foes, config) if clearing or not moving else None  # only these ask
         if moving:
+            if _turns_away_from_all(track, junction.foes, config):
+                continue  # its straight-line prediction would cross the ego's path; the turn it signals does not
             clearance = config.crossing_clearance_m
             points = track.mean[:2] + steps[:, None] * track.mean[2:4]
             half_along_m = track.width_m / 2  # it lies across the path

@@ -16,7 +16,17 @@ import numpy as np
 import traci.constants as tc
 
 from hierarchy.geometry import boxes_overlap
-from hierarchy.types import FoePath, GroundTruth, JunctionAhead, LaneGeometry, LanePath, RouteContext, wrap_angle
+from hierarchy.types import (
+    LEFT,
+    RIGHT,
+    FoePath,
+    GroundTruth,
+    JunctionAhead,
+    LaneGeometry,
+    LanePath,
+    RouteContext,
+    wrap_angle,
+)
 from hierarchy.validation import require_finite
 from scenarios.binaries import sumo_binary
 from scenarios.collision import COLLISION_RULES, CollisionEvent, EgoInLane, classify_collision
@@ -27,7 +37,35 @@ from scenarios.scenario import Scenario
 
 EGO_ID = "ego"
 _EGO_VARS = (tc.VAR_LANE_ID, tc.VAR_LANEPOSITION)
-_OTHER_VARS = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH, tc.VAR_LANE_ID)
+_OTHER_VARS = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH, tc.VAR_LANE_ID, tc.VAR_SIGNALS)
+_LEFT_TURNS, _RIGHT_TURNS = "lLt", "rR"  # sumolib's connection directions (t: a turnaround, signalled left)
+
+
+_BLINKER_RIGHT, _BLINKER_LEFT, _BLINKER_EMERGENCY = 1, 2, 4  # SUMO's signal bits
+
+
+def turn_signal(signals: int) -> int:
+    """LEFT, RIGHT or 0 from SUMO's signal bits (hazard lights and both blinkers at once signal no turn)."""
+    blinkers = signals & (_BLINKER_RIGHT | _BLINKER_LEFT)
+    if signals & _BLINKER_EMERGENCY or blinkers == _BLINKER_RIGHT | _BLINKER_LEFT:
+        return 0
+    return LEFT if blinkers == _BLINKER_LEFT else RIGHT if blinkers else 0
+
+
+def _indicators_away(approach, meeting: set[str]) -> frozenset[int]:
+    """The turn signals with which a car on the sumolib lane ``approach`` takes one of its connections whose first
+    internal lane is not in ``meeting`` (those that meet the ego's), where the signal cannot mean a lane change: no
+    lane a car may use lies beside ``approach`` on that side."""
+    edge, index = approach.getEdge(), approach.getIndex()
+    lanes = edge.getLanes()
+    away = set()
+    for side, directions, beside in ((LEFT, _LEFT_TURNS, index + 1), (RIGHT, _RIGHT_TURNS, index - 1)):
+        if 0 <= beside < len(lanes) and lanes[beside].allows("passenger"):
+            continue
+        turns = [c for c in approach.getOutgoing() if c.getDirection() in directions]
+        if turns and all(c.getViaLaneID() not in meeting for c in turns):
+            away.add(side)
+    return frozenset(away)
 
 
 @dataclass(frozen=True)
@@ -468,9 +506,10 @@ class SumoWorld:
                                        for var in (tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH))
         yaw = yaw_from_sumo_angle(angle)
         xy = np.stack(along_heading(xy[:, 0], xy[:, 1], yaw, -length / 2), axis=1)
+        indicators = np.array([turn_signal(v[tc.VAR_SIGNALS]) for _, v in items], dtype=int)
         return GroundTruth(t=self.t, ids=tuple(vid for vid, _ in items), xy=xy, yaw=yaw, speed_mps=speed,
                            length_m=length, width_m=width, lane_ids=tuple(v[tc.VAR_LANE_ID] for _, v in items),
-                           ego_xy=np.array([self._pose.x, self._pose.y]), ego_yaw=self._pose.yaw)
+                           ego_xy=np.array([self._pose.x, self._pose.y]), ego_yaw=self._pose.yaw, indicators=indicators)
 
     def lane_geometry(self) -> LaneGeometry:
         """The ego's lane and its neighbours along the route, the ego projected onto each."""
@@ -535,20 +574,25 @@ class SumoWorld:
         approaches = {road.base_lane(f) for f in internal} | {f for f in yielded if not f.startswith(":")}
         ours = road.path_through(through) if through else None
         foes, foe_lanes = [], set(yielded)
-        for approach in sorted(approaches):
+        for approach in sorted(approaches - {lane}):  # a car from the ego's own lane is a leader or a follower
             gives_way_to = approach in yielded
-            for conn in road.net.getLane(approach).getOutgoing():
+            approach_lane = road.net.getLane(approach)
+            entry = approach_lane.getLength()
+            meeting = []
+            for conn in approach_lane.getOutgoing():
                 chain = road.via_lanes(conn)
                 if not chain or not internal.intersection(chain):
                     continue
                 foe = road.path_through([approach, *chain])
-                entry = road.net.getLane(approach).getLength()
                 met = _where_paths_meet(ours, foe, entry) if ours is not None else None
                 if met is None:  # the net lists it, but the two paths never come close (e.g. into side by side lanes)
                     continue
-                foes.append(FoePath(foe, entry, met[1], met[0], met[2], gives_way_to, (approach, chain[0])))
+                meeting.append((chain, foe, met))
                 if gives_way_to:
                     foe_lanes.update(chain)
+            away = _indicators_away(approach_lane, {chain[0] for chain, _, _ in meeting})
+            foes += [FoePath(foe, entry, met[1], met[0], met[2], gives_way_to, (approach, chain[0]), away)
+                     for chain, foe, met in meeting]
         turn = abs(float(np.sum(wrap_angle(np.diff(ours.segment_headings()))))) \
             if ours is not None and len(ours.xy) > 2 else 0.0
         wait_lane = through[0] if len(through) > 1 else ""  # a turn SUMO lets wait inside, at its internal junction

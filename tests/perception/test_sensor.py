@@ -1,10 +1,10 @@
 import math
-from dataclasses import fields
+from dataclasses import fields, replace
 
 import numpy as np
 import pytest
 
-from hierarchy.types import GroundTruth
+from hierarchy.types import LEFT, RIGHT, GroundTruth
 from perception.sensor import Fault, ObjectSensor, SensorConfig, dropout_bursts, visible
 
 
@@ -49,8 +49,25 @@ def test_noise_has_the_configured_sigmas_and_detections_carry_no_identity():
     assert np.std(errors[:, :2]) == pytest.approx(0.3, rel=0.05)
     assert np.std(errors[:, 2:]) == pytest.approx(0.3, rel=0.05)
     # a frame holds numbers only: no SUMO id reaches the tracker
-    assert [f.name for f in fields(frame)] == ["t", "z", "size", "covariance"]
-    assert all(np.issubdtype(np.asarray(getattr(frame, f.name)).dtype, np.floating) for f in fields(frame))
+    assert [f.name for f in fields(frame)] == ["t", "z", "size", "covariance", "indicators"]
+    assert all(np.issubdtype(np.asarray(getattr(frame, f.name)).dtype, np.number) for f in fields(frame))
+
+
+def test_turn_signals_are_read_missing_some_inventing_none_and_leave_every_other_draw_as_it_was():
+    config = SensorConfig(clutter_per_frame=0.3, latency_s=0.0, occlusion=False)
+    plain = truth([[30.0, 0.0], [40.0, 3.5], [50.0, -3.5]])
+    signalling = replace(plain, indicators=np.array([LEFT, 0, RIGHT]))
+    with_signals, without = ObjectSensor(config, seed=5), ObjectSensor(config, seed=5)
+    read = []
+    for k in range(500):
+        a, b = with_signals.frame(signalling, np.zeros(2), 0.0, 0.1 * k), without.frame(plain, np.zeros(2), 0.0, 0.1 * k)
+        assert np.array_equal(a.z, b.z) and not b.indicators.any()
+        distance = np.hypot(*(a.z[:, None, :2] - plain.xy[None]).transpose(2, 0, 1))
+        read += [(int(np.argmin(d)) if d.min() < 1.5 else None, int(i)) for d, i in zip(distance, a.indicators)]
+    by_car = [np.array([i for car, i in read if car == n]) for n in range(3)]
+    assert set(by_car[0]) == {LEFT, 0} and np.mean(by_car[0] == LEFT) == pytest.approx(0.9, abs=0.04)
+    assert set(by_car[1]) == {0} and set(by_car[2]) == {RIGHT, 0}
+    assert {i for car, i in read if car is None} == {0}  # clutter signals nothing
 
 
 def test_detection_probability_and_clutter_rates():

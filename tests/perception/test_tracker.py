@@ -1,16 +1,18 @@
 import numpy as np
 from scipy.stats import chi2
 
+from hierarchy.types import LEFT, RIGHT
 from perception.sensor import DetectionFrame
 from perception.tracker import MultiObjectTracker, TrackerConfig
 
 R = np.diag([0.09, 0.09, 0.09, 0.09])
 
 
-def frame(t, positions, velocity=(20.0, 0.0)):
+def frame(t, positions, velocity=(20.0, 0.0), indicators=None):
     positions = np.atleast_2d(np.asarray(positions, dtype=float))
     z = np.hstack([positions, np.tile(velocity, (len(positions), 1))])
-    return DetectionFrame(t, z, np.tile([4.5, 1.8], (len(z), 1)), R)
+    readings = None if indicators is None else np.asarray(indicators, dtype=int)
+    return DetectionFrame(t, z, np.tile([4.5, 1.8], (len(z), 1)), R, readings)
 
 
 def drive(tracker, frames):
@@ -143,3 +145,22 @@ def test_a_track_that_stops_keeps_the_heading_it_moved_in_and_one_never_seen_mov
     assert track.speed_mps < 0.5 and abs(track.heading_rad - np.pi / 2) < 0.1
     (parked,) = drive(MultiObjectTracker(), [frame(0.1 * k, [[30.0, 0.0]], velocity=(0.0, 0.0)) for k in range(10)])[-1]
     assert np.isnan(parked.heading_rad)
+
+
+def test_a_turn_signal_s_run_lasts_through_misses_and_short_dark_readings_and_ends_when_read_dark_longer():
+    def at(k, reading):  # one car at 10 m/s; reading None: the frame misses it (occluded)
+        x = [[20.0 + 1.0 * k, 0.0]]
+        return frame(0.1 * k, x if reading is not None else np.zeros((0, 2)), (10.0, 0.0),
+                     [reading] if reading is not None else [])
+    readings = [LEFT] * 20 + [None] * 8 + [LEFT] * 2 + [0] * 3 + [LEFT] * 7  # 2 s lit, 0.8 s unseen, ...
+    out = drive(MultiObjectTracker(), [at(k, r) for k, r in enumerate(readings)])
+    shown = [(t[0].indicator, round(t[0].indicator_on_s, 1)) if t else None for t in out]
+    assert shown[19] == (LEFT, 1.9)  # since the first frame that read it
+    assert shown[27] == (0, 0.0)  # unseen for longer than the hold: it shows none ...
+    assert shown[29] == (LEFT, 2.9)  # ... but the run goes on once it is read lit again
+    assert shown[-1] == (LEFT, 3.9)  # three dark readings (0.3 s) are a blinker's dark half, not the end
+    readings = [LEFT] * 10 + [0] * 7 + [LEFT] * 3 + [RIGHT] * 3
+    out = drive(MultiObjectTracker(), [at(k, r) for k, r in enumerate(readings)])
+    shown = [(t[0].indicator, round(t[0].indicator_on_s, 1)) if t else None for t in out]
+    assert shown[16] == (0, 0.0) and shown[19] == (LEFT, 0.2)  # read dark 0.6 s: a new run
+    assert shown[-1] == (RIGHT, 0.2)  # the other side: a new run

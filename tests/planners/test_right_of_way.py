@@ -6,7 +6,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from hierarchy.types import FoePath, JunctionAhead, LanePath, Track
+from hierarchy.types import LEFT, RIGHT, FoePath, JunctionAhead, LanePath, Track
 from planners.right_of_way import (
     GapAcceptance,
     conflict_reach_m,
@@ -86,6 +86,15 @@ def test_who_does_not_count():
         assert reason_to_wait(junction(), (track,), 0.0, 4.7) is None
 
 
+
+def test_a_car_creeping_in_a_queue_behind_one_standing_short_of_the_junction_does_not_count_until_that_one_goes():
+    standing = Track(2, np.array([17.0, 1.75, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=math.pi)  # at the line
+    creeping = car(28.0, 1.75, -1.0)  # 11 m behind it, creeping up the queue
+    assert reason_to_wait(junction(), (creeping,), 0.0, 4.7) == "foe_approaching"  # alone, it could speed up
+    assert reason_to_wait(junction(), (standing, creeping), 0.0, 4.7) is None
+    moving_off = Track(2, np.array([17.0, 1.75, -1.0, 0.0]), np.eye(4) * 0.04)
+    assert reason_to_wait(junction(), (moving_off, creeping), 0.0, 4.7) == "foe_approaching"
+
 def test_a_foe_inside_the_junction_before_the_conflict_makes_the_ego_wait():
     assert reason_to_wait(junction(), (car(10.0, 1.75, -3.0),), 0.0, 4.7) == "foe_in_junction"
 
@@ -114,6 +123,34 @@ def test_a_car_standing_in_the_junction_counts_on_a_foe_lane_only_if_it_stood_st
     assert waits == {"west, the lane's way": "foe_in_junction", "never seen moving": "foe_in_junction",
                      "north-east, across it": None}
 
+
+
+def signalling(x, vx, side, on_s):
+    """A car on the oncoming lane at ``x`` showing the turn signal ``side`` for ``on_s`` seconds."""
+    return Track(1, np.array([x, 1.75, vx, 0.0]), np.eye(4) * 0.04, indicator=side, indicator_on_s=on_s)
+
+
+def test_a_car_long_signalling_a_turn_its_lane_takes_away_from_the_ego_is_taken_at_its_word_if_slow_enough_for_it():
+    turns_away = replace(junction(), foes=(replace(junction().foes[0], indicators_away=frozenset({LEFT})),))
+    assert reason_to_wait(turns_away, (signalling(44.0, -8.0, LEFT, 5.0),), 0.0, 4.7) is None
+    held = {"signalled 3 s (a lane change's)": (turns_away, signalling(44.0, -8.0, LEFT, 3.0)),
+            "the other side": (turns_away, signalling(44.0, -8.0, RIGHT, 5.0)),
+            "its lane's left turn meets the ego's": (junction(), signalling(44.0, -8.0, LEFT, 5.0)),
+            "too fast to turn 8 m before the junction": (turns_away, signalling(24.0, -13.9, LEFT, 5.0))}
+    assert {name: reason_to_wait(j, (track,), 0.0, 4.7) for name, (j, track) in held.items()} == \
+        dict.fromkeys(held, "foe_approaching")
+
+
+def test_behind_a_car_standing_short_of_the_conflict_nothing_reaches_it_first_seen_or_not():
+    inside = junction(distance_m=-1.0)  # the ego inside, clearing: a car standing short of the conflict lets it go
+    standing_inside = Track(2, np.array([13.7, 1.75, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=math.pi)
+    creeping = car(21.0, 1.75, -1.0)
+    assert reason_to_wait(inside, (creeping,), 0.0, 4.7) == "foe_approaching"
+    assert reason_to_wait(inside, (standing_inside, creeping), 0.0, 4.7) is None
+    unseen_s = (190.0,)  # a car the sensors cannot see may be 10 m short of the junction
+    at_the_line = Track(2, np.array([17.0, 1.75, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=math.pi)
+    assert reason_to_wait(junction(), (), 0.0, 4.7, unseen=unseen_s) == "view_blocked"
+    assert reason_to_wait(junction(), (at_the_line,), 0.0, 4.7, unseen=unseen_s) is None
 
 def test_with_priority_only_the_exit_counts():
     oncoming_close = car(20.0, 1.75, -14.0)

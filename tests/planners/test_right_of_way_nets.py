@@ -12,7 +12,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from hierarchy.types import SensorCoverage, Track
+from hierarchy.types import LEFT, RIGHT, SensorCoverage, Track
 from perception.sensor import DEFAULT_FIELDS_OF_VIEW
 from planners.right_of_way import GapAcceptance, conflict_reach_m, give_way, reason_to_wait
 from planners.unseen_traffic import EgoView, UnseenTraffic
@@ -149,6 +149,10 @@ def test_a_permissive_left_yields_to_oncoming_traffic_and_may_wait_inside(nets):
     assert wait.stop_m == pytest.approx(left.distance_m + left.wait_at_m)  # nothing in its way up to that point
     straight = junction_seen_on(nets["traffic_light"], ("w_in", "e_out"))
     assert straight.link_state == "G" and reason_to_wait(straight, (close,), 8.0, 4.7) is None
+    # a car on the oncoming left lane signalling left turns away (to s_out), one on the right lane signalling right
+    # too (to n_out's right lane, beside the ego's): neither signal there can mean a lane change
+    away = {f.link[0]: f.indicators_away for f in left.foes if f.link[0].startswith("e_in")}
+    assert away == {"e_in_0": {RIGHT}, "e_in_1": {LEFT}}
 
 
 def test_the_ego_does_not_enter_a_junction_whose_exit_is_blocked(nets):
@@ -166,3 +170,12 @@ def test_an_all_way_stop_asks_for_a_full_stop_right_before_left_does_not(nets, t
     all_way = junction_seen_on(build_net(tmp_path, "allway_stop"), ("s_in", "n_out"))
     assert all_way.link_state == "w" and all_way.link_state in FULL_STOP_LINK_STATES
     assert junction_seen_on(nets["right_before_left"], ("s_in", "n_out")).link_state not in FULL_STOP_LINK_STATES
+
+
+
+def test_a_car_moving_off_ahead_in_the_egos_own_lane_is_a_leader_not_a_foe(nets):
+    left, pose = approach(nets["traffic_light"], ("w_in", "n_out"), depart_lane=1)
+    assert all(f.link[0] != "w_in_1" for f in left.foes)  # not its straight-on connection out of the same lane
+    ahead_x = pose.x + left.distance_m + 4.0  # the ego heads east: 4 m past its stop line, on its way in
+    leader = Track(3, np.array([ahead_x, pose.y, 1.0, 0.0]), np.eye(4) * 0.04, lane_index=None, heading_rad=0.0)
+    assert reason_to_wait(left, (leader,), 0.0, 4.7) is None  # moving off from the waiting point: the IDM follows it
