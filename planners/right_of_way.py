@@ -6,15 +6,15 @@ goes only when every vehicle on a connection it yields to reaches the conflict p
 ``margin_s`` after the ego would have cleared it (from where it is, at ``start_accel_mps2``),
 and the exit lane has room for the ego beyond the junction. A vehicle already inside the
 junction counts on any connection that meets the ego's; one standing short of the junction (at
-a red light, in a queue) does not, nor one queued behind such a car. A car that has signalled a
-turn for ``indicator_trust_s``, where its lane's turn that way leads away from the ego's path and
-the signal cannot mean a lane change, is taken at its word while it is slow enough to make the
-turn, also by the check on tracks moving across the ego's path inside the junction (whose
-straight-line prediction a turning car would cross). Timing to the conflict point, not to the far side of the
-junction, is what lets a left turn go through a gap in the oncoming traffic; where the net has
-a waiting point inside the junction (SUMO's internal junction), a left turn waits there and
-clears when its green ends (``give_way``). Wherever its link has priority, only the exit's room
-is checked.
+a red light, in a queue) does not, nor one (seen or not) queued behind a car standing in its lane
+short of the conflict. A car that has signalled a turn for ``indicator_trust_s``, where its lane's
+turn that way leads away from the ego's path and the signal cannot mean a lane change, is taken at
+its word while it is slow enough to make the turn, also by the check on tracks moving across the
+ego's path inside the junction (whose straight-line prediction a turning car would cross). Timing
+to the conflict point, not to the far side of the junction, is what lets a left turn go through a
+gap in the oncoming traffic; where the net has a waiting point inside the junction (SUMO's
+internal junction), a left turn waits there and clears when its green ends (``give_way``).
+Wherever its link has priority, only the exit's room is checked.
 
 What the sensors cannot see may hold a car: given, per foe, the nearest place on its path where a
 car not seen may be (``unseen_traffic.py``), a car there at the lane's speed limit that would arrive

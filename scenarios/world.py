@@ -38,10 +38,8 @@ from scenarios.scenario import Scenario
 EGO_ID = "ego"
 _EGO_VARS = (tc.VAR_LANE_ID, tc.VAR_LANEPOSITION)
 _OTHER_VARS = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH, tc.VAR_LANE_ID, tc.VAR_SIGNALS)
-_LEFT_TURNS, _RIGHT_TURNS = "lLt", "rR"  # sumolib's connection directions (t: a turnaround, signalled left)
-
-
 _BLINKER_RIGHT, _BLINKER_LEFT, _BLINKER_EMERGENCY = 1, 2, 4  # SUMO's signal bits
+_LEFT_TURNS, _RIGHT_TURNS = "lLt", "rR"  # sumolib's connection directions (t: a turnaround, signalled left)
 
 
 def turn_signal(signals: int) -> int:
