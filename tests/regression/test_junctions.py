@@ -1,6 +1,6 @@
 """Junctions in real traffic: fsm and dqn reach their destinations with no collision at fault and no red light run,
 in a time reported against SUMO's own driver on the same seeds (the issue's acceptance; figures on 24 seeds in
-docs/junctions.md, where the intersection is 21 of 24: these 8 seeds are among its easier ones)"""
+docs/junctions.md, where the intersection is 22 of 24: these 8 seeds are among its easier ones)"""
 
 import pytest
 
@@ -18,7 +18,7 @@ def test_fsm_and_dqn_reach_their_destinations_without_fault_in_about_sumos_time(
         mine = figures[f"{scenario}/{policy}"]
         assert mine["goal_reached_rate"] >= 0.95, (policy, mine)
         assert mine["collisions_at_fault"] == 0 and mine["red_light_violations"] == 0, (policy, mine)
-        assert mine["time_to_goal_over_sumo"] <= 1.25, (policy, mine)  # 1.12-1.13 measured on 12 seeds
+        assert mine["time_to_goal_over_sumo"] <= 1.25, (policy, mine)  # 1.07-1.09 measured on 24 seeds
 
 
 @pytest.mark.parametrize("seed", [6108, 6114])

@@ -49,6 +49,9 @@ behind a car braking for a red light, slowed below walking pace half over the li
 lane (no leader there) and accelerated into the car it still overlapped in the old one (`front`, at fault).
 A track ahead whose width overlaps the ego's is now a leader whatever lane either is assigned to, for the
 planner and the AEB (`WorldModel.leader_in_path`).
+
+intersection, fsm, seed 6111: oncoming turners that never crossed the ego's way held it at its waiting point to
+the end of the green; a car long signalling a turn its lane takes away from the ego's path is now taken at its word.
 """
 
 from dataclasses import replace
@@ -232,3 +235,14 @@ def test_a_lane_change_is_not_begun_where_it_cannot_be_finished_before_a_red_lig
     assert all_faults_case("change_before_red_at_5_mps") == []
     assert all_faults_case("change_before_red_at_5_mps",
                            safety=SupervisorConfig(slow_lane_change_room_m=0.0, lane_change_room_s=0.0)) == [False]
+
+
+def test_at_the_waiting_point_the_ego_takes_oncoming_turners_at_their_signals_word():
+    # intersection, fsm, seed 6111: the oncoming left-turners (to the south) and right-turners (to the north) rode
+    # the straight-on lanes the ego yields to and held it at its waiting point until the end of the green, 86 m
+    # short of its destination at the episode's end; SUMO's own driver went through the gaps between them
+    config = RunConfig(scenario="intersection", policy="fsm", seed=6111)
+    result = run_episode(config)
+    assert result.metrics["goal_reached_rate"] == 1.0 and result.metrics["collisions"] == 0
+    deaf = SupervisorConfig(gap_acceptance=GapAcceptance(indicator_trust_s=1e9))  # no signal is ever trusted
+    assert run_episode(replace(config, safety=deaf)).metrics["goal_reached_rate"] == 0.0
