@@ -316,6 +316,8 @@ def _heading_at(path: LanePath, point: np.ndarray) -> float:
 def _turns_away_from_all(track: Track, foes: tuple[FoePath, ...], config: GapAcceptance) -> bool:
     """Whether the track drives on some foe's path and, by its turn signal, turns away from the ego's
     (``turning_away``)."""
+    if track.indicator == 0 or track.indicator_on_s < config.indicator_trust_s:
+        return False  # (no projection needed)
     for foe in foes:
         on, s = _on_path(track, foe.path, config)
         if on and turning_away(track, foe, s + track.length_m / 2, config):
