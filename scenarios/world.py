@@ -38,16 +38,9 @@ from scenarios.scenario import Scenario
 EGO_ID = "ego"
 _EGO_VARS = (tc.VAR_LANE_ID, tc.VAR_LANEPOSITION)
 _OTHER_VARS = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH, tc.VAR_LANE_ID, tc.VAR_SIGNALS)
-_BLINKER_RIGHT, _BLINKER_LEFT, _BLINKER_EMERGENCY = 1, 2, 4  # SUMO's signal bits
+# the turn signal by SUMO's three blinker bits (right 1, left 2, hazard 4): hazard lights and both at once are no turn
+_TURN_OF_BLINKER_BITS = np.array([0, RIGHT, LEFT, 0, 0, 0, 0, 0])
 _LEFT_TURNS, _RIGHT_TURNS = "lLt", "rR"  # sumolib's connection directions (t: a turnaround, signalled left)
-
-
-def turn_signal(signals: int) -> int:
-    """LEFT, RIGHT or 0 from SUMO's signal bits (hazard lights and both blinkers at once signal no turn)."""
-    blinkers = signals & (_BLINKER_RIGHT | _BLINKER_LEFT)
-    if signals & _BLINKER_EMERGENCY or blinkers == _BLINKER_RIGHT | _BLINKER_LEFT:
-        return 0
-    return LEFT if blinkers == _BLINKER_LEFT else RIGHT if blinkers else 0
 
 
 def _indicators_away(approach, meeting: set[str]) -> frozenset[int]:
@@ -504,7 +497,7 @@ class SumoWorld:
                                        for var in (tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH))
         yaw = yaw_from_sumo_angle(angle)
         xy = np.stack(along_heading(xy[:, 0], xy[:, 1], yaw, -length / 2), axis=1)
-        indicators = np.array([turn_signal(v[tc.VAR_SIGNALS]) for _, v in items], dtype=int)
+        indicators = _TURN_OF_BLINKER_BITS[np.array([v[tc.VAR_SIGNALS] for _, v in items], dtype=int) & 7]
         return GroundTruth(t=self.t, ids=tuple(vid for vid, _ in items), xy=xy, yaw=yaw, speed_mps=speed,
                            length_m=length, width_m=width, lane_ids=tuple(v[tc.VAR_LANE_ID] for _, v in items),
                            ego_xy=np.array([self._pose.x, self._pose.y]), ego_yaw=self._pose.yaw, indicators=indicators)
