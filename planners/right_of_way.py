@@ -151,11 +151,16 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: Ga
     return time_to_cover_s(to_go, speed, config.foe_start_accel_mps2, top_speed), inside, leaves_s
 
 
+def _signal_trusted(track: Track, config: GapAcceptance) -> bool:
+    """Whether the track has shown a turn signal for ``indicator_trust_s``."""
+    return track.indicator != 0 and track.indicator_on_s >= config.indicator_trust_s
+
+
 def turning_away(track: Track, foe: FoePath, front_s: float, config: GapAcceptance) -> bool:
     """Whether the track, its front at ``front_s`` on the foe's path, signals a turn its approach lane takes away
     from the ego's path (``FoePath.indicators_away``), has for ``indicator_trust_s``, and is slow enough to make the
     turn (``turning_speed_mps`` once in the junction, braking at ``yellow_stop_decel_mps2`` until then)."""
-    if track.indicator not in foe.indicators_away or track.indicator_on_s < config.indicator_trust_s:
+    if not _signal_trusted(track, config) or track.indicator not in foe.indicators_away:
         return False
     to_entry_m = max(foe.entry_s - front_s, 0.0)
     return track.speed_mps ** 2 <= config.turning_speed_mps ** 2 + 2.0 * config.yellow_stop_decel_mps2 * to_entry_m
@@ -316,7 +321,7 @@ def _heading_at(path: LanePath, point: np.ndarray) -> float:
 def _turns_away_from_all(track: Track, foes: tuple[FoePath, ...], config: GapAcceptance) -> bool:
     """Whether the track drives on some foe's path and, by its turn signal, turns away from the ego's
     (``turning_away``)."""
-    if track.indicator == 0 or track.indicator_on_s < config.indicator_trust_s:
+    if not _signal_trusted(track, config):
         return False  # (no projection needed)
     for foe in foes:
         on, s = _on_path(track, foe.path, config)
