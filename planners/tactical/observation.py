@@ -12,6 +12,9 @@ roughly in [-1, 1]):
   to make it (/ 1000 m, clipped; 1 when none is needed);
 - ``uncertainty`` (6): position standard deviation of those six neighbours (/ 2 m, clipped; 0 when absent);
 - ``perception`` (1): 1 when perception is degraded;
+- ``flow`` (6, not in the default set): for the left, current and right lane, the mean speed of the tracks ahead
+  within the sensor range (/ speed scale; 1 when none is ahead) and their number (/ ``FLOW_CARS``, clipped):
+  how fast a lane moves beyond its first car, which the gaps alone do not say; a lane that does not exist: 0, 1;
 - ``lidar`` (32, not in the default set): a LIDAR-like scan of the tracks in 16 sectors of 22.5 deg around the
   ego (sector 0 straight ahead, counter-clockwise): the nearest track's centre distance (/ range; 1 when none),
   then its closing speed (/ speed scale, positive when nearing; 0 when none), for a 1D-CNN Q-network
@@ -28,7 +31,9 @@ import numpy as np
 from hierarchy.types import WorldModel
 
 LIDAR_SECTORS = 16
-FEATURE_SIZES = {"ego": 2, "lanes": 2, "gaps": 12, "route": 2, "uncertainty": 6, "perception": 1, "lidar": 2 * LIDAR_SECTORS}
+FLOW_CARS = 8  # the number of cars ahead in a lane at which its ``flow`` count reads 1
+FEATURE_SIZES = {"ego": 2, "lanes": 2, "gaps": 12, "route": 2, "uncertainty": 6, "perception": 1, "flow": 6,
+                 "lidar": 2 * LIDAR_SECTORS}
 DEFAULT_FEATURES = ("ego", "lanes", "gaps", "route", "uncertainty", "perception")
 LANE_ORDER = (1, 0, -1)  # left, current, right
 
@@ -91,9 +96,25 @@ def observe(world: WorldModel, config: ObservationConfig = ObservationConfig()) 
                           for offset in LANE_ORDER for n in neighbours[offset]])
         elif feature == "perception":
             parts.append([float(world.perception_degraded)])
+        elif feature == "flow":
+            parts.append(lane_flow(world, r, v_scale))
         elif feature == "lidar":
             parts.append(lidar_scan(world, r, v_scale))
     return np.asarray([x for part in parts for x in part], dtype=np.float32)
+
+
+def lane_flow(world: WorldModel, range_m: float, speed_scale_mps: float) -> list[float]:
+    """The ``flow`` feature: per lane (left, current, right) the mean speed of the tracks ahead, then their number."""
+    values = []
+    for offset in LANE_ORDER:
+        if not world.lanes.has_lane(offset):
+            values += [0.0, 1.0]
+            continue
+        lane = world.lanes.lane_index + offset
+        speeds = [t.speed_mps for t in world.tracks if t.lane_index == lane and 0.0 <= t.s < range_m]
+        values += [min(sum(speeds) / len(speeds) / speed_scale_mps, 1.5) if speeds else 1.0,
+                   min(len(speeds) / FLOW_CARS, 1.0)]
+    return values
 
 
 def lidar_scan(world: WorldModel, range_m: float, speed_scale_mps: float) -> list[float]:
