@@ -137,6 +137,26 @@ def check_seed(seed: int) -> None:
         raise ValueError(f"seed must be an integer in [0, {MAX_SEED}] (SUMO's --seed is 32-bit), got {seed!r}")
 
 
+def insertion_gap(cars: list[tuple[float, float, float]], lane_length_m: float, ego_length_m: float,
+                  wanted_front_m: float, max_speed_mps: float, headway_s: float = 1.5,
+                  min_gap_m: float = 2.5) -> tuple[float, float] | None:
+    """Where to put the ego's front on a lane of ``cars`` (front position, length, speed; sorted by position), and at
+    what speed: the place nearest ``wanted_front_m`` with ``min_gap_m`` plus ``headway_s`` of the car behind's speed
+    behind it and of its own speed ahead of it, at the speed of the car ahead (at most ``max_speed_mps``); None when
+    the lane has no such gap."""
+    best = None
+    bounds = [(-math.inf, 0.0, 0.0)] + list(cars) + [(lane_length_m + ego_length_m + min_gap_m, 0.0, max_speed_mps)]
+    for (behind_front, _, behind_speed), (ahead_front, ahead_length, ahead_speed) in zip(bounds, bounds[1:]):
+        speed = min(ahead_speed, max_speed_mps)
+        lowest = max(behind_front + min_gap_m + headway_s * behind_speed + ego_length_m, ego_length_m)
+        highest = min(ahead_front - ahead_length - min_gap_m - headway_s * speed, lane_length_m - 1.0)
+        if lowest <= highest:
+            front = min(max(wanted_front_m, lowest), highest)
+            if best is None or abs(front - wanted_front_m) < abs(best[0] - wanted_front_m):
+                best = (front, speed)
+    return best
+
+
 class SumoWorld:
     """One SUMO episode with an ego moved by ``moveToXY`` from our own plant; use as a context manager."""
 
@@ -273,16 +293,22 @@ class SumoWorld:
     def _insert_ego(self) -> EgoPose:
         sumo, sc = self._sumo, self.scenario
         sumo.route.add("ego_route", list(self.route))
-        sumo.vehicle.add(EGO_ID, "ego_route", typeID=EGO_TYPE_ID, depart="now",
-                         departLane=str(sc.ego_depart_lane), departPos=str(sc.ego_depart_pos_m),
-                         departSpeed=str(sc.ego_depart_speed_mps), arrivalPos="max")
-        deadline = sumo.simulation.getTime() + self.config.insert_timeout_s
+        sumo.vehicle.add(EGO_ID, "ego_route", typeID=EGO_TYPE_ID, depart="now", departLane=str(sc.ego_depart_lane),
+                         departPos=str(sc.ego_depart_pos_m), departSpeed=str(sc.ego_depart_speed_mps),
+                         arrivalPos="max")
+        start_s = sumo.simulation.getTime()
+        # SUMO inserts in order of departure on an edge: behind a backlog of its own traffic that cannot get in
+        # (the demand above what the edge carries), the ego would wait for ever; after half the time, it is put
+        # into the gap on its lane nearest its departure place with room ahead and behind (``insertion_gap``)
         while EGO_ID not in sumo.simulation.getDepartedIDList():
-            if sumo.simulation.getTime() >= deadline:
+            now = sumo.simulation.getTime()
+            if now >= start_s + self.config.insert_timeout_s:
                 raise ScenarioError(
                     f"scenario '{sc.name}': the ego could not enter edge '{self.route[0]}' lane "
                     f"{sc.ego_depart_lane} at {sc.ego_depart_pos_m} m within {self.config.insert_timeout_s} s "
                     f"(traffic too dense there?)")
+            if now >= start_s + self.config.insert_timeout_s / 2 and self._force_into_gap():
+                break
             sumo.simulationStep()
         if not self.sumo_drives:
             sumo.vehicle.setSpeedMode(EGO_ID, 0)
@@ -296,6 +322,24 @@ class SumoWorld:
         self._junction = self.junction_ahead()
         self.t = sumo.simulation.getTime()
         return self._pose
+
+    def _force_into_gap(self) -> bool:
+        """Put the pending ego into ``insertion_gap`` on its lane by ``moveTo`` (True), or find none (False)."""
+        sumo, sc = self._sumo, self.scenario
+        lane = f"{self.route[0]}_{sc.ego_depart_lane}"
+        cars = sorted((sumo.vehicle.getLanePosition(v), sumo.vehicle.getLength(v), sumo.vehicle.getSpeed(v))
+                      for v in sumo.lane.getLastStepVehicleIDs(lane))
+        place = insertion_gap(cars, sumo.lane.getLength(lane), self.config.ego_length_m, sc.ego_depart_pos_m,
+                              sc.ego_depart_speed_mps)
+        if place is None:
+            return False
+        front_m, speed_mps = place
+        sumo.vehicle.remove(EGO_ID)
+        sumo.vehicle.add(EGO_ID, "ego_route", typeID=EGO_TYPE_ID, depart="now", departLane=str(sc.ego_depart_lane),
+                         departSpeed=f"{speed_mps:.2f}", arrivalPos="max")
+        sumo.vehicle.moveTo(EGO_ID, lane, front_m)
+        sumo.simulationStep()
+        return True
 
     # --- stepping ------------------------------------------------------------------------
 

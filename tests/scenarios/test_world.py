@@ -7,7 +7,7 @@ from hierarchy.run.episode import RunConfig, run_episode
 from hierarchy.run.metrics import reproducible_part
 from hierarchy.types import Maneuver
 from scenarios.scenario import SCENARIO_DIR, load_scenario
-from scenarios.world import EGO_ID, SumoWorld, WorldConfig, lane_following_pose
+from scenarios.world import EGO_ID, SumoWorld, WorldConfig, insertion_gap, lane_following_pose
 
 THROUGH = ("main_in", "merge", "main_mid", "diverge", "main_out")
 
@@ -186,3 +186,26 @@ def test_mpc_driven_ego_completes_scripted_lane_changes_on_the_highway():
     assert result.metrics["lane_changes_per_km"] > 0 and result.metrics["controller_fallbacks"] == 0
     assert abs(result.trace.d_m[-1]) < 0.05
     assert result.metrics["tracking_rms_m"] < 0.05
+
+
+def test_insertion_gap_is_the_room_nearest_the_wanted_place_with_headway_on_both_sides():
+    # (front position, length, speed) of the cars on the lane, sorted
+    cars = [(40.0, 5.0, 30.0), (70.0, 5.0, 25.0), (200.0, 5.0, 22.0)]
+    front, speed = insertion_gap(cars, 1000.0, 5.0, wanted_front_m=150.0, max_speed_mps=20.0)
+    assert front == pytest.approx(150.0) and speed == 20.0  # at the speed of the car ahead, at most 20 m/s
+    # the room between the cars at 70 and 200: behind the ego 2.5 m + 1.5 s x 25 m/s, ahead 2.5 m + 1.5 s x 20 m/s;
+    # the gaps further back have none: wanted there, the ego goes to the nearest end of that room
+    assert insertion_gap(cars, 1000.0, 5.0, 75.0, 20.0)[0] == pytest.approx(70.0 + 2.5 + 37.5 + 5.0)
+    assert insertion_gap(cars, 1000.0, 5.0, 190.0, 20.0)[0] == pytest.approx(200.0 - 5.0 - 2.5 - 30.0)
+    # a lane packed bumper to bumper at speed has no room anywhere
+    packed = [(float(x), 5.0, 25.0) for x in range(10, 1000, 20)]
+    assert insertion_gap(packed, 1000.0, 5.0, 100.0, 20.0) is None
+
+
+def test_in_traffic_whose_backlog_blocks_the_edge_the_ego_is_put_into_a_gap_and_drives():
+    # at 1,600 veh/h/lane SUMO cannot insert all of its own traffic on this seed, and inserts the ego behind that
+    # backlog only: it used to end in "the ego could not enter edge 'main_in'"
+    result = run_episode(RunConfig(scenario="highway", policy="fsm", duration_s=10.0, density_veh_h_lane=1600.0,
+                                   seed=1_000_000_004))
+    assert result.outcome == "time_limit" and result.collisions == ()
+    assert result.trace.lane_ids[0] == "main_in_1" and result.metrics["mean_speed_mps"] > 15.0
