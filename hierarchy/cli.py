@@ -47,6 +47,17 @@ def _add_fault_options(command: argparse.ArgumentParser) -> None:
                               "random-all: one fault of any kind, sensor, solver or actuators")
 
 
+def _names(text: str) -> tuple[str, ...]:
+    return tuple(name.strip() for name in text.split(",") if name.strip())
+
+
+def _numbers(text: str) -> tuple[float, ...]:
+    try:
+        return tuple(float(x) for x in _names(text))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected comma-separated numbers, got '{text}'") from None
+
+
 def _faults_of(args: argparse.Namespace) -> dict:
     """The fault options as ``RunConfig`` / ``EnvConfig`` fields."""
     return {"faults": tuple(args.fault), "random_faults": args.faults is not None,
@@ -132,6 +143,14 @@ def build_parser() -> argparse.ArgumentParser:
     training.add_argument("--checkpoint-every", type=int, default=None,
                           help="steps between saves of the training state (default: at every evaluation)")
     training.add_argument("--resume", action="store_true", help="continue from OUT/state.pt")
+    training.add_argument("--features", type=_names, default=None, metavar="F1,F2,...",
+                          help="the observation's feature groups (default: ego,lanes,gaps,route,uncertainty,perception;"
+                               " more: flow, lidar)")
+    training.add_argument("--densities", type=_numbers, default=(400.0, 1200.0), metavar="LOW,HIGH",
+                          help="training episodes draw their traffic from this range, veh/h/lane")
+    training.add_argument("--eval-densities", type=_numbers, default=(600.0, 1000.0), metavar="D1,D2,...",
+                          help="the held-out evaluations' densities, veh/h/lane (best: the largest margin over the "
+                               "FSM at the worst of them)")
     training.add_argument("--out", type=Path, default=Path("runs/train"))
     _add_keep_right_option(training)
     _add_fault_options(training)
@@ -192,12 +211,18 @@ def cmd_import_osm(args: argparse.Namespace) -> int:
 def cmd_train(args: argparse.Namespace) -> int:
     from hierarchy.rl.env import EnvConfig
     from hierarchy.rl.training import TrainConfig, train
+    from planners.tactical.observation import ObservationConfig
 
     if args.resume and not (args.out / "state.pt").exists():
         raise ValueError(f"--resume: no training state in {args.out} (expected {args.out / 'state.pt'})")
-    env = EnvConfig(scenario=args.scenario, keep_right=args.keep_right, **_faults_of(args))
+    if len(args.densities) != 2:
+        raise ValueError(f"--densities: expected LOW,HIGH, got {','.join(map(str, args.densities))}")
+    observation = ObservationConfig() if args.features is None else ObservationConfig(features=args.features)
+    env = EnvConfig(scenario=args.scenario, keep_right=args.keep_right, observation=observation,
+                    density_range=args.densities, **_faults_of(args))
     config = TrainConfig(steps=args.steps, workers=args.workers, seed=args.seed, env=env,
                          eval_every=args.eval_every, eval_episodes=args.eval_episodes,
+                         eval_densities_veh_h_lane=args.eval_densities,
                          checkpoint_every=args.checkpoint_every, backend=args.backend, ray_address=args.address)
     summary = train(config, args.out, resume=args.resume, progress=sys.stderr.isatty())
     print(json.dumps(summary, indent=2))

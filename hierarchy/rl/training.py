@@ -75,6 +75,9 @@ class TrainConfig:
             raise ValueError("TrainConfig: steps, workers, eval_every, eval_episodes and checkpoint_every must be at "
                              "least 1")
         check_seed(self.seed)
+        if not self.eval_densities_veh_h_lane or min(self.eval_densities_veh_h_lane) <= 0:
+            raise ValueError(f"TrainConfig: eval_densities_veh_h_lane must be one or more densities > 0, got "
+                             f"{self.eval_densities_veh_h_lane}")
 
 
 class TrainingCallback(Protocol):

@@ -152,3 +152,32 @@ def test_a_flow_that_cannot_reach_its_destination_is_named(tmp_path, capsys):
                         'flows = [{ origin = "main_out", destination = "main_in", share = 1.0 }]\n')
     assert main(["run", "--scenario", str(scenario), "--duration", "5"]) == 2
     assert "flow main_out -> main_in has no route in net" in capsys.readouterr().err
+
+
+def test_train_takes_the_observation_features_and_the_densities_from_the_command_line(tmp_path, monkeypatch):
+    import hierarchy.rl.training as training
+
+    taken = {}
+
+    def train(config, out, **kwargs):  # the command's configuration, without the hour of training
+        taken["config"] = config
+        return {}
+
+    monkeypatch.setattr(training, "train", train)
+    assert main(["train", "--features", "ego,lanes,gaps,flow", "--densities", "400,1600",
+                 "--eval-densities", "400,800,1600", "--out", str(tmp_path / "t")]) == 0
+    config = taken["config"]
+    assert config.env.observation.features == ("ego", "lanes", "gaps", "flow")
+    assert config.env.density_range == (400.0, 1600.0) and config.eval_densities_veh_h_lane == (400.0, 800.0, 1600.0)
+
+
+@pytest.mark.parametrize("option, value, message", [
+    ("--features", "ego,gap", "unknown observation feature(s) ['gap']"),
+    ("--densities", "400", "--densities: expected LOW,HIGH"),
+    ("--densities", "1600,400", "density_range must be 0 <= low <= high"),
+    ("--eval-densities", ",", "eval_densities_veh_h_lane must be one or more densities > 0"),
+])
+def test_train_rejects_bad_features_and_densities_before_it_writes_anything(tmp_path, capsys, option, value, message):
+    assert main(["train", option, value, "--out", str(tmp_path / "t")]) == 2
+    assert message in capsys.readouterr().err
+    assert not (tmp_path / "t").exists()
