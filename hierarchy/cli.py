@@ -48,6 +48,7 @@ def _add_fault_options(command: argparse.ArgumentParser) -> None:
 
 
 def _names(text: str) -> tuple[str, ...]:
+    """The non-empty, stripped items of a comma-separated option."""
     return tuple(name.strip() for name in text.split(",") if name.strip())
 
 
@@ -77,7 +78,7 @@ def scenario_of(args: argparse.Namespace):
     """The scenario named on the command line, with the ego's route options applied (a name when there are none)."""
     changes = {}
     if args.ego_route:
-        changes["ego_route"] = tuple(e.strip() for e in args.ego_route.split(",") if e.strip())
+        changes["ego_route"] = _names(args.ego_route)
     if args.origin:
         changes["ego_origin"] = args.origin
     if args.destination:
@@ -234,7 +235,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
     from hierarchy.run.evaluation import evaluate
     from hierarchy.run.report import check_writable, format_table, write_report
 
-    policies = [p.strip() for p in args.policies.split(",") if p.strip()]
+    policies = list(_names(args.policies))
     check_writable(args.out / "metrics.json", "--out")
     base = _batch_config(args)
     report = evaluate(base, policies, args.episodes, args.workers, progress=sys.stderr.isatty(),

@@ -293,9 +293,7 @@ class SumoWorld:
     def _insert_ego(self) -> EgoPose:
         sumo, sc = self._sumo, self.scenario
         sumo.route.add("ego_route", list(self.route))
-        sumo.vehicle.add(EGO_ID, "ego_route", typeID=EGO_TYPE_ID, depart="now", departLane=str(sc.ego_depart_lane),
-                         departPos=str(sc.ego_depart_pos_m), departSpeed=str(sc.ego_depart_speed_mps),
-                         arrivalPos="max")
+        self._add_ego(departPos=str(sc.ego_depart_pos_m), departSpeed=str(sc.ego_depart_speed_mps))
         start_s = sumo.simulation.getTime()
         # SUMO inserts in order of departure on an edge: behind a backlog of its own traffic that cannot get in
         # (the demand above what the edge carries), the ego would wait for ever; after half the time, it is put
@@ -323,6 +321,11 @@ class SumoWorld:
         self.t = sumo.simulation.getTime()
         return self._pose
 
+    def _add_ego(self, **depart: str) -> None:
+        """Ask SUMO to insert the ego now on its route, in the scenario's departure lane (``depart``: where, how fast)."""
+        self._sumo.vehicle.add(EGO_ID, "ego_route", typeID=EGO_TYPE_ID, depart="now",
+                               departLane=str(self.scenario.ego_depart_lane), arrivalPos="max", **depart)
+
     def _force_into_gap(self) -> bool:
         """Put the pending ego into ``insertion_gap`` on its lane by ``moveTo`` (True), or find none (False)."""
         sumo, sc = self._sumo, self.scenario
@@ -335,8 +338,7 @@ class SumoWorld:
             return False
         front_m, speed_mps = place
         sumo.vehicle.remove(EGO_ID)
-        sumo.vehicle.add(EGO_ID, "ego_route", typeID=EGO_TYPE_ID, depart="now", departLane=str(sc.ego_depart_lane),
-                         departSpeed=f"{speed_mps:.2f}", arrivalPos="max")
+        self._add_ego(departSpeed=f"{speed_mps:.2f}")
         sumo.vehicle.moveTo(EGO_ID, lane, front_m)
         sumo.simulationStep()
         return True
