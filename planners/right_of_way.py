@@ -57,6 +57,7 @@ class GapAcceptance:
     crossing_horizon_s: float = 3.0  # how far ahead a track moving across the ego's path is predicted
     crossing_lookahead_m: float = 40.0
     crossing_clearance_m: float = 0.5  # beside both bodies, when a crossing track is in the ego's way
+    priority_crossing_clearance_m: float = 0.25  # the same, for a moving car whose connection gives way to the ego's
     check_view: bool = True  # count a car where the sensors cannot see
     view_check_decel_mps2: float = 3.0  # the view is checked from where the ego stops at the line braking at this
     indicator_trust_s: float = 4.0  # a turn signal shown this long is no lane change's (traffic's last 3 s)
@@ -429,8 +430,9 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
     moving) any way; one whose centre is outside the junction counts when its body may reach in. Clearance beside
     it grows by twice its position's standard deviation. While the ego clears after its green, a track that entered
     on its own green and can still stop short of the ego's path must let the ego clear. A moving track that signals
-    a turn away from the ego's path (``turning_away``) is taken at its word here too. Tracks still outside the
-    junction are the gap acceptance's."""
+    a turn away from the ego's path (``turning_away``) is taken at its word here too; one on a connection that gives
+    way to the ego's is passed at ``priority_crossing_clearance_m``. Tracks still outside the junction are the gap
+    acceptance's."""
     if junction is None or junction.area_xy is None:
         return None
     area_low, area_high = junction.area_xy.min(axis=0), junction.area_xy.max(axis=0)
@@ -442,14 +444,17 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
     steps = np.arange(0.0, config.crossing_horizon_s + 1e-9, 0.25)
     front_s = path.ego_s + ego_length_m / 2
     stop: float | None = None
-    sweep: EgoSweep | None = None  # for the moving tracks (one clearance for all): built once, when first needed
+    sweeps: dict[float, EgoSweep] = {}  # for the moving tracks, by clearance: each built once, when first needed
     for track in across:
         moving = track.speed_mps > config.moving_mps
-        foe = _foe_of(track, junction.foes, config) if clearing or not moving else None  # only these ask
+        foe = _foe_of(track, junction.foes, config)
         if moving:
             if _turns_away_from_all(track, junction.foes, config):
                 continue  # its straight-line prediction would cross the ego's path; the turn it signals does not
-            clearance = config.crossing_clearance_m
+            # a car on a connection that gives way to the ego's: the ego, with the right of way, passes it closer
+            # rather than stop across its path (stopped there, it stood with its tail in that car's lane)
+            clearance = config.crossing_clearance_m if foe is None or junction.foes[foe].yields_to_it \
+                else config.priority_crossing_clearance_m
             points = track.mean[:2] + steps[:, None] * track.mean[2:4]
             half_along_m = track.width_m / 2  # it lies across the path
             s, d = path.project(points)
@@ -460,8 +465,10 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
                 continue
             # where its body meets the ego's sweep, not its centre: a 12-m truck turning into the ego's exit reached
             # 6 m nearer than its centre (town soak 3,004,422 with the minimal-risk stop at the line)
-            if sweep is None:
-                sweep = EgoSweep.along(path, ego_length_m, ego_width_m, clearance, config.crossing_lookahead_m)
+            if clearance not in sweeps:
+                sweeps[clearance] = EgoSweep.along(path, ego_length_m, ego_width_m, clearance,
+                                                   config.crossing_lookahead_m)
+            sweep = sweeps[clearance]
             heading, half_size = math.atan2(track.mean[3], track.mean[2]), (track.length_m / 2, track.width_m / 2)
             meetings = [(k, sweep.first_meeting(points[k], heading, half_size)) for k in np.flatnonzero(in_way)]
             meetings = [(k, pose) for k, pose in meetings if pose is not None]

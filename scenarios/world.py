@@ -59,6 +59,9 @@ def _indicators_away(approach, meeting: set[str]) -> frozenset[int]:
     return frozenset(away)
 
 
+DEFAULT_CONTEXT_RANGE_M = 150.0
+
+
 @dataclass(frozen=True)
 class WorldConfig:
     """How SUMO is run around the ego.
@@ -69,7 +72,8 @@ class WorldConfig:
     """
 
     step_length_s: float = 0.1
-    context_range_m: float = 150.0
+    context_range_m: float | None = None  # how far around the ego SUMO's vehicles are read; None: as far as the
+    # perception reaches (``hierarchy.run.episode.ground_truth_range_m``), DEFAULT_CONTEXT_RANGE_M without one
     ego_length_m: float = 4.7
     ego_width_m: float = 1.85
     gui: bool = False
@@ -86,7 +90,9 @@ class WorldConfig:
     fcd_output: str = ""  # a file for SUMO's floating-car-data output (every vehicle, every step), for users' tools
 
     def __post_init__(self) -> None:
-        require_finite(self, ("step_length_s", "context_range_m", "ego_length_m", "ego_width_m", "insert_timeout_s"))
+        require_finite(self, ("step_length_s", "ego_length_m", "ego_width_m", "insert_timeout_s"))
+        if self.context_range_m is not None:
+            require_finite(self, ("context_range_m",))
         require_finite(self, ("lateral_resolution_m", "contact_margin_m"), strict=False)
 
 
@@ -312,7 +318,8 @@ class SumoWorld:
             sumo.vehicle.setSpeedMode(EGO_ID, 0)
             sumo.vehicle.setLaneChangeMode(EGO_ID, 0)
         sumo.vehicle.subscribe(EGO_ID, _EGO_VARS)
-        sumo.vehicle.subscribeContext(EGO_ID, tc.CMD_GET_VEHICLE_VARIABLE, self.config.context_range_m, _OTHER_VARS)
+        sumo.vehicle.subscribeContext(EGO_ID, tc.CMD_GET_VEHICLE_VARIABLE,
+                                      self.config.context_range_m or DEFAULT_CONTEXT_RANGE_M, _OTHER_VARS)
         self._pose = self._sumo_pose()
         self._read_subscriptions()
         if self._has_signals:
@@ -636,7 +643,7 @@ class SumoWorld:
         wait_at = sumo.lane.getLength(wait_lane) if wait_lane else 0.0
         node = road.net.getLane(lane).getEdge().getToNode()
         area = np.asarray(node.getShape(), dtype=float)[:, :2] if len(node.getShape()) >= 3 else None
-        return JunctionAhead(0.0, "", crossing, tuple(foes), road.path_through([to_lane]), frozenset(foe_lanes | internal),
+        return JunctionAhead(0.0, "", crossing, tuple(foes), road.path_through([to_lane]), frozenset(foe_lanes),
                              turn, wait_at, wait_lane, area_xy=area)
 
     def outcome(self) -> str | None:

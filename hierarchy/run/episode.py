@@ -23,7 +23,7 @@ from perception.metrics import PerceptionEvaluator
 from perception.pipeline import SensorTracker
 from planners.route import RouteNotFoundError, ShortestPathRoutePlanner
 from scenarios.road import Road
-from scenarios.world import EgoPose, SumoWorld
+from scenarios.world import DEFAULT_CONTEXT_RANGE_M, EgoPose, SumoWorld, WorldConfig
 
 
 @dataclass(frozen=True)
@@ -52,6 +52,21 @@ class EpisodeResult:
     traffic_mean_speed_mps: float | None = None
 
 
+LONGEST_VEHICLE_M = 20.0  # SUMO measures the context range to a vehicle's front; a truck's rear may be this far in
+
+
+def ground_truth_range_m(world: WorldConfig, perception: object) -> float:
+    """How far around the ego the world reads SUMO's vehicles: ``world.context_range_m`` when set, else as far as
+    the sensor model reaches, plus a long vehicle's length (a car beyond the world's range vanished from the
+    sensor's view while the tracker still expected it there: with one or two tracks about, the health monitor
+    called the sensor blind, and the stack stopped on a free highway)."""
+    if world.context_range_m is not None:
+        return world.context_range_m
+    if isinstance(perception, SensorTracker):
+        return perception.config.sensor.max_range_m + LONGEST_VEHICLE_M
+    return DEFAULT_CONTEXT_RANGE_M
+
+
 class EpisodeRunner:
     """One episode, tick by tick: the SUMO world, the vehicle plant, the Stack and the metrics.
 
@@ -66,11 +81,12 @@ class EpisodeRunner:
         self.road = Road(self.scenario.net_file)
         self.route_planner = route_planner or ShortestPathRoutePlanner()
         self.route = plan_ego_route(self.scenario, self.road, self.route_planner, config.seed)
-        self.world_config = replace(config.world, ego_length_m=config.vehicle.length_m,
-                                    ego_width_m=config.vehicle.width_m)
         self.policy = resolve_policy(policy if policy is not None else config.policy, config.seed)
         self.control_faults = build_control_faults(config, self.scenario.duration_s)
         self.stack = build_stack(config, self.policy, self.scenario.duration_s, self.control_faults)
+        self.world_config = replace(config.world, ego_length_m=config.vehicle.length_m,
+                                    ego_width_m=config.vehicle.width_m,
+                                    context_range_m=ground_truth_range_m(config.world, self.stack.perception))
         self.dt = self.world_config.step_length_s
         self.steps = int(round(self.scenario.duration_s / self.dt))
         self.recorder = MetricsRecorder(dt_s=self.dt)

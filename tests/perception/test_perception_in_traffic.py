@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.stats import chi2
 
-from hierarchy.run.episode import RunConfig, run_episode
+from hierarchy.run.episode import RunConfig, ground_truth_range_m, run_episode
 from perception.metrics import PerceptionEvaluator
 from perception.pipeline import PerceptionConfig, SensorTracker
 from perception.sensor import Fault, SensorConfig, dropout_bursts
@@ -109,3 +109,17 @@ def test_decisions_do_not_change_when_sumo_ids_are_scrambled(monkeypatch):
     monkeypatch.setattr(SumoWorld, "ground_truth", scrambled)
     other = run_episode(config)
     assert np.array_equal(plain.trace.x, other.trace.x) and np.array_equal(plain.trace.y, other.trace.y)
+
+
+def test_on_a_free_highway_a_car_pulling_away_beyond_the_old_world_range_is_no_blind_sensor():
+    # 400 veh/h/lane, seed 1,000,000,001: one car 150 m ahead pulled away; the world read SUMO's vehicles within
+    # 150 m only, the front radar reaches 250 m: the car vanished from the sensor's view where the tracker still
+    # expected it, the health monitor called the sensor blind (one track expected, missed 10 frames) and the stack
+    # made a minimal-risk stop on a free road. The world now reads as far as the sensors reach.
+    config = RunConfig(scenario="highway", policy="fsm", seed=1_000_000_001, density_veh_h_lane=400.0,
+                       duration_s=90.0)
+    assert ground_truth_range_m(config.world, SensorTracker()) >= SensorConfig().max_range_m
+    result = run_episode(config)
+    assert result.metrics["degraded_s"] == 0.0 and result.metrics["minimal_risk_maneuvers"] == 0
+    as_before = run_episode(replace(config, world=replace(config.world, context_range_m=150.0)))
+    assert as_before.metrics["degraded_s"] > 1.0 and as_before.metrics["minimal_risk_maneuvers"] == 1

@@ -50,6 +50,13 @@ lane (no leader there) and accelerated into the car it still overlapped in the o
 A track ahead whose width overlaps the ego's is now a leader whatever lane either is assigned to, for the
 planner and the AEB (`WorldModel.leader_in_path`).
 
+town, fsm, seed 6100, found when the world began to read SUMO's vehicles as far as the sensors reach: turning left
+from the major road, the ego stopped mid-turn for a car creeping in from the minor road (its sweep passed 0.5 m from
+that car's nose), stood with its tail in that car's lane, and SUMO's driver, which does not see the ego, drove into
+its side. It was booked at fault by right of way: the attribution counted every lane that meets the ego's inside the
+junction, not only those of the connections the ego gives way to. Now a moving car whose connection gives way to the
+ego's is passed closer (`GapAcceptance.priority_crossing_clearance_m`), and the collision as then is `hit_from_side`.
+
 intersection, fsm, seed 6111: oncoming turners that never crossed the ego's way held it at its waiting point to
 the end of the green; a car long signalling a turn its lane takes away from the ego's path is now taken at its word.
 """
@@ -71,7 +78,7 @@ from perception.tracker import TrackerConfig
 from planners.right_of_way import GapAcceptance
 from planners.trajectory.idm import IDMParams
 from planners.trajectory.planner import TrajectoryConfig
-from scenarios.world import SumoWorld
+from scenarios.world import SumoWorld, WorldConfig
 
 SOAK_CASES = [("highway", "dqn", 3001412, 1600.0), ("highway", "random", 3001625, 600.0),
               ("highway-exit", "dqn", 3001638, 1000.0), ("highway-exit", "random", 3001703, 1000.0),
@@ -84,6 +91,9 @@ JUNCTION_SOAK_CASES = [("intersection", "dqn", 3002057, 300.0), ("town", "random
 LEFT_TURNS = [("fsm", 3001964), ("dqn", 3001144), ("dqn", 3001744), ("random", 3001149)]
 SOAKED_FIELDS_OF_VIEW = tuple(replace(f, range_m=160.0) if f.name == "front_long" else f
                               for f in DEFAULT_FIELDS_OF_VIEW if "corner" not in f.name)
+# the world the soaks ran in: SUMO's vehicles read within 150 m of the ego (now as far as the sensors reach), so
+# that an episode replayed "as then" meets the situation it was found in
+AS_SOAKED = WorldConfig(context_range_m=150.0)
 MERGE_QUEUE = dict(scenario="highway", seed=88000, density_veh_h_lane=1600.0, duration_s=120.0)
 EARLY_POLICY = Path(__file__).parent / "fixtures" / "prioritized_seed1_step1500"
 
@@ -123,7 +133,7 @@ def all_faults_case(name: str, **changes) -> list[bool]:
     """Who was at fault in each collision of the all-faults soak's episode ``name``."""
     scenario, policy, seed, density = ALL_FAULTS_CASES[name]
     config = RunConfig(scenario=scenario, policy=policy, seed=seed, density_veh_h_lane=density, duration_s=60.0,
-                       random_faults=True, random_fault_kinds=FAULT_KINDS)
+                       random_faults=True, random_fault_kinds=FAULT_KINDS, world=AS_SOAKED)
     return [c.ego_at_fault for c in run_episode(replace(config, **changes)).collisions]
 
 
@@ -167,7 +177,7 @@ def test_a_partial_dropout_that_thins_the_tracks_out_is_noticed(monkeypatch):
     # 73 % of the detections lost from 14 s: the monitor needed three tracks expected per frame, and as the
     # tracks died fewer were expected (53-59 over 20 frames, 60 needed); the ego changed lanes into a car it had lost
     config = RunConfig(scenario="highway", policy="random", seed=3001115, density_veh_h_lane=600.0, duration_s=60.0,
-                       random_faults=True)
+                       random_faults=True, world=AS_SOAKED)
     result = run_episode(config)
     assert [c for c in result.collisions if c.ego_at_fault] == []
     assert result.metrics["degraded_s"] > 20.0  # the fault lasts 25.3 s
@@ -193,7 +203,7 @@ def test_a_lane_change_given_up_over_the_line_minds_the_car_in_the_lane_it_strad
 @pytest.mark.parametrize("policy,seed", LEFT_TURNS)
 def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
     config = RunConfig(scenario="intersection", policy=policy, seed=seed, density_veh_h_lane=300.0, duration_s=60.0,
-                       random_faults=True)
+                       random_faults=True, world=AS_SOAKED)
     result = run_episode(config)
     assert [c for c in result.collisions if c.ego_at_fault] == []
     assert result.metrics["overrides_by_reason"].get("give_way", 0) >= 1  # it waited for the oncoming car
@@ -213,7 +223,7 @@ def test_a_lane_level_contact_of_bodies_apart_is_counted_apart_not_as_a_collisio
     as_soaked = PerceptionConfig(sensor=SensorConfig(fields_of_view=SOAKED_FIELDS_OF_VIEW),
                                  tracker=TrackerConfig(motion_model="cv"))
     result = run_episode(RunConfig(scenario=scenario, policy=policy, seed=seed, density_veh_h_lane=density,
-                                   duration_s=60.0, random_faults=True, sensing=as_soaked,
+                                   duration_s=60.0, random_faults=True, sensing=as_soaked, world=AS_SOAKED,
                                    safety=SupervisorConfig(fault_noticed_late_s=0.0)))
     assert result.collisions == () and result.metrics["sumo_lane_contacts"] == 1
 
@@ -246,3 +256,11 @@ def test_at_the_waiting_point_the_ego_takes_oncoming_turners_at_their_signals_wo
     assert result.metrics["goal_reached_rate"] == 1.0 and result.metrics["collisions"] == 0
     deaf = SupervisorConfig(gap_acceptance=GapAcceptance(indicator_trust_s=1e9))  # no signal is ever trusted
     assert run_episode(replace(config, safety=deaf)).metrics["goal_reached_rate"] == 0.0
+
+
+def test_turning_with_priority_the_ego_passes_a_car_creeping_in_from_the_minor_road_rather_than_stop_before_it():
+    config = RunConfig(scenario="town", policy="fsm", seed=6100)
+    result = run_episode(config)
+    assert result.outcome == "goal" and result.collisions == ()
+    as_then = replace(config, safety=SupervisorConfig(gap_acceptance=GapAcceptance(priority_crossing_clearance_m=0.5)))
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("hit_from_side", False)]
