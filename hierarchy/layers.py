@@ -45,8 +45,9 @@ class Supervisor(Protocol):
         """Mask of the maneuvers ``review`` would approve now, in ``Maneuver`` order."""
         ...
 
-    def should_abort(self, world: WorldModel, target_offset: int) -> bool:
-        """Asked every tick of a running lane change (``target_offset`` 0 once across): True aborts it."""
+    def should_abort(self, world: WorldModel, target_offset: int, returning: bool = False) -> bool:
+        """Asked every tick of a running lane change (``target_offset`` 0 once across; ``returning`` on the way
+        back from an aborted one): True aborts it."""
         ...
 
     def emergency_brake(self, world: WorldModel) -> bool:

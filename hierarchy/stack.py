@@ -84,7 +84,7 @@ def assign_lanes(tracks: list[Track], lanes: LaneGeometry, ego_s: float, max_hea
 class Stack:
     """Runs the layers at their rates; a lane change, once approved, runs until the ego is centred.
 
-    The supervisor's ``should_abort(world, target_offset)`` is asked every tick of a lane
+    The supervisor's ``should_abort(world, target_offset, returning)`` is asked every tick of a lane
     change (True keeps the ego in the lane it is still in, or, once it is across, sends it
     back to its origin lane; a return is itself abandoned only before it is across) and
     ``emergency_brake(world)`` every tick (True overrides the controller with full braking), as is
@@ -159,7 +159,7 @@ class Stack:
         aborted = False
         across = maneuver.lane_offset == 0
         if self.changing_lanes and (not across or self._origin_lanes is not None) \
-                and self.supervisor.should_abort(world, maneuver.lane_offset):
+                and self.supervisor.should_abort(world, maneuver.lane_offset, returning=self._origin_lanes is None):
             aborted = True
             # not across yet: stay in the lane the ego is in (the origin, or on a return the lane it left);
             # across: go back to the origin lane, once

@@ -30,11 +30,13 @@ must to stop short of where the leader seen before the fault could at worst have
 was noticed, for a fault may corrupt the tracks before its monitor flags it), and once the fault
 has lasted ``minimal_risk_after_s`` it stops in its lane at ``controlled_stop_decel_mps2`` or
 harder (the minimal-risk maneuver). An actuator fault forbids lane changes and starts that stop
-at once; with the steering stuck, at ``stuck_steering_stop_decel_mps2``, for the ego drifts
-sideways until it stands. The stop never ends inside a junction: with one ahead that the ego can
-still stop for at ``junction_stop_decel_mps2``, it stops at its line; one it cannot stop for, or
-is inside, it clears first, until its tail is ``junction_clear_margin_m`` out (braking meanwhile
-only for the last leader seen).
+at once; with the steering stuck, at ``stuck_steering_stop_decel_mps2`` (as hard as the brakes
+go), for the ego drifts sideways until it stands, by the length of its stop times its heading off
+the lane and more: stuck mid-change at 26 m/s, at 6 m/s^2 it drifted two lanes. The stop never
+ends inside a junction: with one ahead that the ego can still stop for at
+``junction_stop_decel_mps2``, it stops at its line; one it cannot stop for, or is inside, it
+clears first, until its tail is ``junction_clear_margin_m`` out (braking meanwhile only for the
+last leader seen).
 
 RSS parameters (Shalev-Shwartz et al. 2017, "On a formal model of safe and scalable
 self-driving cars"): response time 0.5 s for the ego and 1.0 s for others, at most
@@ -75,7 +77,7 @@ class PassThroughSupervisor:
     def allowed(self, world: WorldModel) -> np.ndarray:
         return np.array([world.lanes.has_lane(m.lane_offset) for m in MANEUVERS])
 
-    def should_abort(self, world: WorldModel, target_offset: int) -> bool:
+    def should_abort(self, world: WorldModel, target_offset: int, returning: bool = False) -> bool:
         return False
 
     def emergency_brake(self, world: WorldModel) -> bool:
@@ -110,7 +112,7 @@ class SupervisorConfig:
     minimal_risk_after_s: float = 1.0
     fault_noticed_late_s: float = 1.0  # the health monitor may flag a fault this late: the tracks before are suspect
     controlled_stop_decel_mps2: float = 2.0
-    stuck_steering_stop_decel_mps2: float = 6.0
+    stuck_steering_stop_decel_mps2: float = 8.0
     junction_stop_decel_mps2: float = 6.0  # the minimal-risk stop brakes up to this to stop short of a junction
     junction_clear_margin_m: float = 2.0  # it stops only once its tail is this far out of the junction
     junction_stop_short_m: float = 2.0  # before a junction, it aims to stand this far short of the line
@@ -282,18 +284,20 @@ class SafetySupervisor:
             cap = v if cap is None else min(cap, v)
         return cap
 
-    def should_abort(self, world: WorldModel, target_offset: int) -> bool:
+    def should_abort(self, world: WorldModel, target_offset: int, returning: bool = False) -> bool:
         """A running lane change whose target-lane gap has closed to under half the safe distance.
 
         Asked until the ego is centred, so ``target_offset`` is 0 once it is across. A change not yet across is
         also aborted when the ego has slowed into a queue (unless the route needs it): creeping sideways at walking
-        pace cannot be steered cleanly. On degraded perception the ego stays in the lane it is in: a change not
-        across is aborted, one across is finished there, never taken back over the boundary.
+        pace cannot be steered cleanly. Not a return from an abort (``returning``): the ego straddles the line, the
+        lane SUMO places it in flips as it creeps, and each flip would abort the return towards the other lane. On
+        degraded perception the ego stays in the lane it is in: a change not across is aborted, one across is
+        finished there, never taken back over the boundary.
         """
         c, route = self.config, world.route
         if world.perception_degraded or world.actuator_fault is not None:
             return target_offset != 0  # cross no boundary on untrusted tracks or actuators: stay in this lane
-        if target_offset != 0 and world.ego.speed_mps < c.min_lane_change_speed_mps \
+        if target_offset != 0 and not returning and world.ego.speed_mps < c.min_lane_change_speed_mps \
                 and route.required_lane_offset * target_offset <= 0:
             return True
         return self.gap_is_safe(world, target_offset, margin=c.abort_gap_factor) is not None

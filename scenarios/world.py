@@ -87,6 +87,8 @@ class WorldConfig:
     contact_margin_m: float = 0.25  # SUMO's collision is confirmed when the ground-truth boxes come this close
     reroute_within_s: float = 4.0  # in a lane that cannot take the route's next edge: per change still needed, the
     # time before the lane's end when the route is planned again from where the lane leads
+    sumo_lane_by_centre: bool = True  # SUMO is given the ego's front along its lane (the lane of its centre), not
+    # along its heading (the lane of its front bumper, as before 2026-12-20)
     fcd_output: str = ""  # a file for SUMO's floating-car-data output (every vehicle, every step), for users' tools
 
     def __post_init__(self) -> None:
@@ -358,7 +360,7 @@ class SumoWorld:
         self._prev_pose = self._pose
         if pose is not None:
             self._pose = pose
-            front_x, front_y = along_heading(pose.x, pose.y, pose.yaw, self.config.ego_length_m / 2)
+            front_x, front_y = along_heading(pose.x, pose.y, self._front_heading(pose), self.config.ego_length_m / 2)
             try:
                 sumo.vehicle.moveToXY(EGO_ID, "", -1, front_x, front_y, sumo_angle_from_yaw(pose.yaw), keepRoute=1)
                 sumo.vehicle.setSpeed(EGO_ID, max(pose.speed_mps, 0.0))
@@ -381,6 +383,17 @@ class SumoWorld:
         self._note_junction(before)
         self._check_red_light()
         self._check_collisions()
+
+    def _front_heading(self, pose: EgoPose) -> float:
+        """The direction from the ego's centre to the point SUMO is given as its front: along its lane, not its
+        heading, so that SUMO places the ego in the lane its centre is in. SUMO keeps the ego on a lane's centre line
+        (it does not see a body across a line); placed by the front bumper, the ego crossed into a lane in SUMO's
+        eyes long before most of its body did, or, turning back from a change, left it while still half in it, and
+        SUMO's drivers moved into the lane beside the ego it seemed to have left."""
+        if not self.config.sumo_lane_by_centre:
+            return pose.yaw
+        path = self.lane_geometry().ego_lane  # this tick's, before the ego moves
+        return float(path.pose_at(path.ego_s)[2])
 
     def _note_junction(self, lane_before: str) -> None:
         """Remember the junction the ego enters as it met it at the line, until it leaves it; inside, the junction as

@@ -59,7 +59,7 @@ class ScriptedAborts(PassThroughSupervisor):
     def __init__(self, offsets):
         self.pending, self.asked = list(offsets), []
 
-    def should_abort(self, world, target_offset):
+    def should_abort(self, world, target_offset, returning=False):
         self.asked.append((round(world.t, 1), target_offset, world.lanes.lane_index))
         if self.pending and self.pending[0] == target_offset:
             self.pending.pop(0)

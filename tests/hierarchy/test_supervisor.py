@@ -92,6 +92,17 @@ def test_a_lane_change_whose_gap_closes_is_aborted(straight_world):
     assert not supervisor.should_abort(cut_off, 0)
 
 
+def test_a_change_slowed_into_a_queue_is_aborted_but_not_the_return_from_it(straight_world):
+    # Seed 2,000,000,002 at 1,200 veh/h/lane (dqn): straddling the line at 4-5 m/s, each flip of the lane SUMO
+    # placed the ego in aborted the return too, towards the other lane, and the ego hovered on the line
+    supervisor = SafetySupervisor()
+    queue = staged(straight_world, [], ego=EgoState(500.0, LANE_WIDTH_M, 0.0, 4.0))
+    assert supervisor.should_abort(queue, 1)
+    assert not supervisor.should_abort(queue, 1, returning=True)
+    cut_off = staged(straight_world, [(504.0, 2 * LANE_WIDTH_M, 4.0)], ego=EgoState(500.0, LANE_WIDTH_M, 0.0, 4.0))
+    assert supervisor.should_abort(cut_off, 1, returning=True)  # a closed gap still ends a return
+
+
 def test_on_degraded_perception_a_lane_change_stays_in_the_lane_the_ego_is_in(straight_world):
     # Soak seed 3,001,412: across into the new lane under a noise fault, the ego was sent back over the
     # boundary on tracks it could not trust, in front of a car closing at 20 m/s that it no longer tracked.

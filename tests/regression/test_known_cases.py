@@ -91,9 +91,11 @@ JUNCTION_SOAK_CASES = [("intersection", "dqn", 3002057, 300.0), ("town", "random
 LEFT_TURNS = [("fsm", 3001964), ("dqn", 3001144), ("dqn", 3001744), ("random", 3001149)]
 SOAKED_FIELDS_OF_VIEW = tuple(replace(f, range_m=160.0) if f.name == "front_long" else f
                               for f in DEFAULT_FIELDS_OF_VIEW if "corner" not in f.name)
-# the world the soaks ran in: SUMO's vehicles read within 150 m of the ego (now as far as the sensors reach), so
+# the world the soaks ran in: SUMO's vehicles read within 150 m of the ego (now as far as the sensors reach), the
+# ego placed in SUMO by its front bumper (now by its centre's lane), so
 # that an episode replayed "as then" meets the situation it was found in
-AS_SOAKED = WorldConfig(context_range_m=150.0)
+AS_SOAKED = WorldConfig(context_range_m=150.0, sumo_lane_by_centre=False)
+AS_FOUND = WorldConfig(sumo_lane_by_centre=False)  # the junction bench's episodes, found in the wider world
 MERGE_QUEUE = dict(scenario="highway", seed=88000, density_veh_h_lane=1600.0, duration_s=120.0)
 EARLY_POLICY = Path(__file__).parent / "fixtures" / "prioritized_seed1_step1500"
 
@@ -192,7 +194,7 @@ def test_a_partial_dropout_that_thins_the_tracks_out_is_noticed(monkeypatch):
 def test_a_lane_change_given_up_over_the_line_minds_the_car_in_the_lane_it_straddles(monkeypatch):
     # town, fsm, seed 6115: a change left begun behind a car braking for a red light ended over the lane line at
     # walking pace; assigned to the new lane, the ego saw no leader there and drove into the car it still overlapped
-    config = RunConfig(scenario="town", policy="fsm", seed=6115, duration_s=35.0)
+    config = RunConfig(scenario="town", policy="fsm", seed=6115, duration_s=35.0, world=AS_FOUND)
     result = run_episode(config)
     assert [c for c in result.collisions if c.ego_at_fault] == []
     monkeypatch.setattr(WorldModel, "leader_in_path", lambda self, margin_m=0.0: None)
@@ -259,7 +261,7 @@ def test_at_the_waiting_point_the_ego_takes_oncoming_turners_at_their_signals_wo
 
 
 def test_turning_with_priority_the_ego_passes_a_car_creeping_in_from_the_minor_road_rather_than_stop_before_it():
-    config = RunConfig(scenario="town", policy="fsm", seed=6100)
+    config = RunConfig(scenario="town", policy="fsm", seed=6100, world=AS_FOUND)
     result = run_episode(config)
     assert result.outcome == "goal" and result.collisions == ()
     as_then = replace(config, safety=SupervisorConfig(gap_acceptance=GapAcceptance(priority_crossing_clearance_m=0.5)))

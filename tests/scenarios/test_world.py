@@ -7,7 +7,7 @@ from hierarchy.run.episode import RunConfig, run_episode
 from hierarchy.run.metrics import reproducible_part
 from hierarchy.types import Maneuver
 from scenarios.scenario import SCENARIO_DIR, load_scenario
-from scenarios.world import EGO_ID, SumoWorld, WorldConfig, insertion_gap, lane_following_pose
+from scenarios.world import EGO_ID, EgoPose, SumoWorld, WorldConfig, insertion_gap, lane_following_pose
 
 THROUGH = ("main_in", "merge", "main_mid", "diverge", "main_out")
 
@@ -209,3 +209,24 @@ def test_in_traffic_whose_backlog_blocks_the_edge_the_ego_is_put_into_a_gap_and_
                                    seed=1_000_000_004))
     assert result.outcome == "time_limit" and result.collisions == ()
     assert result.trace.lane_ids[0] == "main_in_1" and result.metrics["mean_speed_mps"] > 15.0
+
+
+def test_sumo_places_the_ego_in_the_lane_its_centre_is_in_not_its_front_bumper():
+    # SUMO keeps the ego on a lane's centre line; a body half across a line must stay, in SUMO's eyes, in the lane
+    # that holds most of it, or SUMO's drivers take the lane beside it for free
+    scenario = load_scenario("highway", density_veh_h_lane=0.0, warmup_s=0.0, ego_depart_lane=0)
+    with SumoWorld(scenario, THROUGH, seed=0) as world:
+        world.start()
+        drive_scripted(world, 10.0, 3)
+        lane = world.ego_lane_id
+        path = world.lane_geometry().ego_lane
+        x, y, lane_yaw = path.pose_at(path.ego_s + 1.0)
+        yaw = float(lane_yaw) + np.radians(12.0)  # turning left: the front bumper is 0.5 m further left
+        offset_m = 0.5 * path.width_m - 0.2  # the centre 0.2 m short of the lane line
+        centre = (float(x) - offset_m * np.sin(lane_yaw), float(y) + offset_m * np.cos(lane_yaw))
+        world.step(EgoPose(*centre, yaw, 10.0))
+        assert world.ego_lane_id == lane
+        offset_m = 0.5 * path.width_m + 0.2  # the centre past it
+        x, y, lane_yaw = path.pose_at(path.ego_s + 1.0)
+        world.step(EgoPose(float(x) - offset_m * np.sin(lane_yaw), float(y) + offset_m * np.cos(lane_yaw), yaw, 10.0))
+        assert world.ego_lane_id != lane and world.ego_lane_id.rsplit("_", 1)[0] == lane.rsplit("_", 1)[0]
