@@ -59,6 +59,11 @@ ego's is passed closer (`GapAcceptance.priority_crossing_clearance_m`), and the 
 
 intersection, fsm, seed 6111: oncoming turners that never crossed the ego's way held it at its waiting point to
 the end of the green; a car long signalling a turn its lane takes away from the ego's path is now taken at its word.
+
+highway, dqn, seed 2,000,000,002 at 1,200 veh/h/lane, found in the DQN-against-FSM evaluation on unseen seeds: a
+change aborted on the line in a merge queue, SUMO's lane of the ego flipping with its front bumper, a car from the
+on-ramp moving in beside it, the return aborted at each flip. SUMO now places the ego by its centre's lane
+(`WorldConfig.sumo_lane_by_centre`) and a return is not aborted for slowness.
 """
 
 from dataclasses import replace
@@ -69,7 +74,7 @@ import pytest
 from hierarchy.faults import FAULT_KINDS
 from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import run_episode
-from hierarchy.supervisor import SupervisorConfig
+from hierarchy.supervisor import SafetySupervisor, SupervisorConfig
 from hierarchy.types import WorldModel
 from perception.health import HealthConfig
 from perception.pipeline import PerceptionConfig
@@ -266,3 +271,17 @@ def test_turning_with_priority_the_ego_passes_a_car_creeping_in_from_the_minor_r
     assert result.outcome == "goal" and result.collisions == ()
     as_then = replace(config, safety=SupervisorConfig(gap_acceptance=GapAcceptance(priority_crossing_clearance_m=0.5)))
     assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("hit_from_side", False)]
+
+
+def test_a_lane_change_given_up_in_a_merge_queue_is_not_taken_back_over_a_car_merging_beside_it(monkeypatch):
+    # highway, dqn, seed 2,000,000,002 at 1,200 veh/h/lane: changing left in the queue before the on-ramp's merge,
+    # slowed to 5 m/s, the change was aborted on the line; SUMO, which had the ego by its front bumper, now placed it
+    # in the lane it was leaving, and a car from the on-ramp moved in beside it. Each flip of that lane aborted the
+    # return towards the other lane, and the ego, back to the first, steered into the car: `front`, at fault
+    config = RunConfig(scenario="highway", policy="dqn", seed=2000000002, density_veh_h_lane=1200.0, duration_s=120.0)
+    assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
+    should_abort = SafetySupervisor.should_abort
+    monkeypatch.setattr(SafetySupervisor, "should_abort", lambda self, world, offset, returning=False:
+                        should_abort(self, world, offset))
+    as_then = replace(config, world=WorldConfig(sumo_lane_by_centre=False))
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("front", True)]
