@@ -482,7 +482,9 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
             passed_s = enters_s + (track.length_m + 2 * corridor) / track.speed_mps
             clear_s = time_to_cover_s(gap + ego_length_m + 2 * (half_along_m + clearance), ego_speed_mps,
                                       config.start_accel_mps2)
-            arrive_s = gap / ego_speed_mps if ego_speed_mps > 0.1 else math.inf
+            # the earliest it could get there, going now: standing is no arrival "never", or the ego, let go, moves off
+            # into the track's way and stops again at the next tick
+            arrive_s = time_to_cover_s(gap, ego_speed_mps, config.start_accel_mps2)
             if clear_s + config.margin_s < enters_s or arrive_s > passed_s + config.margin_s:
                 continue
         else:

@@ -240,6 +240,20 @@ def test_a_track_crossing_the_path_ahead_inside_the_junction_stops_the_ego_short
     assert crossing_in_path(path, 6.0, 4.7, 1.85, (gone,), inside) is None
 
 
+def test_a_track_crossing_the_path_holds_a_standing_ego_as_it_holds_a_moving_one():
+    """Town dqn 6112: a standing ego "never arrived" where a creeping car crossed, so it was let go, moved off into
+    that car's way, was stopped again at the next tick, and crept into the car's side as the car crept on."""
+    area = np.array([[0.0, -5.0], [20.0, -5.0], [20.0, 15.0], [0.0, 15.0]])
+    straight = LanePath.of_polyline(":s_0", np.array([[-50.0, -1.75], [60.0, -1.75]]), 3.5, 13.9)
+    path, inside = replace(straight, ego_s=48.0), replace(junction(), area_xy=area)
+    creeping = Track(2, np.array([12.0, 3.0, 0.0, -1.0]), np.eye(4) * 0.04, lane_index=None)  # southbound at 1 m/s
+    for ego_speed_mps in (0.0, 1.0, 3.0):
+        wait = crossing_in_path(path, ego_speed_mps, 4.7, 1.85, (creeping,), inside)
+        assert wait is not None and wait.reason == "crossing_traffic", ego_speed_mps
+    gone = replace(creeping, mean=np.array([12.0, -6.0, 0.0, -1.0]))  # its body past the ego's path
+    assert crossing_in_path(path, 0.0, 4.7, 1.85, (gone,), inside) is None
+
+
 def test_a_long_vehicle_crossing_into_the_path_stops_the_ego_short_of_its_body_not_its_centre():
     """A 12-m truck heading south-west across the ego's way (town soak 3,004,422, the truck turning left into the
     ego's exit): its front reaches the ego's path 6 m before its centre would. By its centre it stopped the ego later
