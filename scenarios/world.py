@@ -390,9 +390,11 @@ class SumoWorld:
         (it does not see a body across a line); placed by the front bumper, the ego crossed into a lane in SUMO's
         eyes long before most of its body did, or, turning back from a change, left it while still half in it, and
         SUMO's drivers moved into the lane beside the ego it seemed to have left."""
-        if not self.config.sumo_lane_by_centre:
-            return pose.yaw
-        path = self.lane_geometry().ego_lane  # this tick's, before the ego moves
+        return self._ego_lane_heading() if self.config.sumo_lane_by_centre else pose.yaw
+
+    def _ego_lane_heading(self) -> float:
+        """The heading of the ego's lane where the ego is, in this tick's lane geometry."""
+        path = self.lane_geometry().ego_lane
         return float(path.pose_at(path.ego_s)[2])
 
     def _note_junction(self, lane_before: str) -> None:
@@ -511,7 +513,7 @@ class SumoWorld:
         yaw = float(yaw_from_sumo_angle(values[tc.VAR_ANGLE]))
         other_xy = np.array(along_heading(*values[tc.VAR_POSITION], yaw, -values[tc.VAR_LENGTH] / 2))
         path = self.lane_geometry().ego_lane
-        in_lane = EgoInLane(path.ego_d, float(path.pose_at(path.ego_s)[2]), path.width_m, self.config.ego_length_m,
+        in_lane = EgoInLane(path.ego_d, self._ego_lane_heading(), path.width_m, self.config.ego_length_m,
                             self.config.ego_width_m)
         junction, lane = self._in_junction_giving_way, values[tc.VAR_LANE_ID]
         if junction is not None and lane in junction.foe_lane_ids and not _had_red_at_entry(junction, lane):
@@ -544,8 +546,7 @@ class SumoWorld:
         """The ego's speed to the left of its lane direction, from its last two poses."""
         if self._prev_pose is None:
             return 0.0
-        path = self.lane_geometry().ego_lane
-        lane_heading = float(path.pose_at(path.ego_s)[2])
+        lane_heading = self._ego_lane_heading()
         dx, dy = self._pose.x - self._prev_pose.x, self._pose.y - self._prev_pose.y
         return float(-dx * math.sin(lane_heading) + dy * math.cos(lane_heading)) / self.config.step_length_s
 

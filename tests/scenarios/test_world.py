@@ -1,5 +1,7 @@
 """The world on real SUMO: warm-up, the externally driven ego, ground truth, collisions, determinism."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -7,7 +9,7 @@ from hierarchy.run.episode import RunConfig, run_episode
 from hierarchy.run.metrics import reproducible_part
 from hierarchy.types import Maneuver
 from scenarios.scenario import SCENARIO_DIR, load_scenario
-from scenarios.world import EGO_ID, EgoPose, SumoWorld, WorldConfig, insertion_gap, lane_following_pose
+from scenarios.world import EGO_ID, SumoWorld, WorldConfig, insertion_gap, lane_following_pose
 
 THROUGH = ("main_in", "merge", "main_mid", "diverge", "main_out")
 
@@ -218,15 +220,13 @@ def test_sumo_places_the_ego_in_the_lane_its_centre_is_in_not_its_front_bumper()
     with SumoWorld(scenario, THROUGH, seed=0) as world:
         world.start()
         drive_scripted(world, 10.0, 3)
-        lane = world.ego_lane_id
-        path = world.lane_geometry().ego_lane
-        x, y, lane_yaw = path.pose_at(path.ego_s + 1.0)
-        yaw = float(lane_yaw) + np.radians(12.0)  # turning left: the front bumper is 0.5 m further left
-        offset_m = 0.5 * path.width_m - 0.2  # the centre 0.2 m short of the lane line
-        centre = (float(x) - offset_m * np.sin(lane_yaw), float(y) + offset_m * np.cos(lane_yaw))
-        world.step(EgoPose(*centre, yaw, 10.0))
+        lane, half_width_m = world.ego_lane_id, 0.5 * world.lane_geometry().ego_lane.width_m
+
+        def turning_left(offset_m):  # 12 degrees off the lane: the front bumper 0.5 m left of the centre
+            pose = lane_following_pose(world, 10.0, offset_m)
+            return replace(pose, yaw=pose.yaw + np.radians(12.0))
+
+        world.step(turning_left(half_width_m - 0.2))  # the centre 0.2 m short of the lane line
         assert world.ego_lane_id == lane
-        offset_m = 0.5 * path.width_m + 0.2  # the centre past it
-        x, y, lane_yaw = path.pose_at(path.ego_s + 1.0)
-        world.step(EgoPose(float(x) - offset_m * np.sin(lane_yaw), float(y) + offset_m * np.cos(lane_yaw), yaw, 10.0))
+        world.step(turning_left(half_width_m + 0.2))  # the centre past it
         assert world.ego_lane_id != lane and world.ego_lane_id.rsplit("_", 1)[0] == lane.rsplit("_", 1)[0]
