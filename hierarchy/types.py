@@ -7,6 +7,7 @@ metrics may read.
 
 from __future__ import annotations
 
+import bisect
 import enum
 import functools
 import math
@@ -213,14 +214,22 @@ class _Segments:
     x: np.ndarray  # the vertices' coordinates, each contiguous (for np.interp)
     y: np.ndarray
     rows: tuple[tuple[float, float, float, float, float], ...]  # (start x, y, vector x, y, squared length) as floats
+    # as plain floats, for one point at a time: the vertices' arc lengths, coordinates, the segments' lengths, headings
+    s_list: list[float]
+    x_list: list[float]
+    y_list: list[float]
+    length_list: list[float]
+    heading_list: list[float]
 
     @classmethod
-    def of(cls, xy: np.ndarray) -> _Segments:
+    def of(cls, xy: np.ndarray, s: np.ndarray) -> _Segments:
         start, vector = xy[:-1], xy[1:] - xy[:-1]
         length2 = np.maximum(np.einsum("ij,ij->i", vector, vector), 1e-12)
         rows = tuple(zip(*start.T.tolist(), *vector.T.tolist(), length2.tolist()))
-        return cls(start, vector, length2, np.sqrt(length2), np.arctan2(vector[:, 1], vector[:, 0]),
-                   np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1]), rows)
+        length, heading = np.sqrt(length2), np.arctan2(vector[:, 1], vector[:, 0])
+        return cls(start, vector, length2, length, heading, np.ascontiguousarray(xy[:, 0]),
+                   np.ascontiguousarray(xy[:, 1]), rows, s.tolist(), xy[:, 0].tolist(), xy[:, 1].tolist(),
+                   length.tolist(), heading.tolist())
 
     def project_point(self, px: float, py: float) -> tuple[int, float, float, float]:
         """The nearest segment to one point, the point's fraction along it, its squared distance and the cross
@@ -265,7 +274,7 @@ class LanePath:
 
     def _segment_geometry(self) -> _Segments:
         if self.segments is None:
-            object.__setattr__(self, "segments", _Segments.of(self.xy))
+            object.__setattr__(self, "segments", _Segments.of(self.xy, self.s))
         return self.segments
 
     @classmethod
@@ -279,15 +288,30 @@ class LanePath:
         """Heading of each polyline segment (rad)."""
         return self._segment_geometry().heading
 
+    def with_ego(self, ego_s: float, ego_d: float) -> LanePath:
+        """This path with the ego at (``ego_s``, ``ego_d``): ``dataclasses.replace`` without its checks, sharing
+        the arrays and the segment geometry (the world builds three of these every step)."""
+        copy = object.__new__(LanePath)
+        copy.__dict__.update(self.__dict__, ego_s=ego_s, ego_d=ego_d)
+        return copy
+
+    def project_point(self, x: float, y: float) -> tuple[float, float]:
+        """Frenet (s, d) of one point, as floats."""
+        segments = self._segment_geometry()
+        if len(segments.rows) > SCALAR_PROJECTION_SEGMENTS:
+            s, d = self.project(np.array([[x, y]]))
+            return float(s[0]), float(d[0])
+        best, u, dist2, cross = segments.project_point(x, y)
+        sign = 1.0 if cross > 0 else -1.0 if cross < 0 else 0.0
+        return segments.s_list[best] + u * segments.length_list[best], sign * math.sqrt(dist2)
+
     def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Frenet (s, d) of points of shape (n, 2); d is positive to the left of the path."""
         points = np.atleast_2d(points)
         segments = self._segment_geometry()
         if len(points) == 1 and len(segments.rows) <= SCALAR_PROJECTION_SEGMENTS:
-            best, u, dist2, cross = segments.project_point(float(points[0, 0]), float(points[0, 1]))
-            sign = 1.0 if cross > 0 else -1.0 if cross < 0 else 0.0
-            return (np.array([float(self.s[best]) + u * float(segments.length[best])]),
-                    np.array([sign * math.sqrt(dist2)]))
+            s, d = self.project_point(float(points[0, 0]), float(points[0, 1]))
+            return np.array([s]), np.array([d])
         start, seg = segments.start, segments.vector
         rel = points[:, None, :] - start[None, :, :]
         u = np.minimum(np.maximum(np.einsum("nij,ij->ni", rel, seg) / segments.length2, 0.0), 1.0)
@@ -324,11 +348,26 @@ class LanePath:
     def pose_at(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Position (x, y) and heading of the path at arc lengths ``s`` (clamped to the path)."""
         segments = self._segment_geometry()
+        if isinstance(s, (float, int)) and math.isfinite(s):
+            return self._pose_at_scalar(segments, float(s))
         s = np.minimum(np.maximum(np.asarray(s, dtype=float), 0.0), self.s[-1])
         x = np.interp(s, self.s, segments.x)
         y = np.interp(s, self.s, segments.y)
         seg = np.minimum(np.maximum(np.searchsorted(self.s, s, side="right") - 1, 0), len(self.s) - 2)
         return x, y, segments.heading[seg]
+
+    @staticmethod
+    def _pose_at_scalar(segments: _Segments, s: float) -> tuple[float, float, float]:
+        """``pose_at`` of one arc length in plain floats, bit for bit ``np.interp``'s arithmetic."""
+        arc, xs, ys = segments.s_list, segments.x_list, segments.y_list
+        s = min(max(s, 0.0), arc[-1])
+        j = bisect.bisect_right(arc, s) - 1
+        heading = segments.heading_list[min(max(j, 0), len(arc) - 2)]
+        if j >= len(arc) - 1 or arc[j] == s:
+            return xs[j], ys[j], heading
+        slope_x = (xs[j + 1] - xs[j]) / (arc[j + 1] - arc[j])
+        slope_y = (ys[j + 1] - ys[j]) / (arc[j + 1] - arc[j])
+        return slope_x * (s - arc[j]) + xs[j], slope_y * (s - arc[j]) + ys[j], heading
 
 
 @dataclass(frozen=True)

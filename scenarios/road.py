@@ -213,8 +213,8 @@ class Road:
         return LanePath(lane_id=lane_id, lane_ids=tuple(lane_ids), xy=xy, s=s, width_m=self.lane_width(lane_id),
                         speed_limit_mps=self.speed_limit(lane_id), lane_index=0)
 
-    def lane_geometry(self, lane_id: str, route: tuple[str, ...], route_index: int,
-                      ego_xy: np.ndarray) -> LaneGeometry:
+    def lane_geometry(self, lane_id: str, route: tuple[str, ...], route_index: int, ego_x: float,
+                      ego_y: float) -> LaneGeometry:
         """The ego's lane path and its neighbours', each with the ego projected onto it."""
         base = self.base_lane(lane_id)
         lane = self._net.getLane(base)
@@ -224,7 +224,6 @@ class Road:
             index = lane.getIndex() + offset
             if 0 <= index < edge.getLaneNumber():
                 path = self.lane_path(edge.getLanes()[index].getID(), route, route_index)
-                ego_s, ego_d = path.project(ego_xy)
-                paths[offset] = replace(path, ego_s=float(ego_s[0]), ego_d=float(ego_d[0]))
+                paths[offset] = path.with_ego(*path.project_point(ego_x, ego_y))
         return LaneGeometry(lane_index=lane.getIndex(), lane_count=edge.getLaneNumber(), paths=paths)
 

@@ -559,12 +559,13 @@ class SumoWorld:
     def _read_ground_truth(self) -> GroundTruth:
         items = [(vid, v) for vid, v in self._context.items() if vid != EGO_ID]
         n = len(items)
-        xy = np.array([v[tc.VAR_POSITION] for _, v in items], dtype=float).reshape(n, 2)
-        angle, speed, length, width = (np.array([v[var] for _, v in items], dtype=float)
-                                       for var in (tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH))
-        yaw = yaw_from_sumo_angle(angle)
-        xy = np.stack(along_heading(xy[:, 0], xy[:, 1], yaw, -length / 2), axis=1)
-        indicators = _TURN_OF_BLINKER_BITS[np.array([v[tc.VAR_SIGNALS] for _, v in items], dtype=int) & 7]
+        # every vehicle's values in one array: one conversion, not one per column
+        values = np.array([(*v[tc.VAR_POSITION], v[tc.VAR_ANGLE], v[tc.VAR_SPEED], v[tc.VAR_LENGTH], v[tc.VAR_WIDTH],
+                            v[tc.VAR_SIGNALS]) for _, v in items], dtype=float).reshape(n, 7)
+        speed, length, width = values[:, 3].copy(), values[:, 4].copy(), values[:, 5].copy()
+        yaw = yaw_from_sumo_angle(values[:, 2])
+        xy = np.stack(along_heading(values[:, 0], values[:, 1], yaw, -length / 2), axis=1)
+        indicators = _TURN_OF_BLINKER_BITS[values[:, 6].astype(int) & 7]
         return GroundTruth(t=self.t, ids=tuple(vid for vid, _ in items), xy=xy, yaw=yaw, speed_mps=speed,
                            length_m=length, width_m=width, lane_ids=tuple(v[tc.VAR_LANE_ID] for _, v in items),
                            ego_xy=np.array([self._pose.x, self._pose.y]), ego_yaw=self._pose.yaw, indicators=indicators)
@@ -572,8 +573,8 @@ class SumoWorld:
     def lane_geometry(self) -> LaneGeometry:
         """The ego's lane and its neighbours along the route, the ego projected onto each."""
         if self._lanes is None:
-            xy = np.array([[self._pose.x, self._pose.y]])
-            self._lanes = self.road.lane_geometry(self._ego_lane, self.route, self._route_index, xy)
+            self._lanes = self.road.lane_geometry(self._ego_lane, self.route, self._route_index, self._pose.x,
+                                                  self._pose.y)
         return self._lanes
 
     def route_context(self) -> RouteContext:

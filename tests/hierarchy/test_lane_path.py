@@ -1,5 +1,7 @@
 """Frenet projection onto lane paths: one point in plain floats gives numpy's batched result bit for bit."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -28,3 +30,25 @@ def test_a_point_left_of_the_path_has_positive_offset_and_its_arc_length():
     assert (s, d) == pytest.approx((4.0, 1.5))
     (s,), (d,) = path.project(np.array([[11.0, 6.0]]))  # right of the second leg, which heads north
     assert (s, d) == pytest.approx((16.0, -1.0))
+
+
+def test_the_pose_at_one_arc_length_is_numpys_batched_pose_bit_for_bit():
+    rng = np.random.default_rng(11)
+    for _ in range(200):
+        xy = np.cumsum(rng.normal(0.0, 10.0, (int(rng.integers(2, 30)), 2)), axis=0) + rng.normal(0.0, 1e3, 2)
+        path = LanePath.of_polyline("lane_0", xy, 3.2, 13.9)
+        arcs = [*rng.uniform(-5.0, path.length_m + 5.0, 6), 0.0, path.length_m, float(path.s[len(path.s) // 2])]
+        batched = path.pose_at(np.array(arcs))
+        for k, s in enumerate(arcs):
+            one = path.pose_at(float(s))
+            assert all(isinstance(v, float) for v in one)
+            assert list(one) == [float(batched[0][k]), float(batched[1][k]), float(batched[2][k])]
+
+
+def test_a_copy_with_the_ego_shares_the_geometry_and_changes_only_the_ego():
+    path = LanePath.of_polyline("lane_0", np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]]), 3.2, 13.9)
+    path.project(np.array([[1.0, 1.0]]))  # fills the segment geometry
+    moved = path.with_ego(4.0, -0.5)
+    assert (moved.ego_s, moved.ego_d, path.ego_s, path.ego_d) == (4.0, -0.5, 0.0, 0.0)
+    assert moved.segments is path.segments and moved.xy is path.xy
+    assert moved == replace(path, ego_s=4.0, ego_d=-0.5)
