@@ -54,6 +54,7 @@ class Road:
                         self._from_lane_of_internal[via] = lane.getID()
         self.lane_path = lru_cache(maxsize=4096)(self._lane_path)
         self.onward_edges = lru_cache(maxsize=4096)(self._onward_edges)
+        self._lanes_around = lru_cache(maxsize=4096)(self._find_lanes_around)
 
     # --- queries -------------------------------------------------------------------------
 
@@ -216,14 +217,17 @@ class Road:
     def lane_geometry(self, lane_id: str, route: tuple[str, ...], route_index: int, ego_x: float,
                       ego_y: float) -> LaneGeometry:
         """The ego's lane path and its neighbours', each with the ego projected onto it."""
-        base = self.base_lane(lane_id)
-        lane = self._net.getLane(base)
+        lane_index, lane_count, paths = self._lanes_around(self.base_lane(lane_id), route, route_index)
+        return LaneGeometry(lane_index=lane_index, lane_count=lane_count,
+                            paths={offset: path.with_ego(*path.project_point(ego_x, ego_y))
+                                   for offset, path in paths})
+
+    def _find_lanes_around(self, base_lane: str, route: tuple[str, ...],
+                           route_index: int) -> tuple[int, int, tuple[tuple[int, LanePath], ...]]:
+        """A lane's index, its edge's lane count, and the paths of the lane and its neighbours by offset."""
+        lane = self._net.getLane(base_lane)
         edge = lane.getEdge()
-        paths: dict[int, LanePath] = {}
-        for offset in (-1, 0, 1):
-            index = lane.getIndex() + offset
-            if 0 <= index < edge.getLaneNumber():
-                path = self.lane_path(edge.getLanes()[index].getID(), route, route_index)
-                paths[offset] = path.with_ego(*path.project_point(ego_x, ego_y))
-        return LaneGeometry(lane_index=lane.getIndex(), lane_count=edge.getLaneNumber(), paths=paths)
+        paths = tuple((offset, self.lane_path(edge.getLanes()[lane.getIndex() + offset].getID(), route, route_index))
+                      for offset in (-1, 0, 1) if 0 <= lane.getIndex() + offset < edge.getLaneNumber())
+        return lane.getIndex(), edge.getLaneNumber(), paths
 

@@ -42,6 +42,7 @@ class EnvConfig:
     tactical_period_s: float = 0.5
     controller: str = "osqp"
     perception: str = "tracker"
+    perception_diagnostics: bool = False  # the tracks against ground truth (NEES in the last step's metrics): slower
     warmup_s: float = 30.0
     observation: ObservationConfig = field(default_factory=ObservationConfig)
     reward: RewardConfig = field(default_factory=RewardConfig)
@@ -96,6 +97,7 @@ class DriveStackEnv(gym.Env):
         c = self.config
         return RunConfig(scenario=c.scenario, seed=seed, duration_s=c.episode_s, density_veh_h_lane=density,
                          warmup_s=c.warmup_s, controller=c.controller, perception=c.perception,
+                         perception_diagnostics=c.perception_diagnostics,
                          supervisor="safety" if c.supervisor else "none",
                          safety=SupervisorConfig(keep_right=c.keep_right), faults=c.faults,
                          random_faults=c.random_faults, random_fault_kinds=c.random_fault_kinds,

@@ -36,6 +36,7 @@ class RunConfig:
     warmup_s: float | None = None
     perception: str = "tracker"
     sensing: PerceptionConfig = field(default_factory=PerceptionConfig)
+    perception_diagnostics: bool = True  # the tracks against ground truth each tick (NEES, errors; evaluation only)
     faults: tuple[Fault, ...] = ()  # sensor, solver and actuator faults, times from the episode's start
     random_faults: bool = False  # and one fault drawn from the run seed,
     random_fault_kinds: tuple[str, ...] = SENSOR_FAULT_KINDS  # of these kinds

@@ -91,7 +91,7 @@ class EpisodeRunner:
         self.steps = int(round(self.scenario.duration_s / self.dt))
         self.recorder = MetricsRecorder(dt_s=self.dt)
         self.evaluator = PerceptionEvaluator(range_m=config.sensing.sensor.max_range_m) \
-            if isinstance(self.stack.perception, SensorTracker) else None
+            if config.perception_diagnostics and isinstance(self.stack.perception, SensorTracker) else None
         self.sumo_drives = isinstance(self.policy, SumoReferenceDriver)
         self.world = SumoWorld(self.scenario, self.route, config.seed, self.world_config, self.road,
                                sumo_drives=self.sumo_drives)

@@ -57,6 +57,20 @@ def test_episode_ends_by_truncation_with_metrics_and_a_mask_of_allowed_maneuvers
     assert np.all((rewards >= -1) & (rewards <= 1)) and rewards.mean() > 0.3  # keeping a free lane pays
     assert all(m.dtype == bool and m.shape == (3,) and m[0] for m in masks)
     assert observations.shape[1] == env.observation_space.shape[0]
+    assert info["metrics"]["nees_mean"] is None  # no diagnostics against ground truth while training
+
+
+def test_perception_diagnostics_on_request_leave_the_episode_as_it_was():
+    runs = []
+    for diagnostics in (False, True):
+        env = DriveStackEnv(episode_s=5.0, warmup_s=10.0, perception_diagnostics=diagnostics)
+        try:
+            runs.append(rollout(env, 3, [0, 1, 2, 0] * 5))
+        finally:
+            env.close()
+    (obs_off, rewards_off, _, info_off), (obs_on, rewards_on, _, info_on) = runs
+    assert np.array_equal(obs_off, obs_on) and np.array_equal(rewards_off, rewards_on)
+    assert info_off["metrics"]["nees_mean"] is None and info_on["metrics"]["nees_mean"] > 0.0
 
 
 def test_unknown_reward_term_and_action_outside_the_space_are_errors():
