@@ -246,9 +246,12 @@ class MultiObjectTracker:
         else:
             x, P = kalman.predict(self.x[index], self.P[index], t - self.t, c.accel_variance_m2ps4)
         lit = (self.indicator[index] != 0) & (t - self.indicator_seen[index] <= c.indicator_hold_s + 1e-9)
-        return [Track(track_id=int(self.ids[i]), mean=x[k], covariance=P[k], length_m=float(self.size[i, 0]),
-                      width_m=float(self.size[i, 1]), age_s=t - float(self.born[i]), last_update_s=float(self.updated[i]),
-                      heading_rad=float(self.heading[i]), indicator=int(self.indicator[i]) if lit[k] else 0,
-                      indicator_on_s=t - float(self.indicator_since[i]) if lit[k] else 0.0)
-                for k, i in enumerate(index)]
+        indicator = np.where(lit, self.indicator[index], 0)
+        indicator_on_s = np.where(lit, t - self.indicator_since[index], 0.0)
+        columns = zip(self.ids[index].tolist(), self.size[index].tolist(), (t - self.born[index]).tolist(),
+                      self.updated[index].tolist(), self.heading[index].tolist(), indicator.tolist(),
+                      indicator_on_s.tolist())
+        return [Track(track_id=track_id, mean=x[k], covariance=P[k], length_m=size[0], width_m=size[1], age_s=age,
+                      last_update_s=updated, heading_rad=heading, indicator=lit_side, indicator_on_s=on_s)
+                for k, (track_id, size, age, updated, heading, lit_side, on_s) in enumerate(columns)]
 
