@@ -100,8 +100,8 @@ def _on_path(track: Track, path: LanePath, config: GapAcceptance, standing_any_w
              match_m: float | None = None) -> tuple[bool, float]:
     """Whether the track drives along ``path`` (within ``match_m``, by default ``lane_match_m``, of its centre line,
     heading its way; standing, the way it last moved, unless ``standing_any_way``), and its arc length."""
-    s, _ = path.project(track.mean[None, :2])
-    x, y, heading = (float(v[0]) for v in path.pose_at(s))
+    s, _ = path.project_point(float(track.mean[0]), float(track.mean[1]))
+    x, y, heading = path.pose_at(s)
     if math.hypot(track.mean[0] - x, track.mean[1] - y) > (config.lane_match_m if match_m is None else match_m):
         return False, 0.0
     if track.speed_mps > config.moving_mps:
@@ -112,7 +112,7 @@ def _on_path(track: Track, path: LanePath, config: GapAcceptance, standing_any_w
         track_heading = track.heading_rad  # nan: never seen moving, it may lie any way
     if math.isfinite(track_heading) and abs(math.remainder(track_heading - heading, math.tau)) > config.heading_match_rad:
         return False, 0.0
-    return True, float(s[0])
+    return True, s
 
 
 def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: GapAcceptance,
@@ -316,7 +316,7 @@ def inside_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
 
 def _heading_at(path: LanePath, point: np.ndarray) -> float:
     """The heading of ``path`` where the (1, 2) ``point`` projects onto it."""
-    return float(path.pose_at(path.project(point)[0])[2][0])
+    return float(path.pose_at(path.project_point(float(point[0, 0]), float(point[0, 1]))[0])[2])
 
 
 def _turns_away_from_all(track: Track, foes: tuple[FoePath, ...], config: GapAcceptance) -> bool:
@@ -399,7 +399,7 @@ def travel_to_standing_m(path: LanePath, ego_length_m: float, ego_width_m: float
     of it within ``lookahead_m``, or it is beside or behind the ego already (the ego drives away from it)."""
     sweep = EgoSweep.along(path, ego_length_m, ego_width_m, clearance_m, lookahead_m, step_m)
     pose = sweep.first_meeting(track.mean[:2], heading_rad, (track.length_m / 2, track.width_m / 2))
-    if pose is None or pose == 0 and float(path.project(track.mean[None, :2])[0][0]) < path.ego_s:
+    if pose is None or pose == 0 and path.project_point(float(track.mean[0]), float(track.mean[1]))[0] < path.ego_s:
         return None
     return sweep.travel_before_m(pose)
 
