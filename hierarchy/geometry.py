@@ -14,6 +14,21 @@ def box_corners(x: float, y: float, yaw: float, length_m: float, width_m: float)
     return np.array([x, y]) + half @ np.array([[c, s], [-s, c]])
 
 
+def box_overlaps(x: float, y: float, heading: float, half_length_m: float, half_width_m: float, other_x: float,
+                 other_y: float, other_heading: float, other_half_length_m: float, other_half_width_m: float) -> bool:
+    """Whether two boxes overlap (touching counts): ``boxes_overlap`` for one pair, in plain floats (the world checks
+    the few cars near the ego every step, where numpy's calls cost more than the arithmetic)."""
+    ux, uy = math.cos(heading), math.sin(heading)
+    ox, oy = math.cos(other_heading), math.sin(other_heading)
+    dx, dy = other_x - x, other_y - y
+    for ax, ay in ((ux, uy), (-uy, ux), (ox, oy), (-oy, ox)):
+        reach = half_length_m * abs(ux * ax + uy * ay) + half_width_m * abs(-uy * ax + ux * ay) \
+            + other_half_length_m * abs(ox * ax + oy * ay) + other_half_width_m * abs(-oy * ax + ox * ay)
+        if abs(dx * ax + dy * ay) > reach:
+            return False
+    return True
+
+
 def boxes_overlap(centres: np.ndarray, headings: np.ndarray, half_sizes: np.ndarray | tuple[float, float],
                   centre: np.ndarray, heading: float, other_half_size: tuple[float, float]) -> np.ndarray:
     """Which of the (n,) boxes at ``centres`` (n, 2) turned to ``headings`` (half length and half width

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import traci.constants as tc
 
-from hierarchy.geometry import boxes_overlap
+from hierarchy.geometry import box_overlaps
 from hierarchy.types import (
     LEFT,
     RIGHT,
@@ -481,23 +481,24 @@ class SumoWorld:
             return
         seen = {c.other_id for c in self.collisions}
         pose, c = self._pose, self.config
-        ego_xy, half = np.array([pose.x, pose.y]), (c.ego_length_m / 2, c.ego_width_m / 2)
-        boxes = (truth.xy[near], truth.yaw[near], np.stack([truth.length_m[near], truth.width_m[near]], axis=1) / 2)
-        ids = [truth.ids[i] for i in near]
-        touching = {} if not ego_hits else \
-            dict(zip(ids, boxes_overlap(*boxes, ego_xy, pose.yaw,
-                                        (half[0] + c.contact_margin_m, half[1] + c.contact_margin_m))))
+        others = {truth.ids[i]: (*truth.xy[i].tolist(), float(truth.yaw[i]), float(truth.length_m[i]) / 2,
+                                 float(truth.width_m[i]) / 2) for i in near.tolist()}
+
+        def touches(other: str, margin_m: float) -> bool:
+            return box_overlaps(pose.x, pose.y, pose.yaw, c.ego_length_m / 2 + margin_m, c.ego_width_m / 2 + margin_m,
+                                *others[other])
+
         for hit in ego_hits:
             other = hit.victim if hit.collider == EGO_ID else hit.collider
             if other in seen or other not in self._context:
                 continue
-            if touching.get(other, False):
+            if other in others and touches(other, c.contact_margin_m):
                 self._record_collision(other, "sumo")
                 seen.add(other)
             else:
                 self.sumo_lane_contacts.add(other)
-        for other, overlaps in zip(ids, boxes_overlap(*boxes, ego_xy, pose.yaw, half)):
-            if other not in seen and overlaps:
+        for other in others:
+            if other not in seen and touches(other, 0.0):
                 self._record_collision(other, "box")
                 seen.add(other)
 
@@ -557,17 +558,18 @@ class SumoWorld:
         return self._truth
 
     def _read_ground_truth(self) -> GroundTruth:
-        items = [(vid, v) for vid, v in self._context.items() if vid != EGO_ID]
-        n = len(items)
+        context = self._context
+        ids = tuple([vid for vid in context if vid != EGO_ID])
+        others = [context[vid] for vid in ids]
         # every vehicle's values in one array: one conversion, not one per column
         values = np.array([(*v[tc.VAR_POSITION], v[tc.VAR_ANGLE], v[tc.VAR_SPEED], v[tc.VAR_LENGTH], v[tc.VAR_WIDTH],
-                            v[tc.VAR_SIGNALS]) for _, v in items], dtype=float).reshape(n, 7)
+                            v[tc.VAR_SIGNALS]) for v in others], dtype=float).reshape(len(ids), 7)
         speed, length, width = values[:, 3].copy(), values[:, 4].copy(), values[:, 5].copy()
         yaw = yaw_from_sumo_angle(values[:, 2])
         xy = np.stack(along_heading(values[:, 0], values[:, 1], yaw, -length / 2), axis=1)
         indicators = _TURN_OF_BLINKER_BITS[values[:, 6].astype(int) & 7]
-        return GroundTruth(t=self.t, ids=tuple(vid for vid, _ in items), xy=xy, yaw=yaw, speed_mps=speed,
-                           length_m=length, width_m=width, lane_ids=tuple(v[tc.VAR_LANE_ID] for _, v in items),
+        return GroundTruth(t=self.t, ids=ids, xy=xy, yaw=yaw, speed_mps=speed, length_m=length, width_m=width,
+                           lane_ids=tuple([v[tc.VAR_LANE_ID] for v in others]),
                            ego_xy=np.array([self._pose.x, self._pose.y]), ego_yaw=self._pose.yaw, indicators=indicators)
 
     def lane_geometry(self) -> LaneGeometry:

@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from hierarchy.geometry import box_corners, boxes_overlap
+from hierarchy.geometry import box_corners, box_overlaps, boxes_overlap
 
 EGO = (np.zeros(2), 0.0, (4.7 / 2, 1.85 / 2))
 
@@ -31,3 +31,15 @@ def test_many_boxes_with_their_own_sizes_at_once():
 def test_box_corners_lie_at_half_length_and_half_width_from_the_centre():
     corners = box_corners(1.0, 2.0, math.pi / 2, 4.0, 2.0)  # pointing north
     assert np.allclose(sorted(map(tuple, corners.round(9))), [(0.0, 0.0), (0.0, 4.0), (2.0, 0.0), (2.0, 4.0)])
+
+
+def test_one_pair_in_plain_floats_agrees_with_the_batched_test():
+    rng = np.random.default_rng(3)
+    centres = rng.uniform(-6.0, 6.0, (4000, 2))
+    headings = rng.uniform(-math.pi, math.pi, 4000)
+    sizes = rng.uniform(0.4, 3.0, (4000, 2))
+    batched = boxes_overlap(centres, headings, sizes, np.array([0.5, -0.2]), 0.3, (2.35, 0.925))
+    one_by_one = [box_overlaps(0.5, -0.2, 0.3, 2.35, 0.925, *c, h, *s) for c, h, s in zip(centres, headings, sizes)]
+    assert one_by_one == batched.tolist() and 0.2 < np.mean(batched) < 0.8
+    assert box_overlaps(0.0, 0.0, 0.0, 2.35, 0.925, 4.6, 0.0, 0.0, 2.25, 0.9)  # bumpers 0.1 m into each other
+    assert not box_overlaps(0.0, 0.0, 0.0, 2.35, 0.925, 4.7, 0.0, 0.0, 2.25, 0.9)
