@@ -100,7 +100,8 @@ class Perception(Protocol):
 
     def update(self, ground_truth: GroundTruth, t: float) -> list[Track]: ...
 
-    # optional: ``coverage`` (a SensorCoverage), where it can see; without it the supervisor assumes it sees everything
+    # optional: ``coverage`` (a SensorCoverage), where it can see; without it the supervisor assumes it sees everything;
+    # ``established`` (bool), False while its tracks cannot yet tell an empty road from an unseen one (no lane change)
 
 
 @runtime_checkable

@@ -139,7 +139,8 @@ class Stack:
         return WorldModel(t, ego, assign_lanes(tracks, lanes, lanes.ego_lane.ego_s,
                                                self.config.lane_assignment_max_heading_rad),
                           lanes, route, bool(self.perception.degraded), self.config.ego_length_m, actuator_fault,
-                          self.config.ego_width_m, getattr(self.perception, "coverage", None))
+                          self.config.ego_width_m, getattr(self.perception, "coverage", None),
+                          bool(getattr(self.perception, "established", True)))
 
     def tick(self, t: float, ego: EgoState, ground_truth: GroundTruth, lanes: LaneGeometry,
              route: RouteContext) -> TickOutput:

@@ -8,7 +8,8 @@ leaves, before a red light or the target lane's queue; faster, a change starts o
 of driving, and at least that room, before a red or amber line), safety
 (gap acceptance on tracks inflated by their uncertainty: an RSS safe longitudinal distance to
 the new leader and follower, and a floor on the time to collision) and certainty (no lane
-change on degraded perception or on too uncertain tracks in the target lane). A rejected
+change on degraded perception, on perception not yet established - an empty road and a blind sensor look
+alike until a track is confirmed - or on too uncertain tracks in the target lane). A rejected
 maneuver is replaced by the fallback policy's choice when that one passes, else by keeping the
 lane. While a lane change runs it is watched every tick and aborted when its gap closes or,
 before the ego is across, when it slows into a queue;
@@ -232,6 +233,8 @@ class SafetySupervisor:
             return "no_room_to_finish_lane_change"  # braking for the red light, it would slow to a creep mid-change
         if world.perception_degraded:
             return "perception_degraded"
+        if not world.perception_established:
+            return "perception_not_established"
         if world.actuator_fault is not None:
             return "actuator_fault"
         for neighbour in world.neighbours(offset):

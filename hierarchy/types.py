@@ -500,6 +500,7 @@ class WorldModel:
     actuator_fault: str | None = None  # 'steering' or 'braking' once the actuator monitor has declared one
     ego_width_m: float = 1.85
     sensor_coverage: SensorCoverage | None = None  # where the sensors can see (None: a perception that sees all)
+    perception_established: bool = True  # False until the tracks can tell an empty road from an unseen one
     _neighbours: dict = field(default_factory=dict, init=False, repr=False, compare=False)  # by the call's arguments;
     # a copy made with ``dataclasses.replace`` starts with an empty one
 

@@ -11,7 +11,13 @@ Three monitors watch what reaches the tracker, frame by frame:
 - ``noise``: the mean normalised innovation squared (NIS) of the associated detections over
   a window exceeds ``nis_mean_limit`` (a consistent filter's mean is 4, the degrees of freedom),
   or, frame after frame, most detections fit no track at all, or ``window_scatter_rate`` of them
-  over the window (a sensor noisier than it says).
+  over the window (a sensor noisier than it says);
+- ``dropout`` too, with no confirmed track to expect: no track confirmed for ``window_frames`` while
+  tentative ones are lost unconfirmed at ``window_lost_tentative_rate`` per frame or more (a sensor
+  blind from the start sees each car too seldom to confirm it, and clutter alone comes at 0.3 per frame).
+
+Until a track has been confirmed, or the window has run full, perception is not yet ``established``:
+an empty road and a blind sensor look alike (the supervisor then forbids lane changes).
 
 Degradation latches: it ends only once the sensor has looked healthy for ``recover_s``
 (detections flowing, tracks updated again, NIS back in bounds), so that a sensor that went
@@ -45,10 +51,11 @@ class HealthConfig:
     window_min_expected: float = 2.0  # tracks expected per frame on average before the miss rate counts (a few
     # tracks may turn away); as a partial dropout loses tracks, fewer are expected, so it must not be set high
     window_scatter_rate: float = 0.35  # unassociated / detections over the window that counts as noise
+    window_lost_tentative_rate: float = 0.7  # tentative tracks lost unconfirmed per frame, no confirmed one: blind
 
     def __post_init__(self) -> None:
         require_finite(self, ("dropout_miss_share", "scattered_share", "expected_within_s", "nis_mean_limit",
-                              "recover_s", "window_min_expected"))
+                              "recover_s", "window_min_expected", "window_lost_tentative_rate"))
         if not (self.dropout_miss_share <= 1 and self.scattered_share <= 1):
             raise ValueError("HealthConfig: dropout_miss_share and scattered_share must lie in (0, 1]")
         if min(self.stale_frames, self.dropout_frames, self.nis_window) < 1:
@@ -70,6 +77,16 @@ class PerceptionHealth:
         self._nis: deque[float] = deque(maxlen=self.config.nis_window)
         self._healthy_since: float | None = None
         self.detected: dict[str, int] = dict.fromkeys(KINDS, 0)
+        self._lost_tentative: deque[int] = deque(maxlen=self.config.window_frames)
+        self._frames_unconfirmed = 0  # frames in a row without a confirmed track
+        self._frames = 0
+        self._ever_confirmed = False
+
+    @property
+    def established(self) -> bool:
+        """Whether the tracks can tell an empty road from an unseen one yet: a track has been confirmed, or the
+        window has run full (see the module docstring)."""
+        return self._ever_confirmed or self._frames >= self.config.window_frames
 
     @property
     def degraded(self) -> bool:
@@ -82,11 +99,19 @@ class PerceptionHealth:
         if self.stale_frames >= self.config.stale_frames:
             self._declare("frozen")
 
-    def on_frame(self, t: float, detections: int, expected: int, missed: int, nis: np.ndarray) -> None:
+    def on_frame(self, t: float, detections: int, expected: int, missed: int, nis: np.ndarray,
+                 lost_tentative: int = 0, confirmed: int = 0) -> None:
         """A fresh frame: its detection count, the confirmed tracks expected in it and how many got none, the
-        NIS of its associated detections (one per detection that fits a track)."""
+        NIS of its associated detections (one per detection that fits a track), the tentative tracks lost
+        unconfirmed and the confirmed ones after it."""
         c = self.config
         self.stale_frames = 0
+        self._frames += 1
+        self._ever_confirmed = self._ever_confirmed or confirmed > 0
+        self._frames_unconfirmed = self._frames_unconfirmed + 1 if confirmed == 0 else 0
+        self._lost_tentative.append(lost_tentative)
+        starved = self._frames_unconfirmed >= c.window_frames and \
+            sum(self._lost_tentative) >= c.window_lost_tentative_rate * c.window_frames
         blind = expected > 0 and missed >= c.dropout_miss_share * expected
         self._blind_frames = self._blind_frames + 1 if blind else 0
         # one or two unseen tracks may just have turned away from their prediction: give them twice as long
@@ -102,11 +127,12 @@ class PerceptionHealth:
         # a noisy sensor also makes tracks miss, but its detections still come, scattered: noise first
         if noisy or self._scattered_frames >= c.dropout_frames or scatter_rate >= c.window_scatter_rate:
             self._declare("noise")
-        elif self._blind_frames >= blind_frames_needed or miss_rate >= c.window_miss_rate:
+        elif self._blind_frames >= blind_frames_needed or miss_rate >= c.window_miss_rate or starved:
             self._declare("dropout")
         # trusted again only once the rates are well below their limits, not just under them
         calm = miss_rate < 0.5 * c.window_miss_rate and scatter_rate < 0.5 * c.window_scatter_rate
-        healthy = not (blind or scattered or noisy) and calm and (detections > 0 if expected == 0 else missed < expected)
+        healthy = not (blind or scattered or noisy or starved) and calm and \
+            (detections > 0 if expected == 0 else missed < expected)
         if not healthy:
             self._healthy_since = None
             return

@@ -44,6 +44,10 @@ class SensorTracker:
     def degraded(self) -> bool:
         return self.tracker.degraded
 
+    @property
+    def established(self) -> bool:
+        return self.tracker.established
+
     def update(self, ground_truth: GroundTruth, t: float) -> list[Track]:
         ego_xy, ego_yaw = ground_truth.ego_xy, ground_truth.ego_yaw
         frame = self.sensor.frame(ground_truth, ego_xy, ego_yaw, t)

@@ -90,6 +90,11 @@ class MultiObjectTracker:
         """True while the health monitors distrust the sensor (see ``perception.health``)."""
         return self.health.degraded
 
+    @property
+    def established(self) -> bool:
+        """Whether the tracks can tell an empty road from an unseen one yet (``perception.health``)."""
+        return self.health.established
+
     def _keep(self, mask: np.ndarray) -> None:
         for name in ("x", "P", "xm", "Pm", "mu", "size", "heading", "indicator", "indicator_since", "indicator_seen",
                      "ids", "born", "updated", "hits", "frames", "confirmed"):
@@ -126,7 +131,6 @@ class MultiObjectTracker:
             hit[assigned_tracks] = True
             self._remember_headings()
             self._read_indicators(assigned_tracks, indicators[assigned_dets], frame.t)
-        self.health.on_frame(frame.t, len(z), int(expected.sum()), int((expected & ~hit).sum()), nis)
         self.hits = np.hstack([self.hits[:, 1:], hit[:, None]])
         self.frames += 1
         hits = self.hits.sum(axis=1)
@@ -134,9 +138,12 @@ class MultiObjectTracker:
         # a tentative track goes once it can no longer reach M of N; a confirmed one once it coasted too long
         hopeless = (self.frames - hits > c.confirm_window - c.confirm_hits) | (self.frames >= c.confirm_window)
         expired = np.where(self.confirmed, frame.t - self.updated > c.coast_s, hopeless)
+        lost_tentative = int(np.count_nonzero(expired & ~self.confirmed))
         keep = ~expired & ~self._duplicates()
         if not keep.all():
             self._keep(keep)
+        self.health.on_frame(frame.t, len(z), int(expected.sum()), int((expected & ~hit).sum()), nis, lost_tentative,
+                             int(np.count_nonzero(self.confirmed)))
         # a detection inside a track's gate, or within birth_clearance_m of a confirmed track, is no new object
         fresh = ~near_a_track & ~self._near_confirmed(z)
         fresh[assigned_dets] = False

@@ -40,6 +40,8 @@ _EGO_VARS = (tc.VAR_LANE_ID, tc.VAR_LANEPOSITION)
 _OTHER_VARS = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH, tc.VAR_LANE_ID, tc.VAR_SIGNALS)
 # the turn signal by SUMO's three blinker bits (right 1, left 2, hazard 4): hazard lights and both at once are no turn
 _TURN_OF_BLINKER_BITS = np.array([0, RIGHT, LEFT, 0, 0, 0, 0, 0])
+RIGHT_BLINKER_BIT, LEFT_BLINKER_BIT = 1, 2  # of SUMO's vehicle signals
+LANE_CHANGE_STARTED_M = 0.1  # a SUMO car this far off its lane's centre towards a neighbour is changing into it
 _LEFT_TURNS, _RIGHT_TURNS = "lLt", "rR"  # sumolib's connection directions (t: a turnaround, signalled left)
 
 
@@ -340,7 +342,7 @@ class SumoWorld:
         sumo, sc = self._sumo, self.scenario
         lane = f"{self.route[0]}_{sc.ego_depart_lane}"
         cars = sorted((sumo.vehicle.getLanePosition(v), sumo.vehicle.getLength(v), sumo.vehicle.getSpeed(v))
-                      for v in sumo.lane.getLastStepVehicleIDs(lane))
+                      for v in (*sumo.lane.getLastStepVehicleIDs(lane), *self._changing_into(sc.ego_depart_lane)))
         place = insertion_gap(cars, sumo.lane.getLength(lane), self.config.ego_length_m, sc.ego_depart_pos_m,
                               sc.ego_depart_speed_mps)
         if place is None:
@@ -351,6 +353,22 @@ class SumoWorld:
         sumo.vehicle.moveTo(EGO_ID, lane, front_m)
         sumo.simulationStep()
         return True
+
+    def _changing_into(self, lane_index: int) -> list[str]:
+        """The cars on the lanes beside lane ``lane_index`` of the route's first edge that are moving into it, part
+        way across or signalling: the ego put beside one would be cut into (highway seed 3,005,698 at 1,600
+        veh/h/lane: a car 0.9 m across the line, 0.6 m behind the ego's front, cut in 0.7 s after the start)."""
+        sumo, edge = self._sumo, self.route[0]
+        changing = []
+        for side, blinker in ((-1, LEFT_BLINKER_BIT), (1, RIGHT_BLINKER_BIT)):  # the lane to the right moves left
+            index = lane_index + side
+            if not 0 <= index < self.road.lane_count(edge):
+                continue
+            for v in sumo.lane.getLastStepVehicleIDs(f"{edge}_{index}"):
+                towards = -side * sumo.vehicle.getLateralLanePosition(v) > LANE_CHANGE_STARTED_M
+                if towards or sumo.vehicle.getSignals(v) & blinker:
+                    changing.append(v)
+        return changing
 
     # --- stepping ------------------------------------------------------------------------
 
