@@ -114,6 +114,7 @@ class SupervisorConfig:
     fault_noticed_late_s: float = 1.0  # the health monitor may flag a fault this late: the tracks before are suspect
     controlled_stop_decel_mps2: float = 2.0
     stuck_steering_stop_decel_mps2: float = 8.0
+    established_perception_for_lane_change: bool = True  # no change until a track is confirmed (or the window ran)
     junction_stop_decel_mps2: float = 6.0  # the minimal-risk stop brakes up to this to stop short of a junction
     junction_clear_margin_m: float = 2.0  # it stops only once its tail is this far out of the junction
     junction_stop_short_m: float = 2.0  # before a junction, it aims to stand this far short of the line
@@ -133,7 +134,8 @@ class SupervisorConfig:
         may_be_zero = ("slow_lane_change_room_m", "lane_change_room_s", "fault_noticed_late_s", "junction_clear_margin_m",
                        "junction_stop_short_m")
         require_finite(self, (f.name for f in fields(self)
-                              if f.name not in ("gap_acceptance", "unseen_traffic", "keep_right", *may_be_zero)))
+                              if f.name not in ("gap_acceptance", "unseen_traffic", "keep_right",
+                                                "established_perception_for_lane_change", *may_be_zero)))
         require_finite(self, may_be_zero, strict=False)
 
 
@@ -233,7 +235,7 @@ class SafetySupervisor:
             return "no_room_to_finish_lane_change"  # braking for the red light, it would slow to a creep mid-change
         if world.perception_degraded:
             return "perception_degraded"
-        if not world.perception_established:
+        if not world.perception_established and c.established_perception_for_lane_change:
             return "perception_not_established"
         if world.actuator_fault is not None:
             return "actuator_fault"

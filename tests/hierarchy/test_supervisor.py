@@ -58,6 +58,11 @@ def test_uncertain_tracks_or_degraded_perception_forbid_lane_changes(straight_wo
     degraded = staged(straight_world, [], perception_degraded=True)
     assert supervisor.review(degraded, Maneuver.CHANGE_LEFT).override_reason == "perception_degraded"
     assert supervisor.allowed(degraded).tolist() == [True, False, False]
+    # no track confirmed yet: the empty lane beside may be a blind sensor's (highway soak 3,005,930)
+    unknown = staged(straight_world, [], perception_established=False)
+    assert supervisor.review(unknown, Maneuver.CHANGE_LEFT).override_reason == "perception_not_established"
+    assert supervisor.allowed(unknown).tolist() == [True, False, False]
+    assert supervisor.review(staged(straight_world, []), Maneuver.CHANGE_LEFT).override_reason is None
 
 
 def test_no_lane_and_the_route_are_respected(straight_world):

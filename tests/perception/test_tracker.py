@@ -164,3 +164,32 @@ def test_a_turn_signal_s_run_lasts_through_misses_and_short_dark_readings_and_en
     shown = [(t[0].indicator, round(t[0].indicator_on_s, 1)) if t else None for t in out]
     assert shown[16] == (0, 0.0) and shown[19] == (LEFT, 0.2)  # read dark 0.6 s: a new run
     assert shown[-1] == (RIGHT, 0.2)  # the other side: a new run
+
+
+def test_a_sensor_blind_from_the_start_is_a_dropout_though_it_never_had_a_track_to_expect():
+    rng = np.random.default_rng(5)
+    tracker = MultiObjectTracker()
+    cars = [[20.0 + 8.0 * i, 3.5 * (i % 3)] for i in range(13)]
+    for k in range(30):  # each car seen one frame in fifteen: too seldom to confirm any
+        seen = [[x + 2.0 * k, y] for x, y in cars if rng.random() < 0.07]
+        tracker.step(frame(0.1 * k, seen if seen else np.zeros((0, 2))))
+        if k < 19:
+            assert not tracker.established and not tracker.degraded
+    assert tracker.health.fault == "dropout" and not tracker.confirmed_tracks(3.0)
+
+
+def test_an_empty_road_with_the_sensors_clutter_is_established_after_the_window_and_trusted():
+    rng = np.random.default_rng(6)
+    tracker = MultiObjectTracker()
+    for k in range(100):  # the sensor model's 0.3 ghosts per frame, nothing else
+        ghosts = rng.uniform(-100.0, 100.0, (rng.poisson(0.3), 2))
+        tracker.step(frame(0.1 * k, ghosts, velocity=(0.0, 0.0)))
+        assert tracker.established == (k >= 19) and not tracker.degraded
+
+
+def test_perception_is_established_as_soon_as_a_track_is_confirmed():
+    tracker = MultiObjectTracker()
+    drive(tracker, [frame(0.1 * k, [[20.0 + 2.0 * k, 0.0]]) for k in range(2)])
+    assert not tracker.established
+    drive(tracker, [frame(0.2, [[24.0, 0.0]])])
+    assert tracker.established and len(tracker.confirmed_tracks(0.2)) == 1

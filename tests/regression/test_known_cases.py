@@ -231,7 +231,8 @@ def test_a_lane_level_contact_of_bodies_apart_is_counted_apart_not_as_a_collisio
                                  tracker=TrackerConfig(motion_model="cv"))
     result = run_episode(RunConfig(scenario=scenario, policy=policy, seed=seed, density_veh_h_lane=density,
                                    duration_s=60.0, random_faults=True, sensing=as_soaked, world=AS_SOAKED,
-                                   safety=SupervisorConfig(fault_noticed_late_s=0.0)))
+                                   safety=SupervisorConfig(fault_noticed_late_s=0.0,
+                                                           established_perception_for_lane_change=False)))
     assert result.collisions == () and result.metrics["sumo_lane_contacts"] == 1
 
 
@@ -283,5 +284,30 @@ def test_a_lane_change_given_up_in_a_merge_queue_is_not_taken_back_over_a_car_me
     should_abort = SafetySupervisor.should_abort
     monkeypatch.setattr(SafetySupervisor, "should_abort", lambda self, world, offset, returning=False:
                         should_abort(self, world, offset))
-    as_then = replace(config, world=WorldConfig(sumo_lane_by_centre=False))
+    as_then = replace(config, world=WorldConfig(sumo_lane_by_centre=False),
+                      safety=SupervisorConfig(established_perception_for_lane_change=False))
     assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("front", True)]
+
+
+def test_no_lane_change_before_perception_is_established_and_a_sensor_blind_from_the_start_is_noticed():
+    # highway all-faults soak, dqn 3,005,930 at 1,600 veh/h/lane: a 93 % dropout from 0.15 s after the start; no
+    # track was ever confirmed, so no monitor expected one, and on an empty picture the DQN changed lanes at once,
+    # into a truck beside it (front, at fault, 2.5 s in). Now the change waits for perception to be established, the
+    # blindness is noticed (tentative tracks lost, none confirmed) and the ego stops in its lane
+    config = RunConfig(scenario="highway", policy="dqn", seed=3005930, density_veh_h_lane=1600.0, duration_s=60.0,
+                       random_faults=True, random_fault_kinds=FAULT_KINDS)
+    result = run_episode(config)
+    assert result.collisions == () and result.metrics["degraded_s"] > 15.0
+    as_then = replace(config, safety=SupervisorConfig(established_perception_for_lane_change=False),
+                      sensing=PerceptionConfig(tracker=TrackerConfig(health=HealthConfig(window_lost_tentative_rate=1e9))))
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("front", True)]
+
+
+def test_the_ego_is_not_put_beside_a_car_changing_into_its_lane(monkeypatch):
+    # highway soak, fsm 3,005,698 at 1,600 veh/h/lane (no fault yet): put into the gap nearest its departure place,
+    # the ego stood beside a car 0.9 m across the line from the lane to its right, which cut in 0.7 s later (`front`:
+    # its rear was ahead of the ego's centre); the episode's length sets the traffic's demand, so it runs its 60 s
+    config = RunConfig(scenario="highway", policy="fsm", seed=3005698, density_veh_h_lane=1600.0, duration_s=60.0)
+    assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
+    monkeypatch.setattr(SumoWorld, "_changing_into", lambda self, lane_index: [])
+    assert [(c.t, c.ego_at_fault) for c in run_episode(config).collisions] == [(75.8, True)]
