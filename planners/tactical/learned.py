@@ -26,7 +26,9 @@ class ObservationPolicy:
     The action is taken among those the supervisor allows (the Stack attaches the run's
     own supervisor; an illegal or unsafe index becomes the fallback FSM's choice); a
     non-finite observation is never passed on: the FSM decides and the event is counted
-    in ``nan_observations``.
+    in ``nan_observations``. Where the route needs a lane change within the FSM's window for
+    mandatory changes, the FSM decides too (``route_to_fsm``): the shipped DQN learned on the
+    highway, where the route never asks for one, and kept its lane into missed turns in the town.
     """
 
     def __init__(self, fn: Callable[[np.ndarray], int | np.ndarray] | None,
@@ -36,6 +38,7 @@ class ObservationPolicy:
         self._fallback = FsmPolicy()
         self.nan_observations = 0
         self.masked_actions = 0
+        self.route_to_fsm = 0
 
     def attach_supervisor(self, supervisor: Supervisor) -> None:
         """Mask actions with ``supervisor.allowed`` (called by the Stack with the run's supervisor)."""
@@ -43,17 +46,27 @@ class ObservationPolicy:
 
     def reset(self) -> None:
         self._fallback.reset()
-        self.nan_observations = self.masked_actions = 0
+        self.nan_observations = self.masked_actions = self.route_to_fsm = 0
 
     def replaced_choices(self) -> dict[str, int]:
         """How often this episode the fallback FSM chose instead: the action was masked (illegal or unsafe), or the
-        observation was not finite."""
-        return {"masked_to_fsm": self.masked_actions, "nan_guard": self.nan_observations}
+        observation was not finite, or the route needed a lane change."""
+        return {"masked_to_fsm": self.masked_actions, "nan_guard": self.nan_observations,
+                "route_to_fsm": self.route_to_fsm}
+
+    def _route_needs_a_change(self, world: WorldModel) -> bool:
+        route, c = world.route, self._fallback.config
+        required = route.required_lane_offset
+        return required != 0 and \
+            route.distance_to_mandatory_change_m < c.mandatory_start_m + c.mandatory_per_lane_m * abs(required)
 
     def act(self, world: WorldModel) -> Maneuver:
         obs = observe(world, self.observation)
         if not np.all(np.isfinite(obs)):
             self.nan_observations += 1
+            return self._fallback.act(world)
+        if self._route_needs_a_change(world):
+            self.route_to_fsm += 1
             return self._fallback.act(world)
         allowed = self._allowed(world)
         action = self._choose(np.clip(obs, -1.0, 1.0), allowed)

@@ -146,9 +146,23 @@ def test_a_learned_policy_masks_its_actions_with_the_stacks_own_supervisor(strai
     assert always_left.act(world) is Maneuver.CHANGE_LEFT  # no supervisor yet: the lane exists
     Stack(always_left, OnlyKeepLane(), FrenetPlanner(), PurePursuitController(), GroundTruthOracle())
     assert always_left.act(world) is Maneuver.KEEP_LANE and always_left.masked_actions == 1
-    assert always_left.replaced_choices() == {"masked_to_fsm": 1, "nan_guard": 0}
+    assert always_left.replaced_choices() == {"masked_to_fsm": 1, "nan_guard": 0, "route_to_fsm": 0}
     always_left.reset()  # a new episode counts afresh
-    assert always_left.replaced_choices() == {"masked_to_fsm": 0, "nan_guard": 0}
+    assert always_left.replaced_choices() == {"masked_to_fsm": 0, "nan_guard": 0, "route_to_fsm": 0}
+
+
+def test_where_the_route_needs_a_lane_change_soon_the_fsm_chooses_for_a_learned_policy(straight_world):
+    from dataclasses import replace
+
+    from planners.tactical.learned import ObservationPolicy
+
+    world = straight_world(EgoState(0.0, LANE_WIDTH_M, 0.0, 25.0))
+    always_left = ObservationPolicy(lambda obs: 1)
+    turn_right = replace(world, route=replace(world.route, required_lane_offset=-1, distance_to_mandatory_change_m=300.0))
+    assert always_left.act(turn_right) is not Maneuver.CHANGE_LEFT  # away from the turn: not the learned choice
+    assert always_left.replaced_choices()["route_to_fsm"] == 1
+    far = replace(world, route=replace(world.route, required_lane_offset=-1, distance_to_mandatory_change_m=5000.0))
+    assert always_left.act(far) is Maneuver.CHANGE_LEFT  # far from the turn: its own choice
 
 
 def test_a_layer_without_a_hook_the_stack_calls_is_named_when_the_stack_is_built():

@@ -103,11 +103,18 @@ AS_SOAKED = WorldConfig(context_range_m=150.0, sumo_lane_by_centre=False)
 AS_FOUND = WorldConfig(sumo_lane_by_centre=False)  # the junction bench's episodes, found in the wider world
 MERGE_QUEUE = dict(scenario="highway", seed=88000, density_veh_h_lane=1600.0, duration_s=120.0)
 EARLY_POLICY = Path(__file__).parent / "fixtures" / "prioritized_seed1_step1500"
+# the DQN shipped when these episodes were found (trained 2026-12-12): the one shipped since starts otherwise
+SOAKED_DQN = Path(__file__).parent / "fixtures" / "dqn_shipped_2026-12-12"
+
+
+def as_found(policy: str) -> str:
+    """The policy spec as the episode was found: ``dqn`` is the DQN shipped then."""
+    return f"dqn:{SOAKED_DQN}" if policy == "dqn" else policy
 
 
 @pytest.mark.parametrize("policy", ["dqn", "fsm", "random"])
 def test_stop_and_go_at_the_merge_ends_without_an_at_fault_collision(policy):
-    result = run_episode(RunConfig(policy=policy, **MERGE_QUEUE))
+    result = run_episode(RunConfig(policy=as_found(policy), **MERGE_QUEUE))
     assert [c for c in result.collisions if c.ego_at_fault] == []
     assert result.metrics["distance_km"] > 0.8  # it drove on through the queue
 
@@ -120,7 +127,7 @@ def test_a_car_that_must_merge_from_the_on_ramp_ahead_is_slowed_for():
 
 @pytest.mark.parametrize("scenario,policy,seed,density", SOAK_CASES + JUNCTION_SOAK_CASES)
 def test_the_soaks_cases_end_without_an_at_fault_collision(scenario, policy, seed, density):
-    result = run_episode(RunConfig(scenario=scenario, policy=policy, seed=seed, density_veh_h_lane=density,
+    result = run_episode(RunConfig(scenario=scenario, policy=as_found(policy), seed=seed, density_veh_h_lane=density,
                                    duration_s=60.0, random_faults=True))
     assert [c for c in result.collisions if c.ego_at_fault] == []
     assert result.metrics["degraded_s"] > 0.0  # its fault was there and seen
@@ -139,7 +146,7 @@ ALL_FAULTS_CASES = {"inside_with_priority": ("town", "dqn", 3004086, 100.0),
 def all_faults_case(name: str, **changes) -> list[bool]:
     """Who was at fault in each collision of the all-faults soak's episode ``name``."""
     scenario, policy, seed, density = ALL_FAULTS_CASES[name]
-    config = RunConfig(scenario=scenario, policy=policy, seed=seed, density_veh_h_lane=density, duration_s=60.0,
+    config = RunConfig(scenario=scenario, policy=as_found(policy), seed=seed, density_veh_h_lane=density, duration_s=60.0,
                        random_faults=True, random_fault_kinds=FAULT_KINDS, world=AS_SOAKED)
     return [c.ego_at_fault for c in run_episode(replace(config, **changes)).collisions]
 
@@ -209,16 +216,16 @@ def test_a_lane_change_given_up_over_the_line_minds_the_car_in_the_lane_it_strad
 
 @pytest.mark.parametrize("policy,seed", LEFT_TURNS)
 def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
-    config = RunConfig(scenario="intersection", policy=policy, seed=seed, density_veh_h_lane=300.0, duration_s=60.0,
-                       random_faults=True, world=AS_SOAKED)
+    config = RunConfig(scenario="intersection", policy=as_found(policy), seed=seed, density_veh_h_lane=300.0,
+                       duration_s=60.0, random_faults=True, world=AS_SOAKED)
     result = run_episode(config)
     assert [c for c in result.collisions if c.ego_at_fault] == []
     assert result.metrics["overrides_by_reason"].get("give_way", 0) >= 1  # it waited for the oncoming car
     # matches no track, looks at no crossing, assumes nothing where it cannot see
     blind = GapAcceptance(lane_match_m=1e-6, crossing_lookahead_m=1e-6, check_view=False)
     blind_to_right_of_way = SupervisorConfig(gap_acceptance=blind)
-    as_found = TrajectoryConfig(urban_idm=IDMParams())  # the car-following these were found with: the same timing
-    (collision,) = run_episode(replace(config, safety=blind_to_right_of_way, planner=as_found)).collisions
+    following_then = TrajectoryConfig(urban_idm=IDMParams())  # the car-following these were found with: their timing
+    (collision,) = run_episode(replace(config, safety=blind_to_right_of_way, planner=following_then)).collisions
     assert collision.kind == "right_of_way" and collision.ego_at_fault
     assert "gives way ('g')" in collision.rule
 
@@ -229,7 +236,7 @@ def test_a_lane_level_contact_of_bodies_apart_is_counted_apart_not_as_a_collisio
     # minimal-risk stop (on the last healthy tick's leader alone): its trace
     as_soaked = PerceptionConfig(sensor=SensorConfig(fields_of_view=SOAKED_FIELDS_OF_VIEW),
                                  tracker=TrackerConfig(motion_model="cv"))
-    result = run_episode(RunConfig(scenario=scenario, policy=policy, seed=seed, density_veh_h_lane=density,
+    result = run_episode(RunConfig(scenario=scenario, policy=as_found(policy), seed=seed, density_veh_h_lane=density,
                                    duration_s=60.0, random_faults=True, sensing=as_soaked, world=AS_SOAKED,
                                    safety=SupervisorConfig(fault_noticed_late_s=0.0,
                                                            established_perception_for_lane_change=False)))
@@ -279,7 +286,8 @@ def test_a_lane_change_given_up_in_a_merge_queue_is_not_taken_back_over_a_car_me
     # slowed to 5 m/s, the change was aborted on the line; SUMO, which had the ego by its front bumper, now placed it
     # in the lane it was leaving, and a car from the on-ramp moved in beside it. Each flip of that lane aborted the
     # return towards the other lane, and the ego, back to the first, steered into the car: `front`, at fault
-    config = RunConfig(scenario="highway", policy="dqn", seed=2000000002, density_veh_h_lane=1200.0, duration_s=120.0)
+    config = RunConfig(scenario="highway", policy=as_found("dqn"), seed=2000000002, density_veh_h_lane=1200.0,
+                       duration_s=120.0)
     assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
     should_abort = SafetySupervisor.should_abort
     monkeypatch.setattr(SafetySupervisor, "should_abort", lambda self, world, offset, returning=False:
@@ -294,7 +302,7 @@ def test_no_lane_change_before_perception_is_established_and_a_sensor_blind_from
     # track was ever confirmed, so no monitor expected one, and on an empty picture the DQN changed lanes at once,
     # into a truck beside it (front, at fault, 2.5 s in). Now the change waits for perception to be established, the
     # blindness is noticed (tentative tracks lost, none confirmed) and the ego stops in its lane
-    config = RunConfig(scenario="highway", policy="dqn", seed=3005930, density_veh_h_lane=1600.0, duration_s=60.0,
+    config = RunConfig(scenario="highway", policy=as_found("dqn"), seed=3005930, density_veh_h_lane=1600.0, duration_s=60.0,
                        random_faults=True, random_fault_kinds=FAULT_KINDS)
     result = run_episode(config)
     assert result.collisions == () and result.metrics["degraded_s"] > 15.0
