@@ -110,12 +110,17 @@ class FsmPolicy:
             bias = -m.keep_right_bias_mps2 if offset > 0 else m.keep_right_bias_mps2
         return ego_new - ego_now + m.politeness * (gain_new_follower + gain_old_follower) + bias
 
-    def wish(self, world: WorldModel) -> int:
-        """The lane offset the FSM wants now: -1, 0 or +1."""
+    def route_change_due(self, world: WorldModel) -> bool:
+        """Whether the route needs a lane change within the window of mandatory changes (the FSM then makes it)."""
         c, route = self.config, world.route
         required = route.required_lane_offset
-        if required != 0 and route.distance_to_mandatory_change_m < c.mandatory_start_m + \
-                c.mandatory_per_lane_m * abs(required):
+        return required != 0 and \
+            route.distance_to_mandatory_change_m < c.mandatory_start_m + c.mandatory_per_lane_m * abs(required)
+
+    def wish(self, world: WorldModel) -> int:
+        """The lane offset the FSM wants now: -1, 0 or +1."""
+        required = world.route.required_lane_offset
+        if self.route_change_due(world):
             step = 1 if required > 0 else -1
             return step if self.mobil_gain(world, step) is not None else 0
         gains = {}
@@ -123,7 +128,7 @@ class FsmPolicy:
             if required != 0 and offset * required < 0:
                 continue  # never away from the lane the route needs
             gain = self.mobil_gain(world, offset)
-            if gain is not None and gain > c.mobil.switching_threshold_mps2:
+            if gain is not None and gain > self.config.mobil.switching_threshold_mps2:
                 gains[offset] = gain
         return max(gains, key=gains.get) if gains else 0
 

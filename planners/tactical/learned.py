@@ -54,18 +54,12 @@ class ObservationPolicy:
         return {"masked_to_fsm": self.masked_actions, "nan_guard": self.nan_observations,
                 "route_to_fsm": self.route_to_fsm}
 
-    def _route_needs_a_change(self, world: WorldModel) -> bool:
-        route, c = world.route, self._fallback.config
-        required = route.required_lane_offset
-        return required != 0 and \
-            route.distance_to_mandatory_change_m < c.mandatory_start_m + c.mandatory_per_lane_m * abs(required)
-
     def act(self, world: WorldModel) -> Maneuver:
         obs = observe(world, self.observation)
         if not np.all(np.isfinite(obs)):
             self.nan_observations += 1
             return self._fallback.act(world)
-        if self._route_needs_a_change(world):
+        if self._fallback.route_change_due(world):
             self.route_to_fsm += 1
             return self._fallback.act(world)
         allowed = self._allowed(world)
