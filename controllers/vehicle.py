@@ -19,6 +19,7 @@ class VehicleParams:
     """A mid-size car. Limits are physical: the plant clips every request to them."""
 
     wheelbase_m: float = 2.8
+    track_width_m: float = 1.6
     cg_to_rear_m: float = 1.5
     length_m: float = 4.7
     width_m: float = 1.85
@@ -60,8 +61,20 @@ def slip_angle(steer_rad: float, params: VehicleParams) -> float:
 
 
 def _check_command(command: Command) -> None:
-    if not (math.isfinite(command.accel_mps2) and math.isfinite(command.steer_rad)):
+    if not (math.isfinite(command.accel_mps2) and math.isfinite(command.steer_rad)
+            and math.isfinite(command.brake_yaw_moment_nm)):
         raise ValueError(f"non-finite command {command}")
+
+
+def brake_yaw_moment_limit_nm(accel_mps2: float, params: VehicleParams) -> float:
+    """The largest yaw moment the brakes give at the deceleration ``-accel_mps2`` by braking one side harder: the
+    two sides' forces add up to that deceleration and neither side brakes more than half the car's limit, so
+    there is none without braking and none at full braking."""
+    decel = -accel_mps2
+    if decel <= 0.0:
+        return 0.0
+    split_n = params.mass_kg * min(decel, -params.min_accel_mps2 - decel)
+    return max(split_n, 0.0) * 0.5 * params.track_width_m
 
 
 def _actuator_rates(state_steer: float, state_accel: float, command: Command, p: VehicleParams) -> tuple[float, float]:
@@ -127,7 +140,7 @@ class DynamicBicycle:
         self._z = [state.x, state.y, state.yaw, state.speed_mps, 0.0, 0.0, state.steer_rad, state.accel_mps2]
         self.state = state
 
-    def _derivatives(self, z: list[float], steer_rate: float, jerk: float) -> list[float]:
+    def _derivatives(self, z: list[float], steer_rate: float, jerk: float, brake_moment_nm: float = 0.0) -> list[float]:
         p = self.params
         _, _, yaw, vx, vy, r, steer, accel = z
         c, s = math.cos(yaw), math.sin(yaw)
@@ -146,7 +159,7 @@ class DynamicBicycle:
         force_r = p.cornering_stiffness_rear_npr * alpha_r
         vx_dot = accel - force_f * math.sin(steer) / p.mass_kg + vy * r
         vy_dot = (force_f * math.cos(steer) + force_r) / p.mass_kg - vx * r
-        r_dot = (lf * force_f * math.cos(steer) - lr * force_r) / p.yaw_inertia_kgm2
+        r_dot = (lf * force_f * math.cos(steer) - lr * force_r + brake_moment_nm) / p.yaw_inertia_kgm2
         return [vx * c - vy * s, vx * s + vy * c, r, vx_dot, vy_dot, r_dot, steer_rate, jerk]
 
     def step(self, command: Command, dt: float) -> EgoState:
@@ -157,10 +170,12 @@ class DynamicBicycle:
         z = self._z
         for _ in range(self.substeps):
             steer_rate, jerk = _actuator_rates(z[6], z[7], command, p)
-            k1 = self._derivatives(z, steer_rate, jerk)
-            k2 = self._derivatives([a + 0.5 * h * b for a, b in zip(z, k1)], steer_rate, jerk)
-            k3 = self._derivatives([a + 0.5 * h * b for a, b in zip(z, k2)], steer_rate, jerk)
-            k4 = self._derivatives([a + h * b for a, b in zip(z, k3)], steer_rate, jerk)
+            limit = brake_yaw_moment_limit_nm(z[7], p) if command.brake_yaw_moment_nm else 0.0
+            m = _clip(command.brake_yaw_moment_nm, -limit, limit)
+            k1 = self._derivatives(z, steer_rate, jerk, m)
+            k2 = self._derivatives([a + 0.5 * h * b for a, b in zip(z, k1)], steer_rate, jerk, m)
+            k3 = self._derivatives([a + 0.5 * h * b for a, b in zip(z, k2)], steer_rate, jerk, m)
+            k4 = self._derivatives([a + h * b for a, b in zip(z, k3)], steer_rate, jerk, m)
             z = [a + h / 6.0 * (b1 + 2 * b2 + 2 * b3 + b4) for a, b1, b2, b3, b4 in zip(z, k1, k2, k3, k4)]
             z[6] = _clip(z[6], -p.max_steer_rad, p.max_steer_rad)
             z[7] = _clip(z[7], p.min_accel_mps2, p.max_accel_mps2)

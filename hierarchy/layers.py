@@ -18,6 +18,7 @@ from hierarchy.types import (
     EgoState,
     GiveWay,
     GroundTruth,
+    LanePath,
     Maneuver,
     Route,
     Track,
@@ -86,6 +87,15 @@ class ActuatorHealth(Protocol):
 
     def compensate(self, command: Command) -> Command:
         """The command to send for ``command``'s effect on the actuators as they are now (weak brakes: more)."""
+        ...
+
+
+@runtime_checkable
+class SteeringFallback(Protocol):
+    """Steers the ego some other way while its steering is stuck (by the brakes: ``controllers.brake_steer``)."""
+
+    def command(self, command: Command, ego: EgoState, lane: LanePath) -> Command:
+        """``command`` with what it takes to keep the ego on ``lane`` without the steering."""
         ...
 
 

@@ -11,6 +11,7 @@ from hierarchy.layers import (
     ActuatorHealth,
     Controller,
     Perception,
+    SteeringFallback,
     SupervisedPolicy,
     Supervisor,
     TacticalPolicy,
@@ -94,14 +95,17 @@ class Stack:
 
     def __init__(self, policy: TacticalPolicy, supervisor: Supervisor, planner: TrajectoryPlanner,
                  controller: Controller, perception: Perception, config: StackConfig = StackConfig(),
-                 max_decel_mps2: float = 8.0, actuator_health: ActuatorHealth | None = None):
+                 max_decel_mps2: float = 8.0, actuator_health: ActuatorHealth | None = None,
+                 steering_fallback: SteeringFallback | None = None):
         for layer, protocol, role in ((policy, TacticalPolicy, "tactical policy"), (supervisor, Supervisor, "supervisor"),
                                       (planner, TrajectoryPlanner, "trajectory planner"),
                                       (controller, Controller, "controller"), (perception, Perception, "perception")):
             require_layer(layer, protocol, role)
         if actuator_health is not None:
             require_layer(actuator_health, ActuatorHealth, "actuator health monitor")
-        self.actuator_health = actuator_health
+        if steering_fallback is not None:
+            require_layer(steering_fallback, SteeringFallback, "steering fallback")
+        self.actuator_health, self.steering_fallback = actuator_health, steering_fallback
         self.policy, self.supervisor, self.planner = policy, supervisor, planner
         self.controller, self.perception, self.config = controller, perception, config
         self.max_decel_mps2 = max_decel_mps2
@@ -111,7 +115,7 @@ class Stack:
 
     def reset(self) -> None:
         for layer in (self.policy, self.supervisor, self.planner, self.controller, self.perception,
-                      self.actuator_health):
+                      self.actuator_health, self.steering_fallback):
             reset_if_supported(layer)
         self._last_command: Command | None = None
         self._next_decision_t = -math.inf
@@ -189,6 +193,8 @@ class Stack:
         braking = bool(self.supervisor.emergency_brake(world))
         if braking:
             command = replace(command, accel_mps2=-self.max_decel_mps2)
+        elif world.actuator_fault == "steering" and self.steering_fallback is not None:
+            command = self.steering_fallback.command(command, world.ego, world.lanes.ego_lane)
         if self.actuator_health is not None:
             command = self.actuator_health.compensate(command)
         self._last_command = command

@@ -610,9 +610,11 @@ class Trajectory:
 
 @dataclass(frozen=True)
 class Command:
-    """Actuator request: longitudinal acceleration and front-wheel steering angle."""
+    """Actuator request: longitudinal acceleration and front-wheel steering angle, and a yaw moment asked of the
+    brakes (braking one side harder than the other: the way to steer left when the steering fails)."""
 
     accel_mps2: float
     steer_rad: float
     fallback: bool = False
     solve_ms: float | None = None
+    brake_yaw_moment_nm: float = 0.0  # positive turns left; given only while braking, as far as the brakes can split

@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from controllers.brake_steer import BrakeSteering
 from controllers.faults import ControlFaults
 from controllers.health import ActuatorMonitor
 from controllers.mpc_common import GuardedMpc, MpcConfig
@@ -138,4 +139,6 @@ def build_stack(config: RunConfig, policy: TacticalPolicy, duration_s: float,
                  perception=build_perception(config, duration_s),
                  config=replace(config.stack, ego_length_m=config.vehicle.length_m, ego_width_m=config.vehicle.width_m),
                  max_decel_mps2=-config.vehicle.min_accel_mps2,
-                 actuator_health=ActuatorMonitor(config.vehicle, config.world.step_length_s))
+                 actuator_health=ActuatorMonitor(config.vehicle, config.world.step_length_s),
+                 steering_fallback=None if config.brake_steer is None else
+                 BrakeSteering(config.vehicle, config.world.step_length_s, config.brake_steer))

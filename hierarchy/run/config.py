@@ -6,6 +6,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from controllers.brake_steer import BrakeSteerConfig
 from controllers.mpc_common import MpcConfig
 from controllers.vehicle import VehicleParams
 from hierarchy.faults import FAULT_KINDS, SENSOR_FAULT_KINDS, Fault
@@ -48,6 +49,8 @@ class RunConfig:
     supervisor: str = "safety"
     safety: SupervisorConfig = field(default_factory=SupervisorConfig)
     mpc: MpcConfig = field(default_factory=MpcConfig)
+    brake_steer: BrakeSteerConfig | None = field(default_factory=BrakeSteerConfig)  # None: a stuck steering's stop
+    # only brakes
 
     def __post_init__(self) -> None:
         if not isinstance(self.scenario, (str, Scenario)):

@@ -2,7 +2,7 @@ import math
 
 import pytest
 
-from controllers.vehicle import KinematicBicycle, VehicleParams, slip_angle
+from controllers.vehicle import DynamicBicycle, KinematicBicycle, VehicleParams, slip_angle
 from hierarchy.types import Command, EgoState
 
 
@@ -51,6 +51,8 @@ def test_non_finite_command_is_rejected():
     plant = KinematicBicycle(EgoState(0, 0, 0, 10.0))
     with pytest.raises(ValueError, match="non-finite"):
         plant.step(Command(float("nan"), 0.0), 0.1)
+    with pytest.raises(ValueError, match="non-finite"):
+        DynamicBicycle(EgoState(0, 0, 0, 10.0)).step(Command(-4.0, 0.0, brake_yaw_moment_nm=float("inf")), 0.1)
 
 
 def test_bad_params_are_rejected():

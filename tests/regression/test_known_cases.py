@@ -319,3 +319,16 @@ def test_the_ego_is_not_put_beside_a_car_changing_into_its_lane(monkeypatch):
     assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
     monkeypatch.setattr(SumoWorld, "_changing_into", lambda self, lane_index: [])
     assert [(c.t, c.ego_at_fault) for c in run_episode(config).collisions] == [(75.8, True)]
+
+
+def test_with_the_steering_stuck_the_brakes_keep_the_ego_in_its_lane():
+    # highway all-faults soak, random 3,005,429 at 1,200 veh/h/lane: the steering stuck at 0.27 degrees to the left;
+    # braking alone (8 m/s^2 from 24 m/s) the ego curved 1.5 m to the left, stood with its front corner in the next
+    # lane and a car passing there struck it (`front`, at fault). Braking one side harder now holds it in its lane
+    config = RunConfig(scenario="highway", policy="random", seed=3005429, density_veh_h_lane=1200.0, duration_s=60.0,
+                       random_faults=True, random_fault_kinds=FAULT_KINDS)
+    result = run_episode(config)
+    assert result.collisions == () and result.metrics["actuator_fault_s"] > 0.0
+    assert abs(result.trace.d_m[-1]) < 0.3 and result.trace.speed_mps[-1] < 0.1
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(replace(config, brake_steer=None)).collisions] == \
+        [("front", True)]

@@ -1,0 +1,76 @@
+import math
+
+import numpy as np
+import pytest
+
+from controllers.brake_steer import BrakeSteerConfig, BrakeSteering
+from controllers.vehicle import DynamicBicycle, VehicleParams, brake_yaw_moment_limit_nm
+from hierarchy.types import Command, EgoState, LanePath
+
+PARAMS = VehicleParams()
+DT = 0.1
+LANE = LanePath.of_polyline("lane_0", np.array([[-50.0, 0.0], [500.0, 0.0]]), 3.2, 30.0)
+
+
+def stop_with_steering_stuck(steer_deg: float, speed_mps: float = 24.5, brakes_steer: bool = True,
+                             d_m: float = 0.0) -> tuple[float, list[Command]]:
+    """The widest the ego strays from its lane's centre while it stops from ``speed_mps`` with the front wheels stuck."""
+    steer = math.radians(steer_deg)
+    plant = DynamicBicycle(EgoState(0.0, d_m, 0.006, speed_mps, 0.0, steer), PARAMS)
+    steering = BrakeSteering(PARAMS, DT)
+    widest, commands = abs(d_m), []
+    while plant.state.speed_mps > 0.0:
+        state = plant.state
+        s, d = LANE.project_point(state.x, state.y)
+        command = Command(-8.0, steer)
+        if brakes_steer:
+            command = steering.command(command, state, LANE.with_ego(s, d))
+        commands.append(command)
+        plant.step(command, DT)
+        widest = max(widest, abs(plant.state.y))
+    return widest, commands
+
+
+def test_the_brakes_turn_the_car_only_while_braking_and_most_at_half_their_limit():
+    limit = [brake_yaw_moment_limit_nm(a, PARAMS) for a in (0.0, 1.0, -2.0, -4.0, -6.0, -8.0)]
+    assert limit[0] == limit[1] == limit[-1] == 0.0
+    assert limit[2] == pytest.approx(limit[4]) and limit[3] == max(limit) > limit[2] > 0.0
+    yaws = {}
+    for accel, moment in ((-4.0, 2000.0), (-4.0, -2000.0), (0.0, 2000.0), (-4.0, 0.0)):
+        plant = DynamicBicycle(EgoState(0.0, 0.0, 0.0, 20.0), PARAMS)
+        for _ in range(10):
+            plant.step(Command(accel, 0.0, brake_yaw_moment_nm=moment), DT)
+        yaws[accel, moment] = plant.state.yaw
+    assert yaws[-4.0, 2000.0] > 0.01 and yaws[-4.0, -2000.0] == pytest.approx(-yaws[-4.0, 2000.0])
+    assert yaws[0.0, 2000.0] == yaws[-4.0, 0.0] == 0.0  # no braking: the moment asked for is not there
+
+
+@pytest.mark.parametrize("steer_deg,kept_m,braking_only_m", [(0.27, 0.3, 1.2), (-1.0, 0.8, 4.0)])
+def test_with_the_steering_stuck_the_brakes_hold_the_ego_in_its_lane(steer_deg, kept_m, braking_only_m):
+    widest, commands = stop_with_steering_stuck(steer_deg)
+    assert widest < kept_m < braking_only_m < stop_with_steering_stuck(steer_deg, brakes_steer=False)[0]
+    for c in commands:  # braking is given up for the moment, never below its floor, and the moment is there to be had
+        assert -8.0 <= c.accel_mps2 <= -BrakeSteerConfig().min_decel_mps2
+        assert abs(c.brake_yaw_moment_nm) <= brake_yaw_moment_limit_nm(c.accel_mps2, PARAMS) + 1e-9
+
+
+def test_off_the_centre_when_it_sticks_the_ego_is_steered_back_towards_it():
+    widest, _ = stop_with_steering_stuck(0.27, d_m=1.0)
+    assert widest == pytest.approx(1.0, abs=0.1)  # it does not swing out further
+
+
+def test_a_stuck_angle_the_brakes_cannot_hold_is_met_by_full_braking():
+    steering = BrakeSteering(PARAMS, DT)
+    assert steering.holdable(math.radians(1.0)) and not steering.holdable(math.radians(3.0))
+    ego = EgoState(0.0, 0.5, 0.02, 24.0, -8.0, math.radians(3.0))
+    command = Command(-8.0, math.radians(3.0))
+    assert steering.command(command, ego, LANE.with_ego(0.0, 0.5)) == command
+    accelerating = Command(1.0, math.radians(1.0))  # not a stop: nothing to trade
+    assert steering.command(accelerating, ego, LANE.with_ego(0.0, 0.5)) == accelerating
+
+
+def test_bad_brake_steer_settings_are_named():
+    with pytest.raises(ValueError, match="holdable_share"):
+        BrakeSteerConfig(holdable_share=1.5)
+    with pytest.raises(ValueError, match="offset_gain_nm_per_m"):
+        BrakeSteerConfig(offset_gain_nm_per_m=float("nan"))
