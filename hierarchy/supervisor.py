@@ -33,7 +33,8 @@ has lasted ``minimal_risk_after_s`` it stops in its lane at ``controlled_stop_de
 harder (the minimal-risk maneuver). An actuator fault forbids lane changes and starts that stop
 at once; with the steering stuck, at ``stuck_steering_stop_decel_mps2`` (as hard as the brakes
 go), for the ego drifts sideways until it stands, by the length of its stop times its heading off
-the lane and more: stuck mid-change at 26 m/s, at 6 m/s^2 it drifted two lanes. The stop never
+the lane and more: stuck mid-change at 26 m/s, at 6 m/s^2 it drifted two lanes (the Stack's steering fallback then
+trades some of that braking for a yaw moment by the brakes: ``controllers.brake_steer``). The stop never
 ends inside a junction: with one ahead that the ego can still stop for at
 ``junction_stop_decel_mps2``, it stops at its line; one it cannot stop for, or is inside, it
 clears first, until its tail is ``junction_clear_margin_m`` out (braking meanwhile only for the
