@@ -15,7 +15,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-from controllers.vehicle import VehicleParams, brake_yaw_moment_limit_nm
+import numpy as np
+
+from controllers.vehicle import DynamicBicycle, VehicleParams, brake_yaw_moment_limit_nm
 from hierarchy.types import Command, EgoState, LanePath
 from hierarchy.validation import require_finite
 
@@ -26,7 +28,7 @@ class BrakeSteerConfig:
     heading_gain_nm_per_rad: float = 100000.0
     turn_rate_gain_nms_per_rad: float = 15000.0
     min_decel_mps2: float = 4.0  # at most this much of the stop's braking is given up for a yaw moment
-    holdable_share: float = 0.8  # held against when its steady moment needs at most this share of the most there is
+    holdable_share: float = 1.0  # held against when its steady moment needs at most this share of the most there is
 
     def __post_init__(self) -> None:
         require_finite(self, ("offset_gain_nm_per_m", "heading_gain_nm_per_rad", "turn_rate_gain_nms_per_rad"))
@@ -75,3 +77,21 @@ class BrakeSteering:
 
 def _wrapped(angle_rad: float) -> float:
     return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def stop_with_steering_stuck(speed_mps: float, steer_rad: float, steering: BrakeSteering | None,
+                             params: VehicleParams = VehicleParams(), offset_m: float = 0.0, heading_rad: float = 0.006,
+                             dt_s: float = 0.1) -> tuple[list[Command], list[EgoState]]:
+    """A stop at full braking on a straight lane along x, on the dynamic plant with the front wheels stuck at
+    ``steer_rad``, steered by ``steering`` (None: braking alone): the commands and the states after each."""
+    lane = LanePath.of_polyline("lane", np.array([[-10.0, 0.0], [50.0 + speed_mps ** 2, 0.0]]), 3.5, speed_mps)
+    plant = DynamicBicycle(EgoState(0.0, offset_m, heading_rad, speed_mps, 0.0, steer_rad), params)
+    commands, states = [], []
+    while plant.state.speed_mps > 0.0 and len(states) < 10_000:
+        state = plant.state
+        command = Command(params.min_accel_mps2, steer_rad)
+        if steering is not None:
+            command = steering.command(command, state, lane.with_ego(*lane.project_point(state.x, state.y)))
+        commands.append(command)
+        states.append(plant.step(command, dt_s))
+    return commands, states

@@ -22,6 +22,7 @@ BENCH = Path(__file__).resolve().parents[2] / "bench"
     ("versions.py", ("stack_ticks_per_s", "world_steps_per_s", "stack_this_over_baseline")),
     ("ablation.py", ("budget_steps", "training_seeds", "fsm_mean_speed_mps")),
     ("hyperparameters.py", ("budget_steps",)),
+    ("brake_steer.py", ("widest_offset_m",)),
     ("training.py", ("env_steps_per_s_1_worker", "env_steps_per_s_2_workers", "learner_updates_per_s", "ours_train_s",
                      "sb3_train_s")),
 ])
@@ -71,6 +72,10 @@ def test_benchmark_smoke(tmp_path, script, keys):
             "learning_rate", "gamma", "n_step", "tau", "batch_size", "hidden", "exploration_share"}
         assert set(figures["confirm_mps"]) == {"best", "defaults"}
         assert (tmp_path / "hyperparameters.png").stat().st_size > 1000
+    if script == "brake_steer.py":  # the brakes keep the ego nearer its lane's centre wherever they can hold the wheel
+        widest = figures["widest_offset_m"]
+        assert widest["24.5/0.27/brake_steer"] < 0.3 < 1.2 < widest["24.5/0.27/braking_only"]
+        assert (tmp_path / "brake_steer.png").stat().st_size > 1000
     if script == "training.py":
         assert (tmp_path / "training_vs_sb3.png").stat().st_size > 1000
         assert [len(figures["curves"][name]) for name in ("ours", "sb3")] == [1, 1]

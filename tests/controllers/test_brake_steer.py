@@ -3,32 +3,20 @@ import math
 import numpy as np
 import pytest
 
-from controllers.brake_steer import BrakeSteerConfig, BrakeSteering
+from controllers.brake_steer import BrakeSteerConfig, BrakeSteering, stop_with_steering_stuck
 from controllers.vehicle import DynamicBicycle, VehicleParams, brake_yaw_moment_limit_nm
 from hierarchy.types import Command, EgoState, LanePath
 
 PARAMS = VehicleParams()
 DT = 0.1
-LANE = LanePath.of_polyline("lane_0", np.array([[-50.0, 0.0], [500.0, 0.0]]), 3.2, 30.0)
+LANE = LanePath.of_polyline("lane_0", np.array([[-50.0, 0.0], [500.0, 0.0]]), 3.5, 30.0)
 
 
-def stop_with_steering_stuck(steer_deg: float, speed_mps: float = 24.5, brakes_steer: bool = True,
-                             d_m: float = 0.0) -> tuple[float, list[Command]]:
-    """The widest the ego strays from its lane's centre while it stops from ``speed_mps`` with the front wheels stuck."""
-    steer = math.radians(steer_deg)
-    plant = DynamicBicycle(EgoState(0.0, d_m, 0.006, speed_mps, 0.0, steer), PARAMS)
-    steering = BrakeSteering(PARAMS, DT)
-    widest, commands = abs(d_m), []
-    while plant.state.speed_mps > 0.0:
-        state = plant.state
-        s, d = LANE.project_point(state.x, state.y)
-        command = Command(-8.0, steer)
-        if brakes_steer:
-            command = steering.command(command, state, LANE.with_ego(s, d))
-        commands.append(command)
-        plant.step(command, DT)
-        widest = max(widest, abs(plant.state.y))
-    return widest, commands
+def widest_offset_m(steer_deg: float, brakes_steer: bool = True, offset_m: float = 0.0) -> tuple[float, list]:
+    """The widest the ego strays from its lane's centre while it stops from 24.5 m/s with the front wheels stuck."""
+    steering = BrakeSteering(PARAMS, DT) if brakes_steer else None
+    commands, states = stop_with_steering_stuck(24.5, math.radians(steer_deg), steering, PARAMS, offset_m)
+    return max(abs(offset_m), *(abs(s.y) for s in states)), commands
 
 
 def test_the_brakes_turn_the_car_only_while_braking_and_most_at_half_their_limit():
@@ -47,15 +35,15 @@ def test_the_brakes_turn_the_car_only_while_braking_and_most_at_half_their_limit
 
 @pytest.mark.parametrize("steer_deg,kept_m,braking_only_m", [(0.27, 0.3, 1.2), (-1.0, 0.8, 4.0)])
 def test_with_the_steering_stuck_the_brakes_hold_the_ego_in_its_lane(steer_deg, kept_m, braking_only_m):
-    widest, commands = stop_with_steering_stuck(steer_deg)
-    assert widest < kept_m < braking_only_m < stop_with_steering_stuck(steer_deg, brakes_steer=False)[0]
+    widest, commands = widest_offset_m(steer_deg)
+    assert widest < kept_m < braking_only_m < widest_offset_m(steer_deg, brakes_steer=False)[0]
     for c in commands:  # braking is given up for the moment, never below its floor, and the moment is there to be had
         assert -8.0 <= c.accel_mps2 <= -BrakeSteerConfig().min_decel_mps2
         assert abs(c.brake_yaw_moment_nm) <= brake_yaw_moment_limit_nm(c.accel_mps2, PARAMS) + 1e-9
 
 
 def test_off_the_centre_when_it_sticks_the_ego_is_steered_back_towards_it():
-    widest, _ = stop_with_steering_stuck(0.27, d_m=1.0)
+    widest, _ = widest_offset_m(0.27, offset_m=1.0)
     assert widest == pytest.approx(1.0, abs=0.1)  # it does not swing out further
 
 
