@@ -59,6 +59,18 @@ def _numbers(text: str) -> tuple[float, ...]:
         raise argparse.ArgumentTypeError(f"expected comma-separated numbers, got '{text}'") from None
 
 
+def _weights(option: str, text: str) -> dict[str, float]:
+    """TERM=WEIGHT,... as a mapping (the terms are checked by the config they go to)."""
+    weights = {}
+    for item in _names(text):
+        term, _, value = item.partition("=")
+        try:
+            weights[term.strip()] = float(value)
+        except ValueError:
+            raise ValueError(f"{option}: expected TERM=WEIGHT,..., got '{item}'") from None
+    return weights
+
+
 def _faults_of(args: argparse.Namespace) -> dict:
     """The fault options as ``RunConfig`` / ``EnvConfig`` fields."""
     return {"faults": tuple(args.fault), "random_faults": args.faults is not None,
@@ -152,6 +164,9 @@ def build_parser() -> argparse.ArgumentParser:
     training.add_argument("--eval-densities", type=_numbers, default=(600.0, 1000.0), metavar="D1,D2,...",
                           help="the held-out evaluations' densities, veh/h/lane (best: the largest margin over the "
                                "FSM at the worst of them)")
+    training.add_argument("--reward", default="", metavar="TERM=WEIGHT,...",
+                          help="reward weights other than the defaults (hierarchy.rl.reward.RewardConfig: speed, "
+                               "progress, collision, lane_change, oscillation, override, missed_exit)")
     training.add_argument("--out", type=Path, default=Path("runs/train"))
     _add_keep_right_option(training)
     _add_fault_options(training)
@@ -211,6 +226,7 @@ def cmd_import_osm(args: argparse.Namespace) -> int:
 
 def cmd_train(args: argparse.Namespace) -> int:
     from hierarchy.rl.env import EnvConfig
+    from hierarchy.rl.reward import RewardConfig
     from hierarchy.rl.training import TrainConfig, train
     from planners.tactical.observation import ObservationConfig
 
@@ -219,8 +235,9 @@ def cmd_train(args: argparse.Namespace) -> int:
     if len(args.densities) != 2:
         raise ValueError(f"--densities: expected LOW,HIGH, got {','.join(map(str, args.densities))}")
     observation = ObservationConfig() if args.features is None else ObservationConfig(features=args.features)
+    reward = RewardConfig.from_mapping(_weights("--reward", args.reward))
     env = EnvConfig(scenario=args.scenario, keep_right=args.keep_right, observation=observation,
-                    density_range=args.densities, **_faults_of(args))
+                    density_range=args.densities, reward=reward, **_faults_of(args))
     config = TrainConfig(steps=args.steps, workers=args.workers, seed=args.seed, env=env,
                          eval_every=args.eval_every, eval_episodes=args.eval_episodes,
                          eval_densities_veh_h_lane=args.eval_densities,

@@ -165,9 +165,10 @@ def test_train_takes_the_observation_features_and_the_densities_from_the_command
 
     monkeypatch.setattr(training, "train", train)
     assert main(["train", "--features", "ego,lanes,gaps,flow", "--densities", "400,1600",
-                 "--eval-densities", "400,800,1600", "--out", str(tmp_path / "t")]) == 0
+                 "--eval-densities", "400,800,1600", "--reward", "lane_change=-0.08", "--out", str(tmp_path / "t")]) == 0
     config = taken["config"]
     assert config.env.observation.features == ("ego", "lanes", "gaps", "flow")
+    assert config.env.reward.lane_change == -0.08 and config.env.reward.speed == 0.6  # the others keep their defaults
     assert config.env.density_range == (400.0, 1600.0) and config.eval_densities_veh_h_lane == (400.0, 800.0, 1600.0)
 
 
@@ -176,6 +177,8 @@ def test_train_takes_the_observation_features_and_the_densities_from_the_command
     ("--densities", "400", "--densities: expected LOW,HIGH"),
     ("--densities", "1600,400", "density_range must be 0 <= low <= high"),
     ("--eval-densities", ",", "eval_densities_veh_h_lane must be one or more densities > 0"),
+    ("--reward", "lane_chnage=-0.1", "unknown reward term(s) ['lane_chnage']"),
+    ("--reward", "speed=fast", "expected TERM=WEIGHT,..., got 'speed=fast'"),
 ])
 def test_train_rejects_bad_features_and_densities_before_it_writes_anything(tmp_path, capsys, option, value, message):
     assert main(["train", option, value, "--out", str(tmp_path / "t")]) == 2
