@@ -89,7 +89,8 @@ class Stack:
     change (True keeps the ego in the lane it is still in, or, once it is across, sends it
     back to its origin lane; a return is itself abandoned only before it is across) and
     ``emergency_brake(world)`` every tick (True overrides the controller with full braking), as is
-    ``minimal_risk_decel_mps2(world)`` (the least braking while perception cannot be trusted).
+    ``minimal_risk_decel_mps2(world)`` (the least braking while perception cannot be trusted). With the steering
+    stuck, a ``steering_fallback`` adds to that stop's command what keeps the ego in its lane (the brakes' yaw moment).
     A policy that has ``attach_supervisor`` is handed this supervisor.
     """
 

@@ -49,8 +49,7 @@ class RunConfig:
     supervisor: str = "safety"
     safety: SupervisorConfig = field(default_factory=SupervisorConfig)
     mpc: MpcConfig = field(default_factory=MpcConfig)
-    brake_steer: BrakeSteerConfig | None = field(default_factory=BrakeSteerConfig)  # None: a stuck steering's stop
-    # only brakes
+    brake_steer: BrakeSteerConfig | None = field(default_factory=BrakeSteerConfig)  # None: stuck steering, brakes only
 
     def __post_init__(self) -> None:
         if not isinstance(self.scenario, (str, Scenario)):
