@@ -1,5 +1,7 @@
 """The Stack on synthetic straight lanes (a unit test of the tick logic; SUMO runs in tests/scenarios)."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -181,3 +183,50 @@ def test_a_policy_that_returns_no_maneuver_is_named(returned):
     expected = rf"tactical policy 'bad' returned {returned!r}; act\(world\) must return a Maneuver"
     with pytest.raises(TypeError, match=expected):
         drive(CallablePolicy(lambda world: returned, name="bad"), 0.2)
+
+
+class SteeringStuck:
+    """An actuator monitor that has declared the steering stuck (or nothing)."""
+
+    def __init__(self, fault="steering"):
+        self.fault = fault
+
+    def update(self, ego, last_command):
+        return self.fault
+
+    def compensate(self, command):
+        return command
+
+
+class MarkingFallback:
+    """A steering fallback that marks the commands it is handed."""
+
+    def __init__(self):
+        self.calls = 0
+
+    def command(self, command, ego, lane):
+        self.calls += 1
+        return replace(command, brake_yaw_moment_nm=123.0)
+
+
+class AlwaysBraking(PassThroughSupervisor):
+    def emergency_brake(self, world):
+        return True
+
+
+@pytest.mark.parametrize("fault, supervisor, marked", [("steering", PassThroughSupervisor(), True),
+                                                       ("braking", PassThroughSupervisor(), False),
+                                                       (None, PassThroughSupervisor(), False),
+                                                       ("steering", AlwaysBraking(), False)])
+def test_the_steering_fallback_acts_only_with_the_steering_stuck_and_never_against_emergency_braking(
+        fault, supervisor, marked):
+    fallback = MarkingFallback()
+    stack = Stack(KeepLanePolicy(), supervisor, FrenetPlanner(), PurePursuitController(), GroundTruthOracle(),
+                  actuator_health=SteeringStuck(fault), steering_fallback=fallback)
+    lanes = STRAIGHT.geometry(0.0, LANE_WIDTH_M)
+    ego = EgoState(0.0, LANE_WIDTH_M, 0.0, 25.0, lane_id=lanes.ego_lane.lane_id, lane_index=lanes.lane_index,
+                   s=lanes.ego_lane.ego_s, d=lanes.ego_lane.ego_d)
+    out = stack.tick(0.0, ego, NO_TRAFFIC, lanes, RouteContext(("e",)))
+    assert (out.command.brake_yaw_moment_nm == 123.0) is marked and fallback.calls == int(marked)
+    if isinstance(supervisor, AlwaysBraking):
+        assert out.command.accel_mps2 == -8.0
