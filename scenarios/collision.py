@@ -25,7 +25,7 @@ COLLISION_RULES = {
     "cut_in": "the ego moved sideways into it, its body past its lane's edge or the other inside the lane",
     "hit_from_behind": "hit from behind",
     "hit_from_side": "hit from the side (the other came into the ego's lane, or the ego kept still sideways)",
-    "hit_while_standing": "the ego stood still; the other drove across or towards it into it",
+    "hit_while_standing": "the ego stood still (and inside its lane, unless the other drove across or towards it)",
     "into_standing": "the ego drove into a vehicle that stood still beside or ahead of its centre",
 }
 
@@ -64,7 +64,10 @@ def classify_collision(ego_xy: np.ndarray, ego_yaw: float, ego_lateral_speed_mps
     The ego is at fault when it hit something in its front quadrant (``front``) - unless it
     stood still (below 0.3 m/s) and the other drove across or towards it (``hit_while_standing``:
     moving faster than 1 m/s, more than 45 degrees off the ego's heading, or closing on the ego's
-    centre faster than 1 m/s, as a car turning past a car at its stop line) - or when it moved
+    centre faster than 1 m/s, as a car turning past a car at its stop line), or moved faster than 1 m/s
+    while the standing ego's body kept inside its lane (a truck's tail swinging into it as the truck turned
+    past: the ego, still and in its lane, touched nothing; one that sticks into another lane is at fault
+    there) - or when it moved
     sideways into the other vehicle (``cut_in``, lateral speed towards it above 0.3 m/s) -
     unless the other was the one coming into the ego's lane: its centre beyond the lane's edge
     on its side while the ego's body kept inside that edge. A moving ego that touches a vehicle
@@ -80,7 +83,8 @@ def classify_collision(ego_xy: np.ndarray, ego_yaw: float, ego_lateral_speed_mps
         if ego_speed_mps < STANDING_MPS and other_velocity is not None and np.hypot(*other_velocity) > 1.0:
             across = abs(math.remainder(math.atan2(other_velocity[1], other_velocity[0]) - ego_yaw, math.tau))
             towards_ego_mps = -float(np.dot(other_velocity, rel)) / max(float(np.hypot(*rel)), 1e-6)
-            if math.pi / 4 < across < 3 * math.pi / 4 or towards_ego_mps > 1.0:
+            inside_its_lane = ego_in_lane is not None and min(ego_in_lane.clearance_m(ego_yaw)) >= 0.0
+            if math.pi / 4 < across < 3 * math.pi / 4 or towards_ego_mps > 1.0 or inside_its_lane:
                 return "hit_while_standing", False
         return "front", True
     other_stands = other_velocity is not None and np.hypot(*other_velocity) < STANDING_MPS

@@ -71,7 +71,7 @@ from pathlib import Path
 
 import pytest
 
-from hierarchy.faults import FAULT_KINDS
+from hierarchy.faults import FAULT_KINDS, Fault
 from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import run_episode
 from hierarchy.supervisor import SafetySupervisor, SupervisorConfig
@@ -332,3 +332,17 @@ def test_with_the_steering_stuck_the_brakes_keep_the_ego_in_its_lane():
     assert abs(result.trace.d_m[-1]) < 0.3 and result.trace.speed_mps[-1] < 0.1
     assert [(c.kind, c.ego_at_fault) for c in run_episode(replace(config, brake_steer=None)).collisions] == \
         [("front", True)]
+
+
+def test_a_truck_turning_past_an_ego_standing_in_its_lane_is_not_the_egos_fault():
+    # stuck-steering soak (bench/soak.py --faults steering_stuck --seed 8000), town random 3,008,251: the steering
+    # stuck at 6.6 degrees in a right turn, more than the brakes can hold against: the ego stopped 4.6 m into the
+    # junction, centred in its turn's lane, and stood; 19 s later a 12-m truck turning past in front of it swung its
+    # tail into the ego's front. Booked `front`, at fault, by the front-quadrant rule (the truck moved on, not
+    # across or towards the ego); the ego, still and inside its lane, touched nothing
+    fault = Fault("steering_stuck", 11.342588106503257, 40.53369492395481)
+    config = RunConfig(scenario="town", policy="random", seed=3008251, density_veh_h_lane=100.0, duration_s=60.0,
+                       faults=(fault,))
+    result = run_episode(config)
+    assert [(c.kind, c.ego_at_fault) for c in result.collisions] == [("hit_while_standing", False)]
+    assert result.metrics["actuator_fault_s"] > 15.0

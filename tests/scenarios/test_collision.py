@@ -80,6 +80,13 @@ def test_a_standing_ego_driven_into_from_across_is_not_at_fault_a_slow_or_follow
         ("hit_while_standing", False)
     assert classify_collision(np.zeros(2), yaw, 0.0, ahead, ego_speed_mps=2.0, other_velocity=-same_way) == \
         ("front", True)
+    # a standing ego inside its lane touched by a car moving on past its front (town, 3,008,251: a truck's tail
+    # swung into it as the truck turned); its body out of its lane, a car passing along the lane it sticks into
+    # hits what stands in its way: the ego's fault (highway, 3,005,429)
+    centred, sticking_out = EgoInLane(0.0, yaw, 3.5, 4.7, 1.85), EgoInLane(1.5, yaw + 0.07, 3.5, 4.7, 1.85)
+    assert classify_collision(np.zeros(2), yaw, 0.0, ahead, centred, 0.0, same_way) == ("hit_while_standing", False)
+    assert classify_collision(np.zeros(2), yaw, 0.0, ahead, sticking_out, 0.0, same_way) == ("front", True)
+    assert classify_collision(np.zeros(2), yaw, 0.0, ahead, centred, 2.0, same_way) == ("front", True)
 
 
 @pytest.mark.parametrize("yaw", HEADINGS)
