@@ -2,7 +2,9 @@
 
 ``DynamicBicycle`` (linear tyres, RK4) is the plant the ego drives with; the MPCs predict
 with the kinematic bicycle, so they face a realistic model mismatch. ``KinematicBicycle``
-is kept for tests and for comparison.
+is kept for tests and for comparison. The dynamic plant also takes a yaw moment from the brakes
+(``Command.brake_yaw_moment_nm``, within ``brake_yaw_moment_limit_nm``): steering by braking one side
+harder, for a stuck steering; the kinematic one ignores it.
 """
 
 from __future__ import annotations
