@@ -26,6 +26,11 @@ STUCK_DEG = (0.1, 0.27, 0.5, 1.0, 1.5, 2.0, 3.0)
 SHOWN = ((24.5, 0.27), (24.5, 1.0), (30.0, 1.5))
 
 
+def key(speed_mps: float, stuck_deg: float, brakes_steer: bool) -> str:
+    """A stop's name in the figures: SPEED/ANGLE/brake_steer or braking_only."""
+    return f"{speed_mps}/{stuck_deg}/{'brake_steer' if brakes_steer else 'braking_only'}"
+
+
 def stop(speed_mps: float, stuck_deg: float, brakes_steer: bool, params: VehicleParams) -> dict:
     """One stop's path and figures."""
     steering = BrakeSteering(params, 0.1) if brakes_steer else None
@@ -41,7 +46,7 @@ def plot(results: dict, path: Path) -> None:
     fig, (paths, widest) = plt.subplots(1, 2, figsize=(11, 4))
     for (speed, stuck), colour in zip(SHOWN, ("C0", "C1", "C2")):
         for brakes_steer, style in ((False, "--"), (True, "-")):
-            x, y = zip(*results[f"{speed}/{stuck}/{'brake_steer' if brakes_steer else 'braking_only'}"]["path"])
+            x, y = zip(*results[key(speed, stuck, brakes_steer)]["path"])
             label = f"{speed:g} m/s, stuck {stuck:g} deg, {'brakes steer' if brakes_steer else 'braking alone'}"
             paths.plot(x, y, style, color=colour, label=label)
     for edge in (-1.75, 1.75):
@@ -51,8 +56,7 @@ def plot(results: dict, path: Path) -> None:
     paths.legend(fontsize=7)
     for speed, colour in zip(SPEEDS_MPS, ("C0", "C1", "C2")):
         for brakes_steer, style in ((False, "--"), (True, "-")):
-            kind = "brake_steer" if brakes_steer else "braking_only"
-            widest.plot(STUCK_DEG, [results[f"{speed}/{a}/{kind}"]["widest_offset_m"] for a in STUCK_DEG], style + "o",
+            widest.plot(STUCK_DEG, [results[key(speed, a, brakes_steer)]["widest_offset_m"] for a in STUCK_DEG], style + "o",
                         color=colour, ms=3, label=f"{speed:g} m/s, {'brakes steer' if brakes_steer else 'braking alone'}")
     widest.axhline(1.75 - 0.925, color="0.5", lw=0.8)  # the body touches the line
     widest.set(xlabel="stuck steering angle (deg)", ylabel="widest offset (m)", yscale="log",
@@ -66,7 +70,7 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=DOCS, help="folder for brake_steer.png")
     args = parser.parse_args()
     params = VehicleParams()
-    results = {f"{v}/{a}/{'brake_steer' if b else 'braking_only'}": stop(v, a, b, params)  # a second: smoke runs all
+    results = {key(v, a, b): stop(v, a, b, params)  # a second in all: the smoke run runs every stop
                for v in SPEEDS_MPS for a in STUCK_DEG for b in (False, True)}
     plot(results, args.out / "brake_steer.png")
     figures = {key: {k: round(v, 3) for k, v in r.items() if k != "path"} for key, r in results.items()}

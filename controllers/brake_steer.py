@@ -48,7 +48,8 @@ class BrakeSteering:
 
     def __init__(self, params: VehicleParams, dt_s: float, config: BrakeSteerConfig = BrakeSteerConfig()):
         self.params, self.dt_s, self.config = params, dt_s, config
-        self._moment_per_decel = params.mass_kg * 0.5 * params.track_width_m
+        self._moment_per_decel = params.mass_kg * 0.5 * params.track_width_m  # the limit's slope in the deceleration
+        self._most_moment_nm = brake_yaw_moment_limit_nm(0.5 * params.min_accel_mps2, params)
         self.reset()
 
     def reset(self) -> None:
@@ -56,27 +57,22 @@ class BrakeSteering:
 
     def holdable(self, steer_rad: float) -> bool:
         """Whether the brakes can hold the car straight against front wheels stuck at ``steer_rad``."""
-        most = brake_yaw_moment_limit_nm(0.5 * self.params.min_accel_mps2, self.params)
-        return abs(stuck_steering_moment_nm(steer_rad, self.params)) <= self.config.holdable_share * most
+        return abs(stuck_steering_moment_nm(steer_rad, self.params)) <= self.config.holdable_share * self._most_moment_nm
 
     def command(self, command: Command, ego: EgoState, lane: LanePath) -> Command:
         """``command`` (a braking stop) with the yaw moment towards ``lane``'s centre, and the braking it leaves."""
-        heading_error = _wrapped(ego.yaw - float(lane.pose_at(lane.ego_s)[2]))
+        heading_error = math.remainder(ego.yaw - float(lane.pose_at(lane.ego_s)[2]), math.tau)
         last, self._last_heading_error = self._last_heading_error, heading_error
         if command.accel_mps2 >= 0.0 or not self.holdable(ego.steer_rad):
             return command
         c = self.config
-        turn_rate = 0.0 if last is None else _wrapped(heading_error - last) / self.dt_s
+        turn_rate = 0.0 if last is None else math.remainder(heading_error - last, math.tau) / self.dt_s
         moment = -(c.offset_gain_nm_per_m * lane.ego_d + c.heading_gain_nm_per_rad * heading_error
                    + c.turn_rate_gain_nms_per_rad * turn_rate)
         full_decel = -self.params.min_accel_mps2
         decel = min(-command.accel_mps2, max(c.min_decel_mps2, full_decel - abs(moment) / self._moment_per_decel))
         limit = brake_yaw_moment_limit_nm(-decel, self.params)
         return replace(command, accel_mps2=-decel, brake_yaw_moment_nm=min(max(moment, -limit), limit))
-
-
-def _wrapped(angle_rad: float) -> float:
-    return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
 
 
 def stop_with_steering_stuck(speed_mps: float, steer_rad: float, steering: BrakeSteering | None,
