@@ -5,8 +5,8 @@
 
 Episode i runs seed ``--seed + i`` with one random fault drawn from that seed (kind, start, length,
 magnitude: ``hierarchy.faults.random_faults``; of the sensor, or with ``--faults random-all`` also of
-the MPC solver and the actuators, or with ``--faults KIND`` of that kind alone), on a scenario, density and
-policy taken in turn from the grids below, in worker processes (one SUMO each). Figures:
+the MPC solver and the actuators, or with ``--faults KIND`` of that kind alone; ``--faults none``: none), on a
+scenario, density and policy taken in turn from the grids below, in worker processes (one SUMO each). Figures:
 at-fault collisions per 1,000 episodes and per 100,000 km, all collisions, time with
 perception degraded, with an actuator fault declared, minimal-risk maneuvers, by policy; every episode with an at-fault
 collision is listed with a one-line command that reproduces it (and every collision at all, with the rule
@@ -51,22 +51,26 @@ class SoakEpisode:
 
     @property
     def fault_kinds(self) -> tuple[str, ...]:
-        return {"random": SENSOR_FAULT_KINDS, "random-all": FAULT_KINDS}.get(self.faults, (self.faults,))
+        return {"random": SENSOR_FAULT_KINDS, "random-all": FAULT_KINDS, "none": FAULT_KINDS}.get(self.faults,
+                                                                                                 (self.faults,))
 
     def config(self) -> RunConfig:
         return RunConfig(scenario=self.scenario, policy=self.policy, seed=self.seed, duration_s=self.duration_s,
-                         density_veh_h_lane=self.density, random_faults=True, random_fault_kinds=self.fault_kinds)
+                         density_veh_h_lane=self.density, random_faults=self.faults != "none",
+                         random_fault_kinds=self.fault_kinds)
 
     def command(self) -> str:
         """The ``drivestack run`` command of this episode (one fault kind alone: the drawn fault, spelled out)."""
-        if self.faults in ("random", "random-all"):
+        if self.faults == "none":
+            faults = ""
+        elif self.faults in ("random", "random-all"):
             faults = f"--faults {self.faults}"
         else:
             config = self.config()
             faults = " ".join(f"--fault {f.kind}:{f.start_s!r}:{f.end_s!r}:{f.magnitude!r}"
                               for f in run_faults(config, config.duration_s))
         return (f".venv/bin/drivestack run --scenario {self.scenario} --policy {self.policy} --seed {self.seed} "
-                f"--density {self.density:g} --duration {self.duration_s:g} {faults}")
+                f"--density {self.density:g} --duration {self.duration_s:g} {faults}").rstrip()
 
 
 def plan(episodes: int, first_seed: int, duration_s: float, faults: str = "random",
@@ -120,9 +124,9 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--duration", type=float, default=60.0, help="episode length in seconds")
     parser.add_argument("--out", type=Path, default=Path("runs/bench/soak"))
-    parser.add_argument("--faults", choices=["random", "random-all", *FAULT_KINDS], default="random",
-                        help="random: sensor faults; random-all: sensor, solver and actuator faults; a fault kind: "
-                             "that kind alone")
+    parser.add_argument("--faults", choices=["random", "random-all", "none", *FAULT_KINDS], default="random",
+                        help="random: sensor faults; random-all: sensor, solver and actuator faults; none: no fault "
+                             "(nominal driving); a fault kind: that kind alone")
     parser.add_argument("--scenarios", type=scenario_grid, default=SCENARIOS, metavar="NAME:DENSITY,...",
                         help="the scenario grid (default: "
                              + ",".join(f"{name}:{density:g}" for name, density in SCENARIOS) + ")")

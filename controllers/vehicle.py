@@ -37,6 +37,8 @@ class VehicleParams:
     steer_lag_s: float = 0.1
     accel_lag_s: float = 0.2
     max_speed_mps: float = 50.0
+    turn_curvature_share: float = 0.9  # of max_curvature_1pm, the most a junction's turn may ask on average: the path
+    # bends more than its mean somewhere, and the wheel takes a second to reach full lock
 
     def __post_init__(self) -> None:
         if not 0 < self.cg_to_rear_m < self.wheelbase_m:
@@ -44,6 +46,8 @@ class VehicleParams:
         if self.min_accel_mps2 >= self.max_accel_mps2:
             raise ValueError(f"VehicleParams: min_accel_mps2 {self.min_accel_mps2} must be below "
                              f"max_accel_mps2 {self.max_accel_mps2}")
+        if not 0.0 < self.turn_curvature_share <= 1.0:
+            raise ValueError(f"VehicleParams.turn_curvature_share must lie in (0, 1], got {self.turn_curvature_share}")
         require_finite(self, ("max_steer_rad", "max_steer_rate_radps", "max_jerk_mps3", "steer_lag_s", "accel_lag_s",
                               "mass_kg", "yaw_inertia_kgm2", "cornering_stiffness_front_npr",
                               "cornering_stiffness_rear_npr"))
@@ -51,6 +55,17 @@ class VehicleParams:
     @property
     def cg_to_front_m(self) -> float:
         return self.wheelbase_m - self.cg_to_rear_m
+
+    @property
+    def max_curvature_1pm(self) -> float:
+        """The tightest curvature of the centre of gravity's path, at full lock (kinematic bicycle): 0.21 1/m, a
+        radius of 4.8 m."""
+        return math.tan(self.max_steer_rad) * math.cos(slip_angle(self.max_steer_rad, self)) / self.wheelbase_m
+
+    @property
+    def drivable_turn_curvature_1pm(self) -> float:
+        """The sharpest turn through a junction the car takes (``planners.route``): a mean curvature of 0.19 1/m."""
+        return self.turn_curvature_share * self.max_curvature_1pm
 
 
 def _clip(value: float, low: float, high: float) -> float:

@@ -19,6 +19,7 @@ from hierarchy.run.report import check_writable, csv_text, format_metrics, write
 from hierarchy.run.workers import exit_on_sigterm
 from hierarchy.supervisor import SupervisorConfig
 from scenarios.errors import ScenarioError, SumoStartError
+from scenarios.random_net import JUNCTION_KINDS
 from scenarios.road import Road
 from scenarios.scenario import load_scenario
 from scenarios.world import WorldConfig
@@ -178,6 +179,16 @@ def build_parser() -> argparse.ArgumentParser:
     osm.add_argument("--urban", action="store_true",
                      help="urban speed limits (50 km/h) on roads without maxspeed below motorways (default: SUMO's "
                           "rural typemap, 100 km/h on a primary road)")
+    net = commands.add_parser("generate-net", help="build a random town (net, random-trip traffic, .toml) to test a "
+                                                   "policy on a net it never saw")
+    net.add_argument("--out", type=Path, required=True, help="directory for the net and the .toml scenario")
+    net.add_argument("--seed", type=int, default=0, help="the net's seed (the same seed gives the same net)")
+    net.add_argument("--junctions", default="mixed", choices=JUNCTION_KINDS,
+                     help="the junctions' kind; mixed: signals where the roads meeting are busiest, priority elsewhere")
+    net.add_argument("--size", type=int, default=40, help="netgenerate's growth steps (about one junction each)")
+    net.add_argument("--lanes", type=int, default=2, help="each road draws 1 to this many lanes")
+    net.add_argument("--density", type=float, default=100.0, help="traffic per lane entering the net, veh/h")
+    net.add_argument("--name", default=None, help="scenario name (default: random-JUNCTIONS-SEED)")
     return parser
 
 
@@ -220,6 +231,15 @@ def cmd_import_osm(args: argparse.Namespace) -> int:
     from scenarios.osm import import_osm
 
     scenario = import_osm(args.osm_file, args.out, args.name, args.density, urban=args.urban)
+    print(f"wrote {scenario} and its net; run it with: drivestack run --scenario {scenario} --policy fsm")
+    return 0
+
+
+def cmd_generate_net(args: argparse.Namespace) -> int:
+    from scenarios.random_net import RandomNetConfig, generate_random_net
+
+    config = RandomNetConfig(seed=args.seed, iterations=args.size, max_lanes=args.lanes, junctions=args.junctions)
+    scenario = generate_random_net(args.out, config, args.name, args.density)
     print(f"wrote {scenario} and its net; run it with: drivestack run --scenario {scenario} --policy fsm")
     return 0
 
@@ -322,7 +342,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     exit_on_sigterm()  # a SIGTERM ends the command like Ctrl-C: SUMO closed, workers ended, temp files removed
     try:
         commands = {"run": cmd_run, "eval": cmd_eval, "compare": cmd_compare, "train": cmd_train,
-                    "import-osm": cmd_import_osm}
+                    "import-osm": cmd_import_osm, "generate-net": cmd_generate_net}
         return commands[args.command](args)
     except (ScenarioError, SumoStartError, ValueError, ImportError) as err:  # ImportError: an optional extra
         print(f"drivestack: error: {err}", file=sys.stderr)

@@ -1,4 +1,5 @@
-"""Oriented vehicle boxes, shared by the collision check on ground truth and the planners' swept-body check."""
+"""Oriented vehicle boxes, shared by the collision check on ground truth and the planners' swept-body check; how
+sharp a turn through a junction is."""
 
 from __future__ import annotations
 
@@ -47,3 +48,16 @@ def boxes_overlap(centres: np.ndarray, headings: np.ndarray, half_sizes: np.ndar
             + other_half_size[0] * np.abs(axis @ u2) + other_half_size[1] * np.abs(axis @ v2)
         separated |= np.abs(np.sum(offset * axis, axis=1)) > reach
     return ~separated
+
+
+def turn_curvature_1pm(approach_xy: np.ndarray, through_xy: np.ndarray, exit_xy: np.ndarray) -> float:
+    """The mean curvature (1/m) of a turn through a junction: the heading change from the approach lane's last
+    segment to the exit lane's first, over the length of the junction's lanes between them (``through_xy``); the
+    least curvature any path along those lanes must reach somewhere (0 for a connection without junction lanes)."""
+    length = float(np.sum(np.linalg.norm(np.diff(np.asarray(through_xy, dtype=float), axis=0), axis=1)))
+    if length < 0.5:
+        return 0.0
+    (ax, ay), (bx, by) = np.asarray(approach_xy[-2:], dtype=float)
+    (cx, cy), (dx, dy) = np.asarray(exit_xy[:2], dtype=float)
+    change = math.remainder(math.atan2(dy - cy, dx - cx) - math.atan2(by - ay, bx - ax), 2.0 * math.pi)
+    return abs(change) / length

@@ -1,11 +1,14 @@
 """Supervisors that review the tactical layer's proposals.
 
 The ``SafetySupervisor`` checks every proposed maneuver for legality (the lane exists,
-the route allows it; in a queue, slower than ``min_lane_change_speed_mps``, only the route may
-ask for a lane change: there it means metres of creeping sideways across two lanes, and only with
+the route allows it; until the ego's tail is ``junction_exit_room_m`` out of the junction it came
+through, not while a track moves off the lanes within ``junction_exit_clearance_m``: a car coming
+out of the junction's other turns into the lane beside is on the junction's lanes, in no lane the
+gap check sees; in a queue, slower than ``min_lane_change_speed_mps``, only the route may ask for a
+lane change: there it means metres of creeping sideways across two lanes, and only with
 ``slow_lane_change_room_m`` free ahead, lest it stop across the line with its tail in the lane it
-leaves, before a red light or the target lane's queue; faster, a change starts only ``lane_change_room_s``
-of driving, and at least that room, before a red or amber line), safety
+leaves, before a red light or the target lane's queue; faster, a change starts only
+``lane_change_room_s`` of driving, and at least that room, before a red or amber line), safety
 (gap acceptance on tracks inflated by their uncertainty: an RSS safe longitudinal distance to
 the new leader and follower, and a floor on the time to collision) and certainty (no lane
 change on degraded perception, on perception not yet established - an empty road and a blind sensor look
@@ -119,6 +122,8 @@ class SupervisorConfig:
     junction_stop_decel_mps2: float = 6.0  # the minimal-risk stop brakes up to this to stop short of a junction
     junction_clear_margin_m: float = 2.0  # it stops only once its tail is this far out of the junction
     junction_stop_short_m: float = 2.0  # before a junction, it aims to stand this far short of the line
+    junction_exit_room_m: float = 15.0  # until the ego's tail is this far out of a junction, a lane change starts
+    junction_exit_clearance_m: float = 30.0  # only with no moving track off the lanes (in the junction) this near
     gap_acceptance: GapAcceptance = field(default_factory=GapAcceptance)
     unseen_traffic: UnseenTrafficConfig = field(default_factory=UnseenTrafficConfig)
     clear_ahead_m: float = 100.0
@@ -133,7 +138,7 @@ class SupervisorConfig:
 
     def __post_init__(self) -> None:
         may_be_zero = ("slow_lane_change_room_m", "lane_change_room_s", "fault_noticed_late_s", "junction_clear_margin_m",
-                       "junction_stop_short_m")
+                       "junction_stop_short_m", "junction_exit_room_m")
         require_finite(self, (f.name for f in fields(self)
                               if f.name not in ("gap_acceptance", "unseen_traffic", "keep_right",
                                                 "established_perception_for_lane_change", *may_be_zero)))
@@ -155,6 +160,13 @@ def rss_safe_distance(rear_speed_mps: float, front_speed_mps: float, response_s:
     d = v_r * response_s + 0.5 * accel_mps2 * response_s ** 2 + v_after ** 2 / (2 * rear_brake_mps2) \
         - v_f ** 2 / (2 * front_brake_mps2)
     return max(d, 0.0)
+
+
+def _traffic_off_the_lanes_near(world: WorldModel, within_m: float) -> bool:
+    """Whether a moving track with no lane (crossing, or on a junction's lanes) is within ``within_m`` of the ego."""
+    ego = world.ego
+    return any(t.lane_index is None and t.speed_mps > 1.0 and math.hypot(t.mean[0] - ego.x, t.mean[1] - ego.y) < within_m
+               for t in world.tracks)
 
 
 def lane_ends_sooner(world: WorldModel, offset: int, margin_m: float) -> bool:
@@ -234,6 +246,9 @@ class SafetySupervisor:
                 return "no_room_to_finish_lane_change"  # it would stop across the line, its tail in the lane it left
         elif route.distance_to_stop_m < max(c.slow_lane_change_room_m, world.ego.speed_mps * c.lane_change_room_s):
             return "no_room_to_finish_lane_change"  # braking for the red light, it would slow to a creep mid-change
+        if self._odometer_m - self._in_junction_at_m < world.ego_length_m + c.junction_exit_room_m \
+                and _traffic_off_the_lanes_near(world, c.junction_exit_clearance_m):
+            return "traffic_out_of_junction"
         if world.perception_degraded:
             return "perception_degraded"
         if not world.perception_established and c.established_perception_for_lane_change:

@@ -7,6 +7,11 @@ the route equals ``simulation.findRoute`` on the same net. Dijkstra by default; 
 straight-line distance between the edges' ends over the net's highest speed limit, a bound
 that never overestimates, gives the same routes.
 
+A turn sharper than the ego's vehicle can drive (``max_turn_curvature_1pm``: the mean curvature through the
+junction, ``hierarchy.geometry.turn_curvature_1pm``, above what its steering reaches with a margin) is left out
+of both graphs, as a lane its class may not use is: SUMO draws a turn between roads meeting at an acute angle
+on a radius of about 4 m, which SUMO's drivers follow and a car with a 4.8-m turning radius cannot.
+
 The lane graph (``lane_graph``) has a node per lane and arcs along the connections (the travel time
 of the junction's internal lanes and of the lane entered) and between neighbouring lanes of an edge
 (``LANE_CHANGE_S`` each, so of two equally fast ways the one with fewer changes wins). It answers
@@ -20,6 +25,7 @@ import math
 
 import networkx as nx
 
+from hierarchy.geometry import turn_curvature_1pm
 from hierarchy.types import Route
 
 
@@ -31,9 +37,33 @@ def _allowed_lanes(edge, vclass: str) -> list:
     return [lane for lane in edge.getLanes() if lane.allows(vclass)]
 
 
-def edge_graph(net, vclass: str = "passenger") -> nx.DiGraph:
-    """Directed graph of the net's normal edges that ``vclass`` may use, arcs along its connections, weighted by the
-    free-flow travel time (s) of the edge entered; nodes keep their length, travel time and end point."""
+def through_lanes(net, connection) -> list:
+    """The junction's internal lanes a connection runs along, in order."""
+    lanes, via = [], connection.getViaLaneID()
+    while via:
+        try:
+            lanes.append(net.getLane(via))
+        except KeyError:
+            raise ValueError(f"the net has no junction lane '{via}': read it with withInternal=True") from None
+        via = next((c.getViaLaneID() for c in lanes[-1].getOutgoing()), "")
+    return lanes
+
+
+def turn_is_drivable(net, connection, max_turn_curvature_1pm: float | None) -> bool:
+    """Whether a vehicle whose paths bend at most ``max_turn_curvature_1pm`` (None: any) can take the connection."""
+    if max_turn_curvature_1pm is None:
+        return True
+    through = [xy for lane in through_lanes(net, connection) for xy in lane.getShape()]
+    if len(through) < 2:
+        return True
+    return turn_curvature_1pm(connection.getFromLane().getShape(), through,
+                              connection.getToLane().getShape()) <= max_turn_curvature_1pm
+
+
+def edge_graph(net, vclass: str = "passenger", max_turn_curvature_1pm: float | None = None) -> nx.DiGraph:
+    """Directed graph of the net's normal edges that ``vclass`` may use, arcs along its connections (those it can
+    drive), weighted by the free-flow travel time (s) of the edge entered; nodes keep their length, travel time and
+    end point."""
     graph = nx.DiGraph()
     for edge in net.getEdges(withInternal=False):
         lanes = _allowed_lanes(edge, vclass)
@@ -47,7 +77,8 @@ def edge_graph(net, vclass: str = "passenger") -> nx.DiGraph:
         for lane in _allowed_lanes(edge, vclass):
             for connection in lane.getOutgoing():
                 target = connection.getTo()
-                if target.getID() in graph and connection.getToLane().allows(vclass):
+                if target.getID() in graph and connection.getToLane().allows(vclass) \
+                        and turn_is_drivable(net, connection, max_turn_curvature_1pm):
                     graph.add_edge(edge.getID(), target.getID(), weight=graph.nodes[target.getID()]["travel_time_s"])
     return graph
 
@@ -59,8 +90,9 @@ def _lane_time_s(lane) -> float:
     return lane.getLength() / lane.getSpeed()
 
 
-def lane_graph(net, vclass: str = "passenger") -> nx.DiGraph:
-    """Directed graph of the lanes ``vclass`` may use on normal edges: ``follow`` arcs along connections, weighted by
+def lane_graph(net, vclass: str = "passenger", max_turn_curvature_1pm: float | None = None) -> nx.DiGraph:
+    """Directed graph of the lanes ``vclass`` may use on normal edges: ``follow`` arcs along the connections it can
+    drive, weighted by
     the travel time through the junction and along the lane entered (s), and ``change`` arcs between neighbouring
     lanes of an edge (``LANE_CHANGE_S``); nodes keep their edge."""
     graph = nx.DiGraph()
@@ -77,37 +109,35 @@ def lane_graph(net, vclass: str = "passenger") -> nx.DiGraph:
     for lane_id in list(graph.nodes):
         for connection in net.getLane(lane_id).getOutgoing():
             target = connection.getToLane()
-            if target.getID() not in graph:
+            if target.getID() not in graph or not turn_is_drivable(net, connection, max_turn_curvature_1pm):
                 continue
-            via, through_s = connection.getViaLaneID(), 0.0
-            while via:
-                internal = net.getLane(via)
-                through_s += _lane_time_s(internal)
-                via = next((c.getViaLaneID() for c in internal.getOutgoing()), "")
+            through_s = sum(_lane_time_s(internal) for internal in through_lanes(net, connection))
             graph.add_edge(lane_id, target.getID(), weight=through_s + _lane_time_s(target), kind="follow")
     return graph
 
 
 class ShortestPathRoutePlanner:
-    """The fastest route over the edge graph (Dijkstra, or A* with ``algorithm='astar'``); one graph per net."""
+    """The fastest route over the edge graph (Dijkstra, or A* with ``algorithm='astar'``); one graph per net. With
+    ``max_turn_curvature_1pm``, over the turns a vehicle bending at most that much can drive."""
 
-    def __init__(self, algorithm: str = "dijkstra", vclass: str = "passenger") -> None:
+    def __init__(self, algorithm: str = "dijkstra", vclass: str = "passenger",
+                 max_turn_curvature_1pm: float | None = None) -> None:
         if algorithm not in ("dijkstra", "astar"):
             raise ValueError(f"unknown routing algorithm '{algorithm}': use dijkstra or astar")
-        self.algorithm, self.vclass = algorithm, vclass
+        self.algorithm, self.vclass, self.max_turn_curvature_1pm = algorithm, vclass, max_turn_curvature_1pm
         self._graphs: dict[int, nx.DiGraph] = {}
         self._lane_graphs: dict[int, nx.DiGraph] = {}
 
     def graph(self, net) -> nx.DiGraph:
         graph = self._graphs.get(id(net))
         if graph is None:
-            graph = self._graphs[id(net)] = edge_graph(net, self.vclass)
+            graph = self._graphs[id(net)] = edge_graph(net, self.vclass, self.max_turn_curvature_1pm)
         return graph
 
     def lane_graph(self, net) -> nx.DiGraph:
         graph = self._lane_graphs.get(id(net))
         if graph is None:
-            graph = self._lane_graphs[id(net)] = lane_graph(net, self.vclass)
+            graph = self._lane_graphs[id(net)] = lane_graph(net, self.vclass, self.max_turn_curvature_1pm)
         return graph
 
     def route_from_lane(self, net, lane_id: str, goals: list[str], change_first: bool = False) -> Route:

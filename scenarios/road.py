@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import sumolib
 
+from hierarchy.geometry import turn_curvature_1pm
 from hierarchy.types import LaneGeometry, LanePath
 from scenarios.errors import ScenarioError
 
@@ -39,8 +40,9 @@ class RouteLanes:
 class Road:
     """A SUMO net as geometry: lanes as numpy polylines, their neighbours and connections."""
 
-    def __init__(self, net_file: Path):
+    def __init__(self, net_file: Path, max_turn_curvature_1pm: float | None = None):
         self.net_file = Path(net_file)
+        self.max_turn_curvature_1pm = max_turn_curvature_1pm  # sharper turns are not the ego's (``drivable``)
         root = parse_xml(self.net_file, "net")
         if root.tag != "net":
             raise ScenarioError(f"net file {self.net_file} has root <{root.tag}>, expected <net>")
@@ -106,6 +108,17 @@ class Road:
             chain.append(onward[0].getViaLaneID())
         return chain
 
+    def turn_curvature_1pm(self, conn) -> float:
+        """The mean curvature through the junction of a connection (``hierarchy.geometry.turn_curvature_1pm``)."""
+        through = [xy for via in self.via_lanes(conn) for xy in self._net.getLane(via).getShape()]
+        if len(through) < 2:
+            return 0.0
+        return turn_curvature_1pm(conn.getFromLane().getShape(), through, conn.getToLane().getShape())
+
+    def drivable(self, conn) -> bool:
+        """Whether the ego can take a connection: its turn no sharper than ``max_turn_curvature_1pm``."""
+        return self.max_turn_curvature_1pm is None or self.turn_curvature_1pm(conn) <= self.max_turn_curvature_1pm
+
     def _onward_edges(self, lane_id: str) -> tuple[str, ...]:
         """The edges a normal lane's connections lead to, sorted."""
         return tuple(sorted({c.getTo().getID() for c in self._net.getLane(lane_id).getOutgoing()}))
@@ -116,16 +129,23 @@ class Road:
     # --- routes --------------------------------------------------------------------------
 
     def check_route(self, edges: tuple[str, ...], where: str = "route") -> None:
-        """Raise a ScenarioError naming the first unknown edge or unconnected pair of the route."""
+        """Raise a ScenarioError naming the first unknown edge, unconnected pair or turn too sharp for the ego."""
         if not edges:
             raise ScenarioError(f"{where} is empty")
         for edge_id in edges:
             if not self._net.hasEdge(edge_id):
                 raise ScenarioError(f"{where}: edge '{edge_id}' is not in net {self.net_file}")
         for a, b in zip(edges, edges[1:]):
-            if not self._net.getEdge(a).getConnections(self._net.getEdge(b)):
+            connections = self._net.getEdge(a).getConnections(self._net.getEdge(b))
+            if not connections:
                 raise ScenarioError(
                     f"{where} is not connected: no connection from edge '{a}' to '{b}' in {self.net_file}")
+            if not any(self.drivable(c) for c in connections):
+                sharpest = min(self.turn_curvature_1pm(c) for c in connections)
+                raise ScenarioError(
+                    f"{where}: the turn from edge '{a}' to '{b}' in {self.net_file} is sharper than the ego can drive "
+                    f"(a radius of {1.0 / sharpest:.1f} m through the junction; the ego's tightest, with a margin: "
+                    f"{1.0 / self.max_turn_curvature_1pm:.1f} m)")
 
     def reachable(self, origin: str, destination: str) -> bool:
         """Whether some route leads from edge ``origin`` to edge ``destination``."""
@@ -148,7 +168,7 @@ class Road:
                     g_i.append(True)
                     continue
                 options = [(conn.getToLane().getIndex(), conn) for conn in lane.getOutgoing()
-                           if conn.getTo().getID() == edges[i + 1]]
+                           if conn.getTo().getID() == edges[i + 1] and self.drivable(conn)]
                 if not options:
                     c_i.append(length)
                     g_i.append(False)
@@ -172,6 +192,17 @@ class Road:
                           float(starts[-1]))
 
     # --- lane paths ------------------------------------------------------------------------
+
+    def connection_lanes(self, lane_id: str, route: tuple[str, ...], route_index: int) -> tuple[str, ...]:
+        """The junction lanes by which a normal lane leads on into the route's next edge (the connection that keeps
+        the lane's place, as the lane paths take), or none."""
+        if route_index >= len(route) - 1:
+            return ()
+        options = [c for c in self._net.getLane(lane_id).getOutgoing() if c.getTo().getID() == route[route_index + 1]]
+        if not options:
+            return ()
+        index = self._net.getLane(lane_id).getIndex()
+        return tuple(self.via_lanes(min(options, key=lambda c: abs(c.getToLane().getIndex() - index))))
 
     def _lane_path(self, lane_id: str, route: tuple[str, ...], route_index: int,
                    behind_m: float = 150.0, ahead_m: float = 300.0) -> LanePath:

@@ -213,6 +213,7 @@ class SumoWorld:
         self._junction: JunctionAhead | None = None  # the junction ahead as of the last step on a normal lane
         self._in_junction: JunctionAhead | None = None  # the junction the ego is in, as it met it at the line
         self._junction_inside: JunctionAhead | None = None
+        self._entered_lanes: tuple[str, ...] = ()  # the junction lanes of the connection the ego is on, inside
         self.collisions: list[CollisionEvent] = []
         self.sumo_lane_contacts: set[str] = set()  # vehicles SUMO's lane check had touch the ego while they did not
         self.red_light_violations = 0
@@ -463,13 +464,35 @@ class SumoWorld:
 
     def _read_subscriptions(self) -> None:
         ego = self._sumo.vehicle.getSubscriptionResults(EGO_ID)
+        lane_before = self._ego_lane
         self._ego_lane = ego[tc.VAR_LANE_ID]
         self._ego_lane_pos = ego[tc.VAR_LANEPOSITION]
+        self._keep_to_entered_connection(lane_before)
         edge = self.road.base_lane(self._ego_lane).rsplit("_", 1)[0]
         if edge in self.route[self._route_index:]:
             self._route_index = self.route.index(edge, self._route_index)
         self._context = self._sumo.vehicle.getContextSubscriptionResults(EGO_ID) or {}
         self._lanes = self._truth = None
+
+    def _keep_to_entered_connection(self, lane_before: str) -> None:
+        """Inside a junction, the ego is on the junction lanes of the connection it entered by, whichever SUMO puts it
+        on. SUMO places a vehicle moved by position on the nearest lane of its route, with no regard to the lane it
+        came from inside a junction: where two turns run side by side (a double right turn of a random town) the
+        ego, a little inside its own turn, was put on the other; its lane, the planner's reference and the route's
+        lane offset jumped to that turn's, and the reference zig-zagged back at full lock into the other turn's path
+        (random net soak, dqn 3,021,064, hit standing there)."""
+        if self.sumo_drives or not self._ego_lane.startswith(":"):
+            self._entered_lanes = ()
+            return
+        if not lane_before.startswith(":") and lane_before:
+            self._entered_lanes = self.road.connection_lanes(lane_before, self.route, self._route_index)
+        if not self._entered_lanes or self._ego_lane in self._entered_lanes:
+            return
+        x, y = self._pose.x, self._pose.y
+        frenet = {lane: self.road.path_through([lane]).project_point(x, y) for lane in self._entered_lanes}
+        self._ego_lane = min(frenet, key=lambda lane: abs(frenet[lane][1]))
+        length = self.road.net.getLane(self._ego_lane).getLength()
+        self._ego_lane_pos = min(max(frenet[self._ego_lane][0] + 0.5 * self.config.ego_length_m, 0.0), length)
 
     def _next_signal(self) -> tuple | None:
         ahead = self._sumo.vehicle.getNextTLS(EGO_ID)

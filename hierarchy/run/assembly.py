@@ -56,11 +56,12 @@ def plan_ego_route(scenario: Scenario, road: Road, planner: RoutePlanner | None 
     if not (scenario.ego_origin and scenario.ego_destination):
         raise ScenarioError(f"scenario '{scenario.name}' gives neither ego_route nor ego_origin and ego_destination "
                             "(on the command line: --ego-route E1,E2,... or --origin and --destination)")
-    planner = planner or ShortestPathRoutePlanner()
+    planner = planner or ShortestPathRoutePlanner(max_turn_curvature_1pm=road.max_turn_curvature_1pm)
     try:
         destination = scenario.ego_destination
         if destination == RANDOM_DESTINATION:
-            ours = planner if isinstance(planner, ShortestPathRoutePlanner) else ShortestPathRoutePlanner()
+            ours = planner if isinstance(planner, ShortestPathRoutePlanner) \
+                else ShortestPathRoutePlanner(max_turn_curvature_1pm=road.max_turn_curvature_1pm)
             exits = [e for e in ours.exits(road.net, scenario.ego_origin) if e != scenario.ego_origin]
             if not exits:
                 raise ValueError(f"no exit of the net can be reached from edge '{scenario.ego_origin}'")

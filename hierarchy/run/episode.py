@@ -78,8 +78,9 @@ class EpisodeRunner:
                  route_planner: RoutePlanner | None = None):
         self.config = config
         self.scenario = resolve_scenario(config)
-        self.road = Road(self.scenario.net_file)
-        self.route_planner = route_planner or ShortestPathRoutePlanner()
+        sharpest = config.vehicle.drivable_turn_curvature_1pm
+        self.road = Road(self.scenario.net_file, max_turn_curvature_1pm=sharpest)
+        self.route_planner = route_planner or ShortestPathRoutePlanner(max_turn_curvature_1pm=sharpest)
         self.route = plan_ego_route(self.scenario, self.road, self.route_planner, config.seed)
         self.policy = resolve_policy(policy if policy is not None else config.policy, config.seed)
         self.control_faults = build_control_faults(config, self.scenario.duration_s)
@@ -204,7 +205,7 @@ class EpisodeRunner:
         longer leave sideways) to the destination, or, where that is out of reach, to the nearest exit of the net.
         A route planner of the user's own plans the first route; the lane graph's planner plans this one."""
         router = self.route_planner if isinstance(self.route_planner, ShortestPathRoutePlanner) \
-            else ShortestPathRoutePlanner()
+            else ShortestPathRoutePlanner(max_turn_curvature_1pm=self.road.max_turn_curvature_1pm)
         net, world = self.road.net, self.world
         try:
             best = router.route_from_lane(net, world.ego_lane_id, [world.destination])

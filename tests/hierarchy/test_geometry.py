@@ -1,10 +1,11 @@
-"""Oriented vehicle boxes: the overlap test the collision check and the swept-body check share."""
+"""Oriented vehicle boxes: the overlap test the collision check and the swept-body check share; a turn's curvature."""
 
 import math
 
 import numpy as np
+import pytest
 
-from hierarchy.geometry import box_corners, box_overlaps, boxes_overlap
+from hierarchy.geometry import box_corners, box_overlaps, boxes_overlap, turn_curvature_1pm
 
 EGO = (np.zeros(2), 0.0, (4.7 / 2, 1.85 / 2))
 
@@ -43,3 +44,15 @@ def test_one_pair_in_plain_floats_agrees_with_the_batched_test():
     assert one_by_one == batched.tolist() and 0.2 < np.mean(batched) < 0.8
     assert box_overlaps(0.0, 0.0, 0.0, 2.35, 0.925, 4.6, 0.0, 0.0, 2.25, 0.9)  # bumpers 0.1 m into each other
     assert not box_overlaps(0.0, 0.0, 0.0, 2.35, 0.925, 4.7, 0.0, 0.0, 2.25, 0.9)
+
+
+def test_a_turns_mean_curvature_is_its_heading_change_over_the_junctions_length():
+    radius = 6.0
+    arc = np.array([[radius * math.sin(a), radius * (1 - math.cos(a))] for a in np.linspace(0, math.pi / 2, 50)])
+    approach = np.array([[-20.0, 0.0], [0.0, 0.0]])
+    exit_lane = np.array([[radius, radius], [radius, radius + 20.0]])
+    assert turn_curvature_1pm(approach, arc, exit_lane) == pytest.approx(1 / radius, rel=1e-3)  # a left turn
+    assert turn_curvature_1pm(approach, arc * [1, -1], exit_lane * [1, -1]) == pytest.approx(1 / radius, rel=1e-3)
+    straight = np.array([[0.0, 0.0], [10.0, 0.0]])
+    assert turn_curvature_1pm(approach, straight, straight + [10.0, 0.0]) == 0.0
+    assert turn_curvature_1pm(approach, straight[:1], exit_lane) == 0.0  # no junction lane to speak of

@@ -306,3 +306,29 @@ def test_at_any_speed_a_lane_change_starts_only_with_room_to_finish_it_before_a_
     assert change_right(12.0, 40.0).override_reason == "no_room_to_finish_lane_change"
     assert change_right(12.0, 60.0).approved is Maneuver.CHANGE_RIGHT
     assert change_right(12.0, math.inf).approved is Maneuver.CHANGE_RIGHT  # green: no line to stop at
+
+
+def test_just_out_of_a_junction_no_lane_change_while_a_car_comes_out_of_it_beside(straight_world):
+    """A car coming out of the junction's other turns into the lane beside is on the junction's lanes, in no lane the
+    gap check sees (random net, dqn, soak 3,020,057: a change begun 3 m past the junction cut into one); until the
+    ego's tail is 15 m out, a change waits while a moving track off the lanes is within 30 m."""
+    from dataclasses import replace
+
+    from hierarchy.types import JunctionAhead
+
+    supervisor, ego = SafetySupervisor(), EgoState(500.0, LANE_WIDTH_M, 0.0, 6.0)
+    inside = staged(straight_world, [], ego=ego, t=0.0)
+    supervisor.minimal_risk_decel_mps2(replace(inside, route=replace(inside.route,
+                                                                     junction=JunctionAhead(-5.0, "G", 12.0))))
+    crossing = Track(7, np.array([492.0, 2 * LANE_WIDTH_M + 6.0, 5.0, -6.0]), np.diag([0.04, 0.04, 0.1, 0.1]))
+
+    def review_at(t, tracks):
+        world = staged(straight_world, [], ego=ego, t=t)
+        supervisor.minimal_risk_decel_mps2(world)
+        return supervisor.review(replace(world, tracks=tracks), Maneuver.CHANGE_LEFT).override_reason
+
+    assert crossing.lane_index is None
+    assert review_at(0.5, (crossing,)) == "traffic_out_of_junction"
+    assert review_at(1.0, ()) is None  # nothing comes: the change may start
+    assert review_at(1.5, (crossing,)) == "traffic_out_of_junction"
+    assert review_at(4.0, (crossing,)) is None  # 24 m on, the tail 19 m out: the gap check sees the lane again

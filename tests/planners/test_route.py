@@ -114,3 +114,41 @@ def test_the_lane_graph_follows_the_nets_connections_and_neighbours(highway_net_
                 assert abs(net.getLane(v).getIndex() - net.getLane(lane_id).getIndex()) == 1
             else:  # at least the lane entered, at its speed limit
                 assert arc["weight"] >= net.getLane(v).getLength() / net.getLane(v).getSpeed() - 1e-9
+
+
+def test_a_turn_sharper_than_the_ego_can_drive_is_off_its_routes(tmp_path):
+    """netgenerate's random town with its defaults has right turns of 135 degrees on a 4-m radius (SUMO's drivers
+    follow the lane; the ego, turning 4.8 m at full lock, swung into the oncoming lane and hit a car waiting there:
+    random net soak)."""
+    from controllers.vehicle import VehicleParams
+    from planners.route import edge_graph, lane_graph
+    from scenarios.errors import ScenarioError
+    from scenarios.random_net import RandomNetConfig, generate_random_net
+    from scenarios.road import Road
+
+    toml = generate_random_net(tmp_path, RandomNetConfig(seed=7, min_angle_deg=45.0, junction_radius_m=4.0))
+    limit = VehicleParams().drivable_turn_curvature_1pm
+    road = Road(tmp_path / f"{toml.stem}.net.xml", max_turn_curvature_1pm=limit)
+    sharp = next(c for c in road.net.getEdge("-22").getOutgoing()[road.net.getEdge("102")])
+    assert road.turn_curvature_1pm(sharp) > 0.2 > limit and not road.drivable(sharp)
+    assert edge_graph(road.net).has_edge("-22", "102") and not edge_graph(road.net, max_turn_curvature_1pm=limit) \
+        .has_edge("-22", "102")
+    assert not lane_graph(road.net, max_turn_curvature_1pm=limit).has_edge("-22_0", "102_0")
+    with pytest.raises(ScenarioError, match="the turn from edge '-22' to '102' .* is sharper than the ego can drive "
+                                            r"\(a radius of 4\.1 m"):
+        road.check_route(("-22", "102"))
+    route = ShortestPathRoutePlanner(max_turn_curvature_1pm=limit).route(road.net, "-22", "102").edges
+    assert len(route) > 2  # around, by turns it can drive
+    road.check_route(route)
+
+
+@pytest.mark.parametrize("name", ["town", "intersection", "highway"])
+def test_the_shipped_nets_have_no_turn_the_ego_cannot_drive(name):
+    """So the ego's routes there are SUMO's findRoute routes (above) with the vehicle's limit too."""
+    from controllers.vehicle import VehicleParams
+    from planners.route import edge_graph, lane_graph
+
+    net = sumolib.net.readNet(str(SCENARIO_DIR / name / f"{name}.net.xml"), withInternal=True)
+    limit = VehicleParams().drivable_turn_curvature_1pm
+    assert set(edge_graph(net, max_turn_curvature_1pm=limit).edges) == set(edge_graph(net).edges)
+    assert set(lane_graph(net, max_turn_curvature_1pm=limit).edges) == set(lane_graph(net).edges)

@@ -277,7 +277,8 @@ def test_turning_with_priority_the_ego_passes_a_car_creeping_in_from_the_minor_r
     config = RunConfig(scenario="town", policy="fsm", seed=6100, world=AS_FOUND)
     result = run_episode(config)
     assert result.outcome == "goal" and result.collisions == ()
-    as_then = replace(config, safety=SupervisorConfig(gap_acceptance=GapAcceptance(priority_crossing_clearance_m=0.5)))
+    as_then = replace(config, safety=SupervisorConfig(gap_acceptance=GapAcceptance(priority_crossing_clearance_m=0.5),
+                                                      junction_exit_room_m=0.0))  # nor waiting out of a junction
     assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("hit_from_side", False)]
 
 
