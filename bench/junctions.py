@@ -1,7 +1,10 @@
 """Junctions: fsm, dqn and the `sumo` reference driver on `town` (random destinations) and `intersection`.
 
     python bench/junctions.py --episodes 12 --workers 2 --json runs/bench/junctions.json --out docs
+    python bench/junctions.py --scenarios runs/nets/random-mixed-3.toml,... --json runs/bench/unseen.json --out X
 
+``--scenarios`` takes built-in names and ``.toml`` files (a random town of ``drivestack generate-net``:
+a net no policy was trained or tuned on).
 Every policy drives the same seeds (``--seed`` + i). Figures per scenario and policy: destinations
 reached, time to destination (mean over arrivals, and as a ratio to the `sumo` driver's on the seeds
 both reached), collisions by the rule that decided them, at-fault collisions, red-light violations,
@@ -32,7 +35,8 @@ KEYS = ("goal_reached_rate", "time_to_goal_s", "collisions", "collisions_at_faul
 def _episode(job: tuple[str, str, int, float | None]) -> tuple[str, str, int, object, tuple]:
     scenario, policy, seed, duration_s = job
     result = run_episode(RunConfig(scenario=scenario, policy=policy, seed=seed, duration_s=duration_s))
-    return scenario, policy, seed, result.summary, tuple((c.kind, c.ego_at_fault) for c in result.collisions)
+    name = Path(scenario).stem if scenario.endswith(".toml") else scenario
+    return name, policy, seed, result.summary, tuple((c.kind, c.ego_at_fault) for c in result.collisions)
 
 
 def figures_of(results: list) -> dict:
@@ -82,10 +86,12 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=12)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", type=Path, default=Path("runs/bench"), help="folder for junctions.png")
+    parser.add_argument("--scenarios", default=",".join(SCENARIOS), metavar="NAME_OR_TOML,...",
+                        help="built-in scenarios and .toml files (default: %(default)s)")
     args = parser.parse_args()
     episodes, duration = (1, 30.0) if args.smoke else (args.episodes, None)
-    jobs = [(scenario, policy, args.seed + 6100 + i, duration) for scenario in SCENARIOS for policy in POLICIES
-            for i in range(episodes)]
+    jobs = [(scenario, policy, args.seed + 6100 + i, duration) for scenario in args.scenarios.split(",")
+            for policy in POLICIES for i in range(episodes)]
     results = list(run_in_workers(_episode, jobs, args.workers)) if args.workers > 1 else [_episode(j) for j in jobs]
     figures = figures_of(results)
     plot(figures, args.out / "junctions.png")

@@ -10,9 +10,9 @@ scenario, density and policy taken in turn from the grids below, in worker proce
 at-fault collisions per 1,000 episodes and per 100,000 km, all collisions, time with
 perception degraded, with an actuator fault declared, minimal-risk maneuvers, by policy; every episode with an at-fault
 collision is listed with a one-line command that reproduces it (and every collision at all, with the rule
-that booked it, so the classifier's calls can be checked), and so is every episode whose
-ego SUMO could not insert (traffic too dense at its departure), which is not counted. ``soak_by_policy.png``
-(in ``--out``) shows the per-policy figures.
+that booked it, so the classifier's calls can be checked; with ``--faults none``, every episode whose perception
+was degraded at all: a false alarm), and so is every episode whose ego SUMO could not insert (traffic too
+dense at its departure), which is not counted. ``soak_by_policy.png`` (in ``--out``) shows the per-policy figures.
 """
 
 from __future__ import annotations
@@ -158,12 +158,16 @@ def main() -> None:
     collided = [{"command": e.command(), "collisions": hits} for e, _, hits in results if hits]
     at_fault = [{"command": c["command"], "collisions": [h for h in c["collisions"] if h["ego_at_fault"]]}
                 for c in collided if any(h["ego_at_fault"] for h in c["collisions"])]
+    # with no fault injected, every second of degraded perception is a false alarm
+    false_alarms = [{"command": e.command(), "degraded_s": s.degraded_s, "minimal_risk_maneuvers": s.minimal_risk_maneuvers}
+                    for e, s, _ in results if e.faults == "none" and s.degraded_s > 0.0]
     args.out.mkdir(parents=True, exist_ok=True)
     plot(by_policy, args.out / "soak_by_policy.png")
     total = sum(p["collisions_at_fault"] for p in by_policy.values())
     write_figures({"episodes": len(results), "collisions_at_fault": total,
                    "at_fault_per_1000_episodes": 1000.0 * total / len(results), "by_policy": by_policy,
-                   "at_fault_episodes": at_fault, "collision_episodes": collided, "not_started": not_started}, args.json)
+                   "at_fault_episodes": at_fault, "collision_episodes": collided, "not_started": not_started,
+                   **({"false_alarms": false_alarms} if args.faults == "none" else {})}, args.json)
 
 
 if __name__ == "__main__":

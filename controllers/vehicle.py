@@ -37,8 +37,8 @@ class VehicleParams:
     steer_lag_s: float = 0.1
     accel_lag_s: float = 0.2
     max_speed_mps: float = 50.0
-    turn_curvature_share: float = 0.9  # of max_curvature_1pm, the most a junction's turn may ask on average: the path
-    # bends more than its mean somewhere, and the wheel takes a second to reach full lock
+    turn_curvature_share: float = 0.96  # of max_curvature_1pm, the most a junction's turn may ask at its sharpest
+    # (as the planner smooths it): 0.2 1/m, where the planner caps its reference; a sharper turn runs wide
 
     def __post_init__(self) -> None:
         if not 0 < self.cg_to_rear_m < self.wheelbase_m:
@@ -64,7 +64,7 @@ class VehicleParams:
 
     @property
     def drivable_turn_curvature_1pm(self) -> float:
-        """The sharpest turn through a junction the car takes (``planners.route``): a mean curvature of 0.19 1/m."""
+        """The sharpest turn through a junction the car takes (``planners.route``): 0.2 1/m, a radius of 5 m."""
         return self.turn_curvature_share * self.max_curvature_1pm
 
 

@@ -50,14 +50,45 @@ def boxes_overlap(centres: np.ndarray, headings: np.ndarray, half_sizes: np.ndar
     return ~separated
 
 
-def turn_curvature_1pm(approach_xy: np.ndarray, through_xy: np.ndarray, exit_xy: np.ndarray) -> float:
-    """The mean curvature (1/m) of a turn through a junction: the heading change from the approach lane's last
-    segment to the exit lane's first, over the length of the junction's lanes between them (``through_xy``); the
-    least curvature any path along those lanes must reach somewhere (0 for a connection without junction lanes)."""
-    length = float(np.sum(np.linalg.norm(np.diff(np.asarray(through_xy, dtype=float), axis=0), axis=1)))
-    if length < 0.5:
+def smoothed_centre_line(xy: np.ndarray, spacing_m: float = 1.0, smoothing_m: float = 2.0,
+                         vertex_s: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+    """A polyline (its vertices' arc lengths ``vertex_s`` when known) resampled every ``spacing_m`` and smoothed
+    (Gaussian, ``smoothing_m``): arc length, x, y, heading and curvature (1/m); the reference line the trajectory
+    planner drives along (``planners.trajectory.frenet``)."""
+    from scipy.ndimage import gaussian_filter1d
+
+    xy = np.asarray(xy, dtype=float)
+    steps = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))]) if vertex_s is None \
+        else vertex_s
+    s = np.arange(0.0, float(steps[-1]) + 1e-9, spacing_m)
+    sigma = smoothing_m / spacing_m
+    x = gaussian_filter1d(np.interp(s, steps, xy[:, 0]), sigma, mode="nearest")
+    y = gaussian_filter1d(np.interp(s, steps, xy[:, 1]), sigma, mode="nearest")
+    theta = np.unwrap(np.arctan2(np.gradient(y), np.gradient(x)))
+    return s, x, y, theta, np.gradient(theta) / spacing_m
+
+
+def turn_curvature_1pm(approach_xy: np.ndarray, through_xy: np.ndarray, exit_xy: np.ndarray,
+                       context_m: float = 6.0) -> float:
+    """The sharpest curvature (1/m) of a turn through a junction as the trajectory planner smooths it: the most of
+    the smoothed centre line (``smoothed_centre_line``) along the junction's lanes (``through_xy``) and the last and
+    first ``context_m`` of the lanes before and after; 0 for a connection without junction lanes."""
+    through = np.asarray(through_xy, dtype=float)
+    if len(through) < 2 or float(np.sum(np.linalg.norm(np.diff(through, axis=0), axis=1))) < 0.5:
         return 0.0
-    (ax, ay), (bx, by) = np.asarray(approach_xy[-2:], dtype=float)
-    (cx, cy), (dx, dy) = np.asarray(exit_xy[:2], dtype=float)
-    change = math.remainder(math.atan2(dy - cy, dx - cx) - math.atan2(by - ay, bx - ax), 2.0 * math.pi)
-    return abs(change) / length
+    line = np.concatenate([_end_m(np.asarray(approach_xy, dtype=float)[::-1], context_m)[::-1], through,
+                           _end_m(np.asarray(exit_xy, dtype=float), context_m)])
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(line, axis=0), axis=1) > 0.05])
+    kappa = smoothed_centre_line(line[keep])[4]
+    return float(np.max(np.abs(kappa)))
+
+
+def _end_m(xy: np.ndarray, length_m: float) -> np.ndarray:
+    """The first ``length_m`` of a polyline."""
+    steps = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
+    inside = steps < length_m
+    last = int(np.count_nonzero(inside))
+    if last >= len(xy):
+        return xy
+    u = (length_m - steps[last - 1]) / max(steps[last] - steps[last - 1], 1e-9)
+    return np.vstack([xy[:last], xy[last - 1] + u * (xy[last] - xy[last - 1])])

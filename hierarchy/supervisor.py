@@ -60,12 +60,19 @@ import numpy as np
 from hierarchy.layers import TacticalPolicy, reset_if_supported
 from hierarchy.types import Decision, GiveWay, Maneuver, WorldModel
 from hierarchy.validation import require_finite
-from planners.right_of_way import GapAcceptance, conflict_reach_m, crossing_in_path, view_matters
+from planners.right_of_way import (
+    GapAcceptance,
+    conflict_reach_m,
+    crossing_in_path,
+    view_matters,
+    waiting_at_their_lines,
+)
 from planners.right_of_way import give_way as right_of_way
 from planners.unseen_traffic import EgoView, UnseenTraffic, UnseenTrafficConfig
 
 MANEUVERS = tuple(Maneuver)
 FULL_STOP_LINK_STATES = "sw"  # a stop sign, an all-way stop (SUMO link states)
+ALL_WAY_STOP = "w"
 
 
 class PassThroughSupervisor:
@@ -128,6 +135,7 @@ class SupervisorConfig:
     unseen_traffic: UnseenTrafficConfig = field(default_factory=UnseenTrafficConfig)
     clear_ahead_m: float = 100.0
     stop_line_reach_m: float = 3.0  # a stop this close to the line counts as the full stop a stop sign asks for
+    all_way_first_wait_s: float = 6.0  # at an all-way stop, how long the ego lets go first a car that was there first
     standstill_gap_m: float = 3.0
     keep_right: bool = False  # keep-right rules (see the module docstring); False: free lane choice
     keep_right_decel_mps2: float = 1.5
@@ -197,6 +205,8 @@ class SafetySupervisor:
         self._degraded_since: float | None = None
         self._in_junction_at_m = -math.inf  # the odometer when the ego's front was last inside a junction
         self._stopped_at_line = False  # at the stop sign or all-way stop ahead
+        self._there_first: frozenset[int] = frozenset()  # at an all-way stop: the cars standing at their lines then
+        self._stopped_at_t = 0.0
         self.unseen.reset()
         reset_if_supported(self.fallback)
 
@@ -341,18 +351,27 @@ class SafetySupervisor:
         path there, or None. Inside a junction only at a turn's waiting point or short of a conflict it can still stop
         for; inside one entered with priority only for a track in its path.
 
-        At a stop sign or an all-way stop the ego first comes to a full stop at the line.
+        At a stop sign or an all-way stop the ego first comes to a full stop at the line; at an all-way stop it then
+        lets go first the cars that stood at their lines when it stopped (``there_first``), as SUMO's drivers do.
         """
         junction, c = world.route.junction, self.config
+        if junction is None or junction.distance_m < 0.0:  # inside: the next stop sign asks for its own stop
+            self._stopped_at_line, self._there_first = False, frozenset()
         if junction is None:
-            self._stopped_at_line = False
             return None
-        if junction.distance_m < 0.0:  # inside: the next stop sign asks for its own stop
-            self._stopped_at_line = False
-        elif junction.link_state in FULL_STOP_LINK_STATES and not self._stopped_at_line:
+        if junction.distance_m >= 0.0 and junction.link_state in FULL_STOP_LINK_STATES and not self._stopped_at_line:
             self._stopped_at_line = world.ego.speed_mps < 0.1 and junction.distance_m <= c.stop_line_reach_m
             if not self._stopped_at_line:
                 return GiveWay("stop_sign", junction.distance_m)
+            self._there_first = waiting_at_their_lines(junction, world.tracks, c.gap_acceptance) \
+                if junction.link_state == ALL_WAY_STOP else frozenset()
+            self._stopped_at_t = world.t
+        if self._there_first and junction.distance_m >= 0.0:
+            # first come, first served: a car that stood at its line when the ego stopped at its own goes first; once
+            # it moves, the gap acceptance has it; if it has not moved off in all_way_first_wait_s, it lets the ego go
+            self._there_first &= waiting_at_their_lines(junction, world.tracks, c.gap_acceptance)
+            if self._there_first and world.t - self._stopped_at_t < c.all_way_first_wait_s:
+                return GiveWay("there_first", junction.distance_m)
         entered_with_priority = junction.distance_m < 0.0 and not junction.gives_way  # nothing to yield to inside
         wait = None if entered_with_priority else \
             right_of_way(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, c.gap_acceptance,

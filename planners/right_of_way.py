@@ -340,6 +340,22 @@ def _foe_of(track: Track, foes: tuple[FoePath, ...], config: GapAcceptance) -> i
     return None
 
 
+def waiting_at_their_lines(junction: JunctionAhead, tracks: tuple[Track, ...], config: GapAcceptance,
+                           within_m: float = 5.0) -> frozenset[int]:
+    """The tracks standing on a foe's connection with their fronts within ``within_m`` short of the junction: at an
+    all-way stop, those there before the ego go before it."""
+    waiting = set()
+    for track in tracks:
+        if track.speed_mps > config.moving_mps:
+            continue
+        for foe in junction.foes:
+            on, s = _on_path(track, foe.path, config)
+            if on and 0.0 <= foe.entry_s - (s + track.length_m / 2) <= within_m:
+                waiting.add(track.track_id)
+                break
+    return frozenset(waiting)
+
+
 def _reaches_into(track: Track, area_xy: np.ndarray, area_low: np.ndarray, area_high: np.ndarray) -> bool:
     """Whether the track's body may lie partly inside the area (within the box ``area_low`` to ``area_high``): its
     centre, either end along its known heading, or (standing, never seen moving, so lying any way) a point half its

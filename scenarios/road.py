@@ -109,7 +109,7 @@ class Road:
         return chain
 
     def turn_curvature_1pm(self, conn) -> float:
-        """The mean curvature through the junction of a connection (``hierarchy.geometry.turn_curvature_1pm``)."""
+        """How sharp a connection's turn is at its sharpest (``hierarchy.geometry.turn_curvature_1pm``), 1/m."""
         through = [xy for via in self.via_lanes(conn) for xy in self._net.getLane(via).getShape()]
         if len(through) < 2:
             return 0.0
@@ -144,7 +144,7 @@ class Road:
                 sharpest = min(self.turn_curvature_1pm(c) for c in connections)
                 raise ScenarioError(
                     f"{where}: the turn from edge '{a}' to '{b}' in {self.net_file} is sharper than the ego can drive "
-                    f"(a radius of {1.0 / sharpest:.1f} m through the junction; the ego's tightest, with a margin: "
+                    f"(a radius of {1.0 / sharpest:.1f} m at its sharpest; the ego's tightest, with a margin: "
                     f"{1.0 / self.max_turn_curvature_1pm:.1f} m)")
 
     def reachable(self, origin: str, destination: str) -> bool:

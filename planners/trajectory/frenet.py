@@ -7,8 +7,8 @@ curvature stay continuous across lane ends and through SUMO's internal junction 
 from __future__ import annotations
 
 import numpy as np
-from scipy.ndimage import gaussian_filter1d
 
+from hierarchy.geometry import smoothed_centre_line
 from hierarchy.types import LanePath
 
 SAMPLE_SPACING_M = 1.0
@@ -21,14 +21,8 @@ class FrenetFrame:
         length = path.length_m
         if length < 2 * SAMPLE_SPACING_M:
             raise ValueError(f"lane path {path.lane_id} is too short for a Frenet frame ({length:.2f} m)")
-        self.s = np.arange(0.0, length + 1e-9, SAMPLE_SPACING_M)
-        x = np.interp(self.s, path.s, path.xy[:, 0])
-        y = np.interp(self.s, path.s, path.xy[:, 1])
-        sigma = smoothing_m / SAMPLE_SPACING_M
-        self.x = gaussian_filter1d(x, sigma, mode="nearest")
-        self.y = gaussian_filter1d(y, sigma, mode="nearest")
-        self.theta = np.unwrap(np.arctan2(np.gradient(self.y), np.gradient(self.x)))
-        self.kappa = np.gradient(self.theta) / SAMPLE_SPACING_M
+        self.s, self.x, self.y, self.theta, self.kappa = smoothed_centre_line(path.xy, SAMPLE_SPACING_M, smoothing_m,
+                                                                              vertex_s=path.s)
         self.length_m = float(self.s[-1])
 
     def to_cartesian(self, s: np.ndarray, d: np.ndarray, d_prime: np.ndarray, d_second: np.ndarray):

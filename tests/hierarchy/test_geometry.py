@@ -46,13 +46,19 @@ def test_one_pair_in_plain_floats_agrees_with_the_batched_test():
     assert not box_overlaps(0.0, 0.0, 0.0, 2.35, 0.925, 4.7, 0.0, 0.0, 2.25, 0.9)
 
 
-def test_a_turns_mean_curvature_is_its_heading_change_over_the_junctions_length():
-    radius = 6.0
-    arc = np.array([[radius * math.sin(a), radius * (1 - math.cos(a))] for a in np.linspace(0, math.pi / 2, 50)])
+def test_a_turns_curvature_is_the_sharpest_of_its_smoothed_centre_line():
+    def turn(radius, degrees=90.0):
+        arc = np.array([[radius * math.sin(a), radius * (1 - math.cos(a))]
+                        for a in np.linspace(0, math.radians(degrees), 50)])
+        end, heading = arc[-1], math.radians(degrees)
+        return arc, end + np.outer([0.0, 20.0], [math.cos(heading), math.sin(heading)])
+
     approach = np.array([[-20.0, 0.0], [0.0, 0.0]])
-    exit_lane = np.array([[radius, radius], [radius, radius + 20.0]])
-    assert turn_curvature_1pm(approach, arc, exit_lane) == pytest.approx(1 / radius, rel=1e-3)  # a left turn
-    assert turn_curvature_1pm(approach, arc * [1, -1], exit_lane * [1, -1]) == pytest.approx(1 / radius, rel=1e-3)
+    arc, exit_lane = turn(12.0)
+    assert turn_curvature_1pm(approach, arc, exit_lane) == pytest.approx(1 / 12.0, rel=0.03)  # a left turn
+    assert turn_curvature_1pm(approach, arc * [1, -1], exit_lane * [1, -1]) == pytest.approx(1 / 12.0, rel=0.03)
+    tight, tight_exit = turn(4.0, 135.0)  # a 4-m radius: smoothed over 2 m, still sharper than a car's 4.8 m
+    assert 1 / 4.8 < turn_curvature_1pm(approach, tight, tight_exit) < 1 / 4.0
     straight = np.array([[0.0, 0.0], [10.0, 0.0]])
-    assert turn_curvature_1pm(approach, straight, straight + [10.0, 0.0]) == 0.0
+    assert turn_curvature_1pm(approach, straight, straight + [10.0, 0.0]) == pytest.approx(0.0, abs=1e-9)
     assert turn_curvature_1pm(approach, straight[:1], exit_lane) == 0.0  # no junction lane to speak of

@@ -8,7 +8,7 @@ import pytest
 from hierarchy.run.closed_loop import LANE_WIDTH_M
 from hierarchy.stack import assign_lanes
 from hierarchy.supervisor import SafetySupervisor, SupervisorConfig, rss_safe_distance
-from hierarchy.types import EgoState, Maneuver, Track
+from hierarchy.types import EgoState, GiveWay, Maneuver, Track
 from planners.tactical.fsm import FsmPolicy
 
 EGO = EgoState(500.0, LANE_WIDTH_M, 0.0, 25.0)
@@ -332,3 +332,29 @@ def test_just_out_of_a_junction_no_lane_change_while_a_car_comes_out_of_it_besid
     assert review_at(1.0, ()) is None  # nothing comes: the change may start
     assert review_at(1.5, (crossing,)) == "traffic_out_of_junction"
     assert review_at(4.0, (crossing,)) is None  # 24 m on, the tail 19 m out: the gap check sees the lane again
+
+
+def test_at_an_all_way_stop_the_cars_there_first_go_first(straight_world):
+    """Random town soak, random policy 3,022,120: the ego, stopped at its line, went while a car that had stood at
+    its own line before it waited (SUMO lets it go first), and the two met in the junction."""
+    from dataclasses import replace
+
+    from tests.planners.test_right_of_way import junction
+
+    def at(t, tracks, distance_m=1.0):
+        world = staged(straight_world, [], ego=EgoState(500.0, LANE_WIDTH_M, 0.0, 0.0), t=t)
+        return replace(world, tracks=tracks, route=replace(world.route, junction=junction("w", distance_m)))
+
+    there_first = Track(1, np.array([16.5, 1.75, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=math.pi)
+    supervisor = SafetySupervisor()
+    assert supervisor.give_way(at(0.0, (there_first,))).reason == "there_first"
+    assert supervisor.give_way(at(2.0, (there_first,))).reason == "there_first"
+    moved_off = Track(1, np.array([12.0, 1.75, -3.0, 0.0]), np.eye(4) * 0.04)
+    assert (supervisor.give_way(at(3.0, (moved_off,))) or GiveWay("none", 0.0)).reason != "there_first"
+    assert supervisor.give_way(at(3.5, (there_first,))) is None  # back at a line, it came after the ego: not first
+    late = SafetySupervisor()
+    assert late.give_way(at(0.0, ())) is None  # stopped with nobody there: the ego is first
+    assert late.give_way(at(1.0, (there_first,))) is None
+    patient = SafetySupervisor()
+    patient.give_way(at(0.0, (there_first,)))
+    assert patient.give_way(at(6.5, (there_first,))) is None  # it has let the ego go for 6 s: the ego goes

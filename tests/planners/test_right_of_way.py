@@ -350,3 +350,12 @@ def test_for_a_truck_standing_in_its_way_the_ego_waits_short_of_the_conflict_zon
     clearance = config.crossing_clearance_m + 2.0 * 0.1
     assert crossing_in_path(path, 0.0, 4.7, 1.85, (truck,), in_zone).stop_m == \
         pytest.approx(travel_to_standing_m(path, 4.7, 1.85, truck, -math.pi / 2, clearance, 40.0))
+
+
+def test_the_cars_standing_at_their_lines_are_those_an_all_way_stop_lets_go_first():
+    from planners.right_of_way import waiting_at_their_lines
+
+    at_line = Track(1, np.array([16.5, 1.75, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=math.pi)  # front 0.25 m short
+    queued = Track(2, np.array([40.0, 1.75, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=math.pi)
+    pulling_off = Track(3, np.array([17.0, 1.75, -3.0, 0.0]), np.eye(4) * 0.04)
+    assert waiting_at_their_lines(junction("w"), (at_line, queued, pulling_off), GapAcceptance()) == {1}

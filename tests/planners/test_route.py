@@ -135,7 +135,7 @@ def test_a_turn_sharper_than_the_ego_can_drive_is_off_its_routes(tmp_path):
         .has_edge("-22", "102")
     assert not lane_graph(road.net, max_turn_curvature_1pm=limit).has_edge("-22_0", "102_0")
     with pytest.raises(ScenarioError, match="the turn from edge '-22' to '102' .* is sharper than the ego can drive "
-                                            r"\(a radius of 4\.1 m"):
+                                            r"\(a radius of 2\.5 m"):
         road.check_route(("-22", "102"))
     route = ShortestPathRoutePlanner(max_turn_curvature_1pm=limit).route(road.net, "-22", "102").edges
     assert len(route) > 2  # around, by turns it can drive

@@ -29,10 +29,13 @@ HELD_OUT = [EVAL_SEED_START + k for k in range(2)]
 def test_short_training_run_learns(tmp_path):
     untrained = DQNLearner(ENV.observation.size, 3, DQN, seed=derive_seed(SEED, "exploration"))  # as train() starts
     before = greedy_return(untrained, RunningNormalizer(ENV.observation.size), ENV, HELD_OUT)
-    config = TrainConfig(steps=1_200, workers=2, seed=SEED, env=ENV, dqn=DQN, eval_every=1_200, eval_episodes=1,
+    # 2,400 steps: after 1,200 the greedy policy still changed lanes once in the two held-out episodes on an AMD EPYC
+    # (-0.75 -> -0.3, short of the +0.5 asked), where it had learned to keep its lane on the machine before; torch's
+    # CPU kernels differ between processors, and so do the trained weights. After 2,400 here: -0.75 -> 0.0.
+    config = TrainConfig(steps=2_400, workers=2, seed=SEED, env=ENV, dqn=DQN, eval_every=2_400, eval_episodes=1,
                          eval_duration_s=10.0)
     summary = train(config, tmp_path, progress=False)
-    assert summary["steps"] >= 1_200 and (tmp_path / "learning_curve.png").exists()
+    assert summary["steps"] >= 2_400 and (tmp_path / "learning_curve.png").exists()
     trained = load_checkpoint(tmp_path / "last")
     learner = DQNLearner(ENV.observation.size, 3, DQN, seed=0)
     learner.online = trained.network
