@@ -2,7 +2,8 @@
 
 Shared by ``drivestack import-osm`` (``scenarios.osm``) and ``drivestack generate-net``
 (``scenarios.random_net``): the ego starts on the entry edge from which the most exits can be
-reached and drives to a random destination drawn per episode from the run seed.
+reached and drives to a random destination drawn per episode from the run seed; reached by the turns the ego can
+drive (``Road.drivable`` at ``DEFAULT_CAR_TURN_CURVATURE_1PM``, the default car's).
 """
 
 from __future__ import annotations
@@ -13,12 +14,15 @@ from pathlib import Path
 from scenarios.errors import ScenarioError
 from scenarios.road import Road
 
+DEFAULT_CAR_TURN_CURVATURE_1PM = 0.2  # controllers.vehicle.VehicleParams().drivable_turn_curvature_1pm (a test holds it)
 
-def _reachable_exits(edge) -> int:
-    """How many edges without onward connections (the net's exits) can be reached from ``edge``."""
+
+def _reachable_exits(road: Road, edge) -> int:
+    """How many edges without onward connections (the net's exits) can be reached from ``edge`` by drivable turns."""
     seen, todo, exits = {edge}, [edge], 0
     while todo:
-        onward = [e for e in todo.pop().getOutgoing() if e not in seen]
+        onward = [e for e, connections in todo.pop().getOutgoing().items()
+                  if e not in seen and any(road.drivable(c) for c in connections)]
         for e in onward:
             seen.add(e)
             todo.append(e)
@@ -32,7 +36,7 @@ def ego_origin(road: Road) -> str:
                if not e.getIncoming() and e.getOutgoing() and e.allows("passenger")]
     if not entries:
         raise ScenarioError(f"net {road.net_file} has no edge entering it from its fringe for the ego to start on")
-    return max(entries, key=lambda e: (_reachable_exits(e), e.getLength(), e.getID())).getID()
+    return max(entries, key=lambda e: (_reachable_exits(road, e), e.getLength(), e.getID())).getID()
 
 
 def scenario_toml(road: Road, name: str, density_veh_h_lane: float, duration_s: float, built_by: str) -> str:

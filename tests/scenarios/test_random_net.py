@@ -49,3 +49,17 @@ def test_the_stack_drives_a_random_town_to_its_destination(tmp_path):
     result = run_episode(RunConfig(scenario=str(toml), policy="fsm", seed=5))
     assert result.outcome == "goal" and result.collisions == ()
     assert result.metrics["red_light_violations"] == 0
+
+
+def test_the_ego_starts_where_exits_can_be_reached_by_the_turns_it_can_drive(tmp_path):
+    """Town 21 of the random-town soak: the fringe edge with the most exits by any turn reached none by the turns the
+    ego can drive, and all 24 of its episodes stopped before SUMO started."""
+    from controllers.vehicle import VehicleParams
+    from hierarchy.run.assembly import plan_ego_route
+    from scenarios.net_scenario import DEFAULT_CAR_TURN_CURVATURE_1PM
+
+    assert DEFAULT_CAR_TURN_CURVATURE_1PM == pytest.approx(VehicleParams().drivable_turn_curvature_1pm, abs=1e-3)
+    toml = generate_random_net(tmp_path, RandomNetConfig(seed=21))
+    scenario = load_scenario(toml)
+    road = Road(tmp_path / f"{toml.stem}.net.xml", max_turn_curvature_1pm=DEFAULT_CAR_TURN_CURVATURE_1PM)
+    assert len(plan_ego_route(scenario, road, seed=1)) >= 2
