@@ -75,6 +75,9 @@ class GroundTruth:
     ego_xy: np.ndarray = field(default_factory=lambda: np.zeros(2))
     ego_yaw: float = 0.0
     indicators: np.ndarray | None = None  # each vehicle's turn signal: LEFT, RIGHT or 0 (None: all 0)
+    # where vehicles left the simulation (arrived, or teleported) lately: a real car does not vanish there, so the
+    # sensor model must not expect to see it again (``perception.pipeline``)
+    vanished_xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
 
     def __len__(self) -> int:
         return len(self.ids)

@@ -4,9 +4,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from hierarchy.types import GroundTruth, SensorCoverage, Track
 from perception.sensor import DetectionFrame, ObjectSensor, SensorConfig, in_view
 from perception.tracker import MultiObjectTracker, TrackerConfig
+
+VANISHED_RADIUS_M = 30.0  # as far as a car's track drives on in the ground truth's memory of where it vanished
 
 
 @dataclass(frozen=True)
@@ -52,6 +56,14 @@ class SensorTracker:
         ego_xy, ego_yaw = ground_truth.ego_xy, ground_truth.ego_yaw
         frame = self.sensor.frame(ground_truth, ego_xy, ego_yaw, t)
         self.last_frame = frame
-        self.tracker.step(frame, lambda xy, width: in_view(xy, width, ego_xy, ego_yaw, self.config.sensor,
-                                                           range_factor=0.9, angle_margin_rad=0.1))
+        vanished = ground_truth.vanished_xy
+
+        def expected(xy: np.ndarray, width: np.ndarray) -> np.ndarray:
+            seen = in_view(xy, width, ego_xy, ego_yaw, self.config.sensor, range_factor=0.9, angle_margin_rad=0.1)
+            if len(vanished):  # a track predicted near where a vehicle left the simulation may be that vehicle's
+                gone = np.hypot(xy[:, None, 0] - vanished[None, :, 0], xy[:, None, 1] - vanished[None, :, 1])
+                seen &= gone.min(axis=1) > VANISHED_RADIUS_M
+            return seen
+
+        self.tracker.step(frame, expected)
         return self.tracker.confirmed_tracks(t)

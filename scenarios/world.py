@@ -92,6 +92,7 @@ class WorldConfig:
     sumo_lane_by_centre: bool = True  # SUMO is given the ego's front along its lane (the lane of its centre), not
     # along its heading (the lane of its front bumper, as before 2026-12-20)
     fcd_output: str = ""  # a file for SUMO's floating-car-data output (every vehicle, every step), for users' tools
+    vanished_memory_s: float = 2.0  # how long the ground truth keeps where a vehicle left the simulation
 
     def __post_init__(self) -> None:
         require_finite(self, ("step_length_s", "ego_length_m", "ego_width_m", "insert_timeout_s"))
@@ -214,6 +215,7 @@ class SumoWorld:
         self._in_junction: JunctionAhead | None = None  # the junction the ego is in, as it met it at the line
         self._junction_inside: JunctionAhead | None = None
         self._entered_lanes: tuple[str, ...] = ()  # the junction lanes of the connection the ego is on, inside
+        self._vanished: list[tuple[float, float, float]] = []  # (t, x, y) where vehicles around left the simulation
         self.collisions: list[CollisionEvent] = []
         self.sumo_lane_contacts: set[str] = set()  # vehicles SUMO's lane check had touch the ego while they did not
         self.red_light_violations = 0
@@ -387,8 +389,10 @@ class SumoWorld:
                 if type(err).__name__ not in ("TraCIException", "FatalTraCIError"):
                     raise
                 self.left_road = True
+        seen = self._truth
         sumo.simulationStep()
         self.t = sumo.simulation.getTime()
+        self._note_vanished(seen)
         if not sumo.vehicle.getSubscriptionResults(EGO_ID):  # SUMO removed the ego (or it arrived)
             if self.sumo_drives and EGO_ID in sumo.simulation.getArrivedIDList():
                 self._arrived = True
@@ -402,6 +406,19 @@ class SumoWorld:
         self._note_junction(before)
         self._check_red_light()
         self._check_collisions()
+
+    def _note_vanished(self, seen: GroundTruth | None) -> None:
+        """Remember where vehicles of the last ground truth left the simulation in this step: SUMO removes a vehicle
+        at the end of its route (a random trip's often ends in the middle of a town) or to teleport it out of a
+        jam; the sensor model, expecting to see it again, took the vanished car of a random town for a blind
+        sensor (a dropout declared after a second of misses, and a minimal-risk stop: soak 3,023,005)."""
+        memory = self.config.vanished_memory_s
+        self._vanished = [v for v in self._vanished if self.t - v[0] <= memory]
+        if seen is None or not len(seen):
+            return
+        gone = set(self._sumo.simulation.getArrivedIDList()) | set(self._sumo.simulation.getStartingTeleportIDList())
+        for k in (k for k, vid in enumerate(seen.ids) if vid in gone):
+            self._vanished.append((self.t, float(seen.xy[k, 0]), float(seen.xy[k, 1])))
 
     def _front_heading(self, pose: EgoPose) -> float:
         """The direction from the ego's centre to the point SUMO is given as its front: along its lane, not its
@@ -611,7 +628,8 @@ class SumoWorld:
         indicators = _TURN_OF_BLINKER_BITS[values[:, 6].astype(int) & 7]
         return GroundTruth(t=self.t, ids=ids, xy=xy, yaw=yaw, speed_mps=speed, length_m=length, width_m=width,
                            lane_ids=tuple([v[tc.VAR_LANE_ID] for v in others]),
-                           ego_xy=np.array([self._pose.x, self._pose.y]), ego_yaw=self._pose.yaw, indicators=indicators)
+                           ego_xy=np.array([self._pose.x, self._pose.y]), ego_yaw=self._pose.yaw, indicators=indicators,
+                           vanished_xy=np.array([(x, y) for _, x, y in self._vanished]).reshape(-1, 2))
 
     def lane_geometry(self) -> LaneGeometry:
         """The ego's lane and its neighbours along the route, the ego projected onto each."""

@@ -230,3 +230,24 @@ def test_sumo_places_the_ego_in_the_lane_its_centre_is_in_not_its_front_bumper()
         assert world.ego_lane_id == lane
         world.step(turning_left(half_width_m + 0.2))  # the centre past it
         assert world.ego_lane_id != lane and world.ego_lane_id.rsplit("_", 1)[0] == lane.rsplit("_", 1)[0]
+
+
+def test_the_ground_truth_keeps_where_vehicles_left_the_simulation_for_two_seconds():
+    """SUMO removes a vehicle at its route's end: the place is kept (``GroundTruth.vanished_xy``) so that the sensor
+    model does not wait for that car to be seen again (``perception.pipeline``)."""
+    from hierarchy.run.episode import EpisodeRunner
+
+    with EpisodeRunner(RunConfig(scenario="intersection", policy="fsm", seed=6100, duration_s=40.0)) as runner:
+        runner.start()
+        net = runner.road.net
+        ends = np.array([lane.getShape()[-1] for edge in net.getEdges() for lane in edge.getLanes()
+                         if not lane.getOutgoing()])
+        ticks, points = 0, []
+        while not runner.done:
+            truth = runner.ground_truth
+            ticks += bool(len(truth.vanished_xy))
+            points += [tuple(p) for p in truth.vanished_xy]
+            runner.tick()
+    assert points, "no vehicle left the simulation within the sensors' reach in 40 s"
+    assert all(np.min(np.hypot(*(ends - p).T)) < 5.0 for p in points)  # at a lane's end, half a car short of it
+    assert ticks <= len(set(points)) * 21  # each kept for 2 s (20 steps and the one it vanished in)
