@@ -51,13 +51,12 @@ class SoakEpisode:
 
     @property
     def fault_kinds(self) -> tuple[str, ...]:
-        return {"random": SENSOR_FAULT_KINDS, "random-all": FAULT_KINDS, "none": FAULT_KINDS}.get(self.faults,
-                                                                                                 (self.faults,))
+        return {"random": SENSOR_FAULT_KINDS, "random-all": FAULT_KINDS, "none": ()}.get(self.faults, (self.faults,))
 
     def config(self) -> RunConfig:
+        drawn = {"random_faults": True, "random_fault_kinds": self.fault_kinds} if self.fault_kinds else {}
         return RunConfig(scenario=self.scenario, policy=self.policy, seed=self.seed, duration_s=self.duration_s,
-                         density_veh_h_lane=self.density, random_faults=self.faults != "none",
-                         random_fault_kinds=self.fault_kinds)
+                         density_veh_h_lane=self.density, **drawn)
 
     def command(self) -> str:
         """The ``drivestack run`` command of this episode (one fault kind alone: the drawn fault, spelled out)."""

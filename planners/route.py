@@ -7,10 +7,10 @@ the route equals ``simulation.findRoute`` on the same net. Dijkstra by default; 
 straight-line distance between the edges' ends over the net's highest speed limit, a bound
 that never overestimates, gives the same routes.
 
-A turn sharper than the ego's vehicle can drive (``max_turn_curvature_1pm``: the mean curvature through the
-junction, ``hierarchy.geometry.turn_curvature_1pm``, above what its steering reaches with a margin) is left out
-of both graphs, as a lane its class may not use is: SUMO draws a turn between roads meeting at an acute angle
-on a radius of about 4 m, which SUMO's drivers follow and a car with a 4.8-m turning radius cannot.
+A turn sharper than the ego's vehicle can drive (its sharpest curvature as the trajectory planner smooths it,
+``hierarchy.geometry.turn_curvature_1pm``, above ``max_turn_curvature_1pm``) is left out of both graphs, as a lane
+its class may not use is: SUMO draws a turn between roads meeting at an acute angle on a radius of about 4 m, which
+SUMO's drivers follow and a car with a 4.8-m turning radius cannot.
 
 The lane graph (``lane_graph``) has a node per lane and arcs along the connections (the travel time
 of the junction's internal lanes and of the lane entered) and between neighbouring lanes of an edge
@@ -54,8 +54,6 @@ def turn_is_drivable(net, connection, max_turn_curvature_1pm: float | None) -> b
     if max_turn_curvature_1pm is None:
         return True
     through = [xy for lane in through_lanes(net, connection) for xy in lane.getShape()]
-    if len(through) < 2:
-        return True
     return turn_curvature_1pm(connection.getFromLane().getShape(), through,
                               connection.getToLane().getShape()) <= max_turn_curvature_1pm
 

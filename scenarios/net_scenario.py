@@ -39,8 +39,9 @@ def ego_origin(road: Road) -> str:
     return max(entries, key=lambda e: (_reachable_exits(road, e), e.getLength(), e.getID())).getID()
 
 
-def scenario_toml(road: Road, name: str, density_veh_h_lane: float, duration_s: float, built_by: str) -> str:
-    """The ``.toml`` text of a random-trip scenario on ``road``'s net (named ``<name>.net.xml`` beside it)."""
+def scenario_toml(net_file: Path, name: str, density_veh_h_lane: float, duration_s: float, built_by: str) -> str:
+    """The ``.toml`` text of a random-trip scenario on the net ``net_file`` (named ``<name>.net.xml`` beside it)."""
+    road = Road(net_file, max_turn_curvature_1pm=DEFAULT_CAR_TURN_CURVATURE_1PM)
     origin = ego_origin(road)
     first = road.net.getEdge(origin)
     return "\n".join([

@@ -13,8 +13,8 @@ from pathlib import Path
 
 from scenarios.binaries import sumo_binary, sumo_home
 from scenarios.errors import ScenarioError
-from scenarios.net_scenario import DEFAULT_CAR_TURN_CURVATURE_1PM, install, scenario_toml
-from scenarios.road import Road, parse_xml
+from scenarios.net_scenario import install, scenario_toml
+from scenarios.road import parse_xml
 
 NETCONVERT_OSM_OPTIONS = (
     "--geometry.remove", "true", "--ramps.guess", "true", "--junctions.join", "true",
@@ -52,7 +52,6 @@ def import_osm(osm_file: Path | str, out_dir: Path | str, name: str | None = Non
     with tempfile.TemporaryDirectory(prefix="drivestack-osm-") as tmp:
         net_file = Path(tmp) / f"{name}.net.xml"
         osm_net(osm_file, net_file, urban)
-        toml = scenario_toml(Road(net_file, max_turn_curvature_1pm=DEFAULT_CAR_TURN_CURVATURE_1PM), name,
-                             density_veh_h_lane, duration_s,
+        toml = scenario_toml(net_file, name, density_veh_h_lane, duration_s,
                              f"drivestack import-osm from {osm_file.name}")
         return install(net_file, toml, out_dir, name)

@@ -16,8 +16,7 @@ from pathlib import Path
 
 from scenarios.binaries import sumo_binary
 from scenarios.errors import ScenarioError
-from scenarios.net_scenario import DEFAULT_CAR_TURN_CURVATURE_1PM, install, scenario_toml
-from scenarios.road import Road
+from scenarios.net_scenario import install, scenario_toml
 
 JUNCTION_KINDS = ("mixed", "priority", "right_before_left", "traffic_light", "allway_stop")
 
@@ -72,7 +71,6 @@ def generate_random_net(out_dir: Path | str, config: RandomNetConfig = RandomNet
         if done.returncode != 0 or not net_file.is_file():
             raise ScenarioError(f"netgenerate could not build a random net ({config}):\n"
                                 f"{(done.stderr or done.stdout).strip()}")
-        toml = scenario_toml(Road(net_file, max_turn_curvature_1pm=DEFAULT_CAR_TURN_CURVATURE_1PM), name,
-                             density_veh_h_lane, duration_s,
+        toml = scenario_toml(net_file, name, density_veh_h_lane, duration_s,
                              f"drivestack generate-net from {config}")
         return install(net_file, toml, out_dir, name)

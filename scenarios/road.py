@@ -111,8 +111,6 @@ class Road:
     def turn_curvature_1pm(self, conn) -> float:
         """How sharp a connection's turn is at its sharpest (``hierarchy.geometry.turn_curvature_1pm``), 1/m."""
         through = [xy for via in self.via_lanes(conn) for xy in self._net.getLane(via).getShape()]
-        if len(through) < 2:
-            return 0.0
         return turn_curvature_1pm(conn.getFromLane().getShape(), through, conn.getToLane().getShape())
 
     def drivable(self, conn) -> bool:
@@ -193,16 +191,20 @@ class Road:
 
     # --- lane paths ------------------------------------------------------------------------
 
+    @staticmethod
+    def _connection_into(lane, edge_id: str):
+        """The connection by which a lane leads into the edge ``edge_id``, keeping the lane's place (the target lane
+        nearest its index), or None."""
+        options = [c for c in lane.getOutgoing() if c.getTo().getID() == edge_id]
+        return min(options, key=lambda c: abs(c.getToLane().getIndex() - lane.getIndex()), default=None)
+
     def connection_lanes(self, lane_id: str, route: tuple[str, ...], route_index: int) -> tuple[str, ...]:
-        """The junction lanes by which a normal lane leads on into the route's next edge (the connection that keeps
-        the lane's place, as the lane paths take), or none."""
+        """The junction lanes by which a normal lane leads on into the route's next edge (the connection the lane
+        paths take), or none."""
         if route_index >= len(route) - 1:
             return ()
-        options = [c for c in self._net.getLane(lane_id).getOutgoing() if c.getTo().getID() == route[route_index + 1]]
-        if not options:
-            return ()
-        index = self._net.getLane(lane_id).getIndex()
-        return tuple(self.via_lanes(min(options, key=lambda c: abs(c.getToLane().getIndex() - index))))
+        conn = self._connection_into(self._net.getLane(lane_id), route[route_index + 1])
+        return () if conn is None else tuple(self.via_lanes(conn))
 
     def _lane_path(self, lane_id: str, route: tuple[str, ...], route_index: int,
                    behind_m: float = 150.0, ahead_m: float = 300.0) -> LanePath:
@@ -223,11 +225,10 @@ class Road:
         # forwards: follow the connection into the next route edge, keeping the lane's place
         ahead, i, current, dead_end = 0.0, route_index, lane, False
         while ahead < ahead_m and i < len(route) - 1:
-            options = [c for c in current.getOutgoing() if c.getTo().getID() == route[i + 1]]
-            if not options:
+            conn = self._connection_into(current, route[i + 1])
+            if conn is None:
                 dead_end = not current.getOutgoing()
                 break
-            conn = min(options, key=lambda c: abs(c.getToLane().getIndex() - current.getIndex()))
             pieces += self.via_lanes(conn)
             current, i = conn.getToLane(), i + 1
             pieces.append(current.getID())
