@@ -1,11 +1,14 @@
-"""Oriented vehicle boxes, shared by the collision check on ground truth and the planners' swept-body check; how
-sharp a turn through a junction is."""
+"""Oriented vehicle boxes, shared by the collision check on ground truth and the planners' swept-body check; where
+two vehicles' bodies may touch as they follow two paths through a junction; how sharp a turn through a junction is."""
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
+
+from hierarchy.types import LanePath
 
 
 def box_corners(x: float, y: float, yaw: float, length_m: float, width_m: float) -> np.ndarray:
@@ -48,6 +51,69 @@ def boxes_overlap(centres: np.ndarray, headings: np.ndarray, half_sizes: np.ndar
             + other_half_size[0] * np.abs(axis @ u2) + other_half_size[1] * np.abs(axis @ v2)
         separated |= np.abs(np.sum(offset * axis, axis=1)) > reach
     return ~separated
+
+
+def boxes_overlap_pairwise(centres: np.ndarray, headings: np.ndarray, half_size: tuple[float, float],
+                           other_centres: np.ndarray, other_headings: np.ndarray,
+                           other_half_size: tuple[float, float]) -> np.ndarray:
+    """Which of the (n, m) pairs of the n boxes at ``centres`` and the m at ``other_centres`` overlap (the
+    separating-axis test of ``boxes_overlap``, on the pairs whose centres are near enough for their boxes to meet)."""
+    reach = math.hypot(*half_size) + math.hypot(*other_half_size)
+    meets = np.sum((other_centres[None, :, :] - centres[:, None, :]) ** 2, axis=-1) <= reach ** 2
+    i, j = np.nonzero(meets)
+    u1 = np.stack([np.cos(headings[i]), np.sin(headings[i])], axis=1)
+    u2 = np.stack([np.cos(other_headings[j]), np.sin(other_headings[j])], axis=1)
+    v1, v2 = np.stack([-u1[:, 1], u1[:, 0]], axis=1), np.stack([-u2[:, 1], u2[:, 0]], axis=1)
+    offset = other_centres[j] - centres[i]
+    separated = np.zeros(len(i), dtype=bool)
+    for axis in (u1, v1, u2, v2):
+        extent = half_size[0] * np.abs(np.sum(u1 * axis, axis=1)) + half_size[1] * np.abs(np.sum(v1 * axis, axis=1)) \
+            + other_half_size[0] * np.abs(np.sum(u2 * axis, axis=1)) \
+            + other_half_size[1] * np.abs(np.sum(v2 * axis, axis=1))
+        separated |= np.abs(np.sum(offset * axis, axis=1)) > extent
+    meets[i[separated], j[separated]] = False
+    return meets
+
+
+def _points_along(path: LanePath, s: np.ndarray) -> np.ndarray:
+    """Points (n, 2) at arc lengths ``s`` of ``path``, continued straight beyond either end."""
+    x, y, heading = path.pose_at(s)
+    beyond = np.minimum(s, 0.0) + np.maximum(s - path.length_m, 0.0)
+    return np.stack([x + beyond * np.cos(heading), y + beyond * np.sin(heading)], axis=1)
+
+
+def _bodies_along(path: LanePath, front_s: np.ndarray, length_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Centres and headings of bodies ``length_m`` long with their fronts at ``front_s`` on ``path``, laid as SUMO
+    lays a vehicle: along the chord from its rear's place on the path to its front's."""
+    front, rear = _points_along(path, front_s), _points_along(path, front_s - length_m)
+    chord = front - rear
+    return (front + rear) / 2, np.arctan2(chord[:, 1], chord[:, 0])
+
+
+def where_bodies_meet(ours: LanePath, foe: LanePath, foe_entry_s: float, ego_size_m: tuple[float, float],
+                      foe_sizes_m: Sequence[tuple[float, float]], margin_m: float,
+                      step_m: float = 0.5) -> tuple[float, float, float, float] | None:
+    """Where the ego's body (``ego_size_m``: length, width), following ``ours`` from its start (the stop line), and
+    that of a vehicle of any of ``foe_sizes_m`` following ``foe`` into the junction beyond ``foe_entry_s`` may touch,
+    with ``margin_m`` around the ego's: the ego's front's first and its rear's last place on ``ours`` while they
+    may, and the same of the other vehicle on ``foe``; None when the two stay apart."""
+    ego_length, ego_width = ego_size_m
+    fronts = np.arange(0.0, ours.length_m + ego_length + 1e-9, step_m)
+    centres, headings = _bodies_along(ours, fronts, ego_length)
+    half = (ego_length / 2 + margin_m, ego_width / 2 + margin_m)
+    spans = []
+    for length, width in foe_sizes_m:
+        foe_fronts = np.arange(foe_entry_s, foe.length_m + length + 1e-9, step_m)
+        foe_centres, foe_headings = _bodies_along(foe, foe_fronts, length)
+        meets = boxes_overlap_pairwise(centres, headings, half, foe_centres, foe_headings, (length / 2, width / 2))
+        ego_at, foe_at = np.nonzero(meets)
+        if len(ego_at):
+            spans.append((fronts[ego_at].min(), fronts[ego_at].max() - ego_length,
+                          foe_fronts[foe_at].min(), foe_fronts[foe_at].max() - length))
+    if not spans:
+        return None
+    ego_first, ego_last, foe_first, foe_last = zip(*spans)
+    return float(min(ego_first)), float(max(ego_last)), float(min(foe_first)), float(max(foe_last))
 
 
 def smoothed_centre_line(xy: np.ndarray, spacing_m: float = 1.0, smoothing_m: float = 2.0,

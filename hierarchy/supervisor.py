@@ -8,7 +8,8 @@ gap check sees; in a queue, slower than ``min_lane_change_speed_mps``, only the 
 lane change: there it means metres of creeping sideways across two lanes, and only with
 ``slow_lane_change_room_m`` free ahead, lest it stop across the line with its tail in the lane it
 leaves, before a red light or the target lane's queue; faster, a change starts only
-``lane_change_room_s`` of driving, and at least that room, before a red or amber line), safety
+``lane_change_room_s`` of driving, and at least that room, before a red or amber line or a junction where
+the ego turns or another way crosses its own), safety
 (gap acceptance on tracks inflated by their uncertainty: an RSS safe longitudinal distance to
 the new leader and follower, and a floor on the time to collision) and certainty (no lane
 change on degraded perception, on perception not yet established - an empty road and a blind sensor look
@@ -58,11 +59,11 @@ from dataclasses import dataclass, field, fields
 import numpy as np
 
 from hierarchy.layers import TacticalPolicy, reset_if_supported
-from hierarchy.types import Decision, GiveWay, Maneuver, WorldModel
+from hierarchy.types import Decision, GiveWay, JunctionAhead, Maneuver, WorldModel
 from hierarchy.validation import require_finite
 from planners.right_of_way import (
     GapAcceptance,
-    conflict_reach_m,
+    conflict_zone,
     crossing_in_path,
     view_matters,
     waiting_at_their_lines,
@@ -120,7 +121,9 @@ class SupervisorConfig:
     merging_horizon_s: float = 2.0
     min_lane_change_speed_mps: float = 5.0
     slow_lane_change_room_m: float = 20.0  # slower than that, a lane change starts only with this much room ahead
-    lane_change_room_s: float = 4.0  # at any speed, a lane change starts only this many seconds' drive before a red line
+    lane_change_room_s: float = 4.0  # at any speed, a change starts only this many seconds' drive before a red line
+    # or a junction where the ego turns or a foe crosses its path at more than this angle (not a highway's merges)
+    crossing_junction_angle_rad: float = 0.3
     minimal_risk_after_s: float = 1.0
     fault_noticed_late_s: float = 1.0  # the health monitor may flag a fault this late: the tracks before are suspect
     controlled_stop_decel_mps2: float = 2.0
@@ -158,6 +161,15 @@ def room_to_change_lanes_m(world: WorldModel, offset: int) -> float:
     to the nearest track ahead in the target lane."""
     ahead, _ = world.neighbours(offset)
     return min(world.route.distance_to_stop_m, math.inf if ahead is None else ahead.gap_m)
+
+
+def distance_to_crossing_m(junction: JunctionAhead | None, min_angle_rad: float) -> float:
+    """How far ahead the ego's lane ends in a junction where its connection turns, or another crosses it, by more than
+    ``min_angle_rad`` (inf: none ahead, or the ego is inside one)."""
+    if junction is None or junction.distance_m < 0.0:
+        return math.inf
+    crossed = any(f.angle_rad > min_angle_rad for f in junction.foes)  # (nan, where only bodies touch: no)
+    return junction.distance_m if crossed or junction.turn_rad > min_angle_rad else math.inf
 
 
 def rss_safe_distance(rear_speed_mps: float, front_speed_mps: float, response_s: float, accel_mps2: float,
@@ -254,8 +266,11 @@ class SafetySupervisor:
                 return "too_slow_for_lane_change"
             if room_to_change_lanes_m(world, offset) < c.slow_lane_change_room_m:
                 return "no_room_to_finish_lane_change"  # it would stop across the line, its tail in the lane it left
-        elif route.distance_to_stop_m < max(c.slow_lane_change_room_m, world.ego.speed_mps * c.lane_change_room_s):
-            return "no_room_to_finish_lane_change"  # braking for the red light, it would slow to a creep mid-change
+        elif min(route.distance_to_stop_m, distance_to_crossing_m(route.junction, c.crossing_junction_angle_rad)) \
+                < max(c.slow_lane_change_room_m, world.ego.speed_mps * c.lane_change_room_s):
+            # braking for a red light it would slow to a creep mid-change; a change carried into a junction leaves
+            # the ego on the connection of the lane it left, aimed at the other's (random town dqn 6107: off the road)
+            return "no_room_to_finish_lane_change"
         if self._odometer_m - self._in_junction_at_m < world.ego_length_m + c.junction_exit_room_m \
                 and _traffic_off_the_lanes_near(world, c.junction_exit_clearance_m):
             return "traffic_out_of_junction"
@@ -387,7 +402,7 @@ class SafetySupervisor:
         junction, ga = world.route.junction, self.config.gap_acceptance
         if world.sensor_coverage is None or not view_matters(junction, world.ego.speed_mps, ga, early_m=30.0):
             return None
-        zone_s = tuple(f.conflict_s - conflict_reach_m(f.angle_rad, ga) for f in junction.foes)
+        zone_s = tuple(conflict_zone(f, ga).start_s for f in junction.foes)
         view = EgoView(world.sensor_coverage, np.array([world.ego.x, world.ego.y]), world.ego.yaw)
         self.unseen.update(junction, zone_s, world.tracks, view, world.t)
         return tuple(self.unseen.nearest_s(i) for i in range(len(junction.foes)))

@@ -398,8 +398,12 @@ class FoePath:
     """A way other traffic takes into and through the junction that meets the ego's connection.
 
     ``path`` runs along the foe's approach lane (``entry_s`` long) and on through the junction;
-    the two meet at ``conflict_s`` on it and ``ego_conflict_s`` beyond the ego's stop line, at
-    ``angle_rad`` (pi/2 square across; a merge where the paths join without crossing has 0).
+    the two centre lines meet at ``conflict_s`` on it and ``ego_conflict_s`` beyond the ego's stop line, at
+    ``angle_rad`` (pi/2 square across; a merge where the paths join without crossing has 0; nan where the centre
+    lines stay apart and only the bodies may touch, the two then where they first may).
+    ``contact``: where the bodies may touch, the ego's and that of any vehicle type of the traffic, each laid along
+    its path as SUMO lays it (``hierarchy.geometry.where_bodies_meet``): the ego's front's first and rear's last
+    place past its line, and the other's front's first and rear's last on ``path``; None where not known.
     ``yields_to_it``: the ego's connection gives way to this one (else only a foe already
     inside the junction counts). ``indicators_away``: the turn signals with which a car on the
     foe's approach lane takes another of its connections, one that does not meet the ego's, and
@@ -414,6 +418,7 @@ class FoePath:
     yields_to_it: bool = True
     link: tuple[str, str] = ("", "")  # (approach lane, first internal lane): the key of its signal state
     indicators_away: frozenset[int] = frozenset()
+    contact: tuple[float, float, float, float] | None = None
 
 
 @dataclass(frozen=True)

@@ -91,9 +91,36 @@ def conflict_reach_m(angle_rad: float, config: GapAcceptance) -> float:
     return min(config.clearance_m / max(math.sin(angle_rad), 1e-3), config.max_conflict_reach_m)
 
 
+@dataclass(frozen=True)
+class ConflictZone:
+    """Where the ego and a car on a foe's path may meet: on the ego's connection, metres past its stop line, from
+    its front's first place to its rear's last; on the foe's path, the same of that car."""
+
+    ego_start_m: float
+    ego_end_m: float
+    start_s: float
+    end_s: float
+
+
+def conflict_zone(foe: FoePath, config: GapAcceptance) -> ConflictZone:
+    """The conflict zone with ``foe``: ``conflict_reach_m`` either side of where the two centre lines cross, and
+    wherever the two bodies may touch (``FoePath.contact``: a truck turning beside the ego's path, say)."""
+    if math.isnan(foe.angle_rad):  # the centre lines stay apart: the bodies alone
+        assert foe.contact is not None
+        return ConflictZone(*foe.contact)
+    reach = conflict_reach_m(foe.angle_rad, config)
+    zone = ConflictZone(foe.ego_conflict_s - reach, foe.ego_conflict_s + reach, foe.conflict_s - reach,
+                        foe.conflict_s + reach)
+    if foe.contact is None:
+        return zone
+    ego_first, ego_last, first, last = foe.contact
+    return ConflictZone(min(zone.ego_start_m, ego_first), max(zone.ego_end_m, ego_last), min(zone.start_s, first),
+                        max(zone.end_s, last))
+
+
 def ego_zone_start_m(foe: FoePath, config: GapAcceptance) -> float:
     """Where the conflict zone with ``foe`` begins on the ego's connection, metres past its stop line."""
-    return foe.ego_conflict_s - conflict_reach_m(foe.angle_rad, config)
+    return conflict_zone(foe, config).ego_start_m
 
 
 def _on_path(track: Track, path: LanePath, config: GapAcceptance, standing_any_way: bool = False,
@@ -115,7 +142,7 @@ def _on_path(track: Track, path: LanePath, config: GapAcceptance, standing_any_w
     return True, s
 
 
-def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: GapAcceptance,
+def arrival_at_conflict_s(track: Track, foe: FoePath, zone: ConflictZone, config: GapAcceptance,
                           link_state: str = "G", ego_inside: bool = False,
                           queue_rear_s: float = -math.inf) -> tuple[float, bool, float] | None:
     """When the track's front reaches the conflict zone on ``foe`` (0: it is in it), whether it is inside the
@@ -125,8 +152,8 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: Ga
     junction or stopping there at a red light, on a connection the ego need not yield to and not yet inside, or,
     once the ego is inside clearing the junction, standing short of the conflict: it lets the moving ego pass)."""
     on, s = _on_path(track, foe.path, config)
-    rear, zone_end = s - track.length_m / 2, foe.conflict_s + reach_m
-    if not on or rear > zone_end:
+    rear = s - track.length_m / 2
+    if not on or rear > zone.end_s:
         return None
     front = s + track.length_m / 2
     inside = front >= foe.entry_s
@@ -140,8 +167,8 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, reach_m: float, config: Ga
         return None  # it can stop at the amber or red light, and will
     if inside and not moving and not foe.yields_to_it:  # it waits for the ego (or for others)
         return None
-    to_go = foe.conflict_s - reach_m - front
-    leaves_s = (zone_end - rear) / track.speed_mps if moving else math.inf
+    to_go = zone.start_s - front
+    leaves_s = (zone.end_s - rear) / track.speed_mps if moving else math.inf
     if to_go <= 0:
         return 0.0, inside, leaves_s
     if ego_inside and not moving:
@@ -167,14 +194,13 @@ def turning_away(track: Track, foe: FoePath, front_s: float, config: GapAcceptan
     return track.speed_mps ** 2 <= config.turning_speed_mps ** 2 + 2.0 * config.yellow_stop_decel_mps2 * to_entry_m
 
 
-def standing_queue_rear_s(foe: FoePath, reach_m: float, tracks: tuple[Track, ...], config: GapAcceptance) -> float:
+def standing_queue_rear_s(foe: FoePath, zone: ConflictZone, tracks: tuple[Track, ...], config: GapAcceptance) -> float:
     """The rear, as arc length on the foe's path, of the foremost car standing in its lane (within
     ``blocking_match_m`` of its centre line) short of the conflict zone (-inf: none): a car behind it, even
     creeping, seen or not, reaches the zone only after it."""
-    zone_start = foe.conflict_s - reach_m
     rears = [s - t.length_m / 2 for t in tracks if t.speed_mps <= config.moving_mps
              for on, s in (_on_path(t, foe.path, config, match_m=config.blocking_match_m),)
-             if on and s + t.length_m / 2 < zone_start]
+             if on and s + t.length_m / 2 < zone.start_s]
     return max(rears, default=-math.inf)
 
 
@@ -185,10 +211,10 @@ def clearing_after_its_green(junction: JunctionAhead) -> bool:
     return junction.phase_over and -junction.distance_m > junction.wait_at_m
 
 
-def _can_stop_short(track: Track, foe: FoePath, reach_m: float, config: GapAcceptance) -> bool:
+def _can_stop_short(track: Track, foe: FoePath, zone: ConflictZone, config: GapAcceptance) -> bool:
     """Whether the track can still stop before the conflict zone on ``foe``, braking at ``yellow_stop_decel_mps2``."""
     s = _on_path(track, foe.path, config)[1]
-    to_go = foe.conflict_s - reach_m - (s + track.length_m / 2)
+    to_go = zone.start_s - (s + track.length_m / 2)
     return to_go > 0.0 and track.speed_mps ** 2 / (2.0 * to_go) <= config.yellow_stop_decel_mps2
 
 
@@ -216,23 +242,23 @@ def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track,
         unseen = None
     for i in foes:
         foe = junction.foes[i]
-        reach = conflict_reach_m(foe.angle_rad, config)
-        clear_s = time_to_cover_s(junction.distance_m + foe.ego_conflict_s + reach + ego_length_m, ego_speed_mps,
+        zone = conflict_zone(foe, config)
+        clear_s = time_to_cover_s(junction.distance_m + zone.ego_end_m + ego_length_m, ego_speed_mps,
                                   config.start_accel_mps2, top_speed)
-        soonest_there_s = time_to_cover_s(junction.distance_m + foe.ego_conflict_s - reach, ego_speed_mps,
+        soonest_there_s = time_to_cover_s(junction.distance_m + zone.ego_start_m, ego_speed_mps,
                                           config.ego_max_accel_mps2)
-        queue_rear = standing_queue_rear_s(foe, reach, tracks, config)
+        queue_rear = standing_queue_rear_s(foe, zone, tracks, config)
         for track in tracks:
-            arrival = arrival_at_conflict_s(track, foe, reach, config, states[i], junction.distance_m < 0.0, queue_rear)
+            arrival = arrival_at_conflict_s(track, foe, zone, config, states[i], junction.distance_m < 0.0, queue_rear)
             if arrival is None or (clearing and states[i] in ("g", "G")
-                                   and (not arrival[1] or _can_stop_short(track, foe, reach, config))):
+                                   and (not arrival[1] or _can_stop_short(track, foe, zone, config))):
                 continue  # traffic entering on its own green must let the ego clear
             arrives_s, inside, leaves_s = arrival
             if arrives_s < clear_s + config.margin_s and leaves_s + config.margin_s >= soonest_there_s:
                 return "foe_in_junction" if inside else "foe_approaching"
         if unseen is not None and unseen[i] is not None and unseen[i] >= queue_rear and foe.yields_to_it \
                 and states[i] not in ("r", "u") \
-                and _unseen_car_arrival_s(foe, unseen[i], reach, states[i], config) < clear_s + config.margin_s:
+                and _unseen_car_arrival_s(foe, unseen[i], zone, states[i], config) < clear_s + config.margin_s:
             return "view_blocked"  # (on a red foe light nothing comes; behind a standing car nothing comes first)
     return None
 
@@ -244,13 +270,14 @@ def view_matters(junction: JunctionAhead, ego_speed_mps: float, config: GapAccep
         junction.distance_m - early_m <= ego_speed_mps ** 2 / (2.0 * config.view_check_decel_mps2) + 5.0
 
 
-def _unseen_car_arrival_s(foe: FoePath, unseen_s: float, reach_m: float, state: str, config: GapAcceptance) -> float:
+def _unseen_car_arrival_s(foe: FoePath, unseen_s: float, zone: ConflictZone, state: str,
+                          config: GapAcceptance) -> float:
     """When a car not seen, its front at ``unseen_s`` on the foe's path, at the lane's speed limit, reaches the
     conflict zone (inf when it would stop at its amber light)."""
     speed = foe.path.speed_limit_mps
     if state == "y" and speed ** 2 / (2.0 * max(foe.entry_s - unseen_s, 0.1)) <= config.yellow_stop_decel_mps2:
         return math.inf
-    return max(foe.conflict_s - reach_m - unseen_s, 0.0) / max(speed, 0.1)
+    return max(zone.start_s - unseen_s, 0.0) / max(speed, 0.1)
 
 
 def reason_to_wait(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_mps: float, ego_length_m: float,
@@ -292,15 +319,40 @@ def give_way(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_mps: 
 
 def _yield_inside(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_mps: float, ego_length_m: float,
                   config: GapAcceptance, unseen: Unseen) -> GiveWay | None:
+    """Inside, past where it may wait: short of the nearest conflict zone it can still stop for, when a car on its
+    foe's connection, or on that of a zone beyond it before the ego could stand clear of every zone again, would
+    get there first, or one it cannot see might. Where stopping short of a zone would leave its body in another it
+    has entered, only a car seen coming to the zone ahead stops it: waiting there for what it cannot see would hold
+    it in the way of the traffic whose zone it stands in (a car from there hit an ego that had crept in that far)."""
     past_m = -junction.distance_m
-    for i, foe in enumerate(junction.foes):
-        to_zone_m = ego_zone_start_m(foe, config) - past_m - config.crossing_clearance_m
+    zones = [conflict_zone(foe, config) for foe in junction.foes]
+    order = sorted(range(len(zones)), key=lambda i: zones[i].ego_start_m)
+    for k, i in enumerate(order):
+        stop_front_m = zones[i].ego_start_m - config.crossing_clearance_m
+        to_zone_m = stop_front_m - past_m
         if to_zone_m <= 0 or ego_speed_mps ** 2 / (2.0 * to_zone_m) > config.yellow_stop_decel_mps2:
             continue  # behind the ego, or too close to stop for: committed
-        reason = _foe_arriving(junction, [i], tracks, ego_speed_mps, ego_length_m, config, unseen)
+        if any(z.ego_start_m < stop_front_m and stop_front_m - ego_length_m < z.ego_end_m for z in zones):
+            reason = _foe_arriving(junction, [i], tracks, ego_speed_mps, ego_length_m, config)
+        else:
+            reason = _foe_arriving(junction, _zones_until_clear(order[k:], zones, ego_length_m, config), tracks,
+                                   ego_speed_mps, ego_length_m, config, unseen)
         if reason is not None:
             return GiveWay(reason, to_zone_m)
     return None
+
+
+def _zones_until_clear(order: list[int], zones: list[ConflictZone], ego_length_m: float,
+                       config: GapAcceptance) -> list[int]:
+    """The first of the zones in ``order`` (by where they begin on the ego's connection) and those after it that the
+    ego enters before it could stand clear of every one it has entered."""
+    block, end_m = [order[0]], zones[order[0]].ego_end_m
+    for i in order[1:]:
+        if zones[i].ego_start_m - config.crossing_clearance_m - ego_length_m >= end_m:
+            break
+        block.append(i)
+        end_m = max(end_m, zones[i].ego_end_m)
+    return block
 
 
 def inside_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
@@ -427,11 +479,9 @@ def short_of_conflict_zones(junction: JunctionAhead, travel_m: float, ego_length
     the traffic on that connection, which may be what the thing in its way waits for)."""
     past_m = -junction.distance_m
     stop_front_m = past_m + travel_m
-    for foe in junction.foes:
-        start_m = ego_zone_start_m(foe, config)
-        end_m = foe.ego_conflict_s + conflict_reach_m(foe.angle_rad, config)
-        if past_m < start_m < stop_front_m and stop_front_m - ego_length_m < end_m:
-            travel_m = min(travel_m, max(start_m - config.crossing_clearance_m - past_m, 0.0))
+    for zone in (conflict_zone(foe, config) for foe in junction.foes):
+        if past_m < zone.ego_start_m < stop_front_m and stop_front_m - ego_length_m < zone.ego_end_m:
+            travel_m = min(travel_m, max(zone.ego_start_m - config.crossing_clearance_m - past_m, 0.0))
     return travel_m
 
 

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import traci.constants as tc
 
-from hierarchy.geometry import box_overlaps
+from hierarchy.geometry import box_overlaps, where_bodies_meet
 from hierarchy.types import (
     LEFT,
     RIGHT,
@@ -693,6 +693,8 @@ class SumoWorld:
         internal = set(f for f in yielded if f.startswith(":")) | {f for p in through for f in sumo.lane.getInternalFoes(p)}
         approaches = {road.base_lane(f) for f in internal} | {f for f in yielded if not f.startswith(":")}
         ours = road.path_through(through) if through else None
+        ego_size = (self.config.ego_length_m, self.config.ego_width_m)
+        traffic_sizes = sorted({(v.length_m, v.width_m) for v in self.scenario.vehicle_types} | {ego_size})
         foes, foe_lanes = [], set(yielded)
         for approach in sorted(approaches - {lane}):  # a car from the ego's own lane is a leader or a follower
             gives_way_to = approach in yielded
@@ -704,15 +706,20 @@ class SumoWorld:
                 if not chain or not internal.intersection(chain):
                     continue
                 foe = road.path_through([approach, *chain])
-                met = _where_paths_meet(ours, foe, entry) if ours is not None else None
-                if met is None:  # the net lists it, but the two paths never come close (e.g. into side by side lanes)
+                if ours is None:
                     continue
-                meeting.append((chain, foe, met))
+                met = _where_paths_meet(ours, foe, entry)
+                contact = where_bodies_meet(ours, foe, entry, ego_size, traffic_sizes, BODY_MARGIN_M)
+                if met is None and contact is not None and contact[0] < crossing:
+                    met = (contact[0], contact[2], math.nan)  # the centre lines stay apart, a turning truck's body not
+                if met is None:  # the net lists it, but the two never come close (e.g. into side by side lanes)
+                    continue
+                meeting.append((chain, foe, met, contact))
                 if gives_way_to:
                     foe_lanes.update(chain)
-            away = _indicators_away(approach_lane, {chain[0] for chain, _, _ in meeting})
-            foes += [FoePath(foe, entry, met[1], met[0], met[2], gives_way_to, (approach, chain[0]), away)
-                     for chain, foe, met in meeting]
+            away = _indicators_away(approach_lane, {chain[0] for chain, *_ in meeting})
+            foes += [FoePath(foe, entry, met[1], met[0], met[2], gives_way_to, (approach, chain[0]), away, contact)
+                     for chain, foe, met, contact in meeting]
         turn = abs(float(np.sum(wrap_angle(np.diff(ours.segment_headings()))))) \
             if ours is not None and len(ours.xy) > 2 else 0.0
         wait_lane = through[0] if len(through) > 1 else ""  # a turn SUMO lets wait inside, at its internal junction
@@ -778,6 +785,7 @@ def _had_red_at_entry(junction: JunctionAhead, lane: str) -> bool:
 
 
 MERGE_DISTANCE_M = 2.5  # paths whose centre lines come closer than this without crossing merge
+BODY_MARGIN_M = 0.25  # around the ego's body, where a foe's may touch it (the ego's tracking error in a turn)
 
 
 def _where_paths_meet(ours: LanePath, foe: LanePath, foe_entry_s: float) -> tuple[float, float, float] | None:

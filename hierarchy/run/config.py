@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -29,7 +30,7 @@ SUPERVISORS = ("safety", "none")
 class RunConfig:
     """Everything one episode needs; the defaults drive the highway with the keep-lane policy."""
 
-    scenario: str | Scenario = "highway"  # a built-in name, a .toml / .sumocfg path, or a Scenario
+    scenario: str | os.PathLike | Scenario = "highway"  # a built-in name, a .toml / .sumocfg path, or a Scenario
     policy: str | Any = "keep-lane"  # a spec of hierarchy.policies.SPEC_FORMS: a name, or a policy object / function
     seed: int = 0
     duration_s: float | None = None
@@ -52,6 +53,8 @@ class RunConfig:
     brake_steer: BrakeSteerConfig | None = field(default_factory=BrakeSteerConfig)  # None: stuck steering, brakes only
 
     def __post_init__(self) -> None:
+        if isinstance(self.scenario, os.PathLike):
+            object.__setattr__(self, "scenario", os.fspath(self.scenario))
         if not isinstance(self.scenario, (str, Scenario)):
             raise ValueError(f"RunConfig.scenario must be a name, a path or a Scenario, got {self.scenario!r}")
         if not isinstance(self.policy, str) and not (hasattr(self.policy, "act") or callable(self.policy)):

@@ -1,6 +1,7 @@
 """The safety supervisor on staged situations (synthetic straight lanes, tracks placed by hand)."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -306,6 +307,28 @@ def test_at_any_speed_a_lane_change_starts_only_with_room_to_finish_it_before_a_
     assert change_right(12.0, 40.0).override_reason == "no_room_to_finish_lane_change"
     assert change_right(12.0, 60.0).approved is Maneuver.CHANGE_RIGHT
     assert change_right(12.0, math.inf).approved is Maneuver.CHANGE_RIGHT  # green: no line to stop at
+
+
+def test_a_lane_change_starts_only_with_room_to_finish_it_before_a_junction_where_ways_cross(straight_world):
+    """Carried into a junction, a change leaves the ego on the connection of the lane it left, aimed at the other's
+    (random town dqn 6107: begun 17 m short of the line at 12.7 m/s, it ran off the road); a highway's merges and
+    forks, where no way crosses the ego's, do not hold a change."""
+    from hierarchy.types import FoePath, JunctionAhead, RouteContext
+
+    supervisor = SafetySupervisor()
+    across = FoePath(straight_world(EGO).lanes.ego_lane, 100.0, 110.0, 9.0, math.pi / 2)
+    merging = replace(across, angle_rad=0.0)
+
+    def change_right(junction_m, foe, turn_rad=0.0):
+        junction = JunctionAhead(junction_m, "G", 20.0, (foe,), turn_rad=turn_rad)
+        route = RouteContext(("e",), required_lane_offset=-1, distance_to_mandatory_change_m=80.0, junction=junction)
+        world = staged(straight_world, [], ego=EgoState(500.0, LANE_WIDTH_M, 0.0, 12.0), route=route)
+        return supervisor.review(world, Maneuver.CHANGE_RIGHT)
+
+    assert change_right(40.0, across).override_reason == "no_room_to_finish_lane_change"  # 48 m needed at 12 m/s
+    assert change_right(60.0, across).approved is Maneuver.CHANGE_RIGHT
+    assert change_right(40.0, merging).approved is Maneuver.CHANGE_RIGHT
+    assert change_right(40.0, merging, turn_rad=math.pi / 2).override_reason == "no_room_to_finish_lane_change"
 
 
 def test_just_out_of_a_junction_no_lane_change_while_a_car_comes_out_of_it_beside(straight_world):

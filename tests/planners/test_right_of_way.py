@@ -359,3 +359,27 @@ def test_the_cars_standing_at_their_lines_are_those_an_all_way_stop_lets_go_firs
     queued = Track(2, np.array([40.0, 1.75, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=math.pi)
     pulling_off = Track(3, np.array([17.0, 1.75, -3.0, 0.0]), np.eye(4) * 0.04)
     assert waiting_at_their_lines(junction("w"), (at_line, queued, pulling_off), GapAcceptance()) == {1}
+
+
+def test_inside_the_ego_waits_for_what_it_cannot_see_only_where_it_stands_clear_of_every_conflict_zone():
+    """Two roads cross the ego's straight way 9 and 16 m past its line. Short of the first zone, the ego waits there
+    while a car it cannot see might reach either: it could not stand between the two. Once in the first zone, what
+    it cannot see on the second no longer stops it short of the second, where its tail would stand in the first
+    (random town priority-33, fsm and dqn 6106: the ego crept zone by zone for view, stopped with its body in a
+    zone it had entered, and a car from there hit it); a car it sees coming on the second still does."""
+    straight = LanePath.of_polyline(":c_0", np.array([[0.0, 0.0], [30.0, 0.0]]), 3.5, 13.9)
+    crossing_at = {x: LanePath.of_polyline(f"n{x}", np.array([[x, -200.0], [x, 20.0]]), 3.5, 13.9) for x in (9.0, 16.0)}
+    first, second = (FoePath(crossing_at[x], 195.0, 200.0, x, math.pi / 2) for x in (9.0, 16.0))
+    config = GapAcceptance()
+    reach = conflict_reach_m(math.pi / 2, config)
+
+    def inside(past_m):
+        return JunctionAhead(-past_m, "m", straight.length_m, (first, second))
+
+    unseen_on_the_second = (None, 200.0 - reach - 13.9)  # a car not seen, 1 s from the second zone
+    wait = give_way(inside(2.0), (), 2.0, 4.7, config, unseen=unseen_on_the_second)
+    assert wait.reason == "view_blocked"
+    assert wait.stop_m == pytest.approx(9.0 - reach - config.crossing_clearance_m - 2.0)  # short of the first zone
+    assert give_way(inside(8.0), (), 2.0, 4.7, config, unseen=unseen_on_the_second) is None  # in the first zone
+    coming = car(16.0, -20.0, 0.0, 10.0)  # seen on the second road, 1.8 s from its zone
+    assert give_way(inside(8.0), (coming,), 2.0, 4.7, config).reason == "foe_approaching"

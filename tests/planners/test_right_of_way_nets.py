@@ -8,13 +8,14 @@ reports is checked, and tracks staged on the foes' paths are handed to the gap a
 
 import math
 import subprocess
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from hierarchy.types import LEFT, RIGHT, SensorCoverage, Track
 from perception.sensor import DEFAULT_FIELDS_OF_VIEW
-from planners.right_of_way import GapAcceptance, conflict_reach_m, give_way, reason_to_wait
+from planners.right_of_way import GapAcceptance, conflict_reach_m, conflict_zone, give_way, reason_to_wait
 from planners.unseen_traffic import EgoView, UnseenTraffic
 from scenarios.binaries import sumo_binary
 from scenarios.scenario import Scenario
@@ -94,6 +95,22 @@ def test_the_minor_road_yields_to_the_major_one_and_not_the_other_way(nets):
     # the major-road ego does not wait for the minor road
     from_south = next(f for f in major.foes if f.path.lane_ids[0].startswith("s_in"))
     assert reason_to_wait(major, (car_on(from_south, from_south.conflict_s - 20.0, 10.0),), 8.0, 4.7) is None
+
+
+def test_a_trucks_body_turning_into_the_road_beside_the_ego_widens_the_conflict_to_the_egos_line(nets):
+    """The major road's left turn into the road the minor-road ego comes from: the two centre lines cross 6.9 m past
+    the ego's line, but a 12-m truck of the traffic, laid along the chord of its turn, sweeps over the line, and the
+    ego's creep for view must stop short of where bodies can touch, not of where centre lines cross (random town
+    priority-15, random policy 3,022,088: a truck turning there hit the creeping ego 3.6 m past its line)."""
+    minor = junction_seen_on(nets["priority"], ("s_in", "n_out"))
+    config = GapAcceptance()
+    into_the_egos_road = next(f for f in minor.foes if f.path.lane_ids[0].startswith("e_in")
+                              and abs(f.path.segment_headings()[-1] + math.pi / 2) < 0.3)
+    centre_lines_m = into_the_egos_road.ego_conflict_s - conflict_reach_m(into_the_egos_road.angle_rad, config)
+    assert centre_lines_m > 3.0 and conflict_zone(into_the_egos_road, config).ego_start_m <= 0.5
+    everything_unseen = tuple(f.entry_s - 10.0 for f in minor.foes)
+    wait = give_way(replace(minor, distance_m=1.0), (), 0.0, 4.7, config, unseen=everything_unseen)  # at the line
+    assert wait.reason == "view_blocked" and wait.stop_m <= 1.0 + 0.5
 
 
 def test_inside_a_junction_entered_with_priority_the_world_still_gives_the_junction(nets):

@@ -83,6 +83,7 @@ from perception.tracker import TrackerConfig
 from planners.right_of_way import GapAcceptance
 from planners.trajectory.idm import IDMParams
 from planners.trajectory.planner import TrajectoryConfig
+from scenarios.random_net import RandomNetConfig, generate_random_net
 from scenarios.world import SumoWorld, WorldConfig
 
 SOAK_CASES = [("highway", "dqn", 3001412, 1600.0), ("highway", "random", 3001625, 600.0),
@@ -152,11 +153,15 @@ def all_faults_case(name: str, **changes) -> list[bool]:
 
 
 @pytest.fixture
-def blind_to_what_stands_in_priority_junctions(monkeypatch):
-    """The world as it was: inside a junction entered with priority it gave the stack no junction."""
+def the_stack_as_then(monkeypatch):
+    """The world and the supervisor as they were: inside a junction entered with priority the world gave the stack no
+    junction, its conflict zones were where the centre lines cross (not where the bodies may touch), and no rule held
+    a lane change short of a junction where ways cross."""
     seen_inside = SumoWorld._seen_inside
     monkeypatch.setattr(SumoWorld, "_seen_inside",
                         lambda self: None if self._in_junction_giving_way is None else seen_inside(self))
+    monkeypatch.setattr("scenarios.world.where_bodies_meet", lambda *args, **kwargs: None)
+    monkeypatch.setattr("hierarchy.supervisor.distance_to_crossing_m", lambda *args, **kwargs: float("inf"))
 
 
 @pytest.mark.parametrize("name", ["inside_with_priority", "standing_in_the_turn"])
@@ -166,7 +171,7 @@ def test_inside_a_junction_entered_with_priority_the_ego_minds_what_stands_in_it
     # 4 m ahead and 2.6 m left of its turn; 3,004,586: the same turn under strong noise. No check looked: the
     # world gave the junction inside only when entered giving way
     assert True not in all_faults_case(name)
-    request.getfixturevalue("blind_to_what_stands_in_priority_junctions")
+    request.getfixturevalue("the_stack_as_then")
     # (and with the minimal-risk stop at the line, as then: 2 m short of it, 3,004,586 never enters the junction)
     assert all_faults_case(name, safety=SupervisorConfig(junction_stop_short_m=0.0))[-1:] == [True]
 
@@ -347,3 +352,31 @@ def test_a_truck_turning_past_an_ego_standing_in_its_lane_is_not_the_egos_fault(
     result = run_episode(config)
     assert [(c.kind, c.ego_at_fault) for c in result.collisions] == [("hit_while_standing", False)]
     assert result.metrics["actuator_fault_s"] > 15.0
+
+
+@pytest.fixture(scope="module")
+def priority_towns(tmp_path_factory) -> dict[int, Path]:
+    """The random towns (``drivestack generate-net --junctions priority --seed N``) these cases were found on."""
+    folder = tmp_path_factory.mktemp("towns")
+    return {seed: generate_random_net(folder, RandomNetConfig(seed=seed, junctions="priority")) for seed in (15, 33)}
+
+
+def test_the_creep_for_view_stops_short_of_where_a_turning_trucks_body_reaches(priority_towns):
+    # nominal random-town soak, random 3,022,088 on town 15: on a minor road, held for what it could not see, the ego
+    # crept past its line towards the first crossing of its path with a foe's centre line (7 m in) as a 12-m truck
+    # from the major road turned left out beside the ego's lane, its body over the ego's line (right_of_way, at
+    # fault, 3.6 m in). The conflict zone now begins where the bodies can touch (FoePath.contact; unit tests in
+    # tests/hierarchy/test_geometry.py and tests/planners/test_right_of_way_nets.py)
+    config = RunConfig(scenario=priority_towns[15], policy="random", seed=3022088, density_veh_h_lane=100.0,
+                       duration_s=120.0)
+    assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
+
+
+@pytest.mark.parametrize("policy", ["fsm", "dqn"])
+def test_inside_a_junction_the_ego_does_not_stand_in_a_zone_it_entered_for_what_it_cannot_see(priority_towns, policy):
+    # unseen-town junction bench, fsm and dqn seed 6106 on town 33: creeping for view, the ego went on zone by zone
+    # while each next foe's way looked clear, stopped 19 m in, short of a zone it could not see up, with its body in a
+    # zone it had entered, and a car from there drove into it (right_of_way, at fault, 217.3 s); the unit test of the
+    # rule is in tests/planners/test_right_of_way.py
+    config = RunConfig(scenario=priority_towns[33], policy=policy, seed=6106, duration_s=230.0)
+    assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []

@@ -38,3 +38,11 @@ def test_the_runs_supervisor_configuration_reaches_the_dqns_mask():
         supervisor = runner.stack.supervisor
         assert supervisor.config is safety
         assert runner.policy._allowed == supervisor.allowed  # the mask is this run's supervisor's
+
+
+def test_a_scenario_path_may_be_a_path_object_and_anything_else_is_named():
+    from pathlib import Path
+
+    assert RunConfig(scenario=Path("runs/nets/town.toml")).scenario == "runs/nets/town.toml"
+    with pytest.raises(ValueError, match="RunConfig.scenario must be a name, a path or a Scenario, got 3"):
+        RunConfig(scenario=3)
