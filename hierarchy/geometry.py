@@ -75,17 +75,17 @@ def boxes_overlap_pairwise(centres: np.ndarray, headings: np.ndarray, half_size:
     return meets
 
 
-def _points_along(path: LanePath, s: np.ndarray) -> np.ndarray:
+def points_along(path: LanePath, s: np.ndarray) -> np.ndarray:
     """Points (n, 2) at arc lengths ``s`` of ``path``, continued straight beyond either end."""
     x, y, heading = path.pose_at(s)
     beyond = np.minimum(s, 0.0) + np.maximum(s - path.length_m, 0.0)
     return np.stack([x + beyond * np.cos(heading), y + beyond * np.sin(heading)], axis=1)
 
 
-def _bodies_along(path: LanePath, front_s: np.ndarray, length_m: float) -> tuple[np.ndarray, np.ndarray]:
+def bodies_along(path: LanePath, front_s: np.ndarray, length_m: float) -> tuple[np.ndarray, np.ndarray]:
     """Centres and headings of bodies ``length_m`` long with their fronts at ``front_s`` on ``path``, laid as SUMO
     lays a vehicle: along the chord from its rear's place on the path to its front's."""
-    front, rear = _points_along(path, front_s), _points_along(path, front_s - length_m)
+    front, rear = points_along(path, front_s), points_along(path, front_s - length_m)
     chord = front - rear
     return (front + rear) / 2, np.arctan2(chord[:, 1], chord[:, 0])
 
@@ -99,12 +99,12 @@ def where_bodies_meet(ours: LanePath, foe: LanePath, foe_entry_s: float, ego_siz
     may, and the same of the other vehicle on ``foe``; None when the two stay apart."""
     ego_length, ego_width = ego_size_m
     fronts = np.arange(0.0, ours.length_m + ego_length + 1e-9, step_m)
-    centres, headings = _bodies_along(ours, fronts, ego_length)
+    centres, headings = bodies_along(ours, fronts, ego_length)
     half = (ego_length / 2 + margin_m, ego_width / 2 + margin_m)
     spans = []
     for length, width in foe_sizes_m:
         foe_fronts = np.arange(foe_entry_s, foe.length_m + length + 1e-9, step_m)
-        foe_centres, foe_headings = _bodies_along(foe, foe_fronts, length)
+        foe_centres, foe_headings = bodies_along(foe, foe_fronts, length)
         meets = boxes_overlap_pairwise(centres, headings, half, foe_centres, foe_headings, (length / 2, width / 2))
         ego_at, foe_at = np.nonzero(meets)
         if len(ego_at):

@@ -113,6 +113,7 @@ class Track:
     heading_rad: float = math.nan  # the way it last moved (faster than a walk); nan: never seen moving
     indicator: int = 0  # the turn signal it shows (LEFT, RIGHT, 0: none) ...
     indicator_on_s: float = 0.0  # ... and for how long without a break
+    turn_rate_radps: float = 0.0  # how fast it turns, left positive, as its filter sees it (0: a constant-velocity one)
 
     @property
     def position(self) -> np.ndarray:

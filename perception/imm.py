@@ -106,6 +106,12 @@ def predict(x: np.ndarray, P: np.ndarray, mu: np.ndarray, dt: float, accel_varia
     return x1, P1, predicted_mu
 
 
+def turn_rate_radps(mu: np.ndarray, config: ImmConfig) -> np.ndarray:
+    """Each track's turn rate as its modes see it: their rates (0, + and - ``turn_rate_radps``) weighted by the
+    modes' probabilities ``mu`` (n, 3)."""
+    return config.turn_rate_radps * (mu[:, 1] - mu[:, 2])
+
+
 def update(x: np.ndarray, P: np.ndarray, mu: np.ndarray, z: np.ndarray,
            R: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Update every mode of n tracks with their n measurements (H = I); the new mode probabilities."""

@@ -255,10 +255,12 @@ class MultiObjectTracker:
         lit = (self.indicator[index] != 0) & (t - self.indicator_seen[index] <= c.indicator_hold_s + 1e-9)
         indicator = np.where(lit, self.indicator[index], 0)
         indicator_on_s = np.where(lit, t - self.indicator_since[index], 0.0)
+        turn_rate = imm.turn_rate_radps(self.mu[index], c.imm) if c.motion_model == "imm" else np.zeros(len(index))
         columns = zip(self.ids[index].tolist(), self.size[index].tolist(), (t - self.born[index]).tolist(),
                       self.updated[index].tolist(), self.heading[index].tolist(), indicator.tolist(),
-                      indicator_on_s.tolist())
+                      indicator_on_s.tolist(), turn_rate.tolist())
         return [Track(track_id=track_id, mean=x[k], covariance=P[k], length_m=size[0], width_m=size[1], age_s=age,
-                      last_update_s=updated, heading_rad=heading, indicator=lit_side, indicator_on_s=on_s)
-                for k, (track_id, size, age, updated, heading, lit_side, on_s) in enumerate(columns)]
+                      last_update_s=updated, heading_rad=heading, indicator=lit_side, indicator_on_s=on_s,
+                      turn_rate_radps=rate)
+                for k, (track_id, size, age, updated, heading, lit_side, on_s, rate) in enumerate(columns)]
 

@@ -32,7 +32,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from hierarchy.geometry import boxes_overlap
+from hierarchy.geometry import bodies_along, boxes_overlap
 from hierarchy.types import FoePath, GiveWay, JunctionAhead, LanePath, Track
 from hierarchy.validation import require_finite
 
@@ -55,6 +55,7 @@ class GapAcceptance:
     wait_inside: bool = True  # a turn across oncoming traffic may wait at the net's waiting point inside the junction
     yellow_stop_decel_mps2: float = 3.0  # a foe at amber or red that can stop at this braking stops
     crossing_horizon_s: float = 3.0  # how far ahead a track moving across the ego's path is predicted
+    min_turn_rate_radps: float = 0.1  # a track turning faster is predicted along its turn too
     crossing_lookahead_m: float = 40.0
     crossing_clearance_m: float = 0.5  # beside both bodies, when a crossing track is in the ego's way
     priority_crossing_clearance_m: float = 0.25  # the same, for a moving car whose connection gives way to the ego's
@@ -485,6 +486,62 @@ def short_of_conflict_zones(junction: JunctionAhead, travel_m: float, ego_length
     return travel_m
 
 
+def predicted_motions(track: Track, steps_s: np.ndarray, config: GapAcceptance,
+                      foes: tuple[FoePath, ...] = ()) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Where a moving track may be at ``steps_s`` ahead, and heading which way: straight on along its velocity;
+    along each of the ``foes``' connections it drives on, at its speed; and, while its filter sees it turn
+    (``Track.turn_rate_radps`` beyond ``min_turn_rate_radps``), along that turn (random town 3,023,141: a car
+    turning left out of the junction beside the ego, predicted straight on, passed clear of the ego's path, and
+    turning met the ego's front; its filter saw the turn 1 s late, the net's connection at once)."""
+    speed, heading = track.speed_mps, math.atan2(track.mean[3], track.mean[2])
+    motions = [(track.mean[:2] + steps_s[:, None] * track.mean[2:4], np.full(len(steps_s), heading))]
+    for foe in foes:
+        on, s = _on_path(track, foe.path, config)
+        if on and s < foe.path.length_m:  # its front on the path, its body along the chord to its rear, as SUMO's
+            motions.append(bodies_along(foe.path, s + track.length_m / 2 + speed * steps_s, track.length_m))
+    rate = track.turn_rate_radps
+    if abs(rate) >= config.min_turn_rate_radps:
+        headings = heading + rate * steps_s
+        motions.append((track.mean[:2] + (speed / rate) * np.stack([np.sin(headings) - math.sin(heading),
+                                                                     math.cos(heading) - np.cos(headings)], axis=1),
+                        headings))
+    return motions
+
+
+def _gap_to_moving_m(track: Track, points: np.ndarray, headings: np.ndarray, steps_s: np.ndarray, path: LanePath,
+                     sweep: EgoSweep, front_s: float, ego_speed_mps: float, ego_length_m: float, ego_width_m: float,
+                     clearance_m: float, own_green: bool, config: GapAcceptance) -> float | None:
+    """How far the ego may drive short of a moving track at ``points`` (``headings``) ``steps_s`` ahead, or None when
+    it passes clear of the ego's sweep, passes before the ego could get there, or comes after the ego has cleared;
+    ``own_green``: it entered on its own fresh green while the ego clears after its own, and lets the ego clear
+    when it can stop."""
+    half_along_m = track.width_m / 2  # it lies across the path
+    s, d = path.project(points)
+    corridor = ego_width_m / 2 + track.length_m / 2 + clearance_m
+    in_way = (np.abs(d) < corridor) & (s > front_s - 2 * half_along_m) \
+        & (s < front_s + config.crossing_lookahead_m) & (s < path.length_m)
+    # where its body meets the ego's sweep, not its centre: a 12-m truck turning into the ego's exit reached 6 m
+    # nearer than its centre (town soak 3,004,422 with the minimal-risk stop at the line)
+    half_size = (track.length_m / 2, track.width_m / 2)
+    meetings = [(k, pose) for k in np.flatnonzero(in_way)
+                for pose in (sweep.first_meeting(points[k], float(headings[k]), half_size),) if pose is not None]
+    if not meetings:
+        return None
+    gap = min(sweep.travel_before_m(pose) for _, pose in meetings)
+    enters_s = float(steps_s[meetings[0][0]])
+    if own_green and track.speed_mps / (2.0 * max(enters_s, 0.05)) <= config.yellow_stop_decel_mps2:
+        return None  # it can stop (v^2 / 2d, d = v t): it lets the ego clear
+    passed_s = enters_s + (track.length_m + 2 * corridor) / track.speed_mps
+    clear_s = time_to_cover_s(gap + ego_length_m + 2 * (half_along_m + clearance_m), ego_speed_mps,
+                              config.start_accel_mps2)
+    # the earliest it could get there, going now: standing is no arrival "never", or the ego, let go, moves off into
+    # the track's way and stops again at the next tick
+    arrive_s = time_to_cover_s(gap, ego_speed_mps, config.start_accel_mps2)
+    if clear_s + config.margin_s < enters_s or arrive_s > passed_s + config.margin_s:
+        return None
+    return gap
+
+
 def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, ego_width_m: float,
                      tracks: tuple[Track, ...], junction: JunctionAhead | None,
                      config: GapAcceptance = GapAcceptance()) -> GiveWay | None:
@@ -521,38 +578,16 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
             # rather than stop across its path (stopped there, it stood with its tail in that car's lane)
             clearance = config.crossing_clearance_m if foe is None or junction.foes[foe].yields_to_it \
                 else config.priority_crossing_clearance_m
-            points = track.mean[:2] + steps[:, None] * track.mean[2:4]
-            half_along_m = track.width_m / 2  # it lies across the path
-            s, d = path.project(points)
-            corridor = ego_width_m / 2 + track.length_m / 2 + clearance
-            in_way = (np.abs(d) < corridor) & (s > front_s - 2 * half_along_m) \
-                & (s < front_s + config.crossing_lookahead_m) & (s < path.length_m)
-            if not in_way.any():
-                continue
-            # where its body meets the ego's sweep, not its centre: a 12-m truck turning into the ego's exit reached
-            # 6 m nearer than its centre (town soak 3,004,422 with the minimal-risk stop at the line)
             if clearance not in sweeps:
                 sweeps[clearance] = EgoSweep.along(path, ego_length_m, ego_width_m, clearance,
                                                    config.crossing_lookahead_m)
-            sweep = sweeps[clearance]
-            heading, half_size = math.atan2(track.mean[3], track.mean[2]), (track.length_m / 2, track.width_m / 2)
-            meetings = [(k, sweep.first_meeting(points[k], heading, half_size)) for k in np.flatnonzero(in_way)]
-            meetings = [(k, pose) for k, pose in meetings if pose is not None]
-            if not meetings:
+            own_green = clearing and foe is not None and states[foe] in ("g", "G")
+            gaps = [_gap_to_moving_m(track, points, headings, steps, path, sweeps[clearance], front_s, ego_speed_mps,
+                                     ego_length_m, ego_width_m, clearance, own_green, config)
+                    for points, headings in predicted_motions(track, steps, config, junction.foes)]
+            if all(gap is None for gap in gaps):
                 continue
-            gap = min(sweep.travel_before_m(pose) for _, pose in meetings)
-            enters_s = float(steps[meetings[0][0]])
-            if clearing and foe is not None and states[foe] in ("g", "G") and \
-                    track.speed_mps / (2.0 * max(enters_s, 0.05)) <= config.yellow_stop_decel_mps2:
-                continue  # it entered on its fresh green and can stop (v^2 / 2d, d = v t): it lets the ego clear
-            passed_s = enters_s + (track.length_m + 2 * corridor) / track.speed_mps
-            clear_s = time_to_cover_s(gap + ego_length_m + 2 * (half_along_m + clearance), ego_speed_mps,
-                                      config.start_accel_mps2)
-            # the earliest it could get there, going now: standing is no arrival "never", or the ego, let go, moves off
-            # into the track's way and stops again at the next tick
-            arrive_s = time_to_cover_s(gap, ego_speed_mps, config.start_accel_mps2)
-            if clear_s + config.margin_s < enters_s or arrive_s > passed_s + config.margin_s:
-                continue
+            gap = min(gap for gap in gaps if gap is not None)
         else:
             lies = _heading_at(junction.foes[foe].path, track.mean[None, :2]) if foe is not None \
                 else track.heading_rad

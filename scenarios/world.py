@@ -691,7 +691,9 @@ class SumoWorld:
         crossing = sum(sumo.lane.getLength(p) for p in through)
         yielded = tuple(dict.fromkeys(sumo.lane.getFoes(lane, to_lane)))  # the net's foes, whatever the signal shows
         internal = set(f for f in yielded if f.startswith(":")) | {f for p in through for f in sumo.lane.getInternalFoes(p)}
-        approaches = {road.base_lane(f) for f in internal} | {f for f in yielded if not f.startswith(":")}
+        node = road.net.getLane(lane).getEdge().getToNode()
+        approaches = {approach.getID() for edge in node.getIncoming() for approach in edge.getLanes()
+                      if not approach.getID().startswith(":")}
         ours = road.path_through(through) if through else None
         ego_size = (self.config.ego_length_m, self.config.ego_width_m)
         traffic_sizes = sorted({(v.length_m, v.width_m) for v in self.scenario.vehicle_types} | {ego_size})
@@ -703,16 +705,15 @@ class SumoWorld:
             meeting = []
             for conn in approach_lane.getOutgoing():
                 chain = road.via_lanes(conn)
-                if not chain or not internal.intersection(chain):
+                if not chain or ours is None:
                     continue
                 foe = road.path_through([approach, *chain])
-                if ours is None:
-                    continue
-                met = _where_paths_meet(ours, foe, entry)
+                # the net's foes meet the ego's where their centre lines do; any connection may where the bodies do
+                met = _where_paths_meet(ours, foe, entry) if internal.intersection(chain) else None
                 contact = where_bodies_meet(ours, foe, entry, ego_size, traffic_sizes, BODY_MARGIN_M)
                 if met is None and contact is not None and contact[0] < crossing:
                     met = (contact[0], contact[2], math.nan)  # the centre lines stay apart, a turning truck's body not
-                if met is None:  # the net lists it, but the two never come close (e.g. into side by side lanes)
+                if met is None:  # the two never come close (e.g. into side by side lanes)
                     continue
                 meeting.append((chain, foe, met, contact))
                 if gives_way_to:
@@ -724,7 +725,6 @@ class SumoWorld:
             if ours is not None and len(ours.xy) > 2 else 0.0
         wait_lane = through[0] if len(through) > 1 else ""  # a turn SUMO lets wait inside, at its internal junction
         wait_at = sumo.lane.getLength(wait_lane) if wait_lane else 0.0
-        node = road.net.getLane(lane).getEdge().getToNode()
         area = np.asarray(node.getShape(), dtype=float)[:, :2] if len(node.getShape()) >= 3 else None
         return JunctionAhead(0.0, "", crossing, tuple(foes), road.path_through([to_lane]), frozenset(foe_lanes),
                              turn, wait_at, wait_lane, area_xy=area)

@@ -193,3 +193,17 @@ def test_perception_is_established_as_soon_as_a_track_is_confirmed():
     assert not tracker.established
     drive(tracker, [frame(0.2, [[24.0, 0.0]])])
     assert tracker.established and len(tracker.confirmed_tracks(0.2)) == 1
+
+
+def test_a_car_turning_left_is_tracked_turning_left_one_driving_straight_is_not():
+    """The filter's turn rate (its modes' rates by their probabilities), which the crossing check predicts along."""
+    def on_circle(t, rate):  # 6 m/s on a circle turning at ``rate`` (left positive), from heading east
+        heading = rate * t
+        return frame(t, [[10.0 * np.sin(heading), 10.0 * (1.0 - np.cos(heading))]] if rate else [[6.0 * t, 0.0]],
+                     velocity=(6.0 * np.cos(heading), 6.0 * np.sin(heading)))
+
+    turning = drive(MultiObjectTracker(), [on_circle(0.1 * k, 0.6) for k in range(25)])[-1]
+    straight = drive(MultiObjectTracker(), [on_circle(0.1 * k, 0.0) for k in range(25)])[-1]
+    assert turning[0].turn_rate_radps > 0.3 and abs(straight[0].turn_rate_radps) < 0.1
+    cv = drive(MultiObjectTracker(TrackerConfig(motion_model="cv")), [on_circle(0.1 * k, 0.6) for k in range(25)])[-1]
+    assert cv[0].turn_rate_radps == 0.0  # a constant-velocity filter sees no turn

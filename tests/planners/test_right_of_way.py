@@ -383,3 +383,19 @@ def test_inside_the_ego_waits_for_what_it_cannot_see_only_where_it_stands_clear_
     assert give_way(inside(8.0), (), 2.0, 4.7, config, unseen=unseen_on_the_second) is None  # in the first zone
     coming = car(16.0, -20.0, 0.0, 10.0)  # seen on the second road, 1.8 s from its zone
     assert give_way(inside(8.0), (coming,), 2.0, 4.7, config).reason == "foe_approaching"
+
+
+def test_a_track_its_filter_sees_turning_is_predicted_along_its_turn_too():
+    """A car beside the ego's path inside the junction, turning left into it: predicted straight on it passes clear;
+    along the turn its filter sees, it comes into the ego's way (random town 3,023,141: the ego crept on towards
+    where the straight-line prediction had a left-turner pass, and met it turning)."""
+    area = np.array([[0.0, -12.0], [30.0, -12.0], [30.0, 12.0], [0.0, 12.0]])
+    straight = LanePath.of_polyline(":s_0", np.array([[-50.0, 0.0], [60.0, 0.0]]), 3.5, 13.9)
+    path = replace(straight, ego_s=49.65)  # the ego's front 2 m into the junction
+    inside = replace(junction(), area_xy=area)
+    beside = Track(5, np.array([5.0, -4.5, 6.0, 0.0]), np.eye(4) * 0.04, lane_index=None)  # eastbound, 4.5 m right
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (beside,), inside) is None
+    turning = replace(beside, turn_rate_radps=0.5)  # left, on a 12-m radius
+    wait = crossing_in_path(path, 3.0, 4.7, 1.85, (turning,), inside)
+    assert wait is not None and wait.reason == "crossing_traffic" and wait.stop_m < 10.0  # short of x = 12
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (turning,), inside, GapAcceptance(min_turn_rate_radps=0.6)) is None

@@ -132,7 +132,7 @@ def test_on_the_minor_road_the_ego_needs_to_see_far_enough_along_the_major_one(n
     them (front and side cones only: what the sensor had before) a car may come unseen and the ego waits."""
     minor, pose = approach(nets["priority"], ("s_in", "n_out"), short_m=20.0)
     config = GapAcceptance()
-    zone_s = tuple(f.conflict_s - conflict_reach_m(f.angle_rad, config) for f in minor.foes)
+    zone_s = tuple(conflict_zone(f, config).start_s for f in minor.foes)
     view_of = {}
     for name, cones in (("default", DEFAULT_FIELDS_OF_VIEW),
                         ("no corner radars", tuple(f for f in DEFAULT_FIELDS_OF_VIEW if "corner" not in f.name))):

@@ -5,14 +5,14 @@ import math
 import numpy as np
 
 from hierarchy.types import FieldOfView, SensorCoverage, Track
-from planners.right_of_way import GapAcceptance, conflict_reach_m
+from planners.right_of_way import GapAcceptance, conflict_zone
 from planners.unseen_traffic import EgoView, UnseenTraffic, UnseenTrafficConfig
 from tests.planners.test_right_of_way import ENTRY_S, ONCOMING, junction
 
 EGO = np.array([-5.0, -1.75])  # 5 m short of the stop line, heading east; oncoming traffic comes west along y = 1.75
 WIDE = SensorCoverage((FieldOfView("all_round", 0.0, math.pi, 300.0),))
 SHORT = SensorCoverage((FieldOfView("front", 0.0, math.radians(80), 60.0),))
-ZONE_S = junction().foes[0].conflict_s - conflict_reach_m(junction().foes[0].angle_rad, GapAcceptance())
+ZONE_S = conflict_zone(junction().foes[0], GapAcceptance()).start_s
 
 
 def truck_at(x: float, y: float, vx: float = 0.0) -> Track:
