@@ -80,7 +80,7 @@ from perception.health import HealthConfig
 from perception.pipeline import PerceptionConfig
 from perception.sensor import DEFAULT_FIELDS_OF_VIEW, SensorConfig
 from perception.tracker import TrackerConfig
-from planners.right_of_way import GapAcceptance
+from planners.right_of_way import GapAcceptance, predicted_motions
 from planners.trajectory.idm import IDMParams
 from planners.trajectory.planner import TrajectoryConfig
 from scenarios.random_net import RandomNetConfig, generate_random_net
@@ -152,16 +152,27 @@ def all_faults_case(name: str, **changes) -> list[bool]:
     return [c.ego_at_fault for c in run_episode(replace(config, **changes)).collisions]
 
 
+def straight_on_only(track, steps_s, config, foes=()):
+    """The crossing check's prediction as it was: along the track's velocity alone."""
+    return predicted_motions(track, steps_s, config)[:1]
+
+
 @pytest.fixture
-def the_stack_as_then(monkeypatch):
-    """The world and the supervisor as they were: inside a junction entered with priority the world gave the stack no
-    junction, its conflict zones were where the centre lines cross (not where the bodies may touch), and no rule held
-    a lane change short of a junction where ways cross."""
+def before_the_bodies(monkeypatch):
+    """The stack before 2026-12-22: conflict zones where the centre lines cross (not where the bodies may touch), a
+    track crossing the ego's path predicted straight on, and no rule holding a lane change short of a junction where
+    ways cross; the episodes found before then meet their situations again."""
+    monkeypatch.setattr("scenarios.world.where_bodies_meet", lambda *args, **kwargs: None)
+    monkeypatch.setattr("planners.right_of_way.predicted_motions", straight_on_only)
+    monkeypatch.setattr("hierarchy.supervisor.distance_to_crossing_m", lambda *args, **kwargs: float("inf"))
+
+
+@pytest.fixture
+def the_stack_as_then(monkeypatch, before_the_bodies):
+    """The world as it was: inside a junction entered with priority it gave the stack no junction."""
     seen_inside = SumoWorld._seen_inside
     monkeypatch.setattr(SumoWorld, "_seen_inside",
                         lambda self: None if self._in_junction_giving_way is None else seen_inside(self))
-    monkeypatch.setattr("scenarios.world.where_bodies_meet", lambda *args, **kwargs: None)
-    monkeypatch.setattr("hierarchy.supervisor.distance_to_crossing_m", lambda *args, **kwargs: float("inf"))
 
 
 @pytest.mark.parametrize("name", ["inside_with_priority", "standing_in_the_turn"])
@@ -208,13 +219,14 @@ def test_a_partial_dropout_that_thins_the_tracks_out_is_noticed(monkeypatch):
     assert [c.ego_at_fault for c in run_episode(as_before).collisions] == [True]
 
 
-def test_a_lane_change_given_up_over_the_line_minds_the_car_in_the_lane_it_straddles(monkeypatch):
+def test_a_lane_change_given_up_over_the_line_minds_the_car_in_the_lane_it_straddles(monkeypatch, request):
     # town, fsm, seed 6115: a change left begun behind a car braking for a red light ended over the lane line at
     # walking pace; assigned to the new lane, the ego saw no leader there and drove into the car it still overlapped
     config = RunConfig(scenario="town", policy="fsm", seed=6115, duration_s=35.0, world=AS_FOUND)
     result = run_episode(config)
     assert [c for c in result.collisions if c.ego_at_fault] == []
     monkeypatch.setattr(WorldModel, "leader_in_path", lambda self, margin_m=0.0: None)
+    request.getfixturevalue("before_the_bodies")
     # and with no room asked for a lane change before a red light, as then (the room rules, later, stop that change)
     as_then = replace(config, safety=SupervisorConfig(slow_lane_change_room_m=0.0, lane_change_room_s=0.0))
     assert [c.ego_at_fault for c in run_episode(as_then).collisions] == [True]
@@ -248,21 +260,23 @@ def test_a_lane_level_contact_of_bodies_apart_is_counted_apart_not_as_a_collisio
     assert result.collisions == () and result.metrics["sumo_lane_contacts"] == 1
 
 
-def test_the_minimal_risk_stop_leaves_the_front_on_the_approach():
+def test_the_minimal_risk_stop_leaves_the_front_on_the_approach(request):
     # 3,004,422 (the all-faults soak's rerun): the stop for a frozen sensor aimed at the stop line and ended with the
     # front a few centimetres past it; when the sensor came back at the amber the stack, "inside", drove on to clear
     # the junction, into a 12-m truck turning left into the same exit (front, at fault). It now stands 2 m short of
     # the line. Stopped at the line as then, the ego still drives in, but it now brakes for the truck's body, not its
     # centre, and stands when the truck's tail sweeps into it (not at fault)
     assert all_faults_case("stopped_a_hair_inside") == []
+    request.getfixturevalue("before_the_bodies")
     assert all_faults_case("stopped_a_hair_inside", safety=SupervisorConfig(junction_stop_short_m=0.0)) == [False]
 
 
-def test_a_lane_change_is_not_begun_where_it_cannot_be_finished_before_a_red_light():
+def test_a_lane_change_is_not_begun_where_it_cannot_be_finished_before_a_red_light(request):
     # 3,004,528 (the all-faults soak): a route lane change begun at 5.06 m/s, 10 m before a red light the ego then
     # braked for, went on at walking pace and left the ego standing 49 degrees across both lanes; the car in the lane
     # it had left drove into its tail (hit_from_behind, not at fault by the rules, but the ego's doing)
     assert all_faults_case("change_before_red_at_5_mps") == []
+    request.getfixturevalue("before_the_bodies")
     assert all_faults_case("change_before_red_at_5_mps",
                            safety=SupervisorConfig(slow_lane_change_room_m=0.0, lane_change_room_s=0.0)) == [False]
 
