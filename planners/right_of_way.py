@@ -1,8 +1,8 @@
 """Right of way at a junction, on tracked vehicles: whether the ego must wait at the stop line.
 
-The net says which connections meet the ego's (``JunctionAhead.foes``, each with the point
-where the two paths cross); the tracks say who is on them. Where the ego's link gives way, it
-goes only when every vehicle on a connection it yields to reaches the conflict point at least
+The net says which connections meet the ego's (``JunctionAhead.foes``, each with the point where the two
+paths cross and where the two bodies may touch: the ``conflict_zone``); the tracks say who is on them. Where the
+ego's link gives way, it goes only when every vehicle on a connection it yields to reaches the conflict zone at least
 ``margin_s`` after the ego would have cleared it (from where it is, at ``start_accel_mps2``),
 and the exit lane has room for the ego beyond the junction. A vehicle already inside the
 junction counts on any connection that meets the ego's; one standing short of the junction (at
@@ -546,7 +546,8 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
                      tracks: tuple[Track, ...], junction: JunctionAhead | None,
                      config: GapAcceptance = GapAcceptance()) -> GiveWay | None:
     """Stop short of a track inside the junction, on no lane of the ego's, that moves across the ego's path ahead
-    and will be in the ego's way when the ego gets there, or stands where the ego's body would sweep; None when
+    (any of its ``predicted_motions``) and will be in the ego's way when the ego gets there, or stands where the
+    ego's body would sweep; None when
     every such track passes clear; for a standing one, short of any conflict zone the ego would stand in on the way.
 
     A standing track's box lies along the foe connection it stands on, else the way it last moved, else (never seen
@@ -568,6 +569,9 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
     front_s = path.ego_s + ego_length_m / 2
     stop: float | None = None
     sweeps: dict[float, EgoSweep] = {}  # for the moving tracks, by clearance: each built once, when first needed
+    # along the connections the ego yields to: one that gives way to the ego's is taken to (its car, crept in from a
+    # minor road, predicted on along it, stopped the ego mid-turn in its way, and SUMO's driver drove into its side)
+    yielded_to = tuple(f for f in junction.foes if f.yields_to_it)
     for track in across:
         moving = track.speed_mps > config.moving_mps
         foe = _foe_of(track, junction.foes, config)
@@ -584,7 +588,7 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
             own_green = clearing and foe is not None and states[foe] in ("g", "G")
             gaps = [_gap_to_moving_m(track, points, headings, steps, path, sweeps[clearance], front_s, ego_speed_mps,
                                      ego_length_m, ego_width_m, clearance, own_green, config)
-                    for points, headings in predicted_motions(track, steps, config, junction.foes)]
+                    for points, headings in predicted_motions(track, steps, config, yielded_to)]
             if all(gap is None for gap in gaps):
                 continue
             gap = min(gap for gap in gaps if gap is not None)

@@ -711,15 +711,21 @@ class SumoWorld:
                 # the net's foes meet the ego's where their centre lines do; any connection may where the bodies do
                 met = _where_paths_meet(ours, foe, entry) if internal.intersection(chain) else None
                 contact = where_bodies_meet(ours, foe, entry, ego_size, traffic_sizes, BODY_MARGIN_M)
-                if met is None and contact is not None and contact[0] < crossing:
-                    met = (contact[0], contact[2], math.nan)  # the centre lines stay apart, a turning truck's body not
+                # the centre lines stay apart, a turning truck's body not; where the two touch only as the ego stands
+                # at its line, the other passes its approach lane, and the lane keeping has that
+                if met is None and contact is not None and contact[0] < crossing \
+                        and contact[1] + ego_size[0] > BODY_CONTACT_PAST_LINE_M:
+                    met = (contact[0], contact[2], math.nan)
                 if met is None:  # the two never come close (e.g. into side by side lanes)
                     continue
                 meeting.append((chain, foe, met, contact))
                 if gives_way_to:
                     foe_lanes.update(chain)
             away = _indicators_away(approach_lane, {chain[0] for chain, *_ in meeting})
-            foes += [FoePath(foe, entry, met[1], met[0], met[2], gives_way_to, (approach, chain[0]), away, contact)
+            # where only the bodies may touch, the net has no rule between the two: the ego, where it gives way, yields
+            # (random town dqn 3,025,132: turning right from a minor road into a major-road truck's left turn)
+            foes += [FoePath(foe, entry, met[1], met[0], met[2], gives_way_to or math.isnan(met[2]),
+                             (approach, chain[0]), away, contact)
                      for chain, foe, met, contact in meeting]
         turn = abs(float(np.sum(wrap_angle(np.diff(ours.segment_headings()))))) \
             if ours is not None and len(ours.xy) > 2 else 0.0
@@ -785,6 +791,7 @@ def _had_red_at_entry(junction: JunctionAhead, lane: str) -> bool:
 
 
 MERGE_DISTANCE_M = 2.5  # paths whose centre lines come closer than this without crossing merge
+BODY_CONTACT_PAST_LINE_M = 1.0  # a foe by the bodies alone touches the ego with its front this far into the junction
 BODY_MARGIN_M = 0.25  # around the ego's body, where a foe's may touch it (the ego's tracking error in a turn)
 
 

@@ -146,7 +146,10 @@ def test_on_the_minor_road_the_ego_needs_to_see_far_enough_along_the_major_one(n
 def test_right_before_left_yields_to_the_right_only(nets):
     from_south = junction_seen_on(nets["right_before_left"], ("s_in", "n_out"))  # heading north: east is its right
     assert from_south.link_state == "=" and from_south.gives_way
-    yielded = {f.path.lane_ids[0].rsplit("_", 1)[0] for f in from_south.foes if f.yields_to_it}
+    # (by the net's rule, among the connections whose paths cross the ego's; where only the bodies may touch, a
+    # left turn from the west into the ego's road beside it, the ego giving way yields to any)
+    yielded = {f.path.lane_ids[0].rsplit("_", 1)[0] for f in from_south.foes
+               if f.yields_to_it and not math.isnan(f.angle_rad)}
     assert "e_in" in yielded and "w_in" not in yielded
     right = foe_from(from_south, "e_in")
     assert reason_to_wait(from_south, (car_on(right, right.conflict_s - 25.0, 10.0),), 10.0, 4.7) == "foe_approaching"

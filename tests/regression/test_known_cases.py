@@ -292,10 +292,12 @@ def test_at_the_waiting_point_the_ego_takes_oncoming_turners_at_their_signals_wo
     assert run_episode(replace(config, safety=deaf)).metrics["goal_reached_rate"] == 0.0
 
 
-def test_turning_with_priority_the_ego_passes_a_car_creeping_in_from_the_minor_road_rather_than_stop_before_it():
+def test_turning_with_priority_the_ego_passes_a_car_creeping_in_from_the_minor_road_rather_than_stop_before_it(
+        request):
     config = RunConfig(scenario="town", policy="fsm", seed=6100, world=AS_FOUND)
     result = run_episode(config)
     assert result.outcome == "goal" and result.collisions == ()
+    request.getfixturevalue("before_the_bodies")
     as_then = replace(config, safety=SupervisorConfig(gap_acceptance=GapAcceptance(priority_crossing_clearance_m=0.5),
                                                       junction_exit_room_m=0.0))  # nor waiting out of a junction
     assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("hit_from_side", False)]
@@ -369,28 +371,48 @@ def test_a_truck_turning_past_an_ego_standing_in_its_lane_is_not_the_egos_fault(
 
 
 @pytest.fixture(scope="module")
-def priority_towns(tmp_path_factory) -> dict[int, Path]:
-    """The random towns (``drivestack generate-net --junctions priority --seed N``) these cases were found on."""
+def towns(tmp_path_factory) -> dict[int, Path]:
+    """The random towns (``drivestack generate-net [--junctions priority] --seed N``) these cases were found on."""
     folder = tmp_path_factory.mktemp("towns")
-    return {seed: generate_random_net(folder, RandomNetConfig(seed=seed, junctions="priority")) for seed in (15, 33)}
+    kinds = {15: "priority", 23: "mixed", 33: "priority", 41: "mixed"}
+    return {seed: generate_random_net(folder, RandomNetConfig(seed=seed, junctions=kind)) for seed, kind in kinds.items()}
 
 
-def test_the_creep_for_view_stops_short_of_where_a_turning_trucks_body_reaches(priority_towns):
+def test_the_creep_for_view_stops_short_of_where_a_turning_trucks_body_reaches(towns):
     # nominal random-town soak, random 3,022,088 on town 15: on a minor road, held for what it could not see, the ego
     # crept past its line towards the first crossing of its path with a foe's centre line (7 m in) as a 12-m truck
     # from the major road turned left out beside the ego's lane, its body over the ego's line (right_of_way, at
     # fault, 3.6 m in). The conflict zone now begins where the bodies can touch (FoePath.contact; unit tests in
     # tests/hierarchy/test_geometry.py and tests/planners/test_right_of_way_nets.py)
-    config = RunConfig(scenario=priority_towns[15], policy="random", seed=3022088, density_veh_h_lane=100.0,
+    config = RunConfig(scenario=towns[15], policy="random", seed=3022088, density_veh_h_lane=100.0,
                        duration_s=120.0)
     assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
 
 
 @pytest.mark.parametrize("policy", ["fsm", "dqn"])
-def test_inside_a_junction_the_ego_does_not_stand_in_a_zone_it_entered_for_what_it_cannot_see(priority_towns, policy):
+def test_inside_a_junction_the_ego_does_not_stand_in_a_zone_it_entered_for_what_it_cannot_see(towns, policy):
     # unseen-town junction bench, fsm and dqn seed 6106 on town 33: creeping for view, the ego went on zone by zone
     # while each next foe's way looked clear, stopped 19 m in, short of a zone it could not see up, with its body in a
     # zone it had entered, and a car from there drove into it (right_of_way, at fault, 217.3 s); the unit test of the
     # rule is in tests/planners/test_right_of_way.py
-    config = RunConfig(scenario=priority_towns[33], policy=policy, seed=6106, duration_s=230.0)
+    config = RunConfig(scenario=towns[33], policy=policy, seed=6106, duration_s=230.0)
+    assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
+
+
+def test_from_a_minor_road_the_ego_yields_to_a_turn_whose_body_may_touch_its_own(towns):
+    # nominal random-town soak round 5, dqn 3,025,132 on town 41 (generate-net --seed 41): turning right out of a
+    # minor road the ego went as a car on the major road turned left across the junction out into the lane beside the
+    # one the ego turned into; their centre lines never meet and SUMO's junction logic lists no conflict, but the
+    # bodies did (front, at fault). Where only the bodies may touch, the ego yields where it gives way
+    config = RunConfig(scenario=towns[41], policy="dqn", seed=3025132, density_veh_h_lane=100.0, duration_s=120.0)
+    assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
+
+
+def test_a_car_turning_inside_the_junction_is_predicted_along_its_connection(towns):
+    # nominal random-town soak round 4, random 3,023,141 on town 23 (generate-net --seed 23): on the major road inside
+    # a priority junction the ego crept on towards where its crossing check had a left-turner from the minor road pass,
+    # predicted straight on; turning out into the lane beside the ego's it met the ego's front (front, at fault). The
+    # turn is now a foe by the bodies and the car is predicted along it: the ego stands short, and SUMO's driver, which
+    # does not see a car its junction logic does not list, may still swing into it (not at fault)
+    config = RunConfig(scenario=towns[23], policy="random", seed=3023141, density_veh_h_lane=100.0, duration_s=120.0)
     assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
