@@ -405,8 +405,9 @@ class FoePath:
     ``contact``: where the bodies may touch, the ego's and that of any vehicle type of the traffic, each laid along
     its path as SUMO lays it (``hierarchy.geometry.where_bodies_meet``): the ego's front's first and rear's last
     place past its line, and the other's front's first and rear's last on ``path``; None where not known.
-    ``yields_to_it``: the ego's connection gives way to this one (else only a foe already
-    inside the junction counts). ``indicators_away``: the turn signals with which a car on the
+    ``yields_to_it``: the ego's connection gives way to this one, or only the bodies may touch (the net has no
+    rule between the two: the ego yields wherever its link gives way); else only a foe already inside the junction
+    counts. ``indicators_away``: the turn signals with which a car on the
     foe's approach lane takes another of its connections, one that does not meet the ego's, and
     cannot mean a lane change (no lane for cars lies on that side).
     """
