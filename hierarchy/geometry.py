@@ -75,7 +75,7 @@ def boxes_overlap_pairwise(centres: np.ndarray, headings: np.ndarray, half_size:
     return meets
 
 
-def points_along(path: LanePath, s: np.ndarray) -> np.ndarray:
+def _points_along(path: LanePath, s: np.ndarray) -> np.ndarray:
     """Points (n, 2) at arc lengths ``s`` of ``path``, continued straight beyond either end."""
     x, y, heading = path.pose_at(s)
     beyond = np.minimum(s, 0.0) + np.maximum(s - path.length_m, 0.0)
@@ -85,7 +85,7 @@ def points_along(path: LanePath, s: np.ndarray) -> np.ndarray:
 def bodies_along(path: LanePath, front_s: np.ndarray, length_m: float) -> tuple[np.ndarray, np.ndarray]:
     """Centres and headings of bodies ``length_m`` long with their fronts at ``front_s`` on ``path``, laid as SUMO
     lays a vehicle: along the chord from its rear's place on the path to its front's."""
-    front, rear = points_along(path, front_s), points_along(path, front_s - length_m)
+    front, rear = _points_along(path, front_s), _points_along(path, front_s - length_m)
     chord = front - rear
     return (front + rear) / 2, np.arctan2(chord[:, 1], chord[:, 0])
 

@@ -27,7 +27,7 @@ more, and waits there.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -509,10 +509,11 @@ def predicted_motions(track: Track, steps_s: np.ndarray, config: GapAcceptance,
 
 
 def _gap_to_moving_m(track: Track, points: np.ndarray, headings: np.ndarray, steps_s: np.ndarray, path: LanePath,
-                     sweep: EgoSweep, front_s: float, ego_speed_mps: float, ego_length_m: float, ego_width_m: float,
-                     clearance_m: float, own_green: bool, config: GapAcceptance) -> float | None:
+                     sweep_of: Callable[[], EgoSweep], front_s: float, ego_speed_mps: float, ego_length_m: float,
+                     ego_width_m: float, clearance_m: float, own_green: bool, config: GapAcceptance) -> float | None:
     """How far the ego may drive short of a moving track at ``points`` (``headings``) ``steps_s`` ahead, or None when
-    it passes clear of the ego's sweep, passes before the ego could get there, or comes after the ego has cleared;
+    it passes clear of the ego's sweep (``sweep_of``: built only for a track that comes near the ego's path), passes
+    before the ego could get there, or comes after the ego has cleared;
     ``own_green``: it entered on its own fresh green while the ego clears after its own, and lets the ego clear
     when it can stop."""
     half_along_m = track.width_m / 2  # it lies across the path
@@ -522,7 +523,9 @@ def _gap_to_moving_m(track: Track, points: np.ndarray, headings: np.ndarray, ste
         & (s < front_s + config.crossing_lookahead_m) & (s < path.length_m)
     # where its body meets the ego's sweep, not its centre: a 12-m truck turning into the ego's exit reached 6 m
     # nearer than its centre (town soak 3,004,422 with the minimal-risk stop at the line)
-    half_size = (track.length_m / 2, track.width_m / 2)
+    if not in_way.any():
+        return None
+    sweep, half_size = sweep_of(), (track.length_m / 2, track.width_m / 2)
     meetings = [(k, pose) for k in np.flatnonzero(in_way)
                 for pose in (sweep.first_meeting(points[k], float(headings[k]), half_size),) if pose is not None]
     if not meetings:
@@ -582,11 +585,14 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
             # rather than stop across its path (stopped there, it stood with its tail in that car's lane)
             clearance = config.crossing_clearance_m if foe is None or junction.foes[foe].yields_to_it \
                 else config.priority_crossing_clearance_m
-            if clearance not in sweeps:
-                sweeps[clearance] = EgoSweep.along(path, ego_length_m, ego_width_m, clearance,
-                                                   config.crossing_lookahead_m)
+            def sweep(clearance_m: float = clearance) -> EgoSweep:  # built once per clearance, when first needed
+                if clearance_m not in sweeps:
+                    sweeps[clearance_m] = EgoSweep.along(path, ego_length_m, ego_width_m, clearance_m,
+                                                         config.crossing_lookahead_m)
+                return sweeps[clearance_m]
+
             own_green = clearing and foe is not None and states[foe] in ("g", "G")
-            gaps = [_gap_to_moving_m(track, points, headings, steps, path, sweeps[clearance], front_s, ego_speed_mps,
+            gaps = [_gap_to_moving_m(track, points, headings, steps, path, sweep, front_s, ego_speed_mps,
                                      ego_length_m, ego_width_m, clearance, own_green, config)
                     for points, headings in predicted_motions(track, steps, config, yielded_to)]
             if all(gap is None for gap in gaps):
