@@ -59,7 +59,7 @@ from dataclasses import dataclass, field, fields
 import numpy as np
 
 from hierarchy.layers import TacticalPolicy, reset_if_supported
-from hierarchy.types import Decision, GiveWay, JunctionAhead, Maneuver, WorldModel
+from hierarchy.types import Decision, GiveWay, JunctionAhead, Maneuver, Neighbour, WorldModel
 from hierarchy.validation import require_finite
 from planners.right_of_way import (
     GapAcceptance,
@@ -189,6 +189,15 @@ def _traffic_off_the_lanes_near(world: WorldModel, within_m: float) -> bool:
                for t in world.tracks)
 
 
+def _distinct(*neighbours: Neighbour | None) -> list[Neighbour]:
+    """The neighbours given, without None and without a second one of the same track."""
+    found: list[Neighbour] = []
+    for n in neighbours:
+        if n is not None and all(n.track.track_id != m.track.track_id for m in found):
+            found.append(n)
+    return found
+
+
 def lane_ends_sooner(world: WorldModel, offset: int, margin_m: float) -> bool:
     """Whether the lane ``offset`` ends before the goal and before the ego's own lane does (less a margin)."""
     left_on_target = world.lane_left_m(offset)
@@ -227,9 +236,10 @@ class SafetySupervisor:
     def gap_is_safe(self, world: WorldModel, offset: int, margin: float = 1.0) -> str | None:
         """None when the lane ``offset`` has safe gaps ahead and behind, else the reason it has not."""
         c = self.config
-        ahead, behind = world.neighbours(offset, c.merging_horizon_s)
+        # the lane's own neighbours and those coming into it: one changing in must not hide one in the lane behind it
+        in_lane, coming_in = world.neighbours(offset), world.neighbours(offset, c.merging_horizon_s, signalled=True)
         v = world.ego.speed_mps
-        if ahead is not None:
+        for ahead in _distinct(in_lane[0], coming_in[0]):
             gap = ahead.gap_m - c.uncertainty_sigmas * ahead.track.position_sigma_m
             need = rss_safe_distance(v, ahead.track.speed_mps, c.ego_response_s, c.response_accel_mps2,
                                      c.rear_brake_min_mps2, c.front_brake_max_mps2)
@@ -237,7 +247,7 @@ class SafetySupervisor:
                 return "unsafe_gap_ahead"
             if ahead.closing_speed_mps > 0 and gap / ahead.closing_speed_mps < margin * c.min_time_to_collision_s:
                 return "low_ttc_ahead"
-        if behind is not None:
+        for behind in _distinct(in_lane[1], coming_in[1]):
             gap = behind.gap_m - c.uncertainty_sigmas * behind.track.position_sigma_m
             need = rss_safe_distance(behind.track.speed_mps, v, c.other_response_s, c.response_accel_mps2,
                                      c.rear_brake_min_mps2, c.front_brake_max_mps2)

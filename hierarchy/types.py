@@ -547,19 +547,22 @@ class WorldModel:
     def _ahead(self, track: Track) -> Neighbour:
         return Neighbour(track, track.s - 0.5 * (track.length_m + self.ego_length_m), self.ego.speed_mps - track.speed_mps)
 
-    def neighbours(self, offset: int, merging_horizon_s: float = 0.0) -> tuple[Neighbour | None, Neighbour | None]:
+    def neighbours(self, offset: int, merging_horizon_s: float = 0.0,
+                   signalled: bool = False) -> tuple[Neighbour | None, Neighbour | None]:
         """The nearest tracks ahead and behind in the lane ``offset`` lanes to the left (negative: right).
 
         A track level with the ego counts as ahead when its centre is ahead; its gap is then
         negative. With ``merging_horizon_s`` > 0, a track in another lane whose lateral motion
-        brings it into this lane within that time counts as in it already.
+        brings it into this lane within that time counts as in it already; with ``signalled``, so does one
+        in the lane beyond it, not the ego's, that signals towards it (SUMO's drivers signal as they begin a change).
         """
-        key = (offset, merging_horizon_s)
+        key = (offset, merging_horizon_s, signalled)
         if key not in self._neighbours:
-            self._neighbours[key] = self._find_neighbours(offset, merging_horizon_s)
+            self._neighbours[key] = self._find_neighbours(offset, merging_horizon_s, signalled)
         return self._neighbours[key]
 
-    def _find_neighbours(self, offset: int, merging_horizon_s: float) -> tuple[Neighbour | None, Neighbour | None]:
+    def _find_neighbours(self, offset: int, merging_horizon_s: float,
+                         signalled: bool) -> tuple[Neighbour | None, Neighbour | None]:
         lane = self.lanes.lane_index + offset
         ahead = behind = None
         normal = None
@@ -571,11 +574,16 @@ class WorldModel:
             if track.lane_index is None:
                 continue
             if track.lane_index != lane:
-                if normal is None or abs(track.lane_index - lane) != 1:
+                if abs(track.lane_index - lane) != 1:
                     continue
-                predicted_d = track.d + float(track.velocity @ normal) * merging_horizon_s
-                if int(round(predicted_d / width)) + self.lanes.lane_index != lane:
-                    continue
+                signals_in = signalled and track.lane_index != self.lanes.lane_index and \
+                    track.indicator == (LEFT if track.lane_index < lane else RIGHT)
+                if not signals_in:
+                    if normal is None:
+                        continue
+                    predicted_d = track.d + float(track.velocity @ normal) * merging_horizon_s
+                    if int(round(predicted_d / width)) + self.lanes.lane_index != lane:
+                        continue
             if track.s >= 0.0:
                 if ahead is None or track.s < ahead.s:
                     ahead = track

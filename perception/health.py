@@ -10,8 +10,10 @@ Three monitors watch what reaches the tracker, frame by frame:
   inside a field of view, unoccluded;
 - ``noise``: the mean normalised innovation squared (NIS) of the associated detections over
   a window exceeds ``nis_mean_limit`` (a consistent filter's mean is 4, the degrees of freedom),
-  or, frame after frame, most detections fit no track at all, or ``window_scatter_rate`` of them
-  over the window (a sensor noisier than it says);
+  or, frame after frame, most detections near the tracks fit none, or ``window_scatter_rate`` of them
+  over the window (a sensor noisier than it says). Near is within ``scatter_radius_m`` of a track's
+  prediction: clutter and the newcomers of a view that opens (a queue seen round a corner) lie away from
+  every track, and in a sparse scene they alone were a third of the detections;
 - ``dropout`` too, with no confirmed track to expect: no track confirmed for ``window_frames`` while
   tentative ones are lost unconfirmed at ``window_lost_tentative_rate`` per frame or more (a sensor
   blind from the start sees each car too seldom to confirm it, and clutter alone comes at 0.3 per frame).
@@ -20,7 +22,8 @@ Until a track has been confirmed, or the window has run full, perception is not 
 an empty road and a blind sensor look alike (the supervisor then forbids lane changes).
 
 Degradation latches: it ends only once the sensor has looked healthy for ``recover_s``
-(detections flowing, tracks updated again, NIS back in bounds), so that a sensor that went
+(detections flowing, tracks updated again, NIS back in bounds, tentative tracks no longer lost at
+``release_lost_tentative_rate``), so that a sensor that went
 blind and then sees an empty road does not pass for a healthy one before it delivers again.
 """
 
@@ -41,7 +44,8 @@ class HealthConfig:
     stale_frames: int = 3  # frames no newer than the last one before ``frozen``
     dropout_miss_share: float = 0.8  # share of the expected tracks missed in one frame that counts as blind
     dropout_frames: int = 5  # consecutive blind (or scattered) frames before ``dropout`` (or ``noise``)
-    scattered_share: float = 0.5  # share of a frame's detections that fit no track that counts as scattered
+    scattered_share: float = 0.5  # share of a frame's detections near the tracks that fit none: scattered
+    scatter_radius_m: float = 10.0  # fitting no track this near one's prediction is scatter (3 sigmas of noise x10)
     expected_within_s: float = 1.0
     nis_window: int = 200  # associated detections the NIS is averaged over
     nis_mean_limit: float = 8.0  # twice the 4 of a consistent filter: turning traffic alone reaches about 6
@@ -50,12 +54,14 @@ class HealthConfig:
     window_miss_rate: float = 0.55  # missed / expected over the window that counts as a partial dropout
     window_min_expected: float = 2.0  # tracks expected per frame on average before the miss rate counts (a few
     # tracks may turn away); as a partial dropout loses tracks, fewer are expected, so it must not be set high
-    window_scatter_rate: float = 0.35  # unassociated / detections over the window that counts as noise
+    window_scatter_rate: float = 0.35  # scattered / detections near the tracks over the window: noise
     window_lost_tentative_rate: float = 0.7  # tentative tracks lost unconfirmed per frame, no confirmed one: blind
+    release_lost_tentative_rate: float = 0.7  # a degradation ends only with fewer tentative tracks lost per frame
 
     def __post_init__(self) -> None:
-        require_finite(self, ("dropout_miss_share", "scattered_share", "expected_within_s", "nis_mean_limit",
-                              "recover_s", "window_min_expected", "window_lost_tentative_rate"))
+        require_finite(self, ("dropout_miss_share", "scattered_share", "scatter_radius_m", "expected_within_s",
+                              "nis_mean_limit", "recover_s", "window_min_expected", "window_lost_tentative_rate",
+                              "release_lost_tentative_rate"))
         if not (self.dropout_miss_share <= 1 and self.scattered_share <= 1):
             raise ValueError("HealthConfig: dropout_miss_share and scattered_share must lie in (0, 1]")
         if min(self.stale_frames, self.dropout_frames, self.nis_window) < 1:
@@ -100,10 +106,10 @@ class PerceptionHealth:
             self._declare("frozen")
 
     def on_frame(self, t: float, detections: int, expected: int, missed: int, nis: np.ndarray,
-                 lost_tentative: int = 0, confirmed: int = 0) -> None:
+                 lost_tentative: int = 0, confirmed: int = 0, scattered: int = 0) -> None:
         """A fresh frame: its detection count, the confirmed tracks expected in it and how many got none, the
         NIS of its associated detections (one per detection that fits a track), the tentative tracks lost
-        unconfirmed and the confirmed ones after it."""
+        unconfirmed, the confirmed ones after it and the detections that fit no track though near one."""
         c = self.config
         self.stale_frames = 0
         self._frames += 1
@@ -116,22 +122,26 @@ class PerceptionHealth:
         self._blind_frames = self._blind_frames + 1 if blind else 0
         # one or two unseen tracks may just have turned away from their prediction: give them twice as long
         blind_frames_needed = c.dropout_frames * (1 if expected >= 3 else 2)
-        scattered = detections - len(nis) > max(2.0, c.scattered_share * detections)  # clutter and newcomers aside
-        self._scattered_frames = self._scattered_frames + 1 if scattered else 0
+        near = len(nis) + scattered
+        scattered_frame = scattered > max(2.0, c.scattered_share * near)
+        self._scattered_frames = self._scattered_frames + 1 if scattered_frame else 0
         self._nis.extend(float(x) for x in nis)
         noisy = len(self._nis) == c.nis_window and float(np.mean(self._nis)) > c.nis_mean_limit
-        self._window.append((expected, missed, detections, detections - len(nis)))
-        expected_n, missed_n, detections_n, unassociated_n = (sum(column) for column in zip(*self._window))
+        self._window.append((expected, missed, near, scattered))
+        expected_n, missed_n, near_n, scattered_n = (sum(column) for column in zip(*self._window))
         miss_rate = missed_n / expected_n if expected_n >= c.window_min_expected * c.window_frames else 0.0
-        scatter_rate = unassociated_n / detections_n if detections_n >= 2 * c.window_frames else 0.0
+        scatter_rate = scattered_n / near_n if near_n >= 2 * c.window_frames else 0.0
         # a noisy sensor also makes tracks miss, but its detections still come, scattered: noise first
         if noisy or self._scattered_frames >= c.dropout_frames or scatter_rate >= c.window_scatter_rate:
             self._declare("noise")
         elif self._blind_frames >= blind_frames_needed or miss_rate >= c.window_miss_rate or starved:
             self._declare("dropout")
-        # trusted again only once the rates are well below their limits, not just under them
-        calm = miss_rate < 0.5 * c.window_miss_rate and scatter_rate < 0.5 * c.window_scatter_rate
-        healthy = not (blind or scattered or noisy or starved) and calm and \
+        # trusted again only once the rates are well below their limits, not just under them, and tentative tracks
+        # no longer die unconfirmed as fast as a blind sensor's do (a partial dropout that lost every confirmed track
+        # expects none and still delivers a detection or two a frame)
+        calm = miss_rate < 0.5 * c.window_miss_rate and scatter_rate < 0.5 * c.window_scatter_rate and \
+            sum(self._lost_tentative) < c.release_lost_tentative_rate * c.window_frames
+        healthy = not (blind or scattered_frame or noisy or starved) and calm and \
             (detections > 0 if expected == 0 else missed < expected)
         if not healthy:
             self._healthy_since = None

@@ -123,6 +123,7 @@ class MultiObjectTracker:
         if in_view is not None and expected.any():
             expected &= in_view(self.x[:, :2], self.size[:, 1])
         assigned_tracks, assigned_dets, near_a_track, nis = self._associate(z, R)
+        scattered = self._scattered(z, assigned_dets)
         hit = np.zeros(len(self.x), dtype=bool)
         if len(assigned_tracks):
             self._update(assigned_tracks, z[assigned_dets], np.broadcast_to(R, (len(assigned_tracks), 4, 4)))
@@ -143,7 +144,7 @@ class MultiObjectTracker:
         if not keep.all():
             self._keep(keep)
         self.health.on_frame(frame.t, len(z), int(expected.sum()), int((expected & ~hit).sum()), nis, lost_tentative,
-                             int(np.count_nonzero(self.confirmed)))
+                             int(np.count_nonzero(self.confirmed)), scattered)
         # a detection inside a track's gate, or within birth_clearance_m of a confirmed track, is no new object
         fresh = ~near_a_track & ~self._near_confirmed(z)
         fresh[assigned_dets] = False
@@ -192,6 +193,16 @@ class MultiObjectTracker:
         rows, cols = linear_sum_assignment(np.where(gated, d2, 1e6))
         keep = gated[rows, cols]
         return rows[keep], cols[keep], gated.any(axis=0), d2[rows[keep], cols[keep]]
+
+    def _scattered(self, z: np.ndarray, assigned_dets: np.ndarray) -> int:
+        """Detections that fit no track yet lie within ``scatter_radius_m`` of one's prediction: a noisy sensor's
+        scatter, not the clutter and newcomers that appear away from every track."""
+        unassigned = np.ones(len(z), dtype=bool)
+        unassigned[assigned_dets] = False
+        if not len(self.x) or not unassigned.any():
+            return 0
+        distance = np.hypot(z[unassigned, None, 0] - self.x[None, :, 0], z[unassigned, None, 1] - self.x[None, :, 1])
+        return int(np.count_nonzero(distance.min(axis=1) < self.config.health.scatter_radius_m))
 
     def _near_confirmed(self, z: np.ndarray) -> np.ndarray:
         if not len(z) or not self.confirmed.any():

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from hierarchy.types import LanePath, Maneuver, Neighbour, Trajectory, WorldModel
+from hierarchy.types import LEFT, RIGHT, LanePath, Maneuver, Neighbour, Trajectory, WorldModel
 from hierarchy.validation import require_finite
 from planners.trajectory.frenet import FrenetFrame
 from planners.trajectory.idm import IDMParams, idm_accel
@@ -67,6 +67,17 @@ def merging_leaders(world: WorldModel, offset: int, anticipation_s: float) -> li
                 max(ahead.track.speed_mps, 1.0) * anticipation_s:
             found.append(ahead)
     return found
+
+
+def signalling_leaders(world: WorldModel, offset: int) -> list[Neighbour]:
+    """During a change to the lane ``offset``, the nearest car ahead, clear of the ego's front, in the lane beyond it,
+    if it signals towards the target: it is changing into it, and gets room (highway-exit random 3,040,103: a truck
+    changing left from the lane beyond the ego's target as the ego changed right, 2.4 m ahead of its front)."""
+    if offset == 0:
+        return []
+    ahead = world.neighbours(offset + (1 if offset > 0 else -1))[0]  # None where there is no such lane
+    signal_in = RIGHT if offset > 0 else LEFT
+    return [ahead] if ahead is not None and ahead.gap_m > 0.0 and ahead.track.indicator == signal_in else []
 
 
 def curve_speed_limit(frame: FrenetFrame, ego_s: float, preview_m: float, max_lat_accel_mps2: float,
@@ -144,7 +155,8 @@ class FrenetPlanner:
         c = self.config
         # during a lane change, mind the leader in the origin lane too
         leaders = [n for n in (world.neighbours(offset)[0], world.neighbours(0)[0] if offset else None,
-                               world.leader_in_path(), *merging_leaders(world, offset, c.merge_anticipation_s))
+                               world.leader_in_path(), *merging_leaders(world, offset, c.merge_anticipation_s),
+                               *signalling_leaders(world, offset))
                    if n is not None]
         nearest = min(leaders, key=lambda n: n.gap_m, default=None)
         gap, leader_speed = (nearest.gap_m, nearest.track.speed_mps) if nearest is not None else (np.inf, 0.0)

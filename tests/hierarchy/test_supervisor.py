@@ -9,7 +9,7 @@ import pytest
 from hierarchy.run.closed_loop import LANE_WIDTH_M
 from hierarchy.stack import assign_lanes
 from hierarchy.supervisor import SafetySupervisor, SupervisorConfig, rss_safe_distance
-from hierarchy.types import EgoState, GiveWay, Maneuver, Track
+from hierarchy.types import LEFT, RIGHT, EgoState, GiveWay, Maneuver, Track
 from planners.tactical.fsm import FsmPolicy
 
 EGO = EgoState(500.0, LANE_WIDTH_M, 0.0, 25.0)
@@ -381,3 +381,39 @@ def test_at_an_all_way_stop_the_cars_there_first_go_first(straight_world):
     patient = SafetySupervisor()
     patient.give_way(at(0.0, (there_first,)))
     assert patient.give_way(at(6.5, (there_first,))) is None  # it has let the ego go for 6 s: the ego goes
+
+
+def test_a_change_towards_a_car_signalling_into_the_same_lane_from_beyond_it_is_refused_and_aborted(straight_world):
+    """Changing right from lane 2 into lane 1 while a truck in lane 0, 2.5 m ahead of the ego's front, signals left
+    into lane 1 (highway-exit random 3,040,103: both moved into lane 1, the truck cut in, the ego hit it); without
+    the signal, or signalling right, the change goes on."""
+    supervisor = SafetySupervisor()
+    ego = EgoState(500.0, 2 * LANE_WIDTH_M, 0.0, 19.5)
+    def world_with(indicator: int):
+        world = staged(straight_world, [(500.0 + 2.25 + 2.5 + 6.0, 0.0, 19.0)], ego=ego)
+        truck = replace(world.tracks[0], length_m=12.0, width_m=2.5, indicator=indicator)
+        return replace(world, tracks=(truck,))
+    signalling = world_with(LEFT)
+    assert supervisor.review(signalling, Maneuver.CHANGE_RIGHT).override_reason == "unsafe_gap_ahead"
+    assert supervisor.should_abort(signalling, -1)
+    for indicator in (0, RIGHT):
+        assert supervisor.review(world_with(indicator), Maneuver.CHANGE_RIGHT).approved is Maneuver.CHANGE_RIGHT
+        assert not supervisor.should_abort(world_with(indicator), -1)
+
+
+def test_a_car_signalling_into_the_target_lane_does_not_hide_a_fast_one_behind_it_in_that_lane(straight_world):
+    """At 11 m/s in a queue, changing left from lane 0, a slow car 16 m behind in lane 2 signals right into lane 1,
+    and a car in lane 1 closes at 35 m/s from 60 m (the signalling car stood for lane 1's follower, a change went on,
+    the fast car ran into the ego: highway at 1,600 veh/h/lane, random, seed 88,000, while signals counted from the
+    ego's own lane too); the slow one alone would not stop the change."""
+    supervisor = SafetySupervisor()
+    ego = EgoState(500.0, 0.0, 0.0, 11.0)
+    def world_with(vehicles):
+        world = staged(straight_world, [(x, y, v) for x, y, v, _ in vehicles], ego=ego)
+        return replace(world, tracks=tuple(replace(t, indicator=i) for t, (*_, i) in zip(world.tracks, vehicles)))
+    slow_signalling = (500.0 - 4.7 - 16.0, 2 * LANE_WIDTH_M, 11.0, RIGHT)
+    assert world_with([slow_signalling]).neighbours(1, 2.0, signalled=True)[1] is not None
+    assert supervisor.review(world_with([slow_signalling]), Maneuver.CHANGE_LEFT).approved is Maneuver.CHANGE_LEFT
+    both = world_with([slow_signalling, (500.0 - 4.6 - 60.0, LANE_WIDTH_M, 35.0, 0)])
+    assert supervisor.review(both, Maneuver.CHANGE_LEFT).override_reason == "unsafe_gap_behind"
+    assert supervisor.should_abort(both, 1)

@@ -207,3 +207,24 @@ def test_a_car_turning_left_is_tracked_turning_left_one_driving_straight_is_not(
     assert turning[0].turn_rate_radps > 0.3 and abs(straight[0].turn_rate_radps) < 0.1
     cv = drive(MultiObjectTracker(TrackerConfig(motion_model="cv")), [on_circle(0.1 * k, 0.6) for k in range(25)])[-1]
     assert cv[0].turn_rate_radps == 0.0  # a constant-velocity filter sees no turn
+
+
+def test_clutter_and_a_queue_coming_into_view_are_no_noise_but_a_noisy_sensor_is_in_the_same_sparse_scene():
+    """Scatter counts near the tracks only: two cars, a ghost a frame and six standing cars seen at once once were
+    a third of the detections fitting no track (random town 43, seed 3,025,014: 1.5 s degraded, a stop)."""
+    def scene(k, sigma_m, rng):
+        cars = [[20.0 + 2.0 * k, 0.0, 20.0, 0.0], [60.0 - 1.5 * k, 3.5, -15.0, 0.0]]
+        cars += [[150.0 + 7.0 * i, -20.0, 0.0, 0.0] for i in range(6)] if k >= 15 else []
+        z = np.array(cars)
+        z[:, :2] += rng.normal(0.0, sigma_m, (len(z), 2))
+        ghost = [rng.uniform(-150.0, 150.0), rng.choice([-60.0, 60.0]), 0.0, 0.0]
+        z = np.vstack([z, ghost])
+        return DetectionFrame(0.1 * k, z, np.tile([4.5, 1.8], (len(z), 1)), R)
+    for sigma_m, fault in ((0.3, None), (3.0, "noise")):
+        rng = np.random.default_rng(7)
+        tracker = MultiObjectTracker()
+        for k in range(10):
+            tracker.step(scene(k, 0.3, rng))
+        for k in range(10, 30):
+            tracker.step(scene(k, sigma_m, rng))
+        assert tracker.health.fault == fault, sigma_m

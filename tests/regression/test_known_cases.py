@@ -168,6 +168,15 @@ def before_the_bodies(monkeypatch):
 
 
 @pytest.fixture
+def before_the_signals(monkeypatch):
+    """The stack before a car signalling into a lane beside was taken to be changing into it (2026-12-22, later)."""
+    find_neighbours = WorldModel._find_neighbours
+    monkeypatch.setattr(WorldModel, "_find_neighbours",
+                        lambda self, offset, horizon_s, signalled: find_neighbours(self, offset, horizon_s, False))
+    monkeypatch.setattr("planners.trajectory.planner.signalling_leaders", lambda *args: [])
+
+
+@pytest.fixture
 def the_stack_as_then(monkeypatch, before_the_bodies):
     """The world as it was: inside a junction entered with priority it gave the stack no junction."""
     seen_inside = SumoWorld._seen_inside
@@ -183,8 +192,12 @@ def test_inside_a_junction_entered_with_priority_the_ego_minds_what_stands_in_it
     # world gave the junction inside only when entered giving way
     assert True not in all_faults_case(name)
     request.getfixturevalue("the_stack_as_then")
-    # (and with the minimal-risk stop at the line, as then: 2 m short of it, 3,004,586 never enters the junction)
-    assert all_faults_case(name, safety=SupervisorConfig(junction_stop_short_m=0.0))[-1:] == [True]
+    # (and with the minimal-risk stop at the line, as then: 2 m short of it, 3,004,586 never enters the junction; and
+    # the health monitors as then: scatter was every detection that fit no track, a dropout ended whatever tentative
+    # tracks did)
+    as_then = PerceptionConfig(tracker=TrackerConfig(health=HealthConfig(scatter_radius_m=1e9,
+                                                                         release_lost_tentative_rate=1e9)))
+    assert all_faults_case(name, safety=SupervisorConfig(junction_stop_short_m=0.0), sensing=as_then)[-1:] == [True]
 
 
 def test_slow_the_ego_changes_lanes_only_with_room_to_finish_the_change():
@@ -248,11 +261,14 @@ def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
 
 
 @pytest.mark.parametrize("scenario,policy,seed,density", [c for c in SOAK_CASES if c[2] in (3001638, 3001703)])
-def test_a_lane_level_contact_of_bodies_apart_is_counted_apart_not_as_a_collision(scenario, policy, seed, density):
+def test_a_lane_level_contact_of_bodies_apart_is_counted_apart_not_as_a_collision(scenario, policy, seed, density,
+                                                                                  before_the_signals):
     # the sensor and tracker of the soak (no corner radars, a 160-m front radar, constant-velocity filters), and its
     # minimal-risk stop (on the last healthy tick's leader alone): its trace
+    # its scatter monitor, which counted every detection that fit no track however far from any, and no car signalling
+    # from the lane beyond the target taken to change into it
     as_soaked = PerceptionConfig(sensor=SensorConfig(fields_of_view=SOAKED_FIELDS_OF_VIEW),
-                                 tracker=TrackerConfig(motion_model="cv"))
+                                 tracker=TrackerConfig(motion_model="cv", health=HealthConfig(scatter_radius_m=1e9)))
     result = run_episode(RunConfig(scenario=scenario, policy=as_found(policy), seed=seed, density_veh_h_lane=density,
                                    duration_s=60.0, random_faults=True, sensing=as_soaked, world=AS_SOAKED,
                                    safety=SupervisorConfig(fault_noticed_late_s=0.0,

@@ -6,7 +6,7 @@ import pytest
 
 from hierarchy.run.closed_loop import LANE_WIDTH_M, SyntheticRoad
 from hierarchy.stack import assign_lanes
-from hierarchy.types import EgoState, LanePath, Maneuver, RouteContext, Track, WorldModel
+from hierarchy.types import LEFT, RIGHT, EgoState, LanePath, Maneuver, RouteContext, Track, WorldModel
 from planners.trajectory.frenet import FrenetFrame
 from planners.trajectory.planner import FrenetPlanner, TrajectoryConfig
 from planners.trajectory.quintic import Quintic, lane_change_duration_s
@@ -167,3 +167,19 @@ def test_on_a_road_limited_to_urban_speeds_the_ego_pulls_away_as_briskly_as_a_qu
     config = TrajectoryConfig()
     assert start_accel(13.89) == pytest.approx(config.urban_idm.max_accel_mps2, rel=0.01)
     assert start_accel(33.3) == pytest.approx(config.idm.max_accel_mps2, rel=0.01)
+
+
+def test_a_car_ahead_signalling_into_the_lane_the_ego_changes_to_from_the_lane_beyond_gets_room(straight_world):
+    """Changing right from lane 2, a truck in lane 0 2.5 m ahead of the ego's front signalling left into lane 1 is
+    braked for; not signalling, signalling away, or alongside (its rear behind the ego's front) it is not, nor when
+    the ego keeps its lane (highway-exit random 3,040,103: both moved into lane 1, the truck cut in, the ego hit it)."""
+    def plan(indicator: int, truck_x: float, maneuver=Maneuver.CHANGE_RIGHT):
+        ego = EgoState(0.0, 2 * LANE_WIDTH_M, 0.0, 20.0)
+        world = straight_world(ego)
+        truck = replace(track_at(0, truck_x, 0.0, 18.0), length_m=12.0, width_m=2.5, indicator=indicator)
+        world = straight_world(ego, assign_lanes([truck], world.lanes, world.lanes.ego_lane.ego_s, 1.0))
+        return FrenetPlanner(TrajectoryConfig(horizon_s=4.0)).plan(world, maneuver).speed_mps[-1]
+
+    ahead_x = 2.35 + 2.5 + 6.0
+    assert plan(LEFT, ahead_x) < 16.0
+    assert min(plan(0, ahead_x), plan(RIGHT, ahead_x), plan(LEFT, 4.0), plan(LEFT, ahead_x, Maneuver.KEEP_LANE)) > 20.0
