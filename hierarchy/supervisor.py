@@ -361,12 +361,11 @@ class SafetySupervisor:
     def emergency_brake(self, world: WorldModel) -> bool:
         """AEB: brake fully while the time to collision with the leader, or a track the ego's body overlaps, is short
         (with hysteresis)."""
-        ahead = min((n for n in (world.neighbours(0, 0.5 * self.config.merging_horizon_s)[0], world.leader_in_path())
-                     if n is not None), key=lambda n: n.gap_m, default=None)
-        if ahead is None or ahead.closing_speed_mps <= 0.0:
-            self._braking = False
-            return False
-        ttc = max(ahead.gap_m, 0.0) / ahead.closing_speed_mps
+        # the shortest time to collision, not the nearest track's: one merging in ahead, faster than the ego, must not
+        # hide a standing car in its path beyond it
+        ttc = min((max(n.gap_m, 0.0) / n.closing_speed_mps
+                   for n in (world.neighbours(0, 0.5 * self.config.merging_horizon_s)[0], world.leader_in_path())
+                   if n is not None and n.closing_speed_mps > 0.0), default=np.inf)
         threshold = self.config.aeb_release_time_to_collision_s if self._braking else self.config.aeb_time_to_collision_s
         self._braking = ttc < threshold
         return self._braking

@@ -530,19 +530,30 @@ class WorldModel:
         return self.lanes.paths[offset].dead_end and self.lane_ends_before_goal(offset)
 
     def leader_in_path(self, margin_m: float = 0.3) -> Neighbour | None:
-        """The nearest track ahead on the ego's road whose width, with ``margin_m`` beside each body, overlaps the
-        ego's, whatever lane either is assigned to: straddling a lane line (a change begun or given up) the ego's
-        body is in both lanes."""
+        """The nearest track ahead on the ego's road whose body, with ``margin_m`` beside each, overlaps the ego's
+        width, whatever lane either is assigned to: straddling a lane line (a change begun or given up) the ego's
+        body is in both lanes, and a car lying at an angle to the lane (stopped halfway through a change) reaches
+        across it with an end."""
         key = ("in_path", margin_m)
         if key not in self._neighbours:
             ego_d, half_ego = self.ego.d, 0.5 * self.ego_width_m + margin_m
             ahead = None
             for track in self.tracks:
                 if track.lane_index is not None and track.s >= 0.0 and (ahead is None or track.s < ahead.s) \
-                        and abs(track.d - ego_d) < half_ego + 0.5 * track.width_m:
+                        and abs(track.d - ego_d) < half_ego + self._half_breadth_m(track):
                     ahead = track
             self._neighbours[key] = None if ahead is None else self._ahead(ahead)
         return self._neighbours[key]
+
+    def _half_breadth_m(self, track: Track) -> float:
+        """Half the breadth across the ego's lane of the track's body, lying along its heading (along the lane where
+        it has none)."""
+        far_aside = abs(track.d - self.ego.d) > 0.5 * (self.ego_width_m + track.length_m) + 1.0
+        if far_aside or not math.isfinite(track.heading_rad):
+            return 0.5 * track.width_m  # too far aside to reach over whichever way it lies, or no heading
+        lane = self.lanes.ego_lane
+        angle = track.heading_rad - float(lane.pose_at(lane.ego_s + track.s)[2])
+        return 0.5 * (track.length_m * abs(math.sin(angle)) + track.width_m * abs(math.cos(angle)))
 
     def _ahead(self, track: Track) -> Neighbour:
         return Neighbour(track, track.s - 0.5 * (track.length_m + self.ego_length_m), self.ego.speed_mps - track.speed_mps)

@@ -5,8 +5,9 @@ extent lies wholly behind a nearer vehicle's is occluded. Seen vehicles are dete
 with a probability below one, with Gaussian noise on position, velocity and box size;
 clutter adds false detections; every frame reaches the tracker after a latency.
 Detections carry no identity; each carries the turn signal the camera reads (a lit one is
-missed with ``indicator_miss_probability``, none is invented), from a random stream of its own so
-that the readings leave every other draw as it was. Faults can be switched on for an interval: dropout
+missed with ``indicator_miss_probability``, none is invented) and the orientation of its box (which
+way along it the front is the box does not say), each from a random stream of its own so that the
+readings leave every other draw as it was. Faults can be switched on for an interval: dropout
 (extra miss probability), noise (sigmas multiplied, while the frames still report the nominal
 covariance) and a frozen sensor (the last frame again and again, timestamp included).
 """
@@ -56,10 +57,11 @@ class SensorConfig:
     fields_of_view: tuple[FieldOfView, ...] = DEFAULT_FIELDS_OF_VIEW
     occlusion: bool = True
     indicator_miss_probability: float = 0.1
+    box_yaw_sigma_rad: float = math.radians(5.0)  # a camera's box orientation
     faults: tuple[Fault, ...] = ()
 
     def __post_init__(self) -> None:
-        require_finite(self, ("position_sigma_m", "velocity_sigma_mps", "size_sigma_m"))
+        require_finite(self, ("position_sigma_m", "velocity_sigma_mps", "size_sigma_m", "box_yaw_sigma_rad"))
         if not 0 < self.detection_probability <= 1:
             raise ValueError(f"SensorConfig.detection_probability must lie in (0, 1], got {self.detection_probability}")
         if not 0 <= self.indicator_miss_probability <= 1:
@@ -83,14 +85,16 @@ class SensorConfig:
 
 @dataclass(frozen=True)
 class DetectionFrame:
-    """All detections of one measurement instant: z = [x, y, vx, vy] per row, one covariance for all, and the turn
-    signal read on each (LEFT, RIGHT, 0; None: no readings)."""
+    """All detections of one measurement instant: z = [x, y, vx, vy] per row, one covariance for all, the turn
+    signal read on each (LEFT, RIGHT, 0; None: no readings) and the orientation of each box (radians, either way
+    along it; None: not measured)."""
 
     t: float
     z: np.ndarray
     size: np.ndarray
     covariance: np.ndarray
     indicators: np.ndarray | None = None
+    box_yaw: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.z)
@@ -128,6 +132,7 @@ class ObjectSensor:
     def reset(self) -> None:
         self._rng = np.random.default_rng(self._seed)
         self._indicator_rng = np.random.default_rng((self._seed, 1))
+        self._box_yaw_rng = np.random.default_rng((self._seed, 2))
         self._pipeline: deque[DetectionFrame] = deque()
         self.latest_measurement: DetectionFrame | None = None
         self._last_delivered: DetectionFrame | None = None
@@ -152,6 +157,7 @@ class ObjectSensor:
         size = np.stack([gt.length_m[idx], gt.width_m[idx]], axis=1) + rng.standard_normal((len(idx), 2)) * c.size_sigma_m
         indicators = np.where(self._indicator_rng.random(len(idx)) < c.indicator_miss_probability, 0,
                               gt.turn_signals[idx])
+        box_yaw = gt.yaw[idx] + self._box_yaw_rng.standard_normal(len(idx)) * (c.box_yaw_sigma_rad * factor)
         clutter = rng.poisson(c.clutter_per_frame * (0.0 if dropout and dropout.magnitude >= 1.0 else 1.0))
         if clutter:
             fov = c.fields_of_view[rng.integers(len(c.fields_of_view))]
@@ -162,7 +168,8 @@ class ObjectSensor:
             z = np.vstack([z, ghosts])
             size = np.vstack([size, np.full((clutter, 2), [1.0, 1.0])])
             indicators = np.concatenate([indicators, np.zeros(clutter, dtype=int)])
-        return DetectionFrame(t, z, np.maximum(size, 0.5), covariance, indicators)
+            box_yaw = np.concatenate([box_yaw, self._box_yaw_rng.uniform(0.0, math.pi, clutter)])
+        return DetectionFrame(t, z, np.maximum(size, 0.5), covariance, indicators, box_yaw)
 
     def frame(self, gt: GroundTruth, ego_xy: np.ndarray, ego_yaw: float, t: float) -> DetectionFrame | None:
         """The frame that reaches the tracker at time ``t`` (measured ``latency_s`` earlier), or None yet."""

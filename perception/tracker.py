@@ -43,7 +43,7 @@ class TrackerConfig:
     confirm_window: int = 4
     coast_s: float = 1.5
     size_smoothing: float = 0.2
-    heading_min_speed_mps: float = 1.0  # a track faster than this shows its heading; a standing one keeps its last
+    heading_min_speed_mps: float = 1.0  # a track faster than this shows its heading; a slower one's is its boxes'
     indicator_hold_s: float = 0.5
     health: HealthConfig = field(default_factory=HealthConfig)
     motion_model: str = "imm"
@@ -115,6 +115,7 @@ class MultiObjectTracker:
         self.rejected_measurements += int(np.count_nonzero(~finite))
         z, size, R = frame.z[finite], frame.size[finite], frame.covariance
         indicators = frame.indicators[finite] if frame.indicators is not None else np.zeros(len(z), dtype=int)
+        box_yaw = frame.box_yaw[finite] if frame.box_yaw is not None else np.full(len(z), np.nan)
         c = self.config
         if self.t is not None and len(self.x):
             self._predict(frame.t - self.t)
@@ -130,7 +131,7 @@ class MultiObjectTracker:
             self.size[assigned_tracks] += c.size_smoothing * (size[assigned_dets] - self.size[assigned_tracks])
             self.updated[assigned_tracks] = frame.t
             hit[assigned_tracks] = True
-            self._remember_headings()
+            self._remember_headings(assigned_tracks, box_yaw[assigned_dets])
             self._read_indicators(assigned_tracks, indicators[assigned_dets], frame.t)
         self.hits = np.hstack([self.hits[:, 1:], hit[:, None]])
         self.frames += 1
@@ -161,10 +162,18 @@ class MultiObjectTracker:
         self.indicator_seen[tracks[lit]] = t
         self.indicator[tracks[~lit & (t - self.indicator_seen[tracks] > self.config.indicator_hold_s)]] = 0
 
-    def _remember_headings(self) -> None:
-        """Each moving track's heading; a track that stops keeps the way it last moved (its body still lies so)."""
+    def _remember_headings(self, tracks: np.ndarray, box_yaw: np.ndarray) -> None:
+        """Each moving track's heading from its velocity; a standing one's follows the orientation of its boxes (the
+        way it last moved where none is measured): creeping in a queue, a car's velocity says little of how it lies,
+        and one stopped halfway through a lane change lies across the line."""
         moving = np.hypot(self.x[:, 2], self.x[:, 3]) > self.config.heading_min_speed_mps
         self.heading[moving] = np.arctan2(self.x[moving, 3], self.x[moving, 2])
+        measured = ~moving[tracks] & np.isfinite(box_yaw)
+        tracks, box_yaw = tracks[measured], box_yaw[measured]
+        known = np.isfinite(self.heading[tracks])
+        # a box has no front: of its two ways, the one nearer the heading so far
+        turn = np.remainder(box_yaw - self.heading[tracks] + 0.5 * np.pi, np.pi) - 0.5 * np.pi
+        self.heading[tracks] = np.where(known, self.heading[tracks] + self.config.size_smoothing * turn, box_yaw)
 
     def _predict(self, dt: float) -> None:
         c = self.config

@@ -137,6 +137,31 @@ def test_emergency_braking_for_a_car_that_a_straddling_ego_overlaps(straight_wor
     assert SafetySupervisor().emergency_brake(straddling)
     assert not SafetySupervisor().emergency_brake(staged(straight_world, stopped_next_lane))  # the ego centred
 
+def test_emergency_braking_for_a_standing_car_in_the_path_beyond_a_faster_one_merging_in_nearer(straight_world):
+    merging_in = Track(0, np.array([508.0, 2 * LANE_WIDTH_M - 1.2, 30.0, -1.0]), np.diag([0.04, 0.04, 0.1, 0.1]))
+    standing = Track(1, np.array([525.0, LANE_WIDTH_M, 0.0, 0.0]), np.diag([0.04, 0.04, 0.1, 0.1]))
+    world = straight_world(EGO)
+    world = straight_world(EGO, assign_lanes([merging_in, standing], world.lanes, world.lanes.ego_lane.ego_s, 1.0))
+    nearest = world.neighbours(0, 0.5 * SupervisorConfig().merging_horizon_s)[0]
+    assert nearest.track.track_id == 0 and nearest.closing_speed_mps < 0  # nearer, pulling away
+    assert SafetySupervisor().emergency_brake(world)  # the standing car: 20 m at 25 m/s, 0.8 s
+
+
+def test_a_car_stopped_halfway_through_a_change_in_the_next_lane_is_in_the_path_when_it_lies_across_the_line(
+        straight_world):
+    """Random town 61, random 3,026,048: in a queue, a car stood in the lane to the left, 32 degrees to it, its centre
+    2 m left of the ego's and its rear corner across the line 0.1 m ahead of the ego's front; taken to lie along the
+    lane it was out of the path, and the ego crept on into it (`front`, at fault)."""
+    def beside(heading_rad):
+        track = Track(0, np.array([507.0, 2 * LANE_WIDTH_M - 1.4, 0.0, 0.0]), np.diag([0.04, 0.04, 0.1, 0.1]),
+                      length_m=4.5, width_m=1.7, heading_rad=heading_rad)
+        world = straight_world(EGO)
+        return straight_world(EGO, assign_lanes([track], world.lanes, world.lanes.ego_lane.ego_s, 1.0))
+    assert beside(math.radians(32.0)).leader_in_path() is not None
+    assert beside(math.radians(32.0) + math.pi).leader_in_path() is not None  # a box has no front
+    assert beside(0.0).leader_in_path() is None and beside(math.nan).leader_in_path() is None
+
+
 def test_bad_config_is_named():
     with pytest.raises(ValueError, match="SupervisorConfig.ego_response_s must be a finite number > 0"):
         SupervisorConfig(ego_response_s=0.0)

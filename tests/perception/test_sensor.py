@@ -41,15 +41,17 @@ def test_noise_has_the_configured_sigmas_and_detections_carry_no_identity():
     config = SensorConfig(clutter_per_frame=0.0, detection_probability=1.0, latency_s=0.0, occlusion=False)
     sensor = ObjectSensor(config, seed=3)
     gt = truth([[30.0 + 10 * i, 3.5 * (i % 3)] for i in range(8)])
-    errors = []
+    errors, yaw_errors = [], []
     for k in range(400):
         frame = sensor.frame(gt, np.zeros(2), 0.0, 0.1 * k)
         errors.append(frame.z - np.hstack([gt.xy, np.tile([20.0, 0.0], (8, 1))]))
+        yaw_errors.append(frame.box_yaw - gt.yaw)
     errors = np.concatenate(errors)
     assert np.std(errors[:, :2]) == pytest.approx(0.3, rel=0.05)
     assert np.std(errors[:, 2:]) == pytest.approx(0.3, rel=0.05)
+    assert np.std(np.concatenate(yaw_errors)) == pytest.approx(config.box_yaw_sigma_rad, rel=0.05)
     # a frame holds numbers only: no SUMO id reaches the tracker
-    assert [f.name for f in fields(frame)] == ["t", "z", "size", "covariance", "indicators"]
+    assert [f.name for f in fields(frame)] == ["t", "z", "size", "covariance", "indicators", "box_yaw"]
     assert all(np.issubdtype(np.asarray(getattr(frame, f.name)).dtype, np.number) for f in fields(frame))
 
 

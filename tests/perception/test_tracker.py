@@ -1,3 +1,5 @@
+import math
+
 import numpy as np
 from scipy.stats import chi2
 
@@ -228,3 +230,21 @@ def test_clutter_and_a_queue_coming_into_view_are_no_noise_but_a_noisy_sensor_is
         for k in range(10, 30):
             tracker.step(scene(k, sigma_m, rng))
         assert tracker.health.fault == fault, sigma_m
+
+
+def test_a_standing_car_lies_as_its_boxes_do_a_moving_one_as_it_moves():
+    """Creeping in a queue, a car's velocity says little of how it lies: its boxes' orientation does (either way)."""
+    tracker = MultiObjectTracker()
+    rng = np.random.default_rng(3)
+    for k in range(30):  # standing, lying 32 degrees to the x axis; boxes read with 5 degrees of noise, now and then
+        # the other way along it
+        yaw = math.radians(32.0) + rng.normal(0.0, math.radians(5.0)) + (math.pi if k % 3 == 0 else 0.0)
+        z = np.array([[20.0, 3.0, 0.0, 0.0]]) + rng.normal(0.0, 0.3, (1, 4))
+        tracker.step(DetectionFrame(0.1 * k, z, np.array([[4.5, 1.8]]), R, box_yaw=np.array([yaw])))
+    lying = tracker.confirmed_tracks(2.9)[0].heading_rad
+    assert abs(math.remainder(lying - math.radians(32.0), math.pi)) < math.radians(5.0)
+    moving = MultiObjectTracker()
+    for k in range(30):  # driving along x at 10 m/s, its boxes read 20 degrees off: the velocity decides
+        z = np.array([[20.0 + k, 3.0, 10.0, 0.0]])
+        moving.step(DetectionFrame(0.1 * k, z, np.array([[4.5, 1.8]]), R, box_yaw=np.array([math.radians(20.0)])))
+    assert abs(moving.confirmed_tracks(2.9)[0].heading_rad) < math.radians(2.0)

@@ -79,7 +79,7 @@ from hierarchy.types import WorldModel
 from perception.health import HealthConfig
 from perception.pipeline import PerceptionConfig
 from perception.sensor import DEFAULT_FIELDS_OF_VIEW, SensorConfig
-from perception.tracker import TrackerConfig
+from perception.tracker import MultiObjectTracker, TrackerConfig
 from planners.right_of_way import GapAcceptance, predicted_motions
 from planners.trajectory.idm import IDMParams
 from planners.trajectory.planner import TrajectoryConfig
@@ -390,7 +390,7 @@ def test_a_truck_turning_past_an_ego_standing_in_its_lane_is_not_the_egos_fault(
 def towns(tmp_path_factory) -> dict[int, Path]:
     """The random towns (``drivestack generate-net [--junctions priority] --seed N``) these cases were found on."""
     folder = tmp_path_factory.mktemp("towns")
-    kinds = {15: "priority", 23: "mixed", 33: "priority", 41: "mixed"}
+    kinds = {15: "priority", 23: "mixed", 33: "priority", 41: "mixed", 61: "mixed"}
     return {seed: generate_random_net(folder, RandomNetConfig(seed=seed, junctions=kind)) for seed, kind in kinds.items()}
 
 
@@ -432,3 +432,19 @@ def test_a_car_turning_inside_the_junction_is_predicted_along_its_connection(tow
     # does not see a car its junction logic does not list, may still swing into it (not at fault)
     config = RunConfig(scenario=towns[23], policy="random", seed=3023141, density_veh_h_lane=100.0, duration_s=120.0)
     assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
+
+
+def test_in_a_queue_the_ego_does_not_creep_into_a_car_lying_across_the_lane_line(towns, monkeypatch):
+    # nominal random-town soak round 6, random 3,026,048 on town 61 (generate-net --seed 61): in a queue a car stood in
+    # the lane to the left 32 degrees to it, stopped halfway through a change, its centre 2 m left of the ego's and its
+    # rear corner 0.1 m ahead of the ego's front, across the line; its heading came from velocities while it crept
+    # (17 degrees the other way), its body was taken to lie along the lane, it flickered out of the ego's path, and the
+    # ego crept on into it (front, at fault). A standing track now lies as its boxes do, and reaches across the lane
+    # as it lies (unit tests in tests/perception/test_tracker.py and tests/hierarchy/test_supervisor.py)
+    config = RunConfig(scenario=towns[61], policy="random", seed=3026048, density_veh_h_lane=100.0, duration_s=120.0)
+    assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
+    monkeypatch.setattr(WorldModel, "_half_breadth_m", lambda self, track: 0.5 * track.width_m)
+    remember = MultiObjectTracker._remember_headings
+    monkeypatch.setattr(MultiObjectTracker, "_remember_headings",
+                        lambda self, tracks, box_yaw: remember(self, tracks[:0], box_yaw[:0]))
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("front", True)]
