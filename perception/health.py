@@ -15,8 +15,10 @@ Three monitors watch what reaches the tracker, frame by frame:
   prediction: clutter and the newcomers of a view that opens (a queue seen round a corner) lie away from
   every track, and in a sparse scene they alone were a third of the detections;
 - ``dropout`` too, with no confirmed track to expect: no track confirmed for ``window_frames`` while
-  tentative ones are lost unconfirmed at ``window_lost_tentative_rate`` per frame or more (a sensor
-  blind from the start sees each car too seldom to confirm it, and clutter alone comes at 0.3 per frame).
+  tentative ones are lost unconfirmed at ``window_lost_tentative_rate`` per frame or more and at least
+  ``window_min_reborn`` are born again where one was lost (a sensor blind from the start sees each car
+  too seldom to confirm it, and sees it again further on; clutter alone comes at 0.3 per frame, now and
+  then at twice that for a second or two, but falls anywhere).
 
 Until a track has been confirmed, or the window has run full, perception is not yet ``established``:
 an empty road and a blind sensor look alike (the supervisor then forbids lane changes).
@@ -57,11 +59,14 @@ class HealthConfig:
     window_scatter_rate: float = 0.35  # scattered / detections near the tracks over the window: noise
     window_lost_tentative_rate: float = 0.7  # tentative tracks lost unconfirmed per frame, no confirmed one: blind
     release_lost_tentative_rate: float = 0.7  # a degradation ends only with fewer tentative tracks lost per frame
+    window_min_reborn: int = 2  # tentative tracks born again where one was lost, over the window: cars, not clutter
+    rebirth_radius_m: float = 5.0  # born again: this near where a lost tentative track would be now ...
+    rebirth_within_s: float = 2.0  # ... lost no longer ago than this
 
     def __post_init__(self) -> None:
         require_finite(self, ("dropout_miss_share", "scattered_share", "scatter_radius_m", "expected_within_s",
                               "nis_mean_limit", "recover_s", "window_min_expected", "window_lost_tentative_rate",
-                              "release_lost_tentative_rate"))
+                              "release_lost_tentative_rate", "rebirth_radius_m", "rebirth_within_s"))
         if not (self.dropout_miss_share <= 1 and self.scattered_share <= 1):
             raise ValueError("HealthConfig: dropout_miss_share and scattered_share must lie in (0, 1]")
         if min(self.stale_frames, self.dropout_frames, self.nis_window) < 1:
@@ -84,6 +89,7 @@ class PerceptionHealth:
         self._healthy_since: float | None = None
         self.detected: dict[str, int] = dict.fromkeys(KINDS, 0)
         self._lost_tentative: deque[int] = deque(maxlen=self.config.window_frames)
+        self._reborn: deque[int] = deque(maxlen=self.config.window_frames)
         self._frames_unconfirmed = 0  # frames in a row without a confirmed track
         self._frames = 0
         self._ever_confirmed = False
@@ -106,17 +112,19 @@ class PerceptionHealth:
             self._declare("frozen")
 
     def on_frame(self, t: float, detections: int, expected: int, missed: int, nis: np.ndarray,
-                 lost_tentative: int = 0, confirmed: int = 0, scattered: int = 0) -> None:
+                 lost_tentative: int = 0, confirmed: int = 0, scattered: int = 0, reborn: int = 0) -> None:
         """A fresh frame: its detection count, the confirmed tracks expected in it and how many got none, the
         NIS of its associated detections (one per detection that fits a track), the tentative tracks lost
-        unconfirmed, the confirmed ones after it and the detections that fit no track though near one."""
+        unconfirmed, the confirmed ones after it, the detections that fit no track though near one, and the new
+        ones born where a lost tentative track would be."""
         c = self.config
         self.stale_frames = 0
         self._frames += 1
         self._ever_confirmed = self._ever_confirmed or confirmed > 0
         self._frames_unconfirmed = self._frames_unconfirmed + 1 if confirmed == 0 else 0
         self._lost_tentative.append(lost_tentative)
-        starved = self._frames_unconfirmed >= c.window_frames and \
+        self._reborn.append(reborn)
+        starved = self._frames_unconfirmed >= c.window_frames and sum(self._reborn) >= c.window_min_reborn and \
             sum(self._lost_tentative) >= c.window_lost_tentative_rate * c.window_frames
         blind = expected > 0 and missed >= c.dropout_miss_share * expected
         self._blind_frames = self._blind_frames + 1 if blind else 0

@@ -81,6 +81,7 @@ class MultiObjectTracker:
         self.frames = np.zeros(0, dtype=int)
         self.confirmed = np.zeros(0, dtype=bool)
         self.t: float | None = None
+        self._lost = np.zeros((0, 5))  # tentative tracks lost unconfirmed: t, x, y, vx, vy
         self._next_id = 0
         self.rejected_measurements = 0
         self.health.reset()
@@ -140,15 +141,17 @@ class MultiObjectTracker:
         # a tentative track goes once it can no longer reach M of N; a confirmed one once it coasted too long
         hopeless = (self.frames - hits > c.confirm_window - c.confirm_hits) | (self.frames >= c.confirm_window)
         expired = np.where(self.confirmed, frame.t - self.updated > c.coast_s, hopeless)
-        lost_tentative = int(np.count_nonzero(expired & ~self.confirmed))
-        keep = ~expired & ~self._duplicates()
-        if not keep.all():
-            self._keep(keep)
-        self.health.on_frame(frame.t, len(z), int(expected.sum()), int((expected & ~hit).sum()), nis, lost_tentative,
-                             int(np.count_nonzero(self.confirmed)), scattered)
+        lost = expired & ~self.confirmed
         # a detection inside a track's gate, or within birth_clearance_m of a confirmed track, is no new object
         fresh = ~near_a_track & ~self._near_confirmed(z)
         fresh[assigned_dets] = False
+        reborn = self._reborn(z[fresh], frame.t)
+        self._lost = np.vstack([self._lost, np.column_stack([np.full(np.count_nonzero(lost), frame.t), self.x[lost]])])
+        keep = ~expired & ~self._duplicates()
+        if not keep.all():
+            self._keep(keep)
+        self.health.on_frame(frame.t, len(z), int(expected.sum()), int((expected & ~hit).sum()), nis,
+                             int(np.count_nonzero(lost)), int(np.count_nonzero(self.confirmed)), scattered, reborn)
         self._start_tracks(np.flatnonzero(fresh), z, size, indicators, R, frame.t)
 
     def _read_indicators(self, tracks: np.ndarray, readings: np.ndarray, t: float) -> None:
@@ -212,6 +215,18 @@ class MultiObjectTracker:
             return 0
         distance = np.hypot(z[unassigned, None, 0] - self.x[None, :, 0], z[unassigned, None, 1] - self.x[None, :, 1])
         return int(np.count_nonzero(distance.min(axis=1) < self.config.health.scatter_radius_m))
+
+    def _reborn(self, z: np.ndarray, t: float) -> int:
+        """New detections within ``rebirth_radius_m`` of where a tentative track lost in the last ``rebirth_within_s``
+        would be now: a car seen too seldom to confirm, seen again (clutter falls anywhere)."""
+        c = self.config.health
+        self._lost = self._lost[t - self._lost[:, 0] <= c.rebirth_within_s]
+        if not len(z) or not len(self._lost):
+            return 0
+        dt = t - self._lost[:, 0]
+        predicted = self._lost[:, 1:3] + self._lost[:, 3:5] * dt[:, None]
+        distance = np.hypot(z[:, None, 0] - predicted[None, :, 0], z[:, None, 1] - predicted[None, :, 1])
+        return int(np.count_nonzero(distance.min(axis=1) < c.rebirth_radius_m))
 
     def _near_confirmed(self, z: np.ndarray) -> np.ndarray:
         if not len(z) or not self.confirmed.any():

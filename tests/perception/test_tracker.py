@@ -248,3 +248,27 @@ def test_a_standing_car_lies_as_its_boxes_do_a_moving_one_as_it_moves():
         z = np.array([[20.0 + k, 3.0, 10.0, 0.0]])
         moving.step(DetectionFrame(0.1 * k, z, np.array([[4.5, 1.8]]), R, box_yaw=np.array([math.radians(20.0)])))
     assert abs(moving.confirmed_tracks(2.9)[0].heading_rad) < math.radians(2.0)
+
+
+def test_a_sensor_blind_from_the_start_is_noticed_but_a_burst_of_clutter_on_an_empty_road_is_not():
+    """Random town 63, dqn 3,026,026: no car in view and 18 ghosts in 27 frames (clutter comes at 0.3 a frame) were
+    tentative tracks lost as fast as a blind sensor's; a car seen too seldom to confirm is seen again further on."""
+    rng = np.random.default_rng(11)
+
+    def ghosts(n):
+        return np.column_stack([rng.uniform(-200.0, 200.0, (n, 2)), rng.normal(0.0, 1.0, (n, 2))])
+
+    def run(frame_at):
+        tracker = MultiObjectTracker()
+        for k in range(40):
+            z = frame_at(0.1 * k)
+            tracker.step(DetectionFrame(0.1 * k, z, np.tile([4.5, 1.8], (len(z), 1)), R))
+        return tracker.health.fault
+
+    cars = np.array([[10.0 * i - 50.0, 3.5 * (i % 3), 20.0, 0.0] for i in range(12)])
+
+    def rarely_seen(t):
+        seen = cars[rng.random(len(cars)) < 0.07] + [20.0 * t, 0.0, 0.0, 0.0]
+        return np.vstack([seen + rng.normal(0.0, 0.3, seen.shape), ghosts(rng.poisson(0.3))])
+    assert run(lambda t: ghosts(rng.poisson(0.7))) is None
+    assert run(rarely_seen) == "dropout"
