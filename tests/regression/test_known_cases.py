@@ -448,3 +448,13 @@ def test_in_a_queue_the_ego_does_not_creep_into_a_car_lying_across_the_lane_line
     monkeypatch.setattr(MultiObjectTracker, "_remember_headings",
                         lambda self, tracks, box_yaw: remember(self, tracks[:0], box_yaw[:0]))
     assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("front", True)]
+
+
+@pytest.mark.xfail(strict=True, reason="open release blocker (docs/junctions.md, 2026-12-22): the crossing check stops "
+                                      "the ego mid-turn with its tail in a creeping truck's lane")
+def test_turning_across_a_lane_the_ego_does_not_stop_with_its_tail_in_it():
+    # junction bench, town, fsm seed 6112: turning left from the minor road at j21 across the major road's westbound
+    # lane, the ego was stopped for a 12-m truck moving off at its line there (its 3-s prediction grazed the ego's way
+    # out beside it) and stood with its tail in the truck's lane; the truck drove into it (front, at fault)
+    config = RunConfig(scenario="town", policy="fsm", seed=6112)
+    assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
