@@ -8,7 +8,8 @@ a net no policy was trained or tuned on).
 Every policy drives the same seeds (``--seed`` + i). Figures per scenario and policy: destinations
 reached, time to destination (mean over arrivals, and as a ratio to the `sumo` driver's on the seeds
 both reached), collisions by the rule that decided them, at-fault collisions, red-light violations,
-re-routes, NEES, controller fallbacks, lateral jerk. ``junctions.png`` (in ``--out``) shows the
+re-routes, NEES, controller fallbacks, lateral jerk; every episode with a collision is listed with the rule that
+booked each and a one-line command that reproduces it. ``junctions.png`` (in ``--out``) shows the
 destinations reached and the times side by side.
 """
 
@@ -58,6 +59,14 @@ def figures_of(results: list) -> dict:
     return out
 
 
+def collision_episodes(jobs: list, results: list) -> list[dict]:
+    """Every episode with a collision: the command that reproduces it and each collision's kind and fault."""
+    return [{"command": f".venv/bin/drivestack run --scenario {scenario} --policy {policy} --seed {seed}"
+                        + (f" --duration {duration:g}" if duration is not None else ""),
+             "collisions": [{"kind": kind, "ego_at_fault": at_fault} for kind, at_fault in result[4]]}
+            for (scenario, policy, seed, duration), result in zip(jobs, results) if result[4]]
+
+
 def plot(figures: dict, path: Path) -> None:
     import matplotlib
 
@@ -98,7 +107,8 @@ def main() -> None:
     write_figures({"episodes_per_policy": episodes, "seeds": [args.seed + 6100 + i for i in range(episodes)],
                    "collisions_at_fault": sum(f["collisions_at_fault"] for f in figures.values()),
                    "goal_reached_rate": {name: f["goal_reached_rate"] for name, f in figures.items()},
-                   "by_scenario_and_policy": figures}, args.json)
+                   "by_scenario_and_policy": figures, "collision_episodes": collision_episodes(jobs, results)},
+                  args.json)
 
 
 if __name__ == "__main__":

@@ -47,6 +47,9 @@ def test_benchmark_smoke(tmp_path, script, keys):
         assert set(figures["goal_reached_rate"]) == {f"{s}/{p}" for s in ("town", "intersection")
                                                      for p in ("sumo", "fsm", "dqn")}
         assert (tmp_path / "junctions.png").stat().st_size > 1000
+        listed = [h for e in figures["collision_episodes"] for h in e["collisions"]]
+        assert len(listed) == sum(f["collisions"] for f in figures["by_scenario_and_policy"].values())
+        assert all(e["command"].startswith(".venv/bin/drivestack run") for e in figures["collision_episodes"])
     if script == "lane_rules.py":
         assert set(figures["by_setting_and_density"]) == {"free/800", "keep_right/800"}
         assert figures["by_setting_and_density"]["keep_right/800"]["fsm"]["overtakes_on_right_per_km"] == 0.0
