@@ -58,6 +58,14 @@ class TrackerConfig:
         require_finite(self, ("accel_variance_m2ps4", "gate_chi2", "coast_s", "indicator_hold_s"))
 
 
+def _near_any(points: np.ndarray, others: np.ndarray, radius_m: float) -> np.ndarray:
+    """Which of ``points`` lie within ``radius_m`` of any of ``others`` (positions in their first two columns)."""
+    if not len(points) or not len(others):
+        return np.zeros(len(points), dtype=bool)
+    distance = np.hypot(points[:, None, 0] - others[None, :, 0], points[:, None, 1] - others[None, :, 1])
+    return distance.min(axis=1) < radius_m
+
+
 class MultiObjectTracker:
     """Tracks in arrays: mean (n, 4), covariance (n, 4, 4), and their bookkeeping."""
 
@@ -211,29 +219,18 @@ class MultiObjectTracker:
         scatter, not the clutter and newcomers that appear away from every track."""
         unassigned = np.ones(len(z), dtype=bool)
         unassigned[assigned_dets] = False
-        if not len(self.x) or not unassigned.any():
-            return 0
-        distance = np.hypot(z[unassigned, None, 0] - self.x[None, :, 0], z[unassigned, None, 1] - self.x[None, :, 1])
-        return int(np.count_nonzero(distance.min(axis=1) < self.config.health.scatter_radius_m))
+        return int(np.count_nonzero(_near_any(z[unassigned], self.x, self.config.health.scatter_radius_m)))
 
     def _reborn(self, z: np.ndarray, t: float) -> int:
         """New detections within ``rebirth_radius_m`` of where a tentative track lost in the last ``rebirth_within_s``
         would be now: a car seen too seldom to confirm, seen again (clutter falls anywhere)."""
         c = self.config.health
         self._lost = self._lost[t - self._lost[:, 0] <= c.rebirth_within_s]
-        if not len(z) or not len(self._lost):
-            return 0
-        dt = t - self._lost[:, 0]
-        predicted = self._lost[:, 1:3] + self._lost[:, 3:5] * dt[:, None]
-        distance = np.hypot(z[:, None, 0] - predicted[None, :, 0], z[:, None, 1] - predicted[None, :, 1])
-        return int(np.count_nonzero(distance.min(axis=1) < c.rebirth_radius_m))
+        predicted = self._lost[:, 1:3] + self._lost[:, 3:5] * (t - self._lost[:, :1])
+        return int(np.count_nonzero(_near_any(z, predicted, c.rebirth_radius_m)))
 
     def _near_confirmed(self, z: np.ndarray) -> np.ndarray:
-        if not len(z) or not self.confirmed.any():
-            return np.zeros(len(z), dtype=bool)
-        positions = self.x[self.confirmed, :2]
-        distance = np.hypot(z[:, None, 0] - positions[None, :, 0], z[:, None, 1] - positions[None, :, 1])
-        return distance.min(axis=1) < self.config.birth_clearance_m
+        return _near_any(z, self.x[self.confirmed], self.config.birth_clearance_m)
 
     def _duplicates(self) -> np.ndarray:
         """Younger tracks that follow the same object as an older confirmed one (within a metre and 1 m/s)."""
