@@ -486,6 +486,18 @@ def short_of_conflict_zones(junction: JunctionAhead, travel_m: float, ego_length
     return travel_m
 
 
+def moving_heading_rad(track: Track) -> float:
+    """Which way a moving track goes: along its body's heading (``Track.heading_rad``, its boxes' orientation while it
+    creeps), forwards or backwards as its velocity says, else along its velocity. A creeping truck's velocity swung
+    +-0.3 rad about its heading; laid along it, the 12-m body swept 1.8 m into the lane beside (town fsm 6112: the
+    ego, turning out alongside it, stopped with its tail in the truck's lane, and the truck drove into it)."""
+    along_velocity = math.atan2(track.mean[3], track.mean[2])
+    if not math.isfinite(track.heading_rad):
+        return along_velocity
+    forwards = math.cos(along_velocity - track.heading_rad) >= 0.0
+    return track.heading_rad if forwards else math.remainder(track.heading_rad + math.pi, 2 * math.pi)
+
+
 def predicted_motions(track: Track, steps_s: np.ndarray, config: GapAcceptance,
                       foes: tuple[FoePath, ...] = ()) -> list[tuple[np.ndarray, np.ndarray]]:
     """Where a moving track may be at ``steps_s`` ahead, and heading which way: straight on along its velocity;
@@ -493,8 +505,9 @@ def predicted_motions(track: Track, steps_s: np.ndarray, config: GapAcceptance,
     (``Track.turn_rate_radps`` beyond ``min_turn_rate_radps``), along that turn (random town 3,023,141: a car
     turning left out of the junction beside the ego, predicted straight on, passed clear of the ego's path, and
     turning met the ego's front; its filter saw the turn 1 s late, the net's connection at once)."""
-    speed, heading = track.speed_mps, math.atan2(track.mean[3], track.mean[2])
-    motions = [(track.mean[:2] + steps_s[:, None] * track.mean[2:4], np.full(len(steps_s), heading))]
+    speed, heading = track.speed_mps, moving_heading_rad(track)
+    motions = [(track.mean[:2] + (speed * steps_s)[:, None] * np.array([math.cos(heading), math.sin(heading)]),
+                np.full(len(steps_s), heading))]
     for foe in foes:
         on, s = _on_path(track, foe.path, config)
         if on and s < foe.path.length_m:  # its front on the path, its body along the chord to its rear, as SUMO's

@@ -14,6 +14,7 @@ from planners.right_of_way import (
     crossing_speed_mps,
     ego_zone_start_m,
     give_way,
+    moving_heading_rad,
     reason_to_wait,
     time_to_cover_s,
     travel_to_standing_m,
@@ -399,3 +400,23 @@ def test_a_track_its_filter_sees_turning_is_predicted_along_its_turn_too():
     wait = crossing_in_path(path, 3.0, 4.7, 1.85, (turning,), inside)
     assert wait is not None and wait.reason == "crossing_traffic" and wait.stop_m < 10.0  # short of x = 12
     assert crossing_in_path(path, 3.0, 4.7, 1.85, (turning,), inside, GapAcceptance(min_turn_rate_radps=0.6)) is None
+
+
+def test_a_creeping_track_is_predicted_along_its_body_not_its_swinging_velocity():
+    """A 12-m truck creeping off in the lane beside the ego's way out, its velocity swung 0.3 rad towards the ego's
+    lane (a creeping track's velocity does that; its boxes' heading does not): laid along the velocity, its body's
+    end swept 1.8 m into the ego's way and stopped the ego there (town fsm 6112); along its heading it passes."""
+    area = np.array([[0.0, -12.0], [30.0, -12.0], [30.0, 12.0], [0.0, 12.0]])
+    straight = LanePath.of_polyline(":s_0", np.array([[-50.0, 0.0], [60.0, 0.0]]), 3.5, 13.9)
+    path = replace(straight, ego_s=49.65)
+    inside = replace(junction(), area_xy=area, foes=())
+    swing = math.pi + 0.3
+    truck = Track(7, np.array([25.0, 3.2, 0.6 * math.cos(swing), 0.6 * math.sin(swing)]), np.eye(4) * 0.04,
+                  lane_index=None, length_m=12.0, width_m=2.5, heading_rad=math.pi)
+    assert moving_heading_rad(truck) == pytest.approx(math.pi)
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (truck,), inside) is None
+    never_seen_moving = replace(truck, heading_rad=math.nan)  # no heading but its velocity's
+    assert moving_heading_rad(never_seen_moving) == pytest.approx(math.remainder(swing, 2 * math.pi))
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (never_seen_moving,), inside).reason == "crossing_traffic"
+    reversing = replace(truck, heading_rad=0.0)  # a box has no front: it goes the way its velocity says
+    assert math.cos(moving_heading_rad(reversing)) == pytest.approx(-1.0)

@@ -66,6 +66,7 @@ on-ramp moving in beside it, the return aborted at each flip. SUMO now places th
 (`WorldConfig.sumo_lane_by_centre`) and a return is not aborted for slowness.
 """
 
+import math
 from dataclasses import replace
 from pathlib import Path
 
@@ -80,6 +81,7 @@ from perception.health import HealthConfig
 from perception.pipeline import PerceptionConfig
 from perception.sensor import DEFAULT_FIELDS_OF_VIEW, SensorConfig
 from perception.tracker import MultiObjectTracker, TrackerConfig
+from planners import right_of_way
 from planners.right_of_way import GapAcceptance, predicted_motions
 from planners.trajectory.idm import IDMParams
 from planners.trajectory.planner import TrajectoryConfig
@@ -152,6 +154,11 @@ def all_faults_case(name: str, **changes) -> list[bool]:
     return [c.ego_at_fault for c in run_episode(replace(config, **changes)).collisions]
 
 
+def along_velocity(track):
+    """Which way a moving track was predicted to go before its body's heading was used: its velocity's."""
+    return math.atan2(track.mean[3], track.mean[2])
+
+
 def straight_on_only(track, steps_s, config, foes=()):
     """The crossing check's prediction as it was: along the track's velocity alone."""
     return predicted_motions(track, steps_s, config)[:1]
@@ -164,6 +171,7 @@ def before_the_bodies(monkeypatch):
     ways cross; the episodes found before then meet their situations again."""
     monkeypatch.setattr("scenarios.world.where_bodies_meet", lambda *args, **kwargs: None)
     monkeypatch.setattr("planners.right_of_way.predicted_motions", straight_on_only)
+    monkeypatch.setattr("planners.right_of_way.moving_heading_rad", along_velocity)
     monkeypatch.setattr("hierarchy.supervisor.distance_to_crossing_m", lambda *args, **kwargs: float("inf"))
 
 
@@ -450,11 +458,13 @@ def test_in_a_queue_the_ego_does_not_creep_into_a_car_lying_across_the_lane_line
     assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("front", True)]
 
 
-@pytest.mark.xfail(strict=True, reason="open release blocker (docs/junctions.md, 2026-12-22): the crossing check stops "
-                                      "the ego mid-turn with its tail in a creeping truck's lane")
-def test_turning_across_a_lane_the_ego_does_not_stop_with_its_tail_in_it():
+def test_turning_across_a_lane_the_ego_does_not_stop_with_its_tail_in_it(monkeypatch):
     # junction bench, town, fsm seed 6112: turning left from the minor road at j21 across the major road's westbound
-    # lane, the ego was stopped for a 12-m truck moving off at its line there (its 3-s prediction grazed the ego's way
-    # out beside it) and stood with its tail in the truck's lane; the truck drove into it (front, at fault)
+    # lane, the ego was stopped for a 12-m truck moving off at its line there and stood with its tail in the truck's
+    # lane; the truck drove into it (front, at fault). The truck crept at 0.5-1 m/s, its velocity swung +-0.3 rad
+    # about its heading, and its 3-s prediction, laid along the velocity, swept its body's ends 1.8 m into the lane
+    # the ego turned into. A moving track is now predicted along its body's heading (its boxes' while it creeps)
     config = RunConfig(scenario="town", policy="fsm", seed=6112)
     assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
+    monkeypatch.setattr(right_of_way, "moving_heading_rad", along_velocity)
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("front", True)]
