@@ -500,7 +500,7 @@ def moving_heading_rad(track: Track) -> float:
 
 def predicted_motions(track: Track, steps_s: np.ndarray, config: GapAcceptance,
                       foes: tuple[FoePath, ...] = ()) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Where a moving track may be at ``steps_s`` ahead, and heading which way: straight on along its velocity;
+    """Where a moving track may be at ``steps_s`` ahead, and heading which way: straight on (``moving_heading_rad``);
     along each of the ``foes``' connections it drives on, at its speed; and, while its filter sees it turn
     (``Track.turn_rate_radps`` beyond ``min_turn_rate_radps``), along that turn (random town 3,023,141: a car
     turning left out of the junction beside the ego, predicted straight on, passed clear of the ego's path, and
