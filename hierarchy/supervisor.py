@@ -270,13 +270,17 @@ class SafetySupervisor:
             return "route_requires_other_side"
         if lane_ends_sooner(world, offset, c.lane_end_margin_m) and route.required_lane_offset * offset <= 0:
             return "target_lane_ends"
+        crossing = distance_to_crossing_m(route.junction, c.crossing_junction_angle_rad)
         if world.ego.speed_mps < c.min_lane_change_speed_mps:
             if route.required_lane_offset * offset <= 0:
                 # in a queue a lane change takes many metres of sideways creeping, straddling two lanes: only for the route
                 return "too_slow_for_lane_change"
-            if room_to_change_lanes_m(world, offset) < c.slow_lane_change_room_m:
-                return "no_room_to_finish_lane_change"  # it would stop across the line, its tail in the lane it left
-        elif min(route.distance_to_stop_m, distance_to_crossing_m(route.junction, c.crossing_junction_angle_rad)) \
+            # it would stop across the line, its tail in the lane it left (random 3,028,130: begun for the route at
+            # 4.8 m/s 12 m short of a junction, where it gave way at 49 degrees to its lane, a car passing in the lane
+            # it had left ran into its tail)
+            if min(room_to_change_lanes_m(world, offset), crossing) < c.slow_lane_change_room_m:
+                return "no_room_to_finish_lane_change"
+        elif min(route.distance_to_stop_m, crossing) \
                 < max(c.slow_lane_change_room_m, world.ego.speed_mps * c.lane_change_room_s):
             # braking for a red light it would slow to a creep mid-change; a change carried into a junction leaves
             # the ego on the connection of the lane it left, aimed at the other's (random town dqn 6107: off the road)

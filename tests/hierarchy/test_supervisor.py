@@ -344,16 +344,21 @@ def test_a_lane_change_starts_only_with_room_to_finish_it_before_a_junction_wher
     across = FoePath(straight_world(EGO).lanes.ego_lane, 100.0, 110.0, 9.0, math.pi / 2)
     merging = replace(across, angle_rad=0.0)
 
-    def change_right(junction_m, foe, turn_rad=0.0):
+    def change_right(junction_m, foe, turn_rad=0.0, speed_mps=12.0):
         junction = JunctionAhead(junction_m, "G", 20.0, (foe,), turn_rad=turn_rad)
         route = RouteContext(("e",), required_lane_offset=-1, distance_to_mandatory_change_m=80.0, junction=junction)
-        world = staged(straight_world, [], ego=EgoState(500.0, LANE_WIDTH_M, 0.0, 12.0), route=route)
+        world = staged(straight_world, [], ego=EgoState(500.0, LANE_WIDTH_M, 0.0, speed_mps), route=route)
         return supervisor.review(world, Maneuver.CHANGE_RIGHT)
 
     assert change_right(40.0, across).override_reason == "no_room_to_finish_lane_change"  # 48 m needed at 12 m/s
     assert change_right(60.0, across).approved is Maneuver.CHANGE_RIGHT
     assert change_right(40.0, merging).approved is Maneuver.CHANGE_RIGHT
     assert change_right(40.0, merging, turn_rad=math.pi / 2).override_reason == "no_room_to_finish_lane_change"
+    # slower than a lane change's minimum speed, for the route, at least the slow room (random 3,028,130: begun at
+    # 4.8 m/s 12 m short of the line, the ego gave way there at 49 degrees, its tail in the lane it left)
+    assert change_right(12.0, across, speed_mps=4.8).override_reason == "no_room_to_finish_lane_change"
+    assert change_right(25.0, across, speed_mps=4.8).approved is Maneuver.CHANGE_RIGHT
+    assert change_right(12.0, merging, speed_mps=4.8).approved is Maneuver.CHANGE_RIGHT
 
 
 def test_just_out_of_a_junction_no_lane_change_while_a_car_comes_out_of_it_beside(straight_world):
