@@ -468,3 +468,13 @@ def test_turning_across_a_lane_the_ego_does_not_stop_with_its_tail_in_it(monkeyp
     assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
     monkeypatch.setattr(right_of_way, "moving_heading_rad", along_velocity)
     assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("front", True)]
+
+
+def test_at_a_walk_a_route_lane_change_is_not_begun_just_short_of_a_junction():
+    # busier junction soak, town at 250 veh/h, random seed 3,028,130: in the left lane, its route turning right, the
+    # ego began the route's change at 4.8 m/s 12 m short of the junction (at a walk only a red line and the target
+    # lane's leader were asked for room), gave way at the line 49 degrees to its lane with its tail in the lane it had
+    # left, and a car passing there ran into it (hit_from_behind). At a walk the change now needs 20 m to a junction
+    # where ways cross too (unit test in tests/hierarchy/test_supervisor.py)
+    config = RunConfig(scenario="town", policy="random", seed=3028130, density_veh_h_lane=250.0, duration_s=120.0)
+    assert run_episode(config).collisions == ()
