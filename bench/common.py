@@ -1,4 +1,4 @@
-"""Shared helpers of the benchmark scripts: argument parsing and writing figures."""
+"""Shared helpers of the benchmark scripts: argument parsing, writing figures, the command that replays an episode."""
 
 from __future__ import annotations
 
@@ -15,6 +15,12 @@ def bench_parser(description: str) -> argparse.ArgumentParser:
     parser.add_argument("--smoke", action="store_true", help="a few steps only, so CI can check the script runs")
     parser.add_argument("--seed", type=int, default=0)
     return parser
+
+
+def run_command(scenario: str, policy: str, seed: int, *options: str) -> str:
+    """The one-line ``drivestack run`` command that replays an episode (empty options left out)."""
+    words = [".venv/bin/drivestack run", f"--scenario {scenario}", f"--policy {policy}", f"--seed {seed}", *options]
+    return " ".join(w for w in words if w)
 
 
 def write_figures(figures: dict[str, Any], path: Path | None) -> None:

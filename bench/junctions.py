@@ -21,7 +21,7 @@ from pathlib import Path
 
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
-from bench.common import bench_parser, save_figure, write_figures  # noqa: E402
+from bench.common import bench_parser, run_command, save_figure, write_figures  # noqa: E402
 from hierarchy.run.config import RunConfig  # noqa: E402
 from hierarchy.run.episode import run_episode  # noqa: E402
 from hierarchy.run.metrics import summarize  # noqa: E402
@@ -61,8 +61,7 @@ def figures_of(results: list) -> dict:
 
 def collision_episodes(jobs: list, results: list) -> list[dict]:
     """Every episode with a collision: the command that reproduces it and each collision's kind and fault."""
-    return [{"command": f".venv/bin/drivestack run --scenario {scenario} --policy {policy} --seed {seed}"
-                        + (f" --duration {duration:g}" if duration is not None else ""),
+    return [{"command": run_command(scenario, policy, seed, f"--duration {duration:g}" if duration is not None else ""),
              "collisions": [{"kind": kind, "ego_at_fault": at_fault} for kind, at_fault in result[4]]}
             for (scenario, policy, seed, duration), result in zip(jobs, results) if result[4]]
 

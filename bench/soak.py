@@ -26,7 +26,7 @@ from tqdm import tqdm
 
 sys.path[0] = str(Path(__file__).resolve().parents[1])
 
-from bench.common import bench_parser, save_figure, write_figures  # noqa: E402
+from bench.common import bench_parser, run_command, save_figure, write_figures  # noqa: E402
 from hierarchy.faults import FAULT_KINDS, SENSOR_FAULT_KINDS  # noqa: E402
 from hierarchy.run.assembly import run_faults  # noqa: E402
 from hierarchy.run.config import RunConfig  # noqa: E402
@@ -68,8 +68,8 @@ class SoakEpisode:
             config = self.config()
             faults = " ".join(f"--fault {f.kind}:{f.start_s!r}:{f.end_s!r}:{f.magnitude!r}"
                               for f in run_faults(config, config.duration_s))
-        return (f".venv/bin/drivestack run --scenario {self.scenario} --policy {self.policy} --seed {self.seed} "
-                f"--density {self.density:g} --duration {self.duration_s:g} {faults}").rstrip()
+        return run_command(self.scenario, self.policy, self.seed, f"--density {self.density:g}",
+                           f"--duration {self.duration_s:g}", faults)
 
 
 def plan(episodes: int, first_seed: int, duration_s: float, faults: str = "random",

@@ -160,7 +160,7 @@ def along_velocity(track):
 
 
 def straight_on_only(track, steps_s, config, foes=()):
-    """The crossing check's prediction as it was: along the track's velocity alone."""
+    """The crossing check's prediction as it was: straight on alone (along the velocity, with ``along_velocity``)."""
     return predicted_motions(track, steps_s, config)[:1]
 
 
