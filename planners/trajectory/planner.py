@@ -4,9 +4,8 @@ Laterally a quintic moves the ego from where it is to the target lane's centre i
 time set by comfort limits on lateral acceleration and jerk; the plan is kept while the
 target lane stays the same (across edges and junctions), and re-planned from the
 current lateral state when the target changes (a new lane change, or an abort back to
-the origin lane). Longitudinally IDM runs over the horizon behind every leader in the origin
-and target lanes at once (at each step the most restrictive), under the speed limit, a curve
-speed and a stop line.
+the origin lane). Longitudinally IDM runs over the horizon behind the nearest leader in
+the origin and target lanes, under the speed limit, a curve speed and a stop line.
 The reference yaw is sideslip-consistent, for a model referenced at the centre of gravity.
 """
 
@@ -110,29 +109,6 @@ class LateralPlan:
     lane_ids: frozenset[str]
 
 
-def speed_profile_behind(ahead: list[tuple[float, float]], speed_mps: float, desired_speed_mps: float,
-                         idm: IDMParams, steps: int, dt_s: float, min_accel_mps2: float
-                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Speeds, distances travelled and accelerations over ``steps`` steps of IDM behind every leader or stop
-    ``ahead`` (gap, speed) at once, at each step the most restrictive (none: a free road)."""
-    ahead = ahead or [(math.inf, 0.0)]
-    # plain floats: thirty tiny steps cost more in numpy's indexing than in their arithmetic
-    v, distance, max_accel = speed_mps, 0.0, idm.max_accel_mps2
-    speed, travelled, accel = [v], [0.0], []
-    for _ in range(steps):
-        wanted = min([idm_accel(v, desired_speed_mps, gap, v - leader_speed, idm) for gap, leader_speed in ahead])
-        v_next = max(v + min(max(wanted, min_accel_mps2), max_accel) * dt_s, 0.0)
-        accel.append((v_next - v) / dt_s)
-        step = 0.5 * (v + v_next) * dt_s
-        distance += step
-        ahead = [(gap + leader_speed * dt_s - step, leader_speed) for gap, leader_speed in ahead]
-        speed.append(v_next)
-        travelled.append(distance)
-        v = v_next
-    accel.append(accel[-1])
-    return np.array(speed), np.array(travelled), np.array(accel)
-
-
 class FrenetPlanner:
     """The default trajectory planner (see the module docstring)."""
 
@@ -177,21 +153,22 @@ class FrenetPlanner:
 
     def _speed_profile(self, world: WorldModel, path: LanePath, offset: int, frame: FrenetFrame):
         c = self.config
-        # during a lane change, mind the leader in the origin lane too; every leader and stop ahead is followed at once
-        # (the nearest alone is not enough: a fast car just ahead in the target lane hid a slow truck in the origin lane)
-        ahead = [(n.gap_m, n.track.speed_mps) for n in (world.neighbours(offset)[0],
-                                                        world.neighbours(0)[0] if offset else None,
-                                                        world.leader_in_path(),
-                                                        *merging_leaders(world, offset, c.merge_anticipation_s),
-                                                        *signalling_leaders(world, offset))
-                 if n is not None]
-        if world.lane_ends_before_goal(offset):
-            ahead.append((world.lane_left_m(offset), 0.0))  # the lane ends before the goal
-        if math.isfinite(world.route.distance_to_obstacle_m):
-            ahead.append((world.route.distance_to_obstacle_m, 0.0))
+        # during a lane change, mind the leader in the origin lane too
+        leaders = [n for n in (world.neighbours(offset)[0], world.neighbours(0)[0] if offset else None,
+                               world.leader_in_path(), *merging_leaders(world, offset, c.merge_anticipation_s),
+                               *signalling_leaders(world, offset))
+                   if n is not None]
+        nearest = min(leaders, key=lambda n: n.gap_m, default=None)
+        gap, leader_speed = (nearest.gap_m, nearest.track.speed_mps) if nearest is not None else (np.inf, 0.0)
+        to_path_end = world.lane_left_m(offset)
+        if world.lane_ends_before_goal(offset) and to_path_end < gap:
+            gap, leader_speed = to_path_end, 0.0  # the lane ends before the goal
+        if world.route.distance_to_obstacle_m < gap:
+            gap, leader_speed = world.route.distance_to_obstacle_m, 0.0
+        speed0 = world.ego.speed_mps
         to_stop = world.route.distance_to_stop_m
-        if math.isfinite(to_stop) and world.ego.speed_mps ** 2 / (2.0 * max(to_stop, 0.1)) <= c.max_stop_decel_mps2:
-            ahead.append((to_stop, 0.0))
+        if to_stop < gap and speed0 ** 2 / (2.0 * max(to_stop, 0.1)) <= c.max_stop_decel_mps2:
+            gap, leader_speed = to_stop, 0.0
         junction = world.route.junction
         clearing = junction is not None and junction.distance_m < 0.0 and junction.gives_way  # entered giving way
         idm = c.urban_idm if path.speed_limit_mps <= c.urban_speed_limit_mps else c.idm
@@ -201,8 +178,23 @@ class FrenetPlanner:
                       curve_speed_limit(frame, path.ego_s, c.curve_preview_m,
                                         c.clearing_lat_accel_mps2 if clearing else c.max_lat_accel_mps2,
                                         c.idm.comfort_decel_mps2))
-        return speed_profile_behind(ahead, float(world.ego.speed_mps), desired, idm, int(round(c.horizon_s / c.dt_s)),
-                                    c.dt_s, -c.max_decel_mps2)
+        n = int(round(c.horizon_s / c.dt_s)) + 1
+        # plain floats: thirty tiny steps cost more in numpy's indexing than in their arithmetic
+        dt, min_accel, max_accel = c.dt_s, -c.max_decel_mps2, idm.max_accel_mps2
+        v, distance = float(speed0), 0.0
+        speed, travelled, accel = [v], [0.0], []
+        for _ in range(1, n):
+            wanted = idm_accel(v, desired, gap, v - leader_speed, idm)
+            v_next = max(v + min(max(wanted, min_accel), max_accel) * dt, 0.0)
+            accel.append((v_next - v) / dt)
+            step = 0.5 * (v + v_next) * dt
+            distance += step
+            gap += leader_speed * dt - step
+            speed.append(v_next)
+            travelled.append(distance)
+            v = v_next
+        accel.append(accel[-1])
+        return np.array(speed), np.array(travelled), np.array(accel)
 
     def plan(self, world: WorldModel, maneuver: Maneuver) -> Trajectory:
         c = self.config

@@ -84,7 +84,7 @@ from perception.tracker import MultiObjectTracker, TrackerConfig
 from planners import right_of_way
 from planners.right_of_way import GapAcceptance, predicted_motions
 from planners.trajectory.idm import IDMParams
-from planners.trajectory.planner import TrajectoryConfig, speed_profile_behind
+from planners.trajectory.planner import TrajectoryConfig
 from scenarios.random_net import RandomNetConfig, generate_random_net
 from scenarios.world import SumoWorld, WorldConfig
 
@@ -164,18 +164,6 @@ def straight_on_only(track, steps_s, config, foes=()):
     return predicted_motions(track, steps_s, config)[:1]
 
 
-def nearest_leader_only(ahead, *args):
-    """The speed profile as it was before 2026-12-22 (fifth session): behind the nearest leader or stop alone."""
-    return speed_profile_behind(sorted(ahead)[:1], *args)
-
-
-@pytest.fixture
-def behind_the_nearest_leader(monkeypatch):
-    """The planner following only the nearest of the leaders in the origin and target lanes and the stops ahead (since
-    it follows all at once, these episodes no longer meet their situations with the fix in question switched off)."""
-    monkeypatch.setattr("planners.trajectory.planner.speed_profile_behind", nearest_leader_only)
-
-
 @pytest.fixture
 def before_the_bodies(monkeypatch):
     """The stack before 2026-12-22: conflict zones where the centre lines cross (not where the bodies may touch), a
@@ -228,7 +216,7 @@ def test_slow_the_ego_changes_lanes_only_with_room_to_finish_the_change():
     assert True not in all_faults_case("slow_change_before_red")
 
 
-def test_the_stop_on_a_fault_noticed_late_keeps_to_the_leader_seen_before_it(behind_the_nearest_leader):
+def test_the_stop_on_a_fault_noticed_late_keeps_to_the_leader_seen_before_it():
     # 3,004,467: under 8.6 times the sensor noise the queue's last car, 7 m ahead at 1 m/s, seemed to turn
     # across the lane and lost its lane; the ego lost its leader and accelerated, and the monitor flagged the
     # fault 0.3 s later: the stop kept to "no leader" and the ego ran into the car
@@ -252,8 +240,7 @@ def test_a_partial_dropout_that_thins_the_tracks_out_is_noticed(monkeypatch):
     assert [c.ego_at_fault for c in run_episode(as_before).collisions] == [True]
 
 
-def test_a_lane_change_given_up_over_the_line_minds_the_car_in_the_lane_it_straddles(monkeypatch, request,
-                                                                                     behind_the_nearest_leader):
+def test_a_lane_change_given_up_over_the_line_minds_the_car_in_the_lane_it_straddles(monkeypatch, request):
     # town, fsm, seed 6115: a change left begun behind a car braking for a red light ended over the lane line at
     # walking pace; assigned to the new lane, the ego saw no leader there and drove into the car it still overlapped
     config = RunConfig(scenario="town", policy="fsm", seed=6115, duration_s=35.0, world=AS_FOUND)
@@ -283,8 +270,7 @@ def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
 
 @pytest.mark.parametrize("scenario,policy,seed,density", [c for c in SOAK_CASES if c[2] in (3001638, 3001703)])
 def test_a_lane_level_contact_of_bodies_apart_is_counted_apart_not_as_a_collision(scenario, policy, seed, density,
-                                                                                  before_the_signals,
-                                                                                  behind_the_nearest_leader):
+                                                                                  before_the_signals):
     # the sensor and tracker of the soak (no corner radars, a 160-m front radar, constant-velocity filters), and its
     # minimal-risk stop (on the last healthy tick's leader alone): its trace
     # its scatter monitor, which counted every detection that fit no track however far from any, and no car signalling
@@ -341,8 +327,7 @@ def test_turning_with_priority_the_ego_passes_a_car_creeping_in_from_the_minor_r
     assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("hit_from_side", False)]
 
 
-def test_a_lane_change_given_up_in_a_merge_queue_is_not_taken_back_over_a_car_merging_beside_it(monkeypatch,
-                                                                                                behind_the_nearest_leader):
+def test_a_lane_change_given_up_in_a_merge_queue_is_not_taken_back_over_a_car_merging_beside_it(monkeypatch):
     # highway, dqn, seed 2,000,000,002 at 1,200 veh/h/lane: changing left in the queue before the on-ramp's merge,
     # slowed to 5 m/s, the change was aborted on the line; SUMO, which had the ego by its front bumper, now placed it
     # in the lane it was leaving, and a car from the on-ramp moved in beside it. Each flip of that lane aborted the
@@ -382,7 +367,7 @@ def test_the_ego_is_not_put_beside_a_car_changing_into_its_lane(monkeypatch):
     assert [(c.t, c.ego_at_fault) for c in run_episode(config).collisions] == [(75.8, True)]
 
 
-def test_with_the_steering_stuck_the_brakes_keep_the_ego_in_its_lane(behind_the_nearest_leader):
+def test_with_the_steering_stuck_the_brakes_keep_the_ego_in_its_lane():
     # highway all-faults soak, random 3,005,429 at 1,200 veh/h/lane: the steering stuck at 0.27 degrees to the left;
     # braking alone (8 m/s^2 from 24 m/s) the ego curved 1.5 m to the left, stood with its front corner in the next
     # lane and a car passing there struck it (`front`, at fault). Braking one side harder now holds it in its lane
@@ -457,8 +442,7 @@ def test_a_car_turning_inside_the_junction_is_predicted_along_its_connection(tow
     assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
 
 
-def test_in_a_queue_the_ego_does_not_creep_into_a_car_lying_across_the_lane_line(towns, monkeypatch,
-                                                                                 behind_the_nearest_leader):
+def test_in_a_queue_the_ego_does_not_creep_into_a_car_lying_across_the_lane_line(towns, monkeypatch):
     # nominal random-town soak round 6, random 3,026,048 on town 61 (generate-net --seed 61): in a queue a car stood in
     # the lane to the left 32 degrees to it, stopped halfway through a change, its centre 2 m left of the ego's and its
     # rear corner 0.1 m ahead of the ego's front, across the line; its heading came from velocities while it crept

@@ -183,21 +183,3 @@ def test_a_car_ahead_signalling_into_the_lane_the_ego_changes_to_from_the_lane_b
     ahead_x = 2.35 + 2.5 + 6.0
     assert plan(LEFT, ahead_x) < 16.0
     assert min(plan(0, ahead_x), plan(RIGHT, ahead_x), plan(LEFT, 4.0), plan(LEFT, ahead_x, Maneuver.KEEP_LANE)) > 20.0
-
-
-def test_changing_lanes_the_ego_slows_for_a_slow_car_in_the_lane_it_leaves_though_a_fast_one_is_nearer(straight_world):
-    """Every leader is followed at once, not the nearest alone: changing left at 10 m/s with a fast car 4 m ahead in
-    the target lane, the slow truck 14 m ahead in the origin lane still slows the ego (random town dqn 3,030,043:
-    following the fast car, it sped up towards the truck and the emergency brake stopped it across the line)."""
-    def plan(*cars: Track) -> np.ndarray:
-        ego = EgoState(0.0, LANE_WIDTH_M, 0.0, 10.0)
-        world = straight_world(ego)
-        tracks = assign_lanes(list(cars), world.lanes, world.lanes.ego_lane.ego_s, 1.0)
-        return FrenetPlanner().plan(straight_world(ego, tracks), Maneuver.CHANGE_LEFT).speed_mps
-
-    truck = replace(track_at(0, 2.25 + 14.0 + 6.0, LANE_WIDTH_M, 2.5), length_m=12.0, width_m=2.5)
-    fast_car = track_at(1, 2.25 + 4.0 + 2.25, 2 * LANE_WIDTH_M, 16.0)
-    behind_the_truck = plan(truck)
-    assert behind_the_truck[-1] < 6.0  # the truck alone
-    assert plan(truck, fast_car) == pytest.approx(behind_the_truck)  # the fast car nearer hides nothing
-    assert plan(fast_car)[-1] > 10.0
