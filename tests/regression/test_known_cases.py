@@ -475,6 +475,8 @@ def test_at_a_walk_a_route_lane_change_is_not_begun_just_short_of_a_junction():
     # ego began the route's change at 4.8 m/s 12 m short of the junction (at a walk only a red line and the target
     # lane's leader were asked for room), gave way at the line 49 degrees to its lane with its tail in the lane it had
     # left, and a car passing there ran into it (hit_from_behind). At a walk the change now needs 20 m to a junction
-    # where ways cross too (unit test in tests/hierarchy/test_supervisor.py)
+    # where ways cross too (unit test in tests/hierarchy/test_supervisor.py); with no room asked at a walk, it ends as found
     config = RunConfig(scenario="town", policy="random", seed=3028130, density_veh_h_lane=250.0, duration_s=120.0)
     assert run_episode(config).collisions == ()
+    no_room_asked = replace(config, safety=SupervisorConfig(slow_lane_change_room_m=0.0))
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(no_room_asked).collisions] == [("hit_from_behind", False)]
