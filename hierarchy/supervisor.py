@@ -124,6 +124,9 @@ class SupervisorConfig:
     lane_change_room_s: float = 4.0  # at any speed, a change starts only this many seconds' drive before a red line
     # or a junction where the ego turns or a foe crosses its path at more than this angle (not a highway's merges)
     crossing_junction_angle_rad: float = 0.3
+    origin_leader_clear_s: float = 3.0  # a change starts only if the ego keeps standstill_gap_m this long to the car
+    # ahead in the lane it leaves, at their speeds (about the time the lateral move takes to leave the lane), the ego's
+    lane_change_creep_speed_mps: float = 3.0  # at least this (slower, the planner's lateral move runs by distance)
     minimal_risk_after_s: float = 1.0
     fault_noticed_late_s: float = 1.0  # the health monitor may flag a fault this late: the tracks before are suspect
     controlled_stop_decel_mps2: float = 2.0
@@ -161,6 +164,16 @@ def room_to_change_lanes_m(world: WorldModel, offset: int) -> float:
     to the nearest track ahead in the target lane."""
     ahead, _ = world.neighbours(offset)
     return min(world.route.distance_to_stop_m, math.inf if ahead is None else ahead.gap_m)
+
+
+def gap_to_leader_after_m(world: WorldModel, after_s: float, min_speed_mps: float = 0.0) -> float:
+    """The gap to the car ahead in the ego's lane ``after_s`` on, both at their speeds, the ego's at least
+    ``min_speed_mps`` (inf: none ahead)."""
+    ahead = world.neighbours(0)[0]
+    if ahead is None:
+        return math.inf
+    closing_mps = max(world.ego.speed_mps, min_speed_mps) - ahead.track.speed_mps
+    return ahead.gap_m - max(closing_mps, 0.0) * after_s
 
 
 def distance_to_crossing_m(junction: JunctionAhead | None, min_angle_rad: float) -> float:
@@ -265,6 +278,11 @@ class SafetySupervisor:
         c, lanes, route = self.config, world.lanes, world.route
         if not lanes.has_lane(offset):
             return "no_lane"
+        if self._in_junction(world):
+            # its lanes there are the connections of the lanes before, each aimed at its own exit lane (random
+            # 3,033,013: the route's change right, approved 0.4 m into a left turn, ran on through it beside a car
+            # taking the other connection, which drove into it)
+            return "in_junction"
         if route.required_lane_offset * offset <= 0 and route.required_lane_offset != 0 \
                 and route.distance_to_mandatory_change_m < c.mandatory_margin_m * (1 + abs(route.required_lane_offset)):
             return "route_requires_other_side"
@@ -285,6 +303,10 @@ class SafetySupervisor:
             # braking for a red light it would slow to a creep mid-change; a change carried into a junction leaves
             # the ego on the connection of the lane it left, aimed at the other's (random town dqn 6107: off the road)
             return "no_room_to_finish_lane_change"
+        if gap_to_leader_after_m(world, c.origin_leader_clear_s, c.lane_change_creep_speed_mps) < c.standstill_gap_m:
+            # it would brake for that car before it is out of its lane, and stop across the line (random 3,033,013:
+            # the route's change right at 9 m/s 27 m behind a car standing in the lane it left)
+            return "origin_leader_too_close"
         if self._odometer_m - self._in_junction_at_m < world.ego_length_m + c.junction_exit_room_m \
                 and _traffic_off_the_lanes_near(world, c.junction_exit_clearance_m):
             return "traffic_out_of_junction"
@@ -298,6 +320,12 @@ class SafetySupervisor:
             if neighbour is not None and neighbour.gap_m < 60.0 and neighbour.track.position_sigma_m > c.max_track_sigma_m:
                 return "uncertain_track"
         return self.gap_is_safe(world, offset)
+
+    def _in_junction(self, world: WorldModel) -> bool:
+        """Whether the ego's front is inside a junction, or its tail still is (by the odometer of the ticks before)."""
+        junction = world.route.junction
+        return (junction is not None and junction.distance_m < 0.0) or world.ego.lane_id.startswith(":") \
+            or self._odometer_m - self._in_junction_at_m < world.ego_length_m
 
     def allowed(self, world: WorldModel) -> np.ndarray:
         """Mask of the maneuvers that would be approved now, in Maneuver order."""

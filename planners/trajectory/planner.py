@@ -34,6 +34,8 @@ class TrajectoryConfig:
     lane_change_lat_jerk_mps3: float = 1.0
     min_lane_change_s: float = 3.0
     replan_lateral_speed_tolerance_mps: float = 0.3
+    replan_lateral_lag_m: float = 1.0  # the ego this far off its lateral plan: re-planned from where it is
+    lateral_clock_speed_mps: float = 3.0  # slower, the lateral plan runs by distance, not time
     abort_margin_m: float = 0.3
     curve_preview_m: float = 150.0
     max_stop_decel_mps2: float = 4.0
@@ -51,7 +53,7 @@ class TrajectoryConfig:
         if not (self.dt_s > 0 and self.horizon_s >= 2 * self.dt_s):
             raise ValueError(f"TrajectoryConfig: need dt_s > 0 and horizon_s >= 2 dt_s, got {self.dt_s}, {self.horizon_s}")
         require_finite(self, ("max_lat_accel_mps2", "lane_change_lat_accel_mps2", "lane_change_lat_jerk_mps3",
-                              "max_stop_decel_mps2"))
+                              "max_stop_decel_mps2", "replan_lateral_lag_m", "lateral_clock_speed_mps"))
 
 
 def merging_leaders(world: WorldModel, offset: int, anticipation_s: float) -> list[Neighbour]:
@@ -90,6 +92,12 @@ def curve_speed_limit(frame: FrenetFrame, ego_s: float, preview_m: float, max_la
     return float(np.sqrt(np.min(v_curve_sq + 2.0 * decel_mps2 * (frame.s[ahead] - ego_s))))
 
 
+def lateral_clock_rate(speed_mps, config: TrajectoryConfig):
+    """How fast the lateral plan's clock runs at ``speed_mps``: in time, and by distance when slower than
+    ``lateral_clock_speed_mps`` (standing, it stops)."""
+    return np.minimum(np.asarray(speed_mps, dtype=float) / config.lateral_clock_speed_mps, 1.0)
+
+
 def staying_in_lane(comfortable: Quintic, d0: float, v0: float, a0: float, half_width_m: float) -> Quintic:
     """The slowest return to the lane centre, no slower than ``comfortable``, whose reference never leaves the lane
     (|d| <= ``half_width_m``); the one that strays least when none stays inside."""
@@ -102,9 +110,13 @@ def staying_in_lane(comfortable: Quintic, d0: float, v0: float, a0: float, half_
 
 @dataclass(frozen=True)
 class LateralPlan:
-    """The running lateral motion: a quintic in the target lane's frame, started at ``t0``."""
+    """The running lateral motion: a quintic in the target lane's frame, ``elapsed_s`` into it at time ``t``.
 
-    t0: float
+    Its clock runs at ``lateral_clock_rate`` of the ego's speed: in time, and slower than ``lateral_clock_speed_mps``
+    by distance, so that a stop does not run the plan on without the ego."""
+
+    t: float
+    elapsed_s: float
     quintic: Quintic
     lane_ids: frozenset[str]
 
@@ -129,18 +141,25 @@ class FrenetPlanner:
 
     def _lateral_plan(self, world: WorldModel, path: LanePath, offset: int) -> LateralPlan:
         c, plan = self.config, self._plan
-        if plan is not None and path.lane_id in plan.lane_ids:
+        if plan is not None:
+            elapsed = plan.elapsed_s + (world.t - plan.t) * lateral_clock_rate(world.ego.speed_mps, c)
+            plan = replace(plan, t=world.t, elapsed_s=elapsed)
+        d_plan = None if plan is None else float(plan.quintic.evaluate(plan.elapsed_s)[0])
+        # kept while the target lane stays, unless the ego fell behind it (random 3,033,013: braked hard mid-change,
+        # the ego stood 1.5 m short of a plan that had ended, and steering for it at a standstill ran off the road)
+        if plan is not None and path.lane_id in plan.lane_ids and abs(path.ego_d - d_plan) <= c.replan_lateral_lag_m:
             if path.lane_ids[-1] not in plan.lane_ids:
-                plan = LateralPlan(plan.t0, plan.quintic, plan.lane_ids | frozenset(path.lane_ids))
+                plan = replace(plan, lane_ids=plan.lane_ids | frozenset(path.lane_ids))
             return plan
         # from the old plan's lateral motion while the ego follows it (a smooth reference), else from the ego's own:
         # after an abort at low speed the two can point in opposite directions, and the old one steered into the
         # lane the ego was leaving
         _, _, lane_heading = path.pose_at(path.ego_s)
-        v0 = world.ego.speed_mps * math.sin(math.remainder(world.ego.yaw - float(lane_heading), math.tau))
+        v0 = max(world.ego.speed_mps, c.lateral_clock_speed_mps) \
+            * math.sin(math.remainder(world.ego.yaw - float(lane_heading), math.tau))  # per second of the plan's clock
         a0 = 0.0
         if plan is not None:
-            _, v_plan, a_plan = plan.quintic.evaluate(world.t - plan.t0)
+            _, v_plan, a_plan = plan.quintic.evaluate(plan.elapsed_s)
             if abs(float(v_plan) - v0) <= c.replan_lateral_speed_tolerance_mps:
                 v0, a0 = float(v_plan), float(a_plan)
         d0 = path.ego_d
@@ -149,7 +168,7 @@ class FrenetPlanner:
         quintic = Quintic.between(d0, float(v0), float(a0), 0.0, duration)
         if offset == 0 and abs(d0) > 0.5:  # back to the centre of the lane the ego is in: an abort
             quintic = staying_in_lane(quintic, d0, float(v0), float(a0), 0.5 * path.width_m - c.abort_margin_m)
-        return LateralPlan(world.t, quintic, frozenset(path.lane_ids))
+        return LateralPlan(world.t, 0.0, quintic, frozenset(path.lane_ids))
 
     def _speed_profile(self, world: WorldModel, path: LanePath, offset: int, frame: FrenetFrame):
         c = self.config
@@ -205,11 +224,13 @@ class FrenetPlanner:
         self._plan = plan = self._lateral_plan(world, path, offset)
         speed, travelled, accel = self._speed_profile(world, path, offset, frame)
         times = np.arange(len(speed)) * c.dt_s
-        d, d_dot, d_ddot = plan.quintic.evaluate(world.t - plan.t0 + times)
-        # lateral derivatives in time become derivatives along the path; slower than 3 m/s they would blow up
-        s_dot = np.maximum(speed, 3.0)
+        clock = plan.elapsed_s + np.concatenate(([0.0], np.cumsum(lateral_clock_rate(speed[:-1], c) * c.dt_s)))
+        d, d_dot, d_ddot = plan.quintic.evaluate(clock)
+        # derivatives on the plan's clock become derivatives along the path (slower than lateral_clock_speed_mps the
+        # clock runs by distance)
+        s_dot = np.maximum(speed, c.lateral_clock_speed_mps)
         d_prime = d_dot / s_dot
-        d_second = (d_ddot - d_prime * np.where(speed > 3.0, accel, 0.0)) / s_dot ** 2
+        d_second = (d_ddot - d_prime * np.where(speed > c.lateral_clock_speed_mps, accel, 0.0)) / s_dot ** 2
         # a minimum spacing keeps headings defined at standstill
         s = path.ego_s + np.maximum(travelled, times * 0.05)
         x, y, heading, curvature = frame.to_cartesian(s, d, d_prime, d_second)

@@ -80,8 +80,9 @@ def test_no_lane_and_the_route_are_respected(straight_world):
 
 def test_a_rejected_maneuver_falls_back_to_the_fsm_when_its_choice_is_safe(straight_world):
     supervisor = SafetySupervisor(fallback=FsmPolicy())
-    # slow leader ahead, unsafe left lane, free right lane: the FSM's choice (right) replaces the rejected left
-    world = staged(straight_world, [(530.0, LANE_WIDTH_M, 15.0), (505.0, 2 * LANE_WIDTH_M, 25.0)])
+    # slow leader ahead (4 s away), unsafe left lane, free right lane: the FSM's choice (right) replaces the rejected
+    # left
+    world = staged(straight_world, [(545.0, LANE_WIDTH_M, 15.0), (505.0, 2 * LANE_WIDTH_M, 25.0)])
     first = supervisor.review(world, Maneuver.CHANGE_LEFT)  # the FSM prepares its change for one decision
     assert first.approved is Maneuver.KEEP_LANE and first.decided_by == "fallback"
     decision = supervisor.review(world, Maneuver.CHANGE_LEFT)
@@ -381,10 +382,52 @@ def test_just_out_of_a_junction_no_lane_change_while_a_car_comes_out_of_it_besid
         return supervisor.review(replace(world, tracks=tracks), Maneuver.CHANGE_LEFT).override_reason
 
     assert crossing.lane_index is None
-    assert review_at(0.5, (crossing,)) == "traffic_out_of_junction"
-    assert review_at(1.0, ()) is None  # nothing comes: the change may start
+    assert review_at(0.5, ()) == "in_junction"  # 3 m on: its tail is still inside
+    assert review_at(1.0, (crossing,)) == "traffic_out_of_junction"
+    assert review_at(1.25, ()) is None  # nothing comes: the change may start
     assert review_at(1.5, (crossing,)) == "traffic_out_of_junction"
     assert review_at(4.0, (crossing,)) is None  # 24 m on, the tail 19 m out: the gap check sees the lane again
+
+
+def test_no_lane_change_starts_inside_a_junction(straight_world):
+    """Its lanes there are the connections of the lanes before it, each aimed at its own exit (random 3,033,013: the
+    route's change right, approved 0.4 m into a left turn and carried through it beside a car taking the other
+    connection, which drove into it); the tail too must be out."""
+    from hierarchy.types import JunctionAhead
+
+    supervisor, ego = SafetySupervisor(), EgoState(500.0, LANE_WIDTH_M, 0.0, 10.0)
+    world = staged(straight_world, [], ego=ego, t=0.0)
+    inside = replace(world, route=replace(world.route, junction=JunctionAhead(-0.4, "G", 30.0, turn_rad=1.6)))
+    assert supervisor.review(inside, Maneuver.CHANGE_RIGHT).override_reason == "in_junction"
+    assert not supervisor.allowed(inside)[1:].any()
+    on_its_lanes = replace(world, ego=replace(ego, lane_id=":45_0_1"))
+    assert supervisor.review(on_its_lanes, Maneuver.CHANGE_LEFT).override_reason == "in_junction"
+    supervisor.minimal_risk_decel_mps2(inside)  # the odometer sees the front inside
+    for t, reason in ((0.4, "in_junction"), (0.5, None)):  # 4 m, then 5 m on with a 4.7-m ego
+        out = staged(straight_world, [], ego=ego, t=t)
+        supervisor.minimal_risk_decel_mps2(out)
+        assert supervisor.review(out, Maneuver.CHANGE_LEFT).override_reason == reason
+
+
+def test_no_lane_change_past_a_car_ahead_it_would_reach_before_it_is_out_of_the_lane(straight_world):
+    """Random 3,033,013: the route's change right at 9 m/s, 27 m behind a car standing in the lane it left; it
+    braked for it mid-change and stood across the line. A change starts only while the ego keeps 3 m to the car
+    ahead for 3 s at their speeds."""
+    supervisor, ego = SafetySupervisor(), EgoState(500.0, LANE_WIDTH_M, 0.0, 9.0)
+    standing = staged(straight_world, [(500.0 + 27.0 + 4.7, LANE_WIDTH_M, 0.0)], ego=ego)
+    assert supervisor.review(standing, Maneuver.CHANGE_RIGHT).override_reason == "origin_leader_too_close"
+    farther = staged(straight_world, [(500.0 + 31.0 + 4.7, LANE_WIDTH_M, 0.0)], ego=ego)
+    assert supervisor.review(farther, Maneuver.CHANGE_RIGHT).override_reason is None
+    as_fast = staged(straight_world, [(500.0 + 8.0 + 4.7, LANE_WIDTH_M, 9.0)], ego=ego)
+    assert supervisor.review(as_fast, Maneuver.CHANGE_RIGHT).override_reason is None  # following, not closing
+    # at a walk, for the route, as if at 3 m/s: slower, the lateral move takes as many metres
+    from hierarchy.types import RouteContext
+
+    walking, route = replace(ego, speed_mps=2.0), RouteContext(("e",), required_lane_offset=-1,
+                                                                distance_to_mandatory_change_m=100.0)
+    for gap_m, reason in ((11.0, "origin_leader_too_close"), (13.0, None)):
+        world = staged(straight_world, [(500.0 + gap_m + 4.7, LANE_WIDTH_M, 0.0)], ego=walking, route=route)
+        assert supervisor.review(world, Maneuver.CHANGE_RIGHT).override_reason == reason
 
 
 def test_at_an_all_way_stop_the_cars_there_first_go_first(straight_world):

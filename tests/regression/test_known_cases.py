@@ -70,6 +70,7 @@ import math
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from hierarchy.faults import FAULT_KINDS, Fault
@@ -84,7 +85,7 @@ from perception.tracker import MultiObjectTracker, TrackerConfig
 from planners import right_of_way
 from planners.right_of_way import GapAcceptance, predicted_motions
 from planners.trajectory.idm import IDMParams
-from planners.trajectory.planner import TrajectoryConfig
+from planners.trajectory.planner import FrenetPlanner, TrajectoryConfig
 from scenarios.random_net import RandomNetConfig, generate_random_net
 from scenarios.world import SumoWorld, WorldConfig
 
@@ -185,7 +186,20 @@ def before_the_signals(monkeypatch):
 
 
 @pytest.fixture
-def the_stack_as_then(monkeypatch, before_the_bodies):
+def before_the_lane_change_rules(monkeypatch):
+    """The stack before 2026-12-23: a lane change could start inside a junction and close behind the car ahead in the
+    lane it left, and the lateral plan ran in time alone, kept however far the ego fell behind it."""
+    monkeypatch.setattr(SafetySupervisor, "_in_junction", lambda self, world: False)
+    monkeypatch.setattr("hierarchy.supervisor.gap_to_leader_after_m", lambda *args: math.inf)
+    monkeypatch.setattr("planners.trajectory.planner.lateral_clock_rate",
+                        lambda speed, config: np.ones_like(np.asarray(speed, dtype=float)))
+    init = FrenetPlanner.__init__
+    monkeypatch.setattr(FrenetPlanner, "__init__", lambda self, config=TrajectoryConfig():
+                        init(self, replace(config, replan_lateral_lag_m=1e9)))
+
+
+@pytest.fixture
+def the_stack_as_then(monkeypatch, before_the_bodies, before_the_lane_change_rules):
     """The world as it was: inside a junction entered with priority it gave the stack no junction."""
     seen_inside = SumoWorld._seen_inside
     monkeypatch.setattr(SumoWorld, "_seen_inside",
@@ -270,7 +284,8 @@ def test_a_left_turn_on_a_green_without_priority_gives_way(policy, seed):
 
 @pytest.mark.parametrize("scenario,policy,seed,density", [c for c in SOAK_CASES if c[2] in (3001638, 3001703)])
 def test_a_lane_level_contact_of_bodies_apart_is_counted_apart_not_as_a_collision(scenario, policy, seed, density,
-                                                                                  before_the_signals):
+                                                                                  before_the_signals,
+                                                                                  before_the_lane_change_rules):
     # the sensor and tracker of the soak (no corner radars, a 160-m front radar, constant-velocity filters), and its
     # minimal-risk stop (on the last healthy tick's leader alone): its trace
     # its scatter monitor, which counted every detection that fit no track however far from any, and no car signalling
@@ -301,6 +316,7 @@ def test_a_lane_change_is_not_begun_where_it_cannot_be_finished_before_a_red_lig
     # it had left drove into its tail (hit_from_behind, not at fault by the rules, but the ego's doing)
     assert all_faults_case("change_before_red_at_5_mps") == []
     request.getfixturevalue("before_the_bodies")
+    request.getfixturevalue("before_the_lane_change_rules")
     assert all_faults_case("change_before_red_at_5_mps",
                            safety=SupervisorConfig(slow_lane_change_room_m=0.0, lane_change_room_s=0.0)) == [False]
 
@@ -442,7 +458,7 @@ def test_a_car_turning_inside_the_junction_is_predicted_along_its_connection(tow
     assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
 
 
-def test_in_a_queue_the_ego_does_not_creep_into_a_car_lying_across_the_lane_line(towns, monkeypatch):
+def test_in_a_queue_the_ego_does_not_creep_into_a_car_lying_across_the_lane_line(towns, monkeypatch, request):
     # nominal random-town soak round 6, random 3,026,048 on town 61 (generate-net --seed 61): in a queue a car stood in
     # the lane to the left 32 degrees to it, stopped halfway through a change, its centre 2 m left of the ego's and its
     # rear corner 0.1 m ahead of the ego's front, across the line; its heading came from velocities while it crept
@@ -451,6 +467,7 @@ def test_in_a_queue_the_ego_does_not_creep_into_a_car_lying_across_the_lane_line
     # as it lies (unit tests in tests/perception/test_tracker.py and tests/hierarchy/test_supervisor.py)
     config = RunConfig(scenario=towns[61], policy="random", seed=3026048, density_veh_h_lane=100.0, duration_s=120.0)
     assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
+    request.getfixturevalue("before_the_lane_change_rules")
     monkeypatch.setattr(WorldModel, "_half_breadth_m", lambda self, track: 0.5 * track.width_m)
     remember = MultiObjectTracker._remember_headings
     monkeypatch.setattr(MultiObjectTracker, "_remember_headings",
@@ -470,7 +487,7 @@ def test_turning_across_a_lane_the_ego_does_not_stop_with_its_tail_in_it(monkeyp
     assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("front", True)]
 
 
-def test_at_a_walk_a_route_lane_change_is_not_begun_just_short_of_a_junction():
+def test_at_a_walk_a_route_lane_change_is_not_begun_just_short_of_a_junction(request):
     # busier junction soak, town at 250 veh/h, random seed 3,028,130: in the left lane, its route turning right, the
     # ego began the route's change at 4.8 m/s 12 m short of the junction (at a walk only a red line and the target
     # lane's leader were asked for room), gave way at the line 49 degrees to its lane with its tail in the lane it had
@@ -478,5 +495,33 @@ def test_at_a_walk_a_route_lane_change_is_not_begun_just_short_of_a_junction():
     # where ways cross too (unit test in tests/hierarchy/test_supervisor.py); with no room asked at a walk, it ends as found
     config = RunConfig(scenario="town", policy="random", seed=3028130, density_veh_h_lane=250.0, duration_s=120.0)
     assert run_episode(config).collisions == ()
+    request.getfixturevalue("before_the_lane_change_rules")
     no_room_asked = replace(config, safety=SupervisorConfig(slow_lane_change_room_m=0.0))
     assert [(c.kind, c.ego_at_fault) for c in run_episode(no_room_asked).collisions] == [("hit_from_behind", False)]
+
+
+def test_no_lane_change_starts_inside_a_junction_nor_past_a_car_it_would_reach_before_it_is_out_of_its_lane(
+        tmp_path, monkeypatch):
+    # nominal random-town soak round 9, random 3,033,013 on town 92 (generate-net --lanes 3 --seed 92 --size 14) at
+    # 250 veh/h: the route's change right, refused before a left turn, was approved 0.4 m into it (the room rule saw no
+    # junction ahead once inside one); carried through the turn beside a car taking the other connection, the ego was
+    # hit by it (cut_in, at fault). No change now starts until the tail is out of the junction. Past it, the same
+    # change came at 9 m/s 27 m behind a car standing in the lane the ego left: braked hard for it mid-change, the ego
+    # stopped 1.5 m short of a lateral plan that had run on, and steering for it at a standstill ran it off the road.
+    # A change now needs 3 s of room to the car ahead in its own lane, and the lateral plan waits for a standing ego
+    # and starts again from where the ego is (unit tests in tests/hierarchy/test_supervisor.py and
+    # tests/planners/trajectory/test_planner.py)
+    import numpy as np
+
+    from planners.trajectory import planner
+
+    town = generate_random_net(tmp_path, RandomNetConfig(seed=92, iterations=14, max_lanes=3))
+    config = RunConfig(scenario=town, policy="random", seed=3033013, density_veh_h_lane=250.0, duration_s=120.0)
+    assert run_episode(config).outcome == "goal"
+    with monkeypatch.context() as as_then:
+        as_then.setattr(SafetySupervisor, "_in_junction", lambda self, world: False)
+        assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("cut_in", True)]
+    monkeypatch.setattr(planner, "lateral_clock_rate", lambda speed, config: np.ones_like(np.asarray(speed, float)))
+    as_then = replace(config, safety=SupervisorConfig(origin_leader_clear_s=1e-9),
+                      planner=TrajectoryConfig(replan_lateral_lag_m=1e9))
+    assert run_episode(as_then).outcome == "off_road"

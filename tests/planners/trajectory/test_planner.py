@@ -109,6 +109,21 @@ def test_a_replanned_lane_change_starts_from_how_the_ego_moves_not_from_the_old_
     assert reference.yaw[0] > 0.0
 
 
+def test_a_lane_change_the_ego_fell_behind_is_replanned_from_where_it_stands(straight_world):
+    """Random 3,033,013: braked to a stop mid-change, the ego stood 1.5 m short of a lateral plan that had ended; the
+    reference ran along the lane's centre beside it, and steering for it at a standstill ran the ego off the road.
+    The plan starts again from the ego, and its clock runs by distance when slow: standing, it waits."""
+    planner = FrenetPlanner()
+    planner.plan(straight_world(EgoState(0.0, LANE_WIDTH_M, 0.0, 10.0)), Maneuver.CHANGE_LEFT)
+    ego = EgoState(30.0, 2 * LANE_WIDTH_M - 1.5, 0.0, 0.0)  # across, in the target lane, 1.5 m short of its centre
+    for t in (4.0, 6.0):  # the old plan over; then 2 s standing
+        reference = planner.plan(straight_world(ego, t=t), Maneuver.KEEP_LANE)
+        assert reference.y[0] == pytest.approx(ego.y, abs=0.05)
+        # on towards the centre no more steeply than a change at walking pace (3 s over 9 m)
+        assert np.max(np.abs(np.diff(reference.y) / np.diff(reference.x))) < 0.35
+    assert reference.y[-1] > ego.y
+
+
 def on_ramp_world(ramp_end_x, track_x, track_speed, dead_end=True):
     """The ego in lane 1 at x = 0 and 22 m/s; a car in lane 0 (ending at ``ramp_end_x``: with no way on, or turning
     off the route) ahead of it."""
