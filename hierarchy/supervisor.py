@@ -1,11 +1,12 @@
 """Supervisors that review the tactical layer's proposals.
 
 The ``SafetySupervisor`` checks every proposed maneuver for legality (the lane exists,
-the route allows it; until the ego's tail is ``junction_exit_room_m`` out of the junction it came
-through, not while a track moves off the lanes within ``junction_exit_clearance_m``: a car coming
-out of the junction's other turns into the lane beside is on the junction's lanes, in no lane the
-gap check sees; in a queue, slower than ``min_lane_change_speed_mps``, only the route may ask for a
-lane change: there it means metres of creeping sideways across two lanes, and only with
+the route allows it; none while the ego's front or tail is inside a junction, nor where it would come within
+``standstill_gap_m`` of the car ahead in its own lane within ``origin_leader_clear_s``; until the ego's tail is
+``junction_exit_room_m`` out of the junction it came through, not while a track moves off the lanes within
+``junction_exit_clearance_m``: a car coming out of the junction's other turns into the lane beside is on the
+junction's lanes, in no lane the gap check sees; in a queue, slower than ``min_lane_change_speed_mps``, only the
+route may ask for a lane change: there it means metres of creeping sideways across two lanes, and only with
 ``slow_lane_change_room_m`` free ahead, lest it stop across the line with its tail in the lane it
 leaves, before a red light or the target lane's queue; faster, a change starts only
 ``lane_change_room_s`` of driving, and at least that room, before a red or amber line or a junction where

@@ -1,11 +1,13 @@
 """Trajectory planner: a maneuver becomes a time-stamped reference in the Frenet frame of the target lane.
 
 Laterally a quintic moves the ego from where it is to the target lane's centre in a
-time set by comfort limits on lateral acceleration and jerk; the plan is kept while the
+time set by comfort limits on lateral acceleration and jerk, on a clock that runs in time and,
+slower than ``lateral_clock_speed_mps``, by distance; the plan is kept while the
 target lane stays the same (across edges and junctions), and re-planned from the
 current lateral state when the target changes (a new lane change, or an abort back to
-the origin lane). Longitudinally IDM runs over the horizon behind the nearest leader in
-the origin and target lanes, under the speed limit, a curve speed and a stop line.
+the origin lane) or the ego fell more than ``replan_lateral_lag_m`` behind it.
+Longitudinally IDM runs over the horizon behind the nearest leader in the origin and target
+lanes, under the speed limit, a curve speed and a stop line.
 The reference yaw is sideslip-consistent, for a model referenced at the centre of gravity.
 """
 
@@ -92,7 +94,7 @@ def curve_speed_limit(frame: FrenetFrame, ego_s: float, preview_m: float, max_la
     return float(np.sqrt(np.min(v_curve_sq + 2.0 * decel_mps2 * (frame.s[ahead] - ego_s))))
 
 
-def lateral_clock_rate(speed_mps, config: TrajectoryConfig):
+def lateral_clock_rate(speed_mps: float | np.ndarray, config: TrajectoryConfig) -> np.ndarray:
     """How fast the lateral plan's clock runs at ``speed_mps``: in time, and by distance when slower than
     ``lateral_clock_speed_mps`` (standing, it stops)."""
     return np.minimum(np.asarray(speed_mps, dtype=float) / config.lateral_clock_speed_mps, 1.0)
@@ -144,13 +146,14 @@ class FrenetPlanner:
         if plan is not None:
             elapsed = plan.elapsed_s + (world.t - plan.t) * lateral_clock_rate(world.ego.speed_mps, c)
             plan = replace(plan, t=world.t, elapsed_s=elapsed)
-        d_plan = None if plan is None else float(plan.quintic.evaluate(plan.elapsed_s)[0])
-        # kept while the target lane stays, unless the ego fell behind it (random 3,033,013: braked hard mid-change,
-        # the ego stood 1.5 m short of a plan that had ended, and steering for it at a standstill ran off the road)
-        if plan is not None and path.lane_id in plan.lane_ids and abs(path.ego_d - d_plan) <= c.replan_lateral_lag_m:
-            if path.lane_ids[-1] not in plan.lane_ids:
-                plan = replace(plan, lane_ids=plan.lane_ids | frozenset(path.lane_ids))
-            return plan
+            # kept while the target lane stays, unless the ego fell behind it (random 3,033,013: braked hard
+            # mid-change, it stood 1.5 m short of a plan that had ended; steering for it at a standstill ran it off
+            # the road)
+            lag_m = abs(path.ego_d - float(plan.quintic.evaluate(elapsed)[0]))
+            if path.lane_id in plan.lane_ids and lag_m <= c.replan_lateral_lag_m:
+                if path.lane_ids[-1] not in plan.lane_ids:
+                    plan = replace(plan, lane_ids=plan.lane_ids | frozenset(path.lane_ids))
+                return plan
         # from the old plan's lateral motion while the ego follows it (a smooth reference), else from the ego's own:
         # after an abort at low speed the two can point in opposite directions, and the old one steered into the
         # lane the ego was leaving
