@@ -484,7 +484,7 @@ class SafetySupervisor:
         when it can stop there at ``junction_stop_decel_mps2``; none until its tail has cleared one it cannot stop
         for."""
         junction, v = world.route.junction, world.ego.speed_mps
-        if decel_mps2 <= 0.0 or v < 0.1 or world.actuator_fault == "steering":
+        if v < 0.1 or world.actuator_fault == "steering":
             return decel_mps2  # with the steering stuck the ego drifts sideways: it stops at once wherever it is
         if self._odometer_m - self._in_junction_at_m < world.ego_length_m + self.config.junction_clear_margin_m:
             return 0.0  # inside, or its tail is: clear it
@@ -497,6 +497,9 @@ class SafetySupervisor:
         # stack, inside, drove on into the junction at the amber once the sensor came back (town soak 3,004,422)
         aim_m = junction.distance_m - c.junction_stop_short_m
         to_aim_decel = min(v ** 2 / (2.0 * max(aim_m, 0.1)), c.junction_stop_decel_mps2)
-        stands_beyond_m = v ** 2 / (2.0 * decel_mps2)
+        # (before the stop begins, with no braking asked yet, the ego does not drive on into the junction either: fsm
+        # 3,034,110, a frozen sensor noticed 0.9 m short of a junction where it gave way to a crossing car, crept in
+        # blind during the stop's delay and ran into that car)
+        stands_beyond_m = v ** 2 / (2.0 * decel_mps2) if decel_mps2 > 0.0 else math.inf
         return max(decel_mps2, to_aim_decel) if stands_beyond_m > aim_m else decel_mps2
 

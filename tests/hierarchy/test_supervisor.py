@@ -258,6 +258,22 @@ def test_the_minimal_risk_stop_never_ends_inside_a_junction(straight_world):
     assert blind_at(-3.0) < 1.5  # inside: clear it
 
 
+def test_blind_the_ego_does_not_drive_into_a_junction_before_the_minimal_risk_stop_begins(straight_world):
+    """Fsm 3,034,110 (random-town fault soak): a frozen sensor noticed 0.9 m short of a junction where the ego gave way
+    to a crossing car; in the second before the stop begins nothing held it, it crept in at 2 m/s and, inside, cleared
+    the junction blind into that car. From the first degraded tick it stops short of a junction it can stop for."""
+    from hierarchy.types import JunctionAhead
+
+    supervisor = SafetySupervisor()
+    world = staged(straight_world, [], ego=EgoState(500.0, LANE_WIDTH_M, 0.0, 2.5), t=0.0)
+    supervisor.minimal_risk_decel_mps2(world)
+    just_short = replace(world, t=0.1, perception_degraded=True,
+                         route=replace(world.route, junction=JunctionAhead(0.9, "M", 12.0)))
+    assert supervisor.minimal_risk_decel_mps2(just_short) == pytest.approx(SupervisorConfig().junction_stop_decel_mps2)
+    far = replace(just_short, t=0.2, route=replace(world.route, junction=JunctionAhead(300.0, "M", 12.0)))
+    assert supervisor.minimal_risk_decel_mps2(far) < 0.1  # far off: the stop's delay as before
+
+
 def test_the_minimal_risk_stop_waits_until_the_tail_is_out_of_the_junction(straight_world):
     """SUMO puts the ego on the lane its front is on: out of the junction by the lane, its tail is still inside
     (town soak 3,004,086, where a turning truck clipped it); it stops once the tail is 2 m out."""

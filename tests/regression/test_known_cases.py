@@ -199,6 +199,14 @@ def before_the_lane_change_rules(monkeypatch):
 
 
 @pytest.fixture
+def before_the_junction_hold_while_blind(monkeypatch):
+    """The minimal-risk stop before 2026-12-23: nothing kept the ego out of a junction before the stop began."""
+    stop_outside_junctions = SafetySupervisor._stop_outside_junctions
+    monkeypatch.setattr(SafetySupervisor, "_stop_outside_junctions", lambda self, world, decel_mps2: decel_mps2
+                        if decel_mps2 <= 0.0 else stop_outside_junctions(self, world, decel_mps2))
+
+
+@pytest.fixture
 def the_stack_as_then(monkeypatch, before_the_bodies, before_the_lane_change_rules):
     """The world as it was: inside a junction entered with priority it gave the stack no junction."""
     seen_inside = SumoWorld._seen_inside
@@ -307,6 +315,7 @@ def test_the_minimal_risk_stop_leaves_the_front_on_the_approach(request):
     # centre, and stands when the truck's tail sweeps into it (not at fault)
     assert all_faults_case("stopped_a_hair_inside") == []
     request.getfixturevalue("before_the_bodies")
+    request.getfixturevalue("before_the_junction_hold_while_blind")
     assert all_faults_case("stopped_a_hair_inside", safety=SupervisorConfig(junction_stop_short_m=0.0)) == [False]
 
 
@@ -414,7 +423,7 @@ def test_a_truck_turning_past_an_ego_standing_in_its_lane_is_not_the_egos_fault(
 def towns(tmp_path_factory) -> dict[int, Path]:
     """The random towns (``drivestack generate-net [--junctions priority] --seed N``) these cases were found on."""
     folder = tmp_path_factory.mktemp("towns")
-    kinds = {15: "priority", 23: "mixed", 33: "priority", 41: "mixed", 61: "mixed"}
+    kinds = {15: "priority", 23: "mixed", 33: "priority", 41: "mixed", 61: "mixed", 93: "priority"}
     return {seed: generate_random_net(folder, RandomNetConfig(seed=seed, junctions=kind)) for seed, kind in kinds.items()}
 
 
@@ -525,3 +534,17 @@ def test_no_lane_change_starts_inside_a_junction_nor_past_a_car_it_would_reach_b
     as_then = replace(config, safety=SupervisorConfig(origin_leader_clear_s=1e-9),
                       planner=TrajectoryConfig(replan_lateral_lag_m=1e9))
     assert run_episode(as_then).outcome == "off_road"
+
+
+def test_blind_the_ego_does_not_creep_into_a_junction_before_the_minimal_risk_stop_begins(towns, request):
+    # random-town fault soak on round 9's towns (bench/soak.py --episodes 150 --seed 34000 --faults random-all), fsm
+    # 3,034,110 on town 93 (generate-net --junctions priority --seed 93) at 200 veh/h: a frozen sensor, noticed 0.9 m
+    # short of a junction where the ego gave way to a car crossing its way; nothing held it in the second before the
+    # minimal-risk stop begins, it crept in at 2 m/s, and inside, clearing the junction, it ran into that car, whose
+    # frozen track seemed to stand (front, at fault). The stop now keeps the ego short of a junction from the first
+    # degraded tick (unit test in tests/hierarchy/test_supervisor.py)
+    config = RunConfig(scenario=towns[93], policy="fsm", seed=3034110, density_veh_h_lane=200.0, duration_s=60.0,
+                       random_faults=True, random_fault_kinds=FAULT_KINDS)
+    assert run_episode(config).collisions == ()
+    request.getfixturevalue("before_the_junction_hold_while_blind")
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("front", True)]
