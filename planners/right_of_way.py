@@ -54,6 +54,8 @@ class GapAcceptance:
     turn_lat_accel_mps2: float = 3.0  # the planner's clearing_lat_accel_mps2: a turn caps the ego's speed through it
     wait_inside: bool = True  # a turn across oncoming traffic may wait at the net's waiting point inside the junction
     yellow_stop_decel_mps2: float = 3.0  # a foe at amber or red that can stop at this braking stops
+    not_giving_way_decel_mps2: float = 4.0  # a car that gives way to the ego but could stop only braking harder (a
+    # SUMO car brakes at up to 4.5 m/s^2) will not
     crossing_horizon_s: float = 3.0  # how far ahead a track moving across the ego's path is predicted
     min_turn_rate_radps: float = 0.1  # a track turning faster is predicted along its turn too
     crossing_lookahead_m: float = 40.0
@@ -144,14 +146,16 @@ def _on_path(track: Track, path: LanePath, config: GapAcceptance, standing_any_w
 
 
 def arrival_at_conflict_s(track: Track, foe: FoePath, zone: ConflictZone, config: GapAcceptance,
-                          link_state: str = "G", ego_inside: bool = False,
-                          queue_rear_s: float = -math.inf) -> tuple[float, bool, float] | None:
+                          link_state: str = "G", ego_inside: bool = False, queue_rear_s: float = -math.inf,
+                          not_stopping_only: bool = False) -> tuple[float, bool, float] | None:
     """When the track's front reaches the conflict zone on ``foe`` (0: it is in it), whether it is inside the
     junction, and when its rear leaves the zone at its speed (inf: standing); None when it does not count (not on
     the path, past the conflict, too far, turning away from it, queued behind a car standing short of the conflict
     (its front short of ``queue_rear_s``, that car's rear: it cannot get there first), standing short of the
     junction or stopping there at a red light, on a connection the ego need not yield to and not yet inside, or,
-    once the ego is inside clearing the junction, standing short of the conflict: it lets the moving ego pass)."""
+    once the ego is inside clearing the junction, standing short of the conflict: it lets the moving ego pass);
+    ``not_stopping_only``: only a car not yet inside that could stop at its line only braking harder than
+    ``not_giving_way_decel_mps2`` counts, on any connection."""
     on, s = _on_path(track, foe.path, config)
     rear = s - track.length_m / 2
     if not on or rear > zone.end_s:
@@ -161,7 +165,12 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, zone: ConflictZone, config
     moving = track.speed_mps > config.moving_mps
     if front < queue_rear_s or turning_away(track, foe, front, config):
         return None
-    if not inside and (not moving or not foe.yields_to_it or foe.entry_s - front > config.lookahead_m):
+    not_stopping = moving and not inside and \
+        track.speed_mps ** 2 / (2.0 * max(foe.entry_s - front, 0.1)) > config.not_giving_way_decel_mps2
+    if not_stopping_only:
+        if not not_stopping:
+            return None
+    elif not inside and (not moving or not foe.yields_to_it or foe.entry_s - front > config.lookahead_m):
         return None
     if not inside and link_state in ("y", "r") and \
             track.speed_mps ** 2 / (2.0 * max(foe.entry_s - front, 0.1)) <= config.yellow_stop_decel_mps2:
@@ -231,7 +240,8 @@ def _exit_blocked(junction: JunctionAhead, tracks: tuple[Track, ...], ego_length
 
 
 def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track, ...], ego_speed_mps: float,
-                  ego_length_m: float, config: GapAcceptance, unseen: Unseen = None) -> str | None:
+                  ego_length_m: float, config: GapAcceptance, unseen: Unseen = None,
+                  not_stopping_only: bool = False) -> str | None:
     """'foe_in_junction' or 'foe_approaching' when a track reaches one of the ``foes``' conflicts before the ego
     would have cleared it plus ``margin_s`` and has not left it ``margin_s`` before the ego could be there (at
     ``ego_max_accel_mps2``, the way SUMO's junction model compares the two vehicles' times); 'view_blocked' when a
@@ -250,7 +260,8 @@ def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track,
                                           config.ego_max_accel_mps2)
         queue_rear = standing_queue_rear_s(foe, zone, tracks, config)
         for track in tracks:
-            arrival = arrival_at_conflict_s(track, foe, zone, config, states[i], junction.distance_m < 0.0, queue_rear)
+            arrival = arrival_at_conflict_s(track, foe, zone, config, states[i], junction.distance_m < 0.0, queue_rear,
+                                            not_stopping_only)
             if arrival is None or (clearing and states[i] in ("g", "G")
                                    and (not arrival[1] or _can_stop_short(track, foe, zone, config))):
                 continue  # traffic entering on its own green must let the ego clear
@@ -284,12 +295,19 @@ def _unseen_car_arrival_s(foe: FoePath, unseen_s: float, zone: ConflictZone, sta
 def reason_to_wait(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_mps: float, ego_length_m: float,
                    config: GapAcceptance = GapAcceptance(), unseen: Unseen = None) -> str | None:
     """Why the ego must wait for the junction now ('foe_approaching', 'foe_in_junction', 'view_blocked',
-    'exit_blocked'), or None when it may go."""
+    'exit_blocked'; with the right of way, 'foe_not_giving_way'), or None when it may go."""
     if _exit_blocked(junction, tracks, ego_length_m, config):
         return "exit_blocked"
+    foes = list(range(len(junction.foes)))
     if not junction.gives_way:
-        return None
-    return _foe_arriving(junction, list(range(len(junction.foes))), tracks, ego_speed_mps, ego_length_m, config, unseen)
+        # with the right of way where no signal rules: for a car that can no longer stop at its line, which will not
+        # give way (random-town fault soak 3,034,122: a car merging from a minor road entered at 9.5 m/s, SUMO's
+        # driver not seeing the ego, and the ego, its first reason to wait 1 m short of its line, met it inside)
+        if junction.link_state != "M" or _foe_arriving(
+                junction, foes, tracks, ego_speed_mps, ego_length_m, config, not_stopping_only=True) is None:
+            return None
+        return "foe_not_giving_way"
+    return _foe_arriving(junction, foes, tracks, ego_speed_mps, ego_length_m, config, unseen)
 
 
 def give_way(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed_mps: float, ego_length_m: float,

@@ -163,6 +163,17 @@ def test_with_priority_only_the_exit_counts():
     assert reason_to_wait(junction("G"), (car(12.0, 40.0, 0.0, 0.0),), 8.0, 4.7) is None
 
 
+def test_with_the_right_of_way_where_no_signal_rules_a_car_that_can_no_longer_stop_at_its_line_counts():
+    """Random-town fault soak 3,034,122: a car from a minor road entered at 9.5 m/s past the ego's right of way (`M`),
+    its first reason to wait 1 m short of the line, and the ego met it inside. A car that could stop at its line only
+    braking harder than 4 m/s^2 will not give way; one farther out still may; at a signal the signal rules."""
+    too_close_to_stop = car(14.0 + 10.0 + 2.25, 1.75, -14.0)  # front 10 m short of its line: 9.8 m/s^2 to stop
+    assert reason_to_wait(junction("M"), (too_close_to_stop,), 8.0, 4.7) == "foe_not_giving_way"
+    far_enough = car(14.0 + 40.0 + 2.25, 1.75, -14.0)  # 2.5 m/s^2 would stop it
+    assert reason_to_wait(junction("M"), (far_enough,), 8.0, 4.7) is None
+    assert reason_to_wait(junction("G"), (too_close_to_stop,), 8.0, 4.7) is None
+
+
 def test_bad_gap_acceptance_is_named():
     with pytest.raises(ValueError, match="start_accel_mps2"):
         GapAcceptance(start_accel_mps2=0.0)

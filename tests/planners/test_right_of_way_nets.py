@@ -92,9 +92,9 @@ def test_the_minor_road_yields_to_the_major_one_and_not_the_other_way(nets):
     assert reason_to_wait(minor, (car_on(from_west, from_west.conflict_s - 3.0 * 13.9, 13.9),), 10.0, 4.7) \
         == "foe_approaching"
     assert reason_to_wait(minor, (car_on(from_west, from_west.conflict_s - 7.0 * 13.9, 13.9),), 10.0, 4.7) is None
-    # the major-road ego does not wait for the minor road
+    # the major-road ego does not wait for the minor road while its car can still stop at its line (at 4 m/s^2)
     from_south = next(f for f in major.foes if f.path.lane_ids[0].startswith("s_in"))
-    assert reason_to_wait(major, (car_on(from_south, from_south.conflict_s - 20.0, 10.0),), 8.0, 4.7) is None
+    assert reason_to_wait(major, (car_on(from_south, from_south.conflict_s - 20.0, 8.0),), 8.0, 4.7) is None
 
 
 def test_a_trucks_body_turning_into_the_road_beside_the_ego_widens_the_conflict_to_the_egos_line(nets):

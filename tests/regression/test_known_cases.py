@@ -548,3 +548,19 @@ def test_blind_the_ego_does_not_creep_into_a_junction_before_the_minimal_risk_st
     assert run_episode(config).collisions == ()
     request.getfixturevalue("before_the_junction_hold_while_blind")
     assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("front", True)]
+
+
+def test_with_the_right_of_way_the_ego_waits_for_a_car_that_can_no_longer_stop_at_its_line(towns):
+    # random-town fault soak on round 9's towns (bench/soak.py --episodes 150 --seed 34000 --faults random-all), random
+    # 3,034,122 on town 93 at 200 veh/h (its dropout over 17 s before): with the right of way (`M`) the ego came up to
+    # a junction as a car from a minor road merging into its exit came up its approach at 11.9 m/s and entered at 9.5
+    # m/s without slowing (SUMO's drivers do not see the ego as a car to yield to); the gap acceptance counted no car on
+    # a connection that gives way to the ego's until it was inside, the ego's first reason to wait came 1 m short of
+    # its line, and it met the car inside (front, at fault). Such a car now counts once it can no longer stop at its
+    # line braking at 4 m/s^2 (unit test in tests/planners/test_right_of_way.py)
+    config = RunConfig(scenario=towns[93], policy="random", seed=3034122, density_veh_h_lane=200.0, duration_s=60.0,
+                       random_faults=True, random_fault_kinds=FAULT_KINDS)
+    assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
+    trusting = SupervisorConfig(gap_acceptance=GapAcceptance(not_giving_way_decel_mps2=1e9))
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(replace(config, safety=trusting)).collisions] == \
+        [("front", True)]
