@@ -165,10 +165,9 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, zone: ConflictZone, config
     moving = track.speed_mps > config.moving_mps
     if front < queue_rear_s or turning_away(track, foe, front, config):
         return None
-    not_stopping = moving and not inside and \
-        track.speed_mps ** 2 / (2.0 * max(foe.entry_s - front, 0.1)) > config.not_giving_way_decel_mps2
     if not_stopping_only:
-        if not not_stopping:
+        if inside or not moving or \
+                track.speed_mps ** 2 / (2.0 * max(foe.entry_s - front, 0.1)) <= config.not_giving_way_decel_mps2:
             return None
     elif not inside and (not moving or not foe.yields_to_it or foe.entry_s - front > config.lookahead_m):
         return None
