@@ -481,7 +481,10 @@ def test_in_a_queue_the_ego_does_not_creep_into_a_car_lying_across_the_lane_line
     remember = MultiObjectTracker._remember_headings
     monkeypatch.setattr(MultiObjectTracker, "_remember_headings",
                         lambda self, tracks, box_yaw: remember(self, tracks[:0], box_yaw[:0]))
-    assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("front", True)]
+    # (and, as then, no wait for a car that can no longer stop at its line where the ego has the right of way)
+    trusting = SupervisorConfig(gap_acceptance=GapAcceptance(not_giving_way_decel_mps2=1e9))
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(replace(config, safety=trusting)).collisions] == \
+        [("front", True)]
 
 
 def test_turning_across_a_lane_the_ego_does_not_stop_with_its_tail_in_it(monkeypatch):
