@@ -308,7 +308,7 @@ class SafetySupervisor:
             # it would brake for that car before it is out of its lane, and stop across the line (random 3,033,013:
             # the route's change right at 9 m/s 27 m behind a car standing in the lane it left)
             return "origin_leader_too_close"
-        if self._odometer_m - self._in_junction_at_m < world.ego_length_m + c.junction_exit_room_m \
+        if self._out_of_junction_m < world.ego_length_m + c.junction_exit_room_m \
                 and _traffic_off_the_lanes_near(world, c.junction_exit_clearance_m):
             return "traffic_out_of_junction"
         if world.perception_degraded:
@@ -322,11 +322,16 @@ class SafetySupervisor:
                 return "uncertain_track"
         return self.gap_is_safe(world, offset)
 
+    @property
+    def _out_of_junction_m(self) -> float:
+        """How far the ego has driven since its front was last inside a junction (by the odometer)."""
+        return self._odometer_m - self._in_junction_at_m
+
     def _in_junction(self, world: WorldModel) -> bool:
         """Whether the ego's front is inside a junction, or its tail still is (by the odometer of the ticks before)."""
         junction = world.route.junction
         return (junction is not None and junction.distance_m < 0.0) or world.ego.lane_id.startswith(":") \
-            or self._odometer_m - self._in_junction_at_m < world.ego_length_m
+            or self._out_of_junction_m < world.ego_length_m
 
     def allowed(self, world: WorldModel) -> np.ndarray:
         """Mask of the maneuvers that would be approved now, in Maneuver order."""
@@ -486,7 +491,7 @@ class SafetySupervisor:
         junction, v = world.route.junction, world.ego.speed_mps
         if v < 0.1 or world.actuator_fault == "steering":
             return decel_mps2  # with the steering stuck the ego drifts sideways: it stops at once wherever it is
-        if self._odometer_m - self._in_junction_at_m < world.ego_length_m + self.config.junction_clear_margin_m:
+        if self._out_of_junction_m < world.ego_length_m + self.config.junction_clear_margin_m:
             return 0.0  # inside, or its tail is: clear it
         if junction is None:
             return decel_mps2

@@ -165,14 +165,13 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, zone: ConflictZone, config
     moving = track.speed_mps > config.moving_mps
     if front < queue_rear_s or turning_away(track, foe, front, config):
         return None
+    to_stop_at_line_mps2 = track.speed_mps ** 2 / (2.0 * max(foe.entry_s - front, 0.1))
     if not_stopping_only:
-        if inside or not moving or \
-                track.speed_mps ** 2 / (2.0 * max(foe.entry_s - front, 0.1)) <= config.not_giving_way_decel_mps2:
+        if inside or not moving or to_stop_at_line_mps2 <= config.not_giving_way_decel_mps2:
             return None
     elif not inside and (not moving or not foe.yields_to_it or foe.entry_s - front > config.lookahead_m):
         return None
-    if not inside and link_state in ("y", "r") and \
-            track.speed_mps ** 2 / (2.0 * max(foe.entry_s - front, 0.1)) <= config.yellow_stop_decel_mps2:
+    if not inside and link_state in ("y", "r") and to_stop_at_line_mps2 <= config.yellow_stop_decel_mps2:
         return None  # it can stop at the amber or red light, and will
     if inside and not moving and not foe.yields_to_it:  # it waits for the ego (or for others)
         return None

@@ -149,8 +149,8 @@ class FrenetPlanner:
             # kept while the target lane stays, unless the ego fell behind it (random 3,033,013: braked hard
             # mid-change, it stood 1.5 m short of a plan that had ended; steering for it at a standstill ran it off
             # the road)
-            lag_m = abs(path.ego_d - float(plan.quintic.evaluate(elapsed)[0]))
-            if path.lane_id in plan.lane_ids and lag_m <= c.replan_lateral_lag_m:
+            d_plan, v_plan, a_plan = (float(x) for x in plan.quintic.evaluate(elapsed))
+            if path.lane_id in plan.lane_ids and abs(path.ego_d - d_plan) <= c.replan_lateral_lag_m:
                 if path.lane_ids[-1] not in plan.lane_ids:
                     plan = replace(plan, lane_ids=plan.lane_ids | frozenset(path.lane_ids))
                 return plan
@@ -161,10 +161,8 @@ class FrenetPlanner:
         v0 = max(world.ego.speed_mps, c.lateral_clock_speed_mps) \
             * math.sin(math.remainder(world.ego.yaw - float(lane_heading), math.tau))  # per second of the plan's clock
         a0 = 0.0
-        if plan is not None:
-            _, v_plan, a_plan = plan.quintic.evaluate(plan.elapsed_s)
-            if abs(float(v_plan) - v0) <= c.replan_lateral_speed_tolerance_mps:
-                v0, a0 = float(v_plan), float(a_plan)
+        if plan is not None and abs(v_plan - v0) <= c.replan_lateral_speed_tolerance_mps:
+            v0, a0 = v_plan, a_plan
         d0 = path.ego_d
         duration = lane_change_duration_s(d0, c.lane_change_lat_accel_mps2, c.lane_change_lat_jerk_mps3,
                                           c.min_lane_change_s if abs(d0) > 0.5 else 1.0)
