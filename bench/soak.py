@@ -58,6 +58,12 @@ class SoakEpisode:
         return RunConfig(scenario=self.scenario, policy=self.policy, seed=self.seed, duration_s=self.duration_s,
                          density_veh_h_lane=self.density, **drawn)
 
+    def drawn_faults(self) -> list[dict]:
+        """The episode's faults as drawn from its seed (seconds after its start), to read beside a collision."""
+        config = self.config()
+        return [{"kind": f.kind, "start_s": f.start_s, "end_s": f.end_s, "magnitude": f.magnitude}
+                for f in run_faults(config, config.duration_s)]
+
     def command(self) -> str:
         """The ``drivestack run`` command of this episode (one fault kind alone: the drawn fault, spelled out)."""
         if self.faults == "none":
@@ -154,8 +160,9 @@ def main() -> None:
             "actuator_fault_share": m["actuator_fault_s"] / m["duration_s"],
             "minimal_risk_per_episode": m["minimal_risk_maneuvers"] / n,
             "mean_speed_mps": m["mean_speed_mps"]}
-    collided = [{"command": e.command(), "collisions": hits} for e, _, hits in results if hits]
-    at_fault = [{"command": c["command"], "collisions": [h for h in c["collisions"] if h["ego_at_fault"]]}
+    collided = [{"command": e.command(), "faults": e.drawn_faults(), "collisions": hits} for e, _, hits in results
+                if hits]
+    at_fault = [{**c, "collisions": [h for h in c["collisions"] if h["ego_at_fault"]]}
                 for c in collided if any(h["ego_at_fault"] for h in c["collisions"])]
     # with no fault injected, every second of degraded perception is a false alarm
     false_alarms = [{"command": e.command(), "degraded_s": s.degraded_s, "minimal_risk_maneuvers": s.minimal_risk_maneuvers}

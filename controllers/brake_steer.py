@@ -7,7 +7,10 @@ the two sides' forces add up to the deceleration asked for, and their difference
 (``controllers.vehicle.brake_yaw_moment_limit_nm``). Most is to be had at half the brakes' limit, none at full
 braking, so this trades deceleration for the moment it needs, down to ``min_decel_mps2``, where the stuck angle
 can be held against; where it cannot (its steady moment is more than ``holdable_share`` of the most the brakes
-give), the ego brakes fully, as that stops it in the shortest distance, which drifts it least.
+give), the ego brakes fully, as that stops it in the shortest distance, which drifts it least. Where the lane
+turns over the stop, the brakes must hold the difference between the stuck angle and the angle that follows the
+lane's turn: a curve through a junction asks more of them than a straight road (fault soak fsm 3,037,022,
+``docs/reliability.md``).
 """
 
 from __future__ import annotations
@@ -54,16 +57,29 @@ class BrakeSteering:
 
     def reset(self) -> None:
         self._last_heading_error: float | None = None
+        self._full_braking = False
 
     def holdable(self, steer_rad: float) -> bool:
         """Whether the brakes can hold the car straight against front wheels stuck at ``steer_rad``."""
         return abs(stuck_steering_moment_nm(steer_rad, self.params)) <= self.config.holdable_share * self._most_moment_nm
 
+    def lane_steer_rad(self, speed_mps: float, lane: LanePath) -> float:
+        """The steering angle that follows ``lane``'s turn over a stop at ``min_decel_mps2`` (kinematic, at its mean
+        curvature there)."""
+        stop_m = max(speed_mps ** 2 / (2.0 * self.config.min_decel_mps2), 1.0)
+        headings = lane.pose_at(np.array([lane.ego_s, lane.ego_s + stop_m]))[2]
+        return math.atan(self.params.wheelbase_m * math.remainder(headings[1] - headings[0], math.tau) / stop_m)
+
     def command(self, command: Command, ego: EgoState, lane: LanePath) -> Command:
         """``command`` (a braking stop) with the yaw moment towards ``lane``'s centre, and the braking it leaves."""
         heading_error = math.remainder(ego.yaw - float(lane.pose_at(lane.ego_s)[2]), math.tau)
         last, self._last_heading_error = self._last_heading_error, heading_error
-        if command.accel_mps2 >= 0.0 or not self.holdable(ego.steer_rad):
+        if command.accel_mps2 >= 0.0:
+            return command
+        # once the lane turns more than the brakes can follow, the stop stays the shortest to its end
+        self._full_braking = self._full_braking or not self.holdable(ego.steer_rad - self.lane_steer_rad(ego.speed_mps,
+                                                                                                         lane))
+        if self._full_braking:
             return command
         c = self.config
         turn_rate = 0.0 if last is None else math.remainder(heading_error - last, math.tau) / self.dt_s

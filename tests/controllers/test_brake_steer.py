@@ -57,6 +57,23 @@ def test_a_stuck_angle_the_brakes_cannot_hold_is_met_by_full_braking():
     assert steering.command(accelerating, ego, LANE.with_ego(0.0, 0.5)) == accelerating
 
 
+def test_where_the_lane_turns_more_than_the_brakes_can_follow_the_stop_is_the_shortest():
+    # fault soak fsm 3,037,022: stuck at -0.6 degrees entering a right curve of radius 50 m at 11.4 m/s; traded for a
+    # yaw moment, the braking halved and the ego still drifted 1.7 m across, into a car coming the other way
+    steer = -0.011
+    bend = np.linspace(0.0, 0.6, 31)  # 30 m of a right curve, radius 50 m, from the origin heading along x
+    curve = LanePath.of_polyline("curve", np.column_stack([50.0 * np.sin(bend), -50.0 * (1.0 - np.cos(bend))]), 3.5, 14.0)
+    ego = EgoState(0.0, 0.3, 0.02, 11.4, -8.0, steer)  # a little off the centre line and across it
+    stop = Command(-8.0, steer)
+    steering = BrakeSteering(PARAMS, DT)
+    assert steering.holdable(steer)  # on a straight lane it would be held against
+    assert steering.command(stop, ego, curve.with_ego(0.0, 0.3)) == stop
+    assert steering.command(stop, ego, LANE.with_ego(0.0, 0.3)) == stop  # and so to the end of this stop
+    steering.reset()
+    traded = steering.command(stop, ego, LANE.with_ego(0.0, 0.3))
+    assert traded.accel_mps2 > stop.accel_mps2 and traded.brake_yaw_moment_nm < 0.0
+
+
 def test_bad_brake_steer_settings_are_named():
     with pytest.raises(ValueError, match="holdable_share"):
         BrakeSteerConfig(holdable_share=1.5)

@@ -73,6 +73,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from controllers.brake_steer import BrakeSteering
 from hierarchy.faults import FAULT_KINDS, Fault
 from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import run_episode
@@ -423,7 +424,8 @@ def test_a_truck_turning_past_an_ego_standing_in_its_lane_is_not_the_egos_fault(
 def towns(tmp_path_factory) -> dict[int, Path]:
     """The random towns (``drivestack generate-net [--junctions priority] --seed N``) these cases were found on."""
     folder = tmp_path_factory.mktemp("towns")
-    kinds = {15: "priority", 23: "mixed", 33: "priority", 41: "mixed", 61: "mixed", 93: "priority"}
+    kinds = {15: "priority", 23: "mixed", 33: "priority", 41: "mixed", 61: "mixed", 93: "priority",
+             105: "right_before_left"}
     return {seed: generate_random_net(folder, RandomNetConfig(seed=seed, junctions=kind)) for seed, kind in kinds.items()}
 
 
@@ -567,3 +569,18 @@ def test_with_the_right_of_way_the_ego_waits_for_a_car_that_can_no_longer_stop_a
     trusting = SupervisorConfig(gap_acceptance=GapAcceptance(not_giving_way_decel_mps2=1e9))
     assert [(c.kind, c.ego_at_fault) for c in run_episode(replace(config, safety=trusting)).collisions] == \
         [("front", True)]
+
+
+def test_with_the_steering_stuck_in_a_curve_the_brakes_do_not_trade_braking_for_a_turn_they_cannot_make(towns,
+                                                                                                       monkeypatch):
+    # random-town fault soak on round 10's towns (bench/soak.py --episodes 150 --seed 37000 --faults random-all), fsm
+    # 3,037,022 on town 105 (generate-net --junctions right_before_left --seed 105) at 150 veh/h: the steering stuck
+    # at -0.6 degrees as the ego entered a junction at 11.9 m/s on a right curve (0.31 rad in the 16 m of a stop at
+    # 4 m/s^2); steering by the brakes halved the braking and still drifted the ego 1.7 m across, into a car coming
+    # the other way (front, at fault, at 4.4 m/s). The lane's turn is now part of what the brakes must hold against:
+    # the ego brakes fully, stands 1.6 m across, and the SUMO car, which does not see it, drives into it
+    config = RunConfig(scenario=towns[105], policy="fsm", seed=3037022, density_veh_h_lane=150.0, duration_s=60.0,
+                       random_faults=True, random_fault_kinds=FAULT_KINDS)
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("hit_while_standing", False)]
+    monkeypatch.setattr(BrakeSteering, "lane_steer_rad", lambda self, speed_mps, lane: 0.0)
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("front", True)]
