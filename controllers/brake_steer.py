@@ -10,7 +10,8 @@ can be held against; where it cannot (its steady moment is more than ``holdable_
 give), the ego brakes fully, as that stops it in the shortest distance, which drifts it least. Where the lane
 turns over the stop, the brakes must hold the difference between the stuck angle and the angle that follows the
 lane's turn: a curve through a junction asks more of them than a straight road (fault soak fsm 3,037,022,
-``docs/reliability.md``).
+``docs/reliability.md``). Inside a junction, where other connections cross the ego's, the stop is the shortest
+whatever the brakes could hold: a stop at half the braking stood the ego twice as far in (dqn 3,038,116).
 """
 
 from __future__ import annotations
@@ -76,9 +77,9 @@ class BrakeSteering:
         last, self._last_heading_error = self._last_heading_error, heading_error
         if command.accel_mps2 >= 0.0:
             return command
-        # once the lane turns more than the brakes can follow, the stop stays the shortest to its end
-        self._full_braking = self._full_braking or not self.holdable(ego.steer_rad - self.lane_steer_rad(ego.speed_mps,
-                                                                                                         lane))
+        # inside a junction, or once the lane turns more than the brakes can follow, the stop stays the shortest
+        self._full_braking = self._full_braking or ego.lane_id.startswith(":") or not self.holdable(
+            ego.steer_rad - self.lane_steer_rad(ego.speed_mps, lane))
         if self._full_braking:
             return command
         c = self.config

@@ -1,4 +1,5 @@
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -57,7 +58,7 @@ def test_a_stuck_angle_the_brakes_cannot_hold_is_met_by_full_braking():
     assert steering.command(accelerating, ego, LANE.with_ego(0.0, 0.5)) == accelerating
 
 
-def test_where_the_lane_turns_more_than_the_brakes_can_follow_the_stop_is_the_shortest():
+def test_in_a_junction_or_where_the_lane_turns_more_than_the_brakes_can_follow_the_stop_is_the_shortest():
     # fault soak fsm 3,037,022: stuck at -0.6 degrees entering a right curve of radius 50 m at 11.4 m/s; traded for a
     # yaw moment, the braking halved and the ego still drifted 1.7 m across, into a car coming the other way
     steer = -0.011
@@ -72,6 +73,9 @@ def test_where_the_lane_turns_more_than_the_brakes_can_follow_the_stop_is_the_sh
     steering.reset()
     traded = steering.command(stop, ego, LANE.with_ego(0.0, 0.3))
     assert traded.accel_mps2 > stop.accel_mps2 and traded.brake_yaw_moment_nm < 0.0
+    # inside a junction (fault soak dqn 3,038,116) the stop is the shortest even where the lane runs straight
+    steering.reset()
+    assert steering.command(stop, replace(ego, lane_id=":201_12_0"), LANE.with_ego(0.0, 0.3)) == stop
 
 
 def test_bad_brake_steer_settings_are_named():

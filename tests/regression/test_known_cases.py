@@ -571,6 +571,13 @@ def test_with_the_right_of_way_the_ego_waits_for_a_car_that_can_no_longer_stop_a
         [("front", True)]
 
 
+def brake_steering_as_before_junctions_and_curves(monkeypatch) -> None:
+    """Brake steering as it was before it braked fully inside junctions and where the lane turns beyond it."""
+    original = BrakeSteering.command
+    monkeypatch.setattr(BrakeSteering, "lane_steer_rad", lambda self, speed_mps, lane: 0.0)
+    monkeypatch.setattr(BrakeSteering, "command", lambda self, command, ego, lane: original(
+        self, command, replace(ego, lane_id=ego.lane_id.lstrip(":")), lane))
+
 def test_with_the_steering_stuck_in_a_curve_the_brakes_do_not_trade_braking_for_a_turn_they_cannot_make(towns,
                                                                                                        monkeypatch):
     # random-town fault soak on round 10's towns (bench/soak.py --episodes 150 --seed 37000 --faults random-all), fsm
@@ -582,5 +589,19 @@ def test_with_the_steering_stuck_in_a_curve_the_brakes_do_not_trade_braking_for_
     config = RunConfig(scenario=towns[105], policy="fsm", seed=3037022, density_veh_h_lane=150.0, duration_s=60.0,
                        random_faults=True, random_fault_kinds=FAULT_KINDS)
     assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("hit_while_standing", False)]
-    monkeypatch.setattr(BrakeSteering, "lane_steer_rad", lambda self, speed_mps, lane: 0.0)
+    brake_steering_as_before_junctions_and_curves(monkeypatch)
     assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("front", True)]
+
+
+def test_with_the_steering_stuck_inside_a_junction_the_stop_is_the_shortest(tmp_path, monkeypatch):
+    # stuck-steering soak on round 10's towns (bench/soak.py --episodes 150 --seed 38000 --faults steering_stuck), dqn
+    # 3,038,116 on town 103 (generate-net --junctions priority --lanes 2 --seed 103) at 200 veh/h: stuck on a straight
+    # approach, the fault showed only at the junction's turn, with the ego inside at 12.4 m/s; steering by the brakes
+    # stopped it at 4 m/s^2, 21 m in and 1.9 m off its lane, where a car from the major road drove into it 12 s later
+    # (right_of_way, at fault: its link gives way). Inside a junction the stop is now the shortest
+    town = generate_random_net(tmp_path, RandomNetConfig(seed=103, junctions="priority", max_lanes=2))
+    config = RunConfig(scenario=town, policy="dqn", seed=3038116, density_veh_h_lane=200.0, duration_s=60.0,
+                       faults=(Fault("steering_stuck", 10.783844151803434, 37.81446561547272),))
+    assert run_episode(config).collisions == ()
+    brake_steering_as_before_junctions_and_curves(monkeypatch)
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("right_of_way", True)]
