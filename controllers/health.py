@@ -63,7 +63,7 @@ class ActuatorMonitor:
         steer, accel = actuator_states_after(previous.steer_rad, previous.accel_mps2, last_command, self.params, self.dt_s)
         braking = last_command.accel_mps2 < -c.min_braking_command_mps2
         if braking:
-            self._effectiveness.append(self._effectiveness_of(previous, ego, last_command, accel))
+            self._effectiveness.append(self._effectiveness_of(previous, ego, last_command))
         if self.fault is not None:
             return self.fault
         missed = {"steering": abs(ego.steer_rad - steer) > c.steer_mismatch_rad,
@@ -74,11 +74,19 @@ class ActuatorMonitor:
                 self.fault = kind
         return self.fault
 
-    def _effectiveness_of(self, previous: EgoState, ego: EgoState, command: Command, full: float) -> float:
-        """The share of ``command``'s braking that produced ``ego``'s measured acceleration, ``full`` being what the
-        healthy brakes give (the actuator is linear in its target between its limits)."""
-        free = actuator_states_after(previous.steer_rad, previous.accel_mps2, replace(command, accel_mps2=0.0),
-                                     self.params, self.dt_s)[1]
-        if abs(full - free) < 1e-6:
+    def _effectiveness_of(self, previous: EgoState, ego: EgoState, command: Command) -> float:
+        """The share of ``command``'s braking that produced ``ego``'s measured acceleration: the braking target that
+        gives it through the actuator's lag, over the target asked. The response is linear in its target where the
+        jerk limit does not bind, so it is probed near what the brakes gave, not at the target asked: weak brakes
+        asked for a hard stop sit far short of it, where the healthy response is jerk-limited and said they gave
+        twice their share (fault soak dqn 3,037,096: 0.45 for 0.20)."""
+        def accel_after(target_mps2: float) -> float:
+            return actuator_states_after(previous.steer_rad, previous.accel_mps2,
+                                         replace(command, accel_mps2=target_mps2), self.params, self.dt_s)[1]
+
+        free = accel_after(0.0)
+        probe = min(ego.accel_mps2, 0.05 * command.accel_mps2)
+        response = accel_after(probe)
+        if abs(response - free) < 1e-6:
             return 1.0
-        return float(np.clip((ego.accel_mps2 - free) / (full - free), 0.05, 1.0))
+        return float(np.clip(probe * (ego.accel_mps2 - free) / (response - free) / command.accel_mps2, 0.05, 1.0))

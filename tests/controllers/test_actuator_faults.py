@@ -65,6 +65,21 @@ def test_weak_brakes_are_declared_measured_and_compensated():
     assert monitor.compensate(Command(1.0, 0.0)).accel_mps2 == 1.0
 
 
+def test_the_share_weak_brakes_give_is_measured_in_a_hard_stop_too():
+    # fault soak dqn 3,037,096: 80 % of the braking lost, a hard stop asked; the healthy brakes' response to it is
+    # jerk-limited, and measured against it the weak brakes seemed to give 0.45 of what was asked, not 0.20, so
+    # a stop at 2 m/s^2 was asked at 4.4 and given at 0.9
+    plant = DynamicBicycle(EgoState(0.0, 0.0, 0.0, 15.0), PARAMS)
+    injected, monitor = ControlFaults((Fault("weak_brakes", 0.0, 10.0, 0.8),), seed=0), ActuatorMonitor(PARAMS, DT)
+    last = None
+    for k in range(12):
+        monitor.update(plant.state, last)
+        last = Command(-8.0, 0.0)
+        plant.step(injected.actuate(last, plant.state, k * DT), DT)
+    monitor.update(plant.state, last)
+    assert monitor.fault == "braking" and monitor.braking_effectiveness == pytest.approx(0.2, abs=0.01)
+
+
 def test_injected_faults_act_only_in_their_interval():
     injected = ControlFaults((Fault("weak_brakes", 5.0, 6.0, 0.5), Fault("steering_stuck", 5.0, 6.0)), seed=0)
     injected.reset(time_origin_s=100.0)
