@@ -10,8 +10,9 @@ scenario, density and policy taken in turn from the grids below, in worker proce
 at-fault collisions per 1,000 episodes and per 100,000 km, all collisions, time with
 perception degraded, with an actuator fault declared, minimal-risk maneuvers, by policy; every episode with an at-fault
 collision is listed with a one-line command that reproduces it (and every collision at all, with the rule
-that booked it, so the classifier's calls can be checked; with ``--faults none``, every episode whose perception
-was degraded at all: a false alarm), and so is every episode whose ego SUMO could not insert (traffic too
+that booked it, so the classifier's calls can be checked, beside the faults drawn; every episode that ended with the
+ego off the road; with ``--faults none``, every episode whose perception was degraded at all: a false alarm), and
+so is every episode whose ego SUMO could not insert (traffic too
 dense at its departure), which is not counted. ``soak_by_policy.png`` (in ``--out``) shows the per-policy figures.
 """
 
@@ -153,6 +154,7 @@ def main() -> None:
         by_policy[policy] = {
             "episodes": n, "distance_km": km, "collisions": m["collisions"],
             "collisions_at_fault": m["collisions_at_fault"], "sumo_lane_contacts": m["sumo_lane_contacts"],
+            "off_road": sum(s.outcome == "off_road" for _, s in runs),
             "at_fault_per_1000_episodes": 1000.0 * m["collisions_at_fault"] / n,
             "at_fault_per_100000_km": 1e5 * m["collisions_at_fault"] / km if km else None,
             "collisions_per_1000_episodes": 1000.0 * m["collisions"] / n,
@@ -164,6 +166,7 @@ def main() -> None:
                 if hits]
     at_fault = [{**c, "collisions": [h for h in c["collisions"] if h["ego_at_fault"]]}
                 for c in collided if any(h["ego_at_fault"] for h in c["collisions"])]
+    off_road = [{"command": e.command(), "faults": e.drawn_faults()} for e, s, _ in results if s.outcome == "off_road"]
     # with no fault injected, every second of degraded perception is a false alarm
     false_alarms = [{"command": e.command(), "degraded_s": s.degraded_s, "minimal_risk_maneuvers": s.minimal_risk_maneuvers}
                     for e, s, _ in results if e.faults == "none" and s.degraded_s > 0.0]
@@ -172,7 +175,8 @@ def main() -> None:
     total = sum(p["collisions_at_fault"] for p in by_policy.values())
     write_figures({"episodes": len(results), "collisions_at_fault": total,
                    "at_fault_per_1000_episodes": 1000.0 * total / len(results), "by_policy": by_policy,
-                   "at_fault_episodes": at_fault, "collision_episodes": collided, "not_started": not_started,
+                   "at_fault_episodes": at_fault, "collision_episodes": collided, "off_road_episodes": off_road,
+                   "not_started": not_started,
                    **({"false_alarms": false_alarms} if args.faults == "none" else {})}, args.json)
 
 

@@ -43,6 +43,7 @@ def test_benchmark_smoke(tmp_path, script, keys):
         listed = [h for e in figures["collision_episodes"] for h in e["collisions"]]
         assert len(listed) == sum(p["collisions"] for p in figures["by_policy"].values())
         assert sum(h["ego_at_fault"] for h in listed) == figures["collisions_at_fault"]
+        assert len(figures["off_road_episodes"]) == sum(p["off_road"] for p in figures["by_policy"].values())
     if script == "junctions.py":
         assert set(figures["goal_reached_rate"]) == {f"{s}/{p}" for s in ("town", "intersection")
                                                      for p in ("sumo", "fsm", "dqn")}
