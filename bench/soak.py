@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from tqdm import tqdm
@@ -62,8 +62,7 @@ class SoakEpisode:
     def drawn_faults(self) -> list[dict]:
         """The episode's faults as drawn from its seed (seconds after its start), to read beside a collision."""
         config = self.config()
-        return [{"kind": f.kind, "start_s": f.start_s, "end_s": f.end_s, "magnitude": f.magnitude}
-                for f in run_faults(config, config.duration_s)]
+        return [asdict(f) for f in run_faults(config, config.duration_s)]
 
     def command(self) -> str:
         """The ``drivestack run`` command of this episode (one fault kind alone: the drawn fault, spelled out)."""

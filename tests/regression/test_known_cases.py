@@ -208,6 +208,15 @@ def before_the_junction_hold_while_blind(monkeypatch):
 
 
 @pytest.fixture
+def before_the_brake_steering_limits(monkeypatch):
+    """Brake steering before 2026-12-23's second session: traded braking inside junctions and on any curve."""
+    command = BrakeSteering.command
+    monkeypatch.setattr(BrakeSteering, "lane_steer_rad", lambda self, speed_mps, lane: 0.0)
+    monkeypatch.setattr(BrakeSteering, "command", lambda self, stop, ego, lane: command(
+        self, stop, replace(ego, lane_id=ego.lane_id.lstrip(":")), lane))
+
+
+@pytest.fixture
 def the_stack_as_then(monkeypatch, before_the_bodies, before_the_lane_change_rules):
     """The world as it was: inside a junction entered with priority it gave the stack no junction."""
     seen_inside = SumoWorld._seen_inside
@@ -571,15 +580,8 @@ def test_with_the_right_of_way_the_ego_waits_for_a_car_that_can_no_longer_stop_a
         [("front", True)]
 
 
-def brake_steering_as_before_junctions_and_curves(monkeypatch) -> None:
-    """Brake steering as it was before it braked fully inside junctions and where the lane turns beyond it."""
-    original = BrakeSteering.command
-    monkeypatch.setattr(BrakeSteering, "lane_steer_rad", lambda self, speed_mps, lane: 0.0)
-    monkeypatch.setattr(BrakeSteering, "command", lambda self, command, ego, lane: original(
-        self, command, replace(ego, lane_id=ego.lane_id.lstrip(":")), lane))
-
 def test_with_the_steering_stuck_in_a_curve_the_brakes_do_not_trade_braking_for_a_turn_they_cannot_make(towns,
-                                                                                                       monkeypatch):
+                                                                                                       request):
     # random-town fault soak on round 10's towns (bench/soak.py --episodes 150 --seed 37000 --faults random-all), fsm
     # 3,037,022 on town 105 (generate-net --junctions right_before_left --seed 105) at 150 veh/h: the steering stuck
     # at -0.6 degrees as the ego entered a junction at 11.9 m/s on a right curve (0.31 rad in the 16 m of a stop at
@@ -589,11 +591,11 @@ def test_with_the_steering_stuck_in_a_curve_the_brakes_do_not_trade_braking_for_
     config = RunConfig(scenario=towns[105], policy="fsm", seed=3037022, density_veh_h_lane=150.0, duration_s=60.0,
                        random_faults=True, random_fault_kinds=FAULT_KINDS)
     assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("hit_while_standing", False)]
-    brake_steering_as_before_junctions_and_curves(monkeypatch)
+    request.getfixturevalue("before_the_brake_steering_limits")
     assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("front", True)]
 
 
-def test_with_the_steering_stuck_inside_a_junction_the_stop_is_the_shortest(tmp_path, monkeypatch):
+def test_with_the_steering_stuck_inside_a_junction_the_stop_is_the_shortest(tmp_path, request):
     # stuck-steering soak on round 10's towns (bench/soak.py --episodes 150 --seed 38000 --faults steering_stuck), dqn
     # 3,038,116 on town 103 (generate-net --junctions priority --lanes 2 --seed 103) at 200 veh/h: stuck on a straight
     # approach, the fault showed only at the junction's turn, with the ego inside at 12.4 m/s; steering by the brakes
@@ -603,5 +605,5 @@ def test_with_the_steering_stuck_inside_a_junction_the_stop_is_the_shortest(tmp_
     config = RunConfig(scenario=town, policy="dqn", seed=3038116, density_veh_h_lane=200.0, duration_s=60.0,
                        faults=(Fault("steering_stuck", 10.783844151803434, 37.81446561547272),))
     assert run_episode(config).collisions == ()
-    brake_steering_as_before_junctions_and_curves(monkeypatch)
+    request.getfixturevalue("before_the_brake_steering_limits")
     assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("right_of_way", True)]
