@@ -5,9 +5,10 @@ paths cross and where the two bodies may touch: the ``conflict_zone``); the trac
 ego's link gives way, it goes only when every vehicle on a connection it yields to reaches the conflict zone at least
 ``margin_s`` after the ego would have cleared it (from where it is, at ``start_accel_mps2``),
 and the exit lane has room for the ego beyond the junction. A vehicle already inside the
-junction counts on any connection that meets the ego's; one standing short of the junction (at
-a red light, in a queue) does not, nor one (seen or not) queued behind a car standing in its lane
-short of the conflict. A car that has signalled a turn for ``indicator_trust_s``, where its lane's
+junction counts on any connection that meets the ego's; one standing at its line may set off at
+any moment and counts as if it did, except at a red light or an all-way stop (whose order the
+supervisor keeps); one standing farther back does not, nor one (seen or not) queued behind a car
+standing in its lane short of the conflict. A car that has signalled a turn for ``indicator_trust_s``, where its lane's
 turn that way leads away from the ego's path and the signal cannot mean a lane change, is taken at
 its word while it is slow enough to make the turn, also by the check on tracks moving across the
 ego's path inside the junction (whose straight-line prediction a turning car would cross). Timing
@@ -65,6 +66,7 @@ class GapAcceptance:
     view_check_decel_mps2: float = 3.0  # the view is checked from where the ego stops at the line braking at this
     indicator_trust_s: float = 4.0  # a turn signal shown this long is no lane change's (traffic's last 3 s)
     turning_speed_mps: float = 8.0  # the fastest a car takes a turn at a junction
+    at_line_m: float = 5.0  # a car standing with its front this near its line may set off before the ego clears
 
     def __post_init__(self) -> None:
         require_finite(self, (f.name for f in fields(self) if f.name not in ("wait_inside", "check_view")))
@@ -147,15 +149,17 @@ def _on_path(track: Track, path: LanePath, config: GapAcceptance, standing_any_w
 
 def arrival_at_conflict_s(track: Track, foe: FoePath, zone: ConflictZone, config: GapAcceptance,
                           link_state: str = "G", ego_inside: bool = False, queue_rear_s: float = -math.inf,
-                          not_stopping_only: bool = False) -> tuple[float, bool, float] | None:
+                          not_stopping_only: bool = False,
+                          standing_at_line_counts: bool = True) -> tuple[float, bool, float] | None:
     """When the track's front reaches the conflict zone on ``foe`` (0: it is in it), whether it is inside the
     junction, and when its rear leaves the zone at its speed (inf: standing); None when it does not count (not on
     the path, past the conflict, too far, turning away from it, queued behind a car standing short of the conflict
     (its front short of ``queue_rear_s``, that car's rear: it cannot get there first), standing short of the
-    junction or stopping there at a red light, on a connection the ego need not yield to and not yet inside, or,
-    once the ego is inside clearing the junction, standing short of the conflict: it lets the moving ego pass);
-    ``not_stopping_only``: only a car not yet inside that could stop at its line only braking harder than
-    ``not_giving_way_decel_mps2`` counts, on any connection."""
+    junction farther than ``at_line_m`` or at a red light, stopping at a red light, on a connection the ego need not
+    yield to and not yet inside, or, once the ego is inside clearing the junction, standing short of the conflict: it
+    lets the moving ego pass); a car standing at its line may set off at once (``standing_at_line_counts``; not at an
+    all-way stop, whose order the supervisor keeps); ``not_stopping_only``: only a car not yet inside that could stop
+    at its line only braking harder than ``not_giving_way_decel_mps2`` counts, on any connection."""
     on, s = _on_path(track, foe.path, config)
     rear = s - track.length_m / 2
     if not on or rear > zone.end_s:
@@ -169,7 +173,8 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, zone: ConflictZone, config
     if not_stopping_only:
         if inside or not moving or to_stop_at_line_mps2 <= config.not_giving_way_decel_mps2:
             return None
-    elif not inside and (not moving or not foe.yields_to_it or foe.entry_s - front > config.lookahead_m):
+    elif not inside and (not (moving or standing_at_line_counts and foe.entry_s - front <= config.at_line_m)
+                         or not foe.yields_to_it or foe.entry_s - front > config.lookahead_m):
         return None
     if not inside and link_state in ("y", "r") and to_stop_at_line_mps2 <= config.yellow_stop_decel_mps2:
         return None  # it can stop at the amber or red light, and will
@@ -259,7 +264,7 @@ def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track,
         queue_rear = standing_queue_rear_s(foe, zone, tracks, config)
         for track in tracks:
             arrival = arrival_at_conflict_s(track, foe, zone, config, states[i], junction.distance_m < 0.0, queue_rear,
-                                            not_stopping_only)
+                                            not_stopping_only, junction.link_state != "w")
             if arrival is None or (clearing and states[i] in ("g", "G")
                                    and (not arrival[1] or _can_stop_short(track, foe, zone, config))):
                 continue  # traffic entering on its own green must let the ego clear

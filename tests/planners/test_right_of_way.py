@@ -80,21 +80,38 @@ def test_an_oncoming_car_too_close_makes_the_ego_wait_a_far_one_does_not():
 
 def test_who_does_not_count():
     standing_at_red = car(17.0, 1.75, 0.0)  # its front 0.75 m short of the junction
+    assert reason_to_wait(replace(junction(), foe_link_states=("r",)), (standing_at_red,), 0.0, 4.7) is None
     going_away = car(60.0, 1.75, 14.0)  # on the foe lane's line but driving the other way
     beside_the_lane = car(40.0, 8.0, -14.0)
     past_the_conflict = car(-3.0, 1.75, -10.0)  # through the ego's path already, driving away from it
-    for track in (standing_at_red, going_away, beside_the_lane, past_the_conflict):
+    for track in (going_away, beside_the_lane, past_the_conflict):
         assert reason_to_wait(junction(), (track,), 0.0, 4.7) is None
+
+
+def test_a_car_standing_at_its_line_may_set_off_at_once():
+    """Random town 103, dqn 3,040,098: a car the ego gives way to stood at its line waiting for a gap of its own; taken
+    for one that waits, the ego drove on at 11 m/s, and the car set off as the ego came 15 m from the junction, too
+    late to stop for it. At a red light it waits; farther back than ``at_line_m`` it does not count; at an all-way
+    stop the supervisor's first come, first served keeps the order."""
+    at_the_line = Track(2, np.array([17.0, 1.75, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=math.pi)
+    assert reason_to_wait(junction(), (at_the_line,), 8.0, 4.7) == "foe_approaching"
+    assert reason_to_wait(replace(junction(), foe_link_states=("G",)), (at_the_line,), 8.0, 4.7) == "foe_approaching"
+    assert reason_to_wait(replace(junction(), foe_link_states=("r",)), (at_the_line,), 8.0, 4.7) is None
+    assert reason_to_wait(junction("w"), (at_the_line,), 0.0, 4.7) is None
+    back_m = GapAcceptance().at_line_m + 1.0
+    farther_back = Track(2, np.array([17.0 + back_m, 1.75, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=math.pi)
+    assert reason_to_wait(junction(), (farther_back,), 8.0, 4.7) is None
 
 
 
 def test_a_car_creeping_in_a_queue_behind_one_standing_short_of_the_junction_does_not_count_until_that_one_goes():
-    standing = Track(2, np.array([17.0, 1.75, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=math.pi)  # at the line
-    creeping = car(28.0, 1.75, -1.0)  # 11 m behind it, creeping up the queue
+    standing = Track(2, np.array([25.0, 1.75, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=math.pi)  # 8.75 m short
+    creeping = car(36.0, 1.75, -1.0)  # 11 m behind it, creeping up the queue
     assert reason_to_wait(junction(), (creeping,), 0.0, 4.7) == "foe_approaching"  # alone, it could speed up
     assert reason_to_wait(junction(), (standing, creeping), 0.0, 4.7) is None
-    moving_off = Track(2, np.array([17.0, 1.75, -1.0, 0.0]), np.eye(4) * 0.04)
+    moving_off = Track(2, np.array([25.0, 1.75, -1.0, 0.0]), np.eye(4) * 0.04)
     assert reason_to_wait(junction(), (moving_off, creeping), 0.0, 4.7) == "foe_approaching"
+
 
 def test_a_foe_inside_the_junction_before_the_conflict_makes_the_ego_wait():
     assert reason_to_wait(junction(), (car(10.0, 1.75, -3.0),), 0.0, 4.7) == "foe_in_junction"
@@ -148,10 +165,11 @@ def test_behind_a_car_standing_short_of_the_conflict_nothing_reaches_it_first_se
     creeping = car(21.0, 1.75, -1.0)
     assert reason_to_wait(inside, (creeping,), 0.0, 4.7) == "foe_approaching"
     assert reason_to_wait(inside, (standing_inside, creeping), 0.0, 4.7) is None
-    unseen_s = (190.0,)  # a car the sensors cannot see may be 10 m short of the junction
-    at_the_line = Track(2, np.array([17.0, 1.75, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=math.pi)
+    unseen_s = (185.0,)  # a car the sensors cannot see may be 15 m short of the junction
+    in_front_of_it = Track(2, np.array([24.0, 1.75, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=math.pi)  # 7.75 m short
     assert reason_to_wait(junction(), (), 0.0, 4.7, unseen=unseen_s) == "view_blocked"
-    assert reason_to_wait(junction(), (at_the_line,), 0.0, 4.7, unseen=unseen_s) is None
+    assert reason_to_wait(junction(), (in_front_of_it,), 0.0, 4.7, unseen=unseen_s) is None
+
 
 def test_with_priority_only_the_exit_counts():
     oncoming_close = car(20.0, 1.75, -14.0)
