@@ -595,15 +595,34 @@ def test_with_the_steering_stuck_in_a_curve_the_brakes_do_not_trade_braking_for_
     assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("front", True)]
 
 
-def test_with_the_steering_stuck_inside_a_junction_the_stop_is_the_shortest(tmp_path, request):
+@pytest.fixture(scope="module")
+def town_103(tmp_path_factory) -> Path:
+    """Round 10's town 103 (``drivestack generate-net --junctions priority --lanes 2 --seed 103``)."""
+    return generate_random_net(tmp_path_factory.mktemp("town_103"),
+                               RandomNetConfig(seed=103, junctions="priority", max_lanes=2))
+
+
+def test_with_the_steering_stuck_inside_a_junction_the_stop_is_the_shortest(town_103, request):
     # stuck-steering soak on round 10's towns (bench/soak.py --episodes 150 --seed 38000 --faults steering_stuck), dqn
     # 3,038,116 on town 103 (generate-net --junctions priority --lanes 2 --seed 103) at 200 veh/h: stuck on a straight
     # approach, the fault showed only at the junction's turn, with the ego inside at 12.4 m/s; steering by the brakes
     # stopped it at 4 m/s^2, 21 m in and 1.9 m off its lane, where a car from the major road drove into it 12 s later
     # (right_of_way, at fault: its link gives way). Inside a junction the stop is now the shortest
-    town = generate_random_net(tmp_path, RandomNetConfig(seed=103, junctions="priority", max_lanes=2))
-    config = RunConfig(scenario=town, policy="dqn", seed=3038116, density_veh_h_lane=200.0, duration_s=60.0,
+    config = RunConfig(scenario=town_103, policy="dqn", seed=3038116, density_veh_h_lane=200.0, duration_s=60.0,
                        faults=(Fault("steering_stuck", 10.783844151803434, 37.81446561547272),))
     assert run_episode(config).collisions == ()
     request.getfixturevalue("before_the_brake_steering_limits")
     assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("right_of_way", True)]
+
+
+def test_a_car_the_ego_yields_to_standing_at_its_line_may_set_off_at_once(town_103):
+    # weak-brakes soak on round 10's towns (bench/soak.py --episodes 150 --seed 40000 --faults weak_brakes), dqn
+    # 3,040,098 on town 103 at 200 veh/h, at fault with its brakes healthy too: on a minor road the ego yielded to a
+    # car on the other minor road, on its right, standing at its line for a gap in the major road; not counted while
+    # it stood, it set off as the ego, at 11 m/s, came within 15 m (too late to stop at 4 m/s^2), and the ego, stopping
+    # inside, was met (right_of_way, at fault). A car standing at its line now counts as setting off at once (unit
+    # test in tests/planners/test_right_of_way.py)
+    config = RunConfig(scenario=town_103, policy="dqn", seed=3040098, density_veh_h_lane=200.0, duration_s=20.0)
+    assert run_episode(config).collisions == ()
+    as_then = replace(config, safety=SupervisorConfig(gap_acceptance=GapAcceptance(at_line_m=1e-9)))
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("right_of_way", True)]
