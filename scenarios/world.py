@@ -214,6 +214,7 @@ class SumoWorld:
         self._junction: JunctionAhead | None = None  # the junction ahead as of the last step on a normal lane
         self._in_junction: JunctionAhead | None = None  # the junction the ego is in, as it met it at the line
         self._junction_inside: JunctionAhead | None = None
+        self._before_ego: frozenset[str] | None = None  # at an all-way stop, the cars ahead of the ego in its order
         self._entered_lanes: tuple[str, ...] = ()  # the junction lanes of the connection the ego is on, inside
         self._vanished: list[tuple[float, float, float]] = []  # (t, x, y) where vehicles around left the simulation
         self.collisions: list[CollisionEvent] = []
@@ -439,11 +440,33 @@ class SumoWorld:
         inside = self._ego_lane.startswith(":")
         if inside and not lane_before.startswith(":"):
             self._in_junction = self._junction
+            if self._junction is not None and self._junction.link_state == ALL_WAY_STOP:
+                self._before_ego = (self._before_ego or frozenset()) | self._ahead_in_order(self._junction, False)
         elif not inside:
+            if lane_before.startswith(":"):
+                self._before_ego = None
             self._in_junction = None
         if not inside:
             self._junction = self.junction_ahead()
+            ahead = self._junction
+            if self._before_ego is None and ahead is not None and ahead.link_state == ALL_WAY_STOP \
+                    and ahead.distance_m <= STOPPED_AT_LINE_M and self._pose.speed_mps < STANDING_MPS:
+                self._before_ego = self._ahead_in_order(ahead, True)
         self._junction_inside = self._seen_inside() if inside else None
+
+    def _ahead_in_order(self, junction: JunctionAhead, standing_at_line: bool) -> frozenset[str]:
+        """At an all-way stop, the cars that go before the ego by order of arrival: on the junction's foe connections,
+        inside it, and (``standing_at_line``: when the ego has made its stop) standing within ``AT_LINE_M`` of their
+        lines."""
+        ids = set()
+        for vid, values in self._context.items():
+            lane = values[tc.VAR_LANE_ID]
+            if vid == EGO_ID or lane not in junction.foe_lane_ids:
+                continue
+            if lane.startswith(":") or standing_at_line and values[tc.VAR_SPEED] < STANDING_MPS and \
+                    self.road.net.getLane(lane).getLength() - self._sumo.vehicle.getLanePosition(vid) <= AT_LINE_M:
+                ids.add(vid)
+        return frozenset(ids)
 
     @property
     def _in_junction_giving_way(self) -> JunctionAhead | None:
@@ -575,7 +598,10 @@ class SumoWorld:
         in_lane = EgoInLane(path.ego_d, self._ego_lane_heading(), path.width_m, self.config.ego_length_m,
                             self.config.ego_width_m)
         junction, lane = self._in_junction_giving_way, values[tc.VAR_LANE_ID]
-        if junction is not None and lane in junction.foe_lane_ids and not _had_red_at_entry(junction, lane):
+        went_after_ego = junction is not None and junction.link_state == ALL_WAY_STOP \
+            and other not in (self._before_ego or ())
+        if junction is not None and lane in junction.foe_lane_ids and not _had_red_at_entry(junction, lane) \
+                and not went_after_ego:
             kind, at_fault = "right_of_way", True
             rule = f"entered the junction on a link that gives way ('{junction.link_state}') to {lane}"
         else:
@@ -584,6 +610,9 @@ class SumoWorld:
                                                 self.ego_lateral_speed_mps(), other_xy, in_lane, self._pose.speed_mps,
                                                 other_velocity)
             rule = COLLISION_RULES[kind]
+            if went_after_ego and lane in junction.foe_lane_ids:
+                rule += f"; at the all-way stop {other} came after the ego by order of arrival"
+
         self.collisions.append(CollisionEvent(self.t, other, kind, at_fault, source, rule))
 
     # --- queries -------------------------------------------------------------------------
@@ -790,6 +819,10 @@ def _had_red_at_entry(junction: JunctionAhead, lane: str) -> bool:
     return bool(states) and all(state == "r" for state in states)
 
 
+ALL_WAY_STOP = "w"  # SUMO's link state: every car stops, then they go by order of arrival
+STOPPED_AT_LINE_M = 3.0  # the ego standing this near its line has made its stop (the supervisor's stop_line_reach_m)
+STANDING_MPS = 0.1
+AT_LINE_M = 5.0  # a car standing this near its line has arrived at it
 MERGE_DISTANCE_M = 2.5  # paths whose centre lines come closer than this without crossing merge
 BODY_CONTACT_PAST_LINE_M = 1.0  # a foe by the bodies alone touches the ego with its front this far into the junction
 BODY_MARGIN_M = 0.25  # around the ego's body, where a foe's may touch it (the ego's tracking error in a turn)

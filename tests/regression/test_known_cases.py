@@ -626,3 +626,16 @@ def test_a_car_the_ego_yields_to_standing_at_its_line_may_set_off_at_once(town_1
     assert run_episode(config).collisions == ()
     as_then = replace(config, safety=SupervisorConfig(gap_acceptance=GapAcceptance(at_line_m=1e-9)))
     assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("right_of_way", True)]
+
+
+def test_at_an_all_way_stop_a_car_that_came_after_the_ego_is_not_one_it_lacked_priority_over(tmp_path):
+    # nominal soak on round 10's towns (bench/soak.py --episodes 144 --seed 41000 --faults none), dqn 3,041,083 on
+    # town 106 (generate-net --junctions allway_stop --lanes 3 --seed 106) at 150 veh/h: the ego stopped at its line
+    # 10 s before the car stopped at its own, went, stopped inside for a car crossing its path, and the car, moving
+    # off from its line after it, drove into its side. Booked at fault (every all-way link gives way to every other),
+    # it was the car's turn to wait: at an all-way stop the cars go by order of arrival
+    town = generate_random_net(tmp_path, RandomNetConfig(seed=106, junctions="allway_stop", max_lanes=3))
+    config = RunConfig(scenario=town, policy="dqn", seed=3041083, density_veh_h_lane=150.0, duration_s=120.0)
+    collisions = run_episode(config).collisions
+    assert [(c.other_id, c.kind, c.ego_at_fault) for c in collisions] == [("v66", "hit_from_side", False)]
+    assert "came after the ego by order of arrival" in collisions[0].rule
