@@ -60,7 +60,7 @@ from dataclasses import dataclass, field, fields
 import numpy as np
 
 from hierarchy.layers import TacticalPolicy, reset_if_supported
-from hierarchy.types import Decision, GiveWay, JunctionAhead, Maneuver, Neighbour, WorldModel
+from hierarchy.types import ALL_WAY_STOP, Decision, GiveWay, JunctionAhead, Maneuver, Neighbour, WorldModel
 from hierarchy.validation import require_finite
 from planners.right_of_way import (
     GapAcceptance,
@@ -74,7 +74,6 @@ from planners.unseen_traffic import EgoView, UnseenTraffic, UnseenTrafficConfig
 
 MANEUVERS = tuple(Maneuver)
 FULL_STOP_LINK_STATES = "sw"  # a stop sign, an all-way stop (SUMO link states)
-ALL_WAY_STOP = "w"
 
 
 class PassThroughSupervisor:

@@ -392,6 +392,7 @@ class LaneGeometry:
 
 YIELD_LINK_STATES = "gmo=swZ"  # SUMO link states that give way: green without priority, minor road, blinking
 # off, right before left (=), stop sign, all-way stop (w), zipper
+ALL_WAY_STOP = "w"  # every car stops at its line, then they go by order of arrival
 
 
 @dataclass(frozen=True, eq=False)

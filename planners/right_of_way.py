@@ -34,7 +34,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from hierarchy.geometry import bodies_along, boxes_overlap
-from hierarchy.types import FoePath, GiveWay, JunctionAhead, LanePath, Track
+from hierarchy.types import ALL_WAY_STOP, FoePath, GiveWay, JunctionAhead, LanePath, Track
 from hierarchy.validation import require_finite
 
 
@@ -264,7 +264,7 @@ def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track,
         queue_rear = standing_queue_rear_s(foe, zone, tracks, config)
         for track in tracks:
             arrival = arrival_at_conflict_s(track, foe, zone, config, states[i], junction.distance_m < 0.0, queue_rear,
-                                            not_stopping_only, junction.link_state != "w")
+                                            not_stopping_only, junction.link_state != ALL_WAY_STOP)
             if arrival is None or (clearing and states[i] in ("g", "G")
                                    and (not arrival[1] or _can_stop_short(track, foe, zone, config))):
                 continue  # traffic entering on its own green must let the ego clear

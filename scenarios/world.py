@@ -17,6 +17,7 @@ import traci.constants as tc
 
 from hierarchy.geometry import box_overlaps, where_bodies_meet
 from hierarchy.types import (
+    ALL_WAY_STOP,
     LEFT,
     RIGHT,
     FoePath,
@@ -612,7 +613,6 @@ class SumoWorld:
             rule = COLLISION_RULES[kind]
             if went_after_ego and lane in junction.foe_lane_ids:
                 rule += f"; at the all-way stop {other} came after the ego by order of arrival"
-
         self.collisions.append(CollisionEvent(self.t, other, kind, at_fault, source, rule))
 
     # --- queries -------------------------------------------------------------------------
@@ -819,7 +819,6 @@ def _had_red_at_entry(junction: JunctionAhead, lane: str) -> bool:
     return bool(states) and all(state == "r" for state in states)
 
 
-ALL_WAY_STOP = "w"  # SUMO's link state: every car stops, then they go by order of arrival
 STOPPED_AT_LINE_M = 3.0  # the ego standing this near its line has made its stop (the supervisor's stop_line_reach_m)
 STANDING_MPS = 0.1
 AT_LINE_M = 5.0  # a car standing this near its line has arrived at it
