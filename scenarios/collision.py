@@ -69,9 +69,11 @@ def classify_collision(ego_xy: np.ndarray, ego_yaw: float, ego_lateral_speed_mps
     past: the ego, still and in its lane, touched nothing; one that sticks into another lane is at fault
     there) - or when it moved
     sideways into the other vehicle (``cut_in``, lateral speed towards it above 0.3 m/s) -
-    unless the other was the one coming into the ego's lane: its centre beyond the lane's edge
-    on its side while the ego's body kept inside that edge. A moving ego that touches a vehicle
-    standing still (both thresholds 0.3 m/s) ahead of the ego's centre drove into it
+    unless the other was the one coming into the ego's lane: the ego's body kept inside the lane's edge
+    on its side and the other's centre lies beyond that edge (a car merging in) or, while the ego keeps to
+    its lane (its centre in the lane's middle half), farther out that way than the ego's body (a 12-m truck
+    whose box cut across the ego's lane in a turn beside it, random town 114, fsm 3,042,129). A moving ego
+    that touches a vehicle standing still (both thresholds 0.3 m/s) ahead of the ego's centre drove into it
     (``into_standing``, at fault: inside a junction a car standing across the ego's path is
     beside it, not in its front quadrant). Otherwise the ego was hit (``hit_from_behind`` or
     ``hit_from_side``).
@@ -98,5 +100,8 @@ def classify_collision(ego_xy: np.ndarray, ego_yaw: float, ego_lateral_speed_mps
 
 def _other_came_into_the_lane(ego: EgoInLane, ego_yaw: float, rel: np.ndarray, on_left: bool) -> bool:
     clearance = ego.clearance_m(ego_yaw)[0 if on_left else 1]
-    other_d, edge = ego.d_of(rel), 0.5 * ego.lane_width_m
-    return clearance >= 0.0 and (other_d > edge if on_left else other_d < -edge)
+    half_lane = 0.5 * ego.lane_width_m
+    # keeping to its lane (its centre in the lane's middle half), the ego's body is the line; changing lanes, the edge
+    edge = half_lane - clearance if abs(ego.d_m) <= 0.5 * half_lane else half_lane
+    other_d = ego.d_of(rel) if on_left else -ego.d_of(rel)
+    return clearance >= 0.0 and other_d > edge

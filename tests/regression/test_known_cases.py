@@ -639,3 +639,16 @@ def test_at_an_all_way_stop_a_car_that_came_after_the_ego_is_not_one_it_lacked_p
     collisions = run_episode(config).collisions
     assert [(c.other_id, c.kind, c.ego_at_fault) for c in collisions] == [("v66", "hit_from_side", False)]
     assert "came after the ego by order of arrival" in collisions[0].rule
+
+
+def test_a_trucks_box_cutting_across_the_egos_lane_in_a_double_turn_is_not_the_egos_cut_in(tmp_path):
+    # nominal soak on round 11's towns (bench/soak.py --episodes 144 --seed 42000 --faults none), fsm 3,042,129 on
+    # town 114 (generate-net --junctions traffic_light --lanes 2 --seed 114) at 250 veh/h: in a double right turn at
+    # a signal a 12-m truck on the outer turn passed the ego on the inner one; its box, laid along the chord of its
+    # arc, cut 0.1 m across the ego's lane with its centre, and the ego, 0.28 m right of its lane's centre, read 0.30
+    # m/s sideways towards it: booked cut_in, at fault. Keeping to its lane, the ego's body is the line (unit test in
+    # tests/scenarios/test_collision.py)
+    town = generate_random_net(tmp_path, RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2))
+    config = RunConfig(scenario=town, policy="fsm", seed=3042129, density_veh_h_lane=250.0, duration_s=120.0)
+    assert [(c.other_id, c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == \
+        [("v76", "hit_from_side", False)]

@@ -53,6 +53,18 @@ def test_changing_into_a_lane_in_front_of_a_car_in_it_is_a_cut_in(yaw):
     assert classify_collision(np.zeros(2), yaw, 0.9, place(yaw, -1.5, 2.4), wide) == ("cut_in", True)
 
 
+@pytest.mark.parametrize("yaw", HEADINGS)
+def test_a_long_vehicle_whose_box_cuts_into_the_egos_lane_beside_it_came_in_not_the_ego(yaw):
+    # random town 114, fsm 3,042,129: in a double right turn a 12-m truck on the outer turn, its box laid along the
+    # chord of its arc, had its centre 0.1 m inside the ego's lane beside the ego, which kept 0.28 m right of its
+    # lane's centre and whose lateral speed read 0.30 m/s towards it
+    in_lane = EgoInLane(-0.28, yaw, 3.2, 4.7, 1.85)
+    truck = place(yaw, -1.0, 1.7)  # centre 1.42 m left of the lane's centre: inside the lane, beyond the ego's body
+    assert classify_collision(np.zeros(2), yaw, 0.31, truck, in_lane) == ("hit_from_side", False)
+    over_the_edge = EgoInLane(0.9, yaw, 3.2, 4.7, 1.85)  # its body past the left edge: the ego moved into it
+    assert classify_collision(np.zeros(2), yaw, 0.31, place(yaw, -1.0, 0.6), over_the_edge) == ("cut_in", True)
+
+
 def test_lane_clearance_counts_the_corners_of_a_box_turned_to_its_lane():
     assert EgoInLane(0.0, 0.0, 3.5, 4.7, 1.85).clearance_m(0.0) == pytest.approx((0.825, 0.825))
     left, right = EgoInLane(0.0, 0.0, 3.5, 4.7, 1.85).clearance_m(0.2)
