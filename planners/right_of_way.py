@@ -154,10 +154,10 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, zone: ConflictZone, config
     """When the track's front reaches the conflict zone on ``foe`` (0: it is in it), whether it is inside the
     junction, and when its rear leaves the zone at its speed (inf: standing); None when it does not count (not on
     the path, past the conflict, too far, turning away from it, queued behind a car standing short of the conflict
-    (its front short of ``queue_rear_s``, that car's rear: it cannot get there first), standing short of the
-    junction farther than ``at_line_m`` or at a red light, stopping at a red light, on a connection the ego need not
-    yield to and not yet inside, or, once the ego is inside clearing the junction, standing short of the conflict: it
-    lets the moving ego pass); a car standing at its line may set off at once (``standing_at_line_counts``; not at an
+    (its front short of ``queue_rear_s``, that car's rear: it cannot get there first), standing farther than
+    ``at_line_m`` short of its line, standing or stopping at a red light, on a connection the ego need not yield to
+    and not yet inside, or, once the ego is inside clearing the junction, standing short of the conflict: it lets the
+    moving ego pass); a car standing at its line may set off at once (``standing_at_line_counts``; not at an
     all-way stop, whose order the supervisor keeps); ``not_stopping_only``: only a car not yet inside that could stop
     at its line only braking harder than ``not_giving_way_decel_mps2`` counts, on any connection."""
     on, s = _on_path(track, foe.path, config)
