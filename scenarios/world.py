@@ -451,7 +451,7 @@ class SumoWorld:
             self._junction = self.junction_ahead()
             ahead = self._junction
             if self._before_ego is None and ahead is not None and ahead.link_state == ALL_WAY_STOP \
-                    and ahead.distance_m <= STOPPED_AT_LINE_M and self._pose.speed_mps < STANDING_MPS:
+                    and ahead.distance_m <= STOPPED_AT_LINE_M and self._pose.speed_mps < STOPPED_MPS:
                 self._before_ego = self._ahead_in_order(ahead, True)
         self._junction_inside = self._seen_inside() if inside else None
 
@@ -464,7 +464,7 @@ class SumoWorld:
             lane = values[tc.VAR_LANE_ID]
             if vid == EGO_ID or lane not in junction.foe_lane_ids:
                 continue
-            if lane.startswith(":") or standing_at_line and values[tc.VAR_SPEED] < STANDING_MPS and \
+            if lane.startswith(":") or standing_at_line and values[tc.VAR_SPEED] < STOPPED_MPS and \
                     self.road.net.getLane(lane).getLength() - self._sumo.vehicle.getLanePosition(vid) <= AT_LINE_M:
                 ids.add(vid)
         return frozenset(ids)
@@ -820,7 +820,7 @@ def _had_red_at_entry(junction: JunctionAhead, lane: str) -> bool:
 
 
 STOPPED_AT_LINE_M = 3.0  # the ego standing this near its line has made its stop (the supervisor's stop_line_reach_m)
-STANDING_MPS = 0.1
+STOPPED_MPS = 0.1  # the ego, or a car at its line, slower than this has stopped
 AT_LINE_M = 5.0  # a car standing this near its line has arrived at it
 MERGE_DISTANCE_M = 2.5  # paths whose centre lines come closer than this without crossing merge
 BODY_CONTACT_PAST_LINE_M = 1.0  # a foe by the bodies alone touches the ego with its front this far into the junction
