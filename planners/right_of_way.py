@@ -169,12 +169,13 @@ def arrival_at_conflict_s(track: Track, foe: FoePath, zone: ConflictZone, config
     moving = track.speed_mps > config.moving_mps
     if front < queue_rear_s or turning_away(track, foe, front, config):
         return None
-    to_stop_at_line_mps2 = track.speed_mps ** 2 / (2.0 * max(foe.entry_s - front, 0.1))
+    to_line_m = foe.entry_s - front
+    to_stop_at_line_mps2 = track.speed_mps ** 2 / (2.0 * max(to_line_m, 0.1))
     if not_stopping_only:
         if inside or not moving or to_stop_at_line_mps2 <= config.not_giving_way_decel_mps2:
             return None
-    elif not inside and (not (moving or standing_at_line_counts and foe.entry_s - front <= config.at_line_m)
-                         or not foe.yields_to_it or foe.entry_s - front > config.lookahead_m):
+    elif not inside and (not (moving or standing_at_line_counts and to_line_m <= config.at_line_m)
+                         or not foe.yields_to_it or to_line_m > config.lookahead_m):
         return None
     if not inside and link_state in ("y", "r") and to_stop_at_line_mps2 <= config.yellow_stop_decel_mps2:
         return None  # it can stop at the amber or red light, and will
@@ -252,6 +253,7 @@ def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track,
     top_speed = crossing_speed_mps(junction, config)
     states = junction.foe_link_states or ("G",) * len(junction.foes)
     clearing = clearing_after_its_green(junction)
+    ego_inside, standing_at_line_counts = junction.distance_m < 0.0, junction.link_state != ALL_WAY_STOP
     if not view_matters(junction, ego_speed_mps, config):
         unseen = None
     for i in foes:
@@ -263,8 +265,8 @@ def _foe_arriving(junction: JunctionAhead, foes: list[int], tracks: tuple[Track,
                                           config.ego_max_accel_mps2)
         queue_rear = standing_queue_rear_s(foe, zone, tracks, config)
         for track in tracks:
-            arrival = arrival_at_conflict_s(track, foe, zone, config, states[i], junction.distance_m < 0.0, queue_rear,
-                                            not_stopping_only, junction.link_state != ALL_WAY_STOP)
+            arrival = arrival_at_conflict_s(track, foe, zone, config, states[i], ego_inside, queue_rear,
+                                            not_stopping_only, standing_at_line_counts)
             if arrival is None or (clearing and states[i] in ("g", "G")
                                    and (not arrival[1] or _can_stop_short(track, foe, zone, config))):
                 continue  # traffic entering on its own green must let the ego clear

@@ -599,10 +599,9 @@ class SumoWorld:
         in_lane = EgoInLane(path.ego_d, self._ego_lane_heading(), path.width_m, self.config.ego_length_m,
                             self.config.ego_width_m)
         junction, lane = self._in_junction_giving_way, values[tc.VAR_LANE_ID]
-        went_after_ego = junction is not None and junction.link_state == ALL_WAY_STOP \
-            and other not in (self._before_ego or ())
-        if junction is not None and lane in junction.foe_lane_ids and not _had_red_at_entry(junction, lane) \
-                and not went_after_ego:
+        yields_to_it = junction is not None and lane in junction.foe_lane_ids and not _had_red_at_entry(junction, lane)
+        came_after_ego = yields_to_it and junction.link_state == ALL_WAY_STOP and other not in (self._before_ego or ())
+        if yields_to_it and not came_after_ego:
             kind, at_fault = "right_of_way", True
             rule = f"entered the junction on a link that gives way ('{junction.link_state}') to {lane}"
         else:
@@ -611,7 +610,7 @@ class SumoWorld:
                                                 self.ego_lateral_speed_mps(), other_xy, in_lane, self._pose.speed_mps,
                                                 other_velocity)
             rule = COLLISION_RULES[kind]
-            if went_after_ego and lane in junction.foe_lane_ids:
+            if came_after_ego:
                 rule += f"; at the all-way stop {other} came after the ego by order of arrival"
         self.collisions.append(CollisionEvent(self.t, other, kind, at_fault, source, rule))
 
