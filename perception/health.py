@@ -7,7 +7,9 @@ Three monitors watch what reaches the tracker, frame by frame:
   frame (a blind sensor), or ``window_miss_rate`` of them over ``window_frames`` with
   ``window_min_expected`` or more tracks expected on average (a partly blind one); a confirmed
   track is expected when it was updated within ``expected_within_s`` and its prediction lies well
-  inside a field of view, unoccluded;
+  inside a field of view, unoccluded, and missed when no detection fits it and none that fits no track
+  lies within the tracker's ``birth_clearance_m`` of it, too near to start a track of its own (a car
+  braking harder than its filter follows falls out of its gate, but the sensor still sees it);
 - ``noise``: the mean normalised innovation squared (NIS) of the associated detections over
   a window exceeds ``nis_mean_limit`` (a consistent filter's mean is 4, the degrees of freedom),
   or, frame after frame, most detections near the tracks fit none, or ``window_scatter_rate`` of them

@@ -134,6 +134,9 @@ class MultiObjectTracker:
             expected &= in_view(self.x[:, :2], self.size[:, 1])
         assigned_tracks, assigned_dets, near_a_track, nis = self._associate(z, R)
         scattered = self._scattered(z, assigned_dets)
+        # a car seen outside its track's gate (braking harder than the filter follows) yet too near it to start a
+        # track of its own is not one the sensor missed
+        seen = _near_any(self.x, self._unassigned(z, assigned_dets), c.birth_clearance_m)
         hit = np.zeros(len(self.x), dtype=bool)
         if len(assigned_tracks):
             self._update(assigned_tracks, z[assigned_dets], np.broadcast_to(R, (len(assigned_tracks), 4, 4)))
@@ -158,7 +161,7 @@ class MultiObjectTracker:
         keep = ~expired & ~self._duplicates()
         if not keep.all():
             self._keep(keep)
-        self.health.on_frame(frame.t, len(z), int(expected.sum()), int((expected & ~hit).sum()), nis,
+        self.health.on_frame(frame.t, len(z), int(expected.sum()), int((expected & ~hit & ~seen).sum()), nis,
                              int(np.count_nonzero(lost)), int(np.count_nonzero(self.confirmed)), scattered, reborn)
         self._start_tracks(np.flatnonzero(fresh), z, size, indicators, R, frame.t)
 
@@ -217,9 +220,14 @@ class MultiObjectTracker:
     def _scattered(self, z: np.ndarray, assigned_dets: np.ndarray) -> int:
         """Detections that fit no track yet lie within ``scatter_radius_m`` of one's prediction: a noisy sensor's
         scatter, not the clutter and newcomers that appear away from every track."""
+        return int(np.count_nonzero(_near_any(self._unassigned(z, assigned_dets), self.x,
+                                              self.config.health.scatter_radius_m)))
+
+    @staticmethod
+    def _unassigned(z: np.ndarray, assigned_dets: np.ndarray) -> np.ndarray:
         unassigned = np.ones(len(z), dtype=bool)
         unassigned[assigned_dets] = False
-        return int(np.count_nonzero(_near_any(z[unassigned], self.x, self.config.health.scatter_radius_m)))
+        return z[unassigned]
 
     def _reborn(self, z: np.ndarray, t: float) -> int:
         """New detections within ``rebirth_radius_m`` of where a tentative track lost in the last ``rebirth_within_s``

@@ -85,6 +85,21 @@ def test_a_blind_sensor_is_a_dropout_and_stays_one_while_nothing_is_seen():
     assert not tracker.degraded
 
 
+def test_a_car_seen_outside_its_tracks_gate_is_no_dropout_but_the_same_car_unseen_is():
+    # town 115, dqn 3,042,082: a car braking at 4.5 m/s^2 outran its filter, one missed frame put its next
+    # detections just outside the gate, and ten frames "missed" declared a blind sensor; its detections kept coming
+    def seen(tracker_frames):
+        tracker = MultiObjectTracker(TrackerConfig(gate_chi2=4.0))  # a narrow gate, which its coasting cannot widen
+        drive(tracker, [frame(0.1 * k, [[20.0 + 2.0 * k, 0.0]]) for k in range(5)])
+        drive(tracker, tracker_frames)
+        return tracker
+    # its detections 1.9 m to the side of its prediction: outside the gate, inside the 2 m where no new track starts
+    beside = [frame(0.1 * k, [[20.0 + 2.0 * k, 1.9]]) for k in range(5, 17)]
+    tracker = seen(beside)
+    assert tracker.health.detected["dropout"] == 0
+    assert seen([frame(0.1 * k, np.zeros((0, 2))) for k in range(5, 17)]).health.fault == "dropout"
+
+
 def test_a_sensor_noisier_than_it_says_is_flagged_by_its_innovations():
     rng = np.random.default_rng(1)
     tracker = MultiObjectTracker()
