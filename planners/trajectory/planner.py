@@ -100,14 +100,19 @@ def lateral_clock_rate(speed_mps: float | np.ndarray, config: TrajectoryConfig) 
     return np.minimum(np.asarray(speed_mps, dtype=float) / config.lateral_clock_speed_mps, 1.0)
 
 
-def staying_in_lane(comfortable: Quintic, d0: float, v0: float, a0: float, half_width_m: float) -> Quintic:
-    """The slowest return to the lane centre, no slower than ``comfortable``, whose reference never leaves the lane
-    (|d| <= ``half_width_m``); the one that strays least when none stays inside."""
+def staying_in_lane(comfortable: Quintic, d0: float, v0: float, a0: float, half_width_m: float,
+                    max_lat_accel_mps2: float = math.inf) -> Quintic:
+    """The slowest return to the lane centre, no slower than ``comfortable`` and with no lateral acceleration (on the
+    plan's clock) above ``max_lat_accel_mps2``, whose reference never leaves the lane (|d| <= ``half_width_m``); the
+    one that strays least when none stays inside (``comfortable`` when none is within the acceleration)."""
     candidates = [comfortable] + [Quintic.between(d0, v0, a0, 0.0, T) for T in np.arange(comfortable.duration_s, 0.9, -0.25)]
-    def excursion(q: Quintic) -> float:
-        return float(np.max(np.abs(q.evaluate(np.linspace(0.0, q.duration_s, 41))[0])))
-    inside = [q for q in candidates if excursion(q) <= half_width_m]
-    return inside[0] if inside else min(candidates, key=excursion)
+    def excursion_and_accel(q: Quintic) -> tuple[float, float]:
+        d, _, d_ddot = q.evaluate(np.linspace(0.0, q.duration_s, 41))
+        return float(np.max(np.abs(d))), float(np.max(np.abs(d_ddot)))
+    scored = [(q, *excursion_and_accel(q)) for q in candidates]
+    drivable = [(q, excursion) for q, excursion, accel in scored if accel <= max_lat_accel_mps2] or [scored[0][:2]]
+    inside = [q for q, excursion in drivable if excursion <= half_width_m]
+    return inside[0] if inside else min(drivable, key=lambda pair: pair[1])[0]
 
 
 @dataclass(frozen=True)
@@ -141,7 +146,8 @@ class FrenetPlanner:
             frame = self._frames[path.lane_ids] = FrenetFrame(path)
         return frame
 
-    def _lateral_plan(self, world: WorldModel, path: LanePath, offset: int) -> LateralPlan:
+    def _lateral_plan(self, world: WorldModel, path: LanePath, offset: int, slowest_mps: float) -> LateralPlan:
+        """The lateral plan kept, or a new one; ``slowest_mps``: the speed profile's lowest speed."""
         c, plan = self.config, self._plan
         if plan is not None:
             elapsed = plan.elapsed_s + (world.t - plan.t) * lateral_clock_rate(world.ego.speed_mps, c)
@@ -168,7 +174,13 @@ class FrenetPlanner:
                                           c.min_lane_change_s if abs(d0) > 0.5 else 1.0)
         quintic = Quintic.between(d0, float(v0), float(a0), 0.0, duration)
         if offset == 0 and abs(d0) > 0.5:  # back to the centre of the lane the ego is in: an abort
-            quintic = staying_in_lane(quintic, d0, float(v0), float(a0), 0.5 * path.width_m - c.abort_margin_m)
+            # no sharper than the curvature limit at the slowest the plan's clock runs (in time at speed, by distance
+            # below lateral_clock_speed_mps): random town 3,043,050, aborted at 4.8 m/s braking to 2.7, 1.3 m across,
+            # returned on a 1-s plan run by distance over 3 m; its reference swung 1 rad off the lane and ran it off
+            # the road on the other side
+            clock_speed = max(slowest_mps, c.lateral_clock_speed_mps)
+            quintic = staying_in_lane(quintic, d0, float(v0), float(a0), 0.5 * path.width_m - c.abort_margin_m,
+                                      c.max_curvature_1pm * clock_speed ** 2)
         return LateralPlan(world.t, 0.0, quintic, frozenset(path.lane_ids))
 
     def _speed_profile(self, world: WorldModel, path: LanePath, offset: int, frame: FrenetFrame):
@@ -222,8 +234,8 @@ class FrenetPlanner:
         offset = maneuver.lane_offset if lanes.has_lane(maneuver.lane_offset) else 0
         path = lanes.paths[offset]
         frame = self.frame(path)
-        self._plan = plan = self._lateral_plan(world, path, offset)
         speed, travelled, accel = self._speed_profile(world, path, offset, frame)
+        self._plan = plan = self._lateral_plan(world, path, offset, float(speed.min()))
         times = np.arange(len(speed)) * c.dt_s
         clock = plan.elapsed_s + np.concatenate(([0.0], np.cumsum(lateral_clock_rate(speed[:-1], c) * c.dt_s)))
         d, d_dot, d_ddot = plan.quintic.evaluate(clock)

@@ -124,6 +124,19 @@ def test_a_lane_change_the_ego_fell_behind_is_replanned_from_where_it_stands(str
     assert reference.y[-1] > ego.y
 
 
+def test_an_abort_at_walking_pace_comes_back_no_sharper_than_the_curvature_limit(straight_world):
+    """Random town 3,043,050: aborted 1.3 m across while braking to 2.7 m/s, the ego came back on a 1-s plan that the
+    clock, running by distance, spread over 3 m; the reference swung 1 rad off the lane and the ego left the road on
+    the other side. The return may now stray a little further out rather than come back sharper than it can steer."""
+    planner = FrenetPlanner()
+    planner.plan(straight_world(EgoState(0.0, LANE_WIDTH_M, 0.0, 5.0)), Maneuver.CHANGE_LEFT)
+    ego = EgoState(10.0, LANE_WIDTH_M + 1.45, 0.17, 3.0)  # 1.45 m towards the target lane, still moving out
+    reference = planner.plan(straight_world(ego, t=2.0), Maneuver.KEEP_LANE)
+    assert np.all(np.abs(reference.curvature) < planner.config.max_curvature_1pm)  # never clipped to the limit
+    assert np.max(np.abs(reference.yaw)) < 0.35  # the 1-s return: 0.91 rad
+    assert reference.y[-1] < ego.y and np.max(reference.y) < ego.y + 0.3
+
+
 def on_ramp_world(ramp_end_x, track_x, track_speed, dead_end=True):
     """The ego in lane 1 at x = 0 and 22 m/s; a car in lane 0 (ending at ``ramp_end_x``: with no way on, or turning
     off the route) ahead of it."""
