@@ -43,6 +43,7 @@ class TrajectoryConfig:
     max_stop_decel_mps2: float = 4.0
     max_decel_mps2: float = 8.0
     max_curvature_1pm: float = 0.2
+    abort_max_curvature_1pm: float = 0.2  # an abort's return no sharper, at the slowest its clock runs (inf: no bound)
     idm: IDMParams = field(default_factory=IDMParams)
     # on roads limited to urban speeds: queues discharge at a signal's green as SUMO's drivers do
     urban_idm: IDMParams = field(default_factory=lambda: IDMParams(time_headway_s=1.0, max_accel_mps2=2.0))
@@ -180,7 +181,7 @@ class FrenetPlanner:
             # the road on the other side
             clock_speed = max(slowest_mps, c.lateral_clock_speed_mps)
             quintic = staying_in_lane(quintic, d0, float(v0), float(a0), 0.5 * path.width_m - c.abort_margin_m,
-                                      c.max_curvature_1pm * clock_speed ** 2)
+                                      c.abort_max_curvature_1pm * clock_speed ** 2)
         return LateralPlan(world.t, 0.0, quintic, frozenset(path.lane_ids))
 
     def _speed_profile(self, world: WorldModel, path: LanePath, offset: int, frame: FrenetFrame):

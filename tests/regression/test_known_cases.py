@@ -374,7 +374,8 @@ def test_a_lane_change_given_up_in_a_merge_queue_is_not_taken_back_over_a_car_me
     monkeypatch.setattr(SafetySupervisor, "should_abort", lambda self, world, offset, returning=False:
                         should_abort(self, world, offset))
     as_then = replace(config, world=WorldConfig(sumo_lane_by_centre=False),
-                      safety=SupervisorConfig(established_perception_for_lane_change=False))
+                      safety=SupervisorConfig(established_perception_for_lane_change=False),
+                      planner=TrajectoryConfig(abort_max_curvature_1pm=math.inf))  # its returns as sharp as then
     assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("front", True)]
 
 
