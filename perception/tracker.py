@@ -133,10 +133,11 @@ class MultiObjectTracker:
         if in_view is not None and expected.any():
             expected &= in_view(self.x[:, :2], self.size[:, 1])
         assigned_tracks, assigned_dets, near_a_track, nis = self._associate(z, R)
-        scattered = self._scattered(z, assigned_dets)
+        unassigned = np.delete(z, assigned_dets, axis=0)
+        scattered = self._scattered(unassigned)
         # a car seen outside its track's gate (braking harder than the filter follows) yet too near it to start a
         # track of its own is not one the sensor missed
-        seen = _near_any(self.x, self._unassigned(z, assigned_dets), c.birth_clearance_m)
+        seen = _near_any(self.x, unassigned, c.birth_clearance_m)
         hit = np.zeros(len(self.x), dtype=bool)
         if len(assigned_tracks):
             self._update(assigned_tracks, z[assigned_dets], np.broadcast_to(R, (len(assigned_tracks), 4, 4)))
@@ -217,17 +218,10 @@ class MultiObjectTracker:
         keep = gated[rows, cols]
         return rows[keep], cols[keep], gated.any(axis=0), d2[rows[keep], cols[keep]]
 
-    def _scattered(self, z: np.ndarray, assigned_dets: np.ndarray) -> int:
-        """Detections that fit no track yet lie within ``scatter_radius_m`` of one's prediction: a noisy sensor's
-        scatter, not the clutter and newcomers that appear away from every track."""
-        return int(np.count_nonzero(_near_any(self._unassigned(z, assigned_dets), self.x,
-                                              self.config.health.scatter_radius_m)))
-
-    @staticmethod
-    def _unassigned(z: np.ndarray, assigned_dets: np.ndarray) -> np.ndarray:
-        unassigned = np.ones(len(z), dtype=bool)
-        unassigned[assigned_dets] = False
-        return z[unassigned]
+    def _scattered(self, unassigned: np.ndarray) -> int:
+        """Of the detections that fit no track, those within ``scatter_radius_m`` of one's prediction: a noisy
+        sensor's scatter, not the clutter and newcomers that appear away from every track."""
+        return int(np.count_nonzero(_near_any(unassigned, self.x, self.config.health.scatter_radius_m)))
 
     def _reborn(self, z: np.ndarray, t: float) -> int:
         """New detections within ``rebirth_radius_m`` of where a tentative track lost in the last ``rebirth_within_s``
