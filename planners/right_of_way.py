@@ -62,14 +62,19 @@ class GapAcceptance:
     crossing_lookahead_m: float = 40.0
     crossing_clearance_m: float = 0.5  # beside both bodies, when a crossing track is in the ego's way
     priority_crossing_clearance_m: float = 0.25  # the same, for a moving car whose connection gives way to the ego's
+    waiting_outside_clearance_m: float = 0.25  # the same, for a standing one whose centre is outside the junction
     check_view: bool = True  # count a car where the sensors cannot see
     view_check_decel_mps2: float = 3.0  # the view is checked from where the ego stops at the line braking at this
     indicator_trust_s: float = 4.0  # a turn signal shown this long is no lane change's (traffic's last 3 s)
     turning_speed_mps: float = 8.0  # the fastest a car takes a turn at a junction
+    line_stop_decel_mps2: float = 4.0  # for a track crossing inside, the ego stops at its line if braking less will do
+    # (0: never)
     at_line_m: float = 5.0  # a car standing with its front this near its line may set off before the ego clears
 
     def __post_init__(self) -> None:
-        require_finite(self, (f.name for f in fields(self) if f.name not in ("wait_inside", "check_view")))
+        require_finite(self, (f.name for f in fields(self)
+                              if f.name not in ("wait_inside", "check_view", "line_stop_decel_mps2")))
+        require_finite(self, ("line_stop_decel_mps2",), strict=False)
 
 
 Unseen = Sequence[float | None] | None  # per foe of the junction: where on its path a car not seen may be
@@ -587,14 +592,16 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
     """Stop short of a track inside the junction, on no lane of the ego's, that moves across the ego's path ahead
     (any of its ``predicted_motions``) and will be in the ego's way when the ego gets there, or stands where the
     ego's body would sweep; None when
-    every such track passes clear; for a standing one, short of any conflict zone the ego would stand in on the way.
+    every such track passes clear; for a standing one, short of any conflict zone the ego would stand in on the way;
+    for a moving one, at the line while the ego is not in yet and can stop there.
 
     A standing track's box lies along the foe connection it stands on, else the way it last moved, else (never seen
-    moving) any way; one whose centre is outside the junction counts when its body may reach in. Clearance beside
-    it grows by twice its position's standard deviation. While the ego clears after its green, a track that entered
-    on its own green and can still stop short of the ego's path must let the ego clear. A moving track that signals
-    a turn away from the ego's path (``turning_away``) is taken at its word here too; one on a connection that gives
-    way to the ego's is passed at ``priority_crossing_clearance_m``. Tracks still outside the junction are the gap
+    moving) any way; one whose centre is outside the junction counts when its body may reach in, and is passed at
+    ``waiting_outside_clearance_m``. Clearance beside it grows by twice its position's standard deviation. While
+    the ego clears after its green, a track that entered on its own green and can still stop short of the ego's path
+    must let the ego clear. A moving track that signals a turn away from the ego's path (``turning_away``) is taken
+    at its word here too; one on a connection that gives way to the ego's is passed at
+    ``priority_crossing_clearance_m``. Tracks still outside the junction are the gap
     acceptance's."""
     if junction is None or junction.area_xy is None:
         return None
@@ -634,10 +641,19 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
             if all(gap is None for gap in gaps):
                 continue
             gap = min(gap for gap in gaps if gap is not None)
+            # not yet in, the ego waits at its line, not at the meeting inside: stopped there, a 12-m truck turning
+            # across it swept its body (random town 3,043,118)
+            if 0.0 < junction.distance_m < gap \
+                    and ego_speed_mps ** 2 < 2.0 * config.line_stop_decel_mps2 * junction.distance_m:
+                gap = junction.distance_m
         else:
             lies = _heading_at(junction.foes[foe].path, track.mean[None, :2]) if foe is not None \
                 else track.heading_rad
-            clearance = config.crossing_clearance_m \
+            # one waiting outside, at its line, is passed as closely as a car that gives way: the ego's exit lane
+            # runs 0.5-1 m beside a truck at the line of the lane beside it; stopped for it mid-turn, the ego stood
+            # with its nose over that lane's line, and the truck, setting off, drove into it (town 3,043,118)
+            outside = not inside_polygon(track.mean[None, :2], junction.area_xy)[0]
+            clearance = (config.waiting_outside_clearance_m if outside else config.crossing_clearance_m) \
                 + 2.0 * math.sqrt(float(np.max(np.linalg.eigvalsh(track.covariance[:2, :2]))))
             gap = travel_to_standing_m(path, ego_length_m, ego_width_m, track, lies, clearance,
                                        config.crossing_lookahead_m)

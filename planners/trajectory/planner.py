@@ -20,6 +20,7 @@ import numpy as np
 
 from hierarchy.types import LEFT, RIGHT, LanePath, Maneuver, Neighbour, Trajectory, WorldModel
 from hierarchy.validation import require_finite
+from planners.right_of_way import time_to_cover_s
 from planners.trajectory.frenet import FrenetFrame
 from planners.trajectory.idm import IDMParams, idm_accel
 from planners.trajectory.quintic import Quintic, lane_change_duration_s
@@ -43,6 +44,12 @@ class TrajectoryConfig:
     max_stop_decel_mps2: float = 4.0
     max_decel_mps2: float = 8.0
     max_curvature_1pm: float = 0.2
+    long_vehicle_m: float = 7.0  # a vehicle this long is not driven beside in a turn
+    long_vehicle_moving_mps: float = 0.5
+    turn_beside_min_rad: float = 0.5
+    turn_beside_preview_m: float = 40.0
+    curve_brake_onset_mps2: float = 1.0  # a curve ahead asking for braking this hard is braked for at that rate (inf:
+    # never; the IDM alone eases towards the curve limit)
     abort_max_curvature_1pm: float = 0.2  # an abort's return no sharper, at the slowest its clock runs (inf: no bound)
     idm: IDMParams = field(default_factory=IDMParams)
     # on roads limited to urban speeds: queues discharge at a signal's green as SUMO's drivers do
@@ -85,14 +92,54 @@ def signalling_leaders(world: WorldModel, offset: int) -> list[Neighbour]:
     return [ahead] if ahead is not None and ahead.gap_m > 0.0 and ahead.track.indicator == signal_in else []
 
 
+def long_vehicles_turning_beside(world: WorldModel, offset: int,
+                                 config: TrajectoryConfig) -> tuple[list[Neighbour], str | None]:
+    """Near a turn that the lane beside on its outer side takes too, a long vehicle in that lane is not driven beside:
+    one clear ahead of the ego's front is a leader; one to let by is "passing" (moving alongside, its centre ahead) or
+    "closing" (alongside from behind, or closing so fast that it would be before the ego is out of the turn). In a
+    turn a 12-m body cuts about 1.4 m inside its arc (SUMO lays it along the chord from front to rear, as a real
+    truck's rear wheels off-track): in random towns 3,042,129, 3,042,057, 3,045,015 and 3,045,093 one swept into the
+    ego's lane, passing it in the turn."""
+    junction = world.route.junction
+    if junction is None or junction.exit_lane is None or junction.turn_rad < config.turn_beside_min_rad \
+            or junction.distance_m > config.turn_beside_preview_m:
+        return [], None
+    path = world.lanes.paths[offset]
+    entry_heading = float(path.pose_at(path.ego_s + junction.distance_m)[2])
+    exit_heading = float(junction.exit_lane.pose_at(0.0)[2])
+    outer = offset + (RIGHT if math.remainder(exit_heading - entry_heading, math.tau) > 0.0 else LEFT)
+    if not world.lanes.has_lane(outer) or world.lane_left_m(outer) < junction.distance_m + junction.crossing_m:
+        return [], None  # no lane there, or it does not turn with the ego's
+    ahead, behind = world.neighbours(outer)
+    leaders, let_by = [], None
+    if ahead is not None and ahead.track.length_m >= config.long_vehicle_m:
+        if ahead.gap_m > 0.0:
+            leaders.append(ahead)
+        elif ahead.track.speed_mps > config.long_vehicle_moving_mps:
+            let_by = "passing"
+    if behind is not None and behind.track.length_m >= config.long_vehicle_m and let_by is None:
+        speed = world.ego.speed_mps
+        turn_speed = math.sqrt(config.clearing_lat_accel_mps2 * junction.crossing_m / junction.turn_rad)
+        out_of_turn_s = time_to_cover_s(junction.distance_m + junction.crossing_m + world.ego_length_m, speed,
+                                        config.urban_idm.max_accel_mps2, max(turn_speed, speed))
+        alongside = behind.gap_m <= 0.0 and behind.track.speed_mps > config.long_vehicle_moving_mps
+        if alongside or 0.0 < behind.gap_m < behind.closing_speed_mps * out_of_turn_s:
+            let_by = "closing"
+    return leaders, let_by
+
+
 def curve_speed_limit(frame: FrenetFrame, ego_s: float, preview_m: float, max_lat_accel_mps2: float,
-                      decel_mps2: float) -> float:
-    """Highest speed now from which every curve within ``preview_m`` ahead is met at comfortable braking."""
+                      decel_mps2: float, speed_mps: float = 0.0) -> tuple[float, float, float]:
+    """Highest speed now from which every curve within ``preview_m`` ahead is met at comfortable braking; and the
+    curve that asks for the hardest braking from ``speed_mps``: how far ahead it is and the square of its speed."""
     ahead = (frame.s >= ego_s) & (frame.s <= ego_s + preview_m)
     if not np.any(ahead):
-        return math.inf
+        return math.inf, math.inf, math.inf
     v_curve_sq = max_lat_accel_mps2 / np.maximum(np.abs(frame.kappa[ahead]), 1e-9)
-    return float(np.sqrt(np.min(v_curve_sq + 2.0 * decel_mps2 * (frame.s[ahead] - ego_s))))
+    distance = frame.s[ahead] - ego_s
+    hardest = int(np.argmax((speed_mps ** 2 - v_curve_sq) / np.maximum(distance, 0.1)))
+    return (float(np.sqrt(np.min(v_curve_sq + 2.0 * decel_mps2 * distance))), float(distance[hardest]),
+            float(v_curve_sq[hardest]))
 
 
 def lateral_clock_rate(speed_mps: float | np.ndarray, config: TrajectoryConfig) -> np.ndarray:
@@ -186,10 +233,11 @@ class FrenetPlanner:
 
     def _speed_profile(self, world: WorldModel, path: LanePath, offset: int, frame: FrenetFrame):
         c = self.config
+        turning_beside, let_by = long_vehicles_turning_beside(world, offset, c)
         # during a lane change, mind the leader in the origin lane too
         leaders = [n for n in (world.neighbours(offset)[0], world.neighbours(0)[0] if offset else None,
                                world.leader_in_path(), *merging_leaders(world, offset, c.merge_anticipation_s),
-                               *signalling_leaders(world, offset))
+                               *signalling_leaders(world, offset), *turning_beside)
                    if n is not None]
         nearest = min(leaders, key=lambda n: n.gap_m, default=None)
         gap, leader_speed = (nearest.gap_m, nearest.track.speed_mps) if nearest is not None else (np.inf, 0.0)
@@ -203,14 +251,26 @@ class FrenetPlanner:
         if to_stop < gap and speed0 ** 2 / (2.0 * max(to_stop, 0.1)) <= c.max_stop_decel_mps2:
             gap, leader_speed = to_stop, 0.0
         junction = world.route.junction
+        # a long vehicle to let by: waited for at the line where the ego can stop there, else, passing, dropped back
+        # from (one closing from behind would be beside the ego the longer)
+        drop_back = False
+        if let_by is not None:
+            if 0.0 < junction.distance_m < gap and speed0 ** 2 / (2.0 * junction.distance_m) <= c.max_stop_decel_mps2:
+                gap, leader_speed = junction.distance_m, 0.0
+            else:
+                drop_back = let_by == "passing"
         clearing = junction is not None and junction.distance_m < 0.0 and junction.gives_way  # entered giving way
         idm = c.urban_idm if path.speed_limit_mps <= c.urban_speed_limit_mps else c.idm
         if clearing:
             idm = replace(idm, max_accel_mps2=c.clearing_accel_mps2)
-        desired = min(path.speed_limit_mps, c.max_speed_mps,
-                      curve_speed_limit(frame, path.ego_s, c.curve_preview_m,
-                                        c.clearing_lat_accel_mps2 if clearing else c.max_lat_accel_mps2,
-                                        c.idm.comfort_decel_mps2))
+        curve_limit_mps, curve_m, curve_speed_sq = curve_speed_limit(
+            frame, path.ego_s, c.curve_preview_m, c.clearing_lat_accel_mps2 if clearing else c.max_lat_accel_mps2,
+            c.idm.comfort_decel_mps2, speed0)
+        desired = min(path.speed_limit_mps, c.max_speed_mps, curve_limit_mps)
+        # the IDM only eases towards a falling desired speed: above it, at the curve the speed it would take asked
+        # for 15 m/s^2 of lateral acceleration, and the MPC braked at 5 m/s^2 short of a turn (town 3,042,057);
+        # braking at the rate that meets that curve at its speed, from where that rate reaches curve_brake_onset_mps2
+        onset = c.curve_brake_onset_mps2
         n = int(round(c.horizon_s / c.dt_s)) + 1
         # plain floats: thirty tiny steps cost more in numpy's indexing than in their arithmetic
         dt, min_accel, max_accel = c.dt_s, -c.max_decel_mps2, idm.max_accel_mps2
@@ -218,6 +278,12 @@ class FrenetPlanner:
         speed, travelled, accel = [v], [0.0], []
         for _ in range(1, n):
             wanted = idm_accel(v, desired, gap, v - leader_speed, idm)
+            if drop_back:
+                wanted = min(wanted, -c.idm.comfort_decel_mps2)
+            if v * v > curve_speed_sq:
+                for_curve = (v * v - curve_speed_sq) / (2.0 * max(curve_m - distance, 0.1))
+                if for_curve >= onset:
+                    wanted = min(wanted, -for_curve)
             v_next = max(v + min(max(wanted, min_accel), max_accel) * dt, 0.0)
             accel.append((v_next - v) / dt)
             step = 0.5 * (v + v_next) * dt

@@ -284,6 +284,21 @@ def test_a_track_crossing_the_path_holds_a_standing_ego_as_it_holds_a_moving_one
     assert crossing_in_path(path, 0.0, 4.7, 1.85, (gone,), inside) is None
 
 
+def test_not_yet_in_the_ego_waits_for_a_track_crossing_inside_at_its_line_where_it_can_stop_there():
+    """Random town 3,043,118: a 12-m truck crossing inside was waited for where the ways met, 9-17 m past the line; the
+    ego rolled in after it, and the truck's turning body swept it where it stopped. Now it stops at its line when
+    braking less than ``line_stop_decel_mps2`` will do; faster, or at 0 (never), where the ways meet."""
+    area = np.array([[0.0, -5.0], [20.0, -5.0], [20.0, 15.0], [0.0, 15.0]])
+    straight = LanePath.of_polyline(":s_0", np.array([[-50.0, -1.75], [60.0, -1.75]]), 3.5, 13.9)
+    path, ahead = replace(straight, ego_s=40.0), replace(junction(), distance_m=10.0, area_xy=area)
+    crossing = Track(2, np.array([14.0, 6.0, 0.0, -3.0]), np.eye(4) * 0.04, lane_index=None)  # southbound at 3 m/s
+    config = GapAcceptance()
+    assert crossing_in_path(path, 6.0, 4.7, 1.85, (crossing,), ahead, config).stop_m == 10.0  # 1.8 m/s^2 will do
+    where_ways_meet = crossing_in_path(path, 6.0, 4.7, 1.85, (crossing,), ahead, replace(config, line_stop_decel_mps2=0.0))
+    assert where_ways_meet.stop_m > 10.0 + 5.0
+    assert crossing_in_path(path, 9.5, 4.7, 1.85, (crossing,), ahead, config).stop_m > 10.0  # 4.5 m/s^2 would not
+
+
 def test_a_long_vehicle_crossing_into_the_path_stops_the_ego_short_of_its_body_not_its_centre():
     """A 12-m truck heading south-west across the ego's way (town soak 3,004,422, the truck turning left into the
     ego's exit): its front reaches the ego's path 6 m before its centre would. By its centre it stopped the ego later
@@ -295,8 +310,9 @@ def test_a_long_vehicle_crossing_into_the_path_stops_the_ego_short_of_its_body_n
     velocity = [3.0 * math.cos(south_west), 3.0 * math.sin(south_west)]
     car_there = Track(2, np.array([16.0, 8.0, *velocity]), np.eye(4) * 0.04, length_m=4.5, width_m=1.8, lane_index=None)
     truck_there = replace(car_there, length_m=12.0, width_m=2.5)
-    car_wait = crossing_in_path(path, 3.0, 4.7, 1.85, (car_there,), inside)
-    truck_wait = crossing_in_path(path, 3.0, 4.7, 1.85, (truck_there,), inside)
+    where_ways_meet = GapAcceptance(line_stop_decel_mps2=0.0)  # not at the line, 2 m ahead
+    car_wait = crossing_in_path(path, 3.0, 4.7, 1.85, (car_there,), inside, where_ways_meet)
+    truck_wait = crossing_in_path(path, 3.0, 4.7, 1.85, (truck_there,), inside, where_ways_meet)
     assert truck_wait.in_the_way and truck_wait.stop_m < car_wait.stop_m - 3.0
 
 
@@ -362,6 +378,26 @@ def test_a_truck_whose_front_corner_reaches_into_the_turning_ego_s_sweep_is_in_i
     assert travel_to_standing_m(path, 4.7, 1.85, a_metre_west, south, 0.5, 40.0) is not None
     behind = Track(9, np.array([-3.5, -1.75, 0.0, 0.0]), np.eye(4) * 0.01, lane_index=None)  # 0.1 m behind: it drives away
     assert travel_to_standing_m(path, 4.7, 1.85, behind, 0.0, 0.5, 40.0) is None
+
+
+def test_a_truck_waiting_at_its_line_beside_the_ego_s_exit_is_passed_closer_than_one_inside():
+    """Random town 3,043,118: a 12-m truck waiting at its line in the lane beside the ego's exit, 0.5-0.7 m from the
+    ego's sweep, stopped the ego mid-turn with its nose over that lane's line; the truck set off into it. Waiting
+    outside the junction, it is passed at ``waiting_outside_clearance_m`` (0.25 m); the same body inside, at 0.5 m."""
+    area = np.array([[0.0, -5.0], [20.0, -5.0], [20.0, 15.0], [0.0, 15.0]])
+    inside = replace(junction(), distance_m=-1.0, area_xy=area)
+    path = replace(TURN_AND_EXIT, ego_s=1.0)
+    config = GapAcceptance()
+    gap_m = 0.6  # between the two bodies on the straight exit
+    x = 12.0 - 1.85 / 2 - 2.5 / 2 - gap_m
+    waiting = Track(10, np.array([x, 20.8, 0.0, 0.0]), np.eye(4) * 0.01, length_m=12.0, width_m=2.5, lane_index=None,
+                    heading_rad=-math.pi / 2)  # its front 0.2 m past its line, into the junction
+    assert config.waiting_outside_clearance_m + 0.2 < gap_m < config.crossing_clearance_m + 0.2
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (waiting,), inside, config) is None
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (replace(waiting, mean=np.array([x + 0.2, 20.8, 0.0, 0.0])),),
+                            inside, config) is not None  # 0.4 m: nearer than that
+    in_the_junction = replace(waiting, mean=np.array([x, 14.0, 0.0, 0.0]))
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (in_the_junction,), inside, config) is not None
 
 
 def test_for_a_truck_standing_in_its_way_the_ego_waits_short_of_the_conflict_zones_it_would_stand_in():

@@ -85,6 +85,7 @@ from perception.sensor import DEFAULT_FIELDS_OF_VIEW, SensorConfig
 from perception.tracker import MultiObjectTracker, TrackerConfig
 from planners import right_of_way
 from planners.right_of_way import GapAcceptance, predicted_motions
+from planners.trajectory import planner as planner_module
 from planners.trajectory.idm import IDMParams
 from planners.trajectory.planner import FrenetPlanner, TrajectoryConfig
 from scenarios.random_net import RandomNetConfig, generate_random_net
@@ -106,6 +107,9 @@ SOAKED_FIELDS_OF_VIEW = tuple(replace(f, range_m=160.0) if f.name == "front_long
 # that an episode replayed "as then" meets the situation it was found in
 AS_SOAKED = WorldConfig(context_range_m=150.0, sumo_lane_by_centre=False)
 AS_FOUND = WorldConfig(sumo_lane_by_centre=False)  # the junction bench's episodes, found in the wider world
+# the gap acceptance before 2026-12-24: a track crossing inside was waited for where the ways meet, not at the line, and
+# a car waiting at its line outside the junction was passed at crossing_clearance_m
+BEFORE_THE_TURNS = dict(line_stop_decel_mps2=0.0, waiting_outside_clearance_m=0.5)
 MERGE_QUEUE = dict(scenario="highway", seed=88000, density_veh_h_lane=1600.0, duration_s=120.0)
 EARLY_POLICY = Path(__file__).parent / "fixtures" / "prioritized_seed1_step1500"
 # the DQN shipped when these episodes were found (trained 2026-12-12): the one shipped since starts otherwise
@@ -164,6 +168,16 @@ def along_velocity(track):
 def straight_on_only(track, steps_s, config, foes=()):
     """The crossing check's prediction as it was: straight on alone (along the velocity, with ``along_velocity``)."""
     return predicted_motions(track, steps_s, config)[:1]
+
+
+@pytest.fixture(autouse=True)
+def before_the_curve_braking(monkeypatch):
+    """Every case here was found before 2026-12-24, when the reference began to brake for a curve ahead at the rate
+    that meets it at its speed (the IDM alone eased towards the curve limit): that changes every episode with a turn,
+    so they replay with the IDM alone, as found. The cases found since are in test_known_cases_turns.py."""
+    curve_speed_limit = planner_module.curve_speed_limit
+    monkeypatch.setattr(planner_module, "curve_speed_limit",
+                        lambda *args: (curve_speed_limit(*args)[0], math.inf, math.inf))
 
 
 @pytest.fixture
@@ -357,7 +371,8 @@ def test_turning_with_priority_the_ego_passes_a_car_creeping_in_from_the_minor_r
     result = run_episode(config)
     assert result.outcome == "goal" and result.collisions == ()
     request.getfixturevalue("before_the_bodies")
-    as_then = replace(config, safety=SupervisorConfig(gap_acceptance=GapAcceptance(priority_crossing_clearance_m=0.5),
+    as_then = replace(config, safety=SupervisorConfig(gap_acceptance=GapAcceptance(priority_crossing_clearance_m=0.5,
+                                                                                   **BEFORE_THE_TURNS),
                                                       junction_exit_room_m=0.0))  # nor waiting out of a junction
     assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("hit_from_side", False)]
 
@@ -562,7 +577,8 @@ def test_blind_the_ego_does_not_creep_into_a_junction_before_the_minimal_risk_st
                        random_faults=True, random_fault_kinds=FAULT_KINDS)
     assert run_episode(config).collisions == ()
     request.getfixturevalue("before_the_junction_hold_while_blind")
-    assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("front", True)]
+    as_then = replace(config, safety=SupervisorConfig(gap_acceptance=GapAcceptance(**BEFORE_THE_TURNS)))
+    assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("front", True)]
 
 
 def test_with_the_right_of_way_the_ego_waits_for_a_car_that_can_no_longer_stop_at_its_line(towns):
@@ -650,6 +666,7 @@ def test_a_trucks_box_cutting_across_the_egos_lane_in_a_double_turn_is_not_the_e
     # m/s sideways towards it: booked cut_in, at fault. Keeping to its lane, the ego's body is the line (unit test in
     # tests/scenarios/test_collision.py)
     town = generate_random_net(tmp_path, RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2))
-    config = RunConfig(scenario=town, policy="fsm", seed=3042129, density_veh_h_lane=250.0, duration_s=120.0)
+    config = RunConfig(scenario=town, policy="fsm", seed=3042129, density_veh_h_lane=250.0, duration_s=120.0,
+                       planner=TrajectoryConfig(long_vehicle_m=math.inf))  # as found: it turned beside the truck
     assert [(c.other_id, c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == \
         [("v76", "hit_from_side", False)]

@@ -6,9 +6,9 @@ import pytest
 
 from hierarchy.run.closed_loop import LANE_WIDTH_M, SyntheticRoad
 from hierarchy.stack import assign_lanes
-from hierarchy.types import LEFT, RIGHT, EgoState, LanePath, Maneuver, RouteContext, Track, WorldModel
+from hierarchy.types import LEFT, RIGHT, EgoState, JunctionAhead, LanePath, Maneuver, RouteContext, Track, WorldModel
 from planners.trajectory.frenet import FrenetFrame
-from planners.trajectory.planner import FrenetPlanner, TrajectoryConfig
+from planners.trajectory.planner import FrenetPlanner, TrajectoryConfig, long_vehicles_turning_beside
 from planners.trajectory.quintic import Quintic, lane_change_duration_s
 
 
@@ -96,6 +96,70 @@ def test_slows_down_before_a_tight_turn():
     ref = FrenetPlanner().plan(WorldModel(0.0, ego, (), lanes, RouteContext(("e",))), Maneuver.KEEP_LANE)
     assert ref.speed_mps[-1] < ref.speed_mps[0] - 1.0
     assert ref.speed_mps[-1] ** 2 * (1 / 12) < 2.0 + 2 * 2.0 * 25.0  # heading for the curve speed
+
+
+def test_a_tight_turn_is_met_at_its_curve_speed_braking_no_harder_than_comfortably():
+    """Random town 3,042,057: the IDM eased towards the falling curve limit, the reference reached a turn at 10 m/s
+    (15 m/s^2 of lateral acceleration there), and the MPC braked at 5 m/s^2 just short of it. Driven along its own
+    plans from 120 m out at 14 m/s, the ego now reaches a 12-m turn at its curve speed, braking gently all the way."""
+    road, config = SyntheticRoad.turn(12.0, straight_m=150.0, speed_limit_mps=14.0), TrajectoryConfig()
+    planner, s, speed, t, decels = FrenetPlanner(config), 30.0, 14.0, 0.0, []
+    while s < 150.0 + 5.0:  # 5 m into the turn
+        x, y, yaw = (float(v[0]) for v in road.lanes[0].pose_at(np.array([s])))
+        lanes = road.geometry(x, y)
+        ego = EgoState(x, y, yaw, speed, s=lanes.ego_lane.ego_s)
+        ref = planner.plan(WorldModel(t, ego, (), lanes, RouteContext(("e",))), Maneuver.KEEP_LANE)
+        next_speed = float(ref.speed_mps[1])
+        decels.append((speed - next_speed) / config.dt_s)
+        s, speed, t = s + 0.5 * (speed + next_speed) * config.dt_s, next_speed, t + config.dt_s
+    assert speed ** 2 / 12.0 <= 1.1 * config.max_lat_accel_mps2  # 1.34 times it before
+    assert max(decels) <= config.idm.comfort_decel_mps2
+
+
+def double_left_turn(outer_turns: bool = True) -> SyntheticRoad:
+    """Two lanes east along y = -/+ LANE_WIDTH_M / 2 to x = 0, both turning left about (0, 12) into lanes north (the
+    right one, outer, goes straight on instead unless ``outer_turns``)."""
+    phi = np.linspace(0.0, math.pi / 2, 40)
+    lanes = []
+    for index, y in enumerate((-LANE_WIDTH_M / 2, LANE_WIDTH_M / 2)):
+        radius = 12.0 - y
+        arc = np.stack([radius * np.sin(phi), 12.0 - radius * np.cos(phi)], axis=1)
+        turn = np.vstack([[[-200.0, y]], arc, [arc[-1] + [0.0, 100.0]]])
+        xy = turn if outer_turns or index == 1 else np.array([[-200.0, y], [5.0, y]])
+        lanes.append(LanePath.of_polyline(f"lane_{index}", xy, LANE_WIDTH_M, 13.9, index))
+    return SyntheticRoad(tuple(lanes))
+
+
+def world_before_double_left_turn(truck_x: float, truck_speed_mps: float, truck_length_m: float = 12.0,
+                                  outer_turns: bool = True) -> WorldModel:
+    """The ego (4.7 m) in the inner lane at 5 m/s, its front 20 m short of the turn; a vehicle in the outer lane."""
+    road, ego_x, y = double_left_turn(outer_turns), -22.35, LANE_WIDTH_M / 2
+    lanes = road.geometry(ego_x, y)
+    ego = EgoState(ego_x, y, 0.0, 5.0, lane_id="lane_1", lane_index=1, s=lanes.ego_lane.ego_s, d=0.0)
+    exit_lane = LanePath.of_polyline("north", np.array([[12.0 - y, 12.0], [12.0 - y, 112.0]]), LANE_WIDTH_M, 13.9)
+    junction = JunctionAhead(20.0, "G", math.pi / 2 * (12.0 - y), exit_lane=exit_lane, turn_rad=math.pi / 2)
+    truck = Track(7, np.array([truck_x, -y, truck_speed_mps, 0.0]), np.eye(4) * 0.01, length_m=truck_length_m,
+                  width_m=2.5, heading_rad=0.0)
+    tracks = assign_lanes([truck], lanes, lanes.ego_lane.ego_s, 0.8)
+    return WorldModel(0.0, ego, tracks, lanes, RouteContext(("e",), junction=junction), ego_length_m=4.7)
+
+
+def test_near_a_double_turn_a_truck_in_the_outer_lane_is_followed_or_let_by_at_the_line_not_driven_beside():
+    """Random towns 3,045,015 and 3,045,093: a 12-m truck passing in the outer lane of a triple left turn swept into
+    the ego's lane in the turn (its body along the chord of its arc cuts 1.4 m inside it)."""
+    config = TrajectoryConfig()
+    ahead = world_before_double_left_turn(-2.0, 5.0)  # its rear 12 m past the ego's front
+    assert [n.track.track_id for n in long_vehicles_turning_beside(ahead, 0, config)[0]] == [7]
+    assert long_vehicles_turning_beside(world_before_double_left_turn(-21.0, 6.0), 0, config) == ([], "passing")
+    closing = world_before_double_left_turn(-40.0, 10.0)  # 9.3 m behind, closing at 5 m/s
+    assert long_vehicles_turning_beside(closing, 0, config) == ([], "closing")
+    assert long_vehicles_turning_beside(world_before_double_left_turn(-21.0, 6.0, 4.5), 0, config) == ([], None)
+    straight_on = world_before_double_left_turn(-21.0, 6.0, outer_turns=False)
+    assert long_vehicles_turning_beside(straight_on, 0, config) == ([], None)
+    free = world_before_double_left_turn(-300.0, 0.0)
+    waits = FrenetPlanner(config).plan(closing, Maneuver.KEEP_LANE)
+    goes = FrenetPlanner(config).plan(free, Maneuver.KEEP_LANE)
+    assert waits.speed_mps[-1] < goes.speed_mps[-1] - 2.0  # it heads for a stop at the line
 
 
 def test_a_replanned_lane_change_starts_from_how_the_ego_moves_not_from_the_old_plan(straight_world):

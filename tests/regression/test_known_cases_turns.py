@@ -1,0 +1,71 @@
+"""Episodes of the random towns found in the nominal soaks of rounds 11-13 (docs/reliability.md), each a collision in
+a turn: every one must end without one now, and the rule that prevents it must be what does.
+
+They replay with the stack of 2026-12-24 on, whose reference brakes for a curve ahead at the rate that meets it at
+its speed; the cases found before it are in test_known_cases.py.
+"""
+
+import math
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+from hierarchy.run.config import RunConfig
+from hierarchy.run.episode import run_episode
+from hierarchy.supervisor import SupervisorConfig
+from planners.right_of_way import GapAcceptance
+from planners.trajectory.planner import TrajectoryConfig
+from scenarios.random_net import RandomNetConfig, generate_random_net
+
+# the towns, as `drivestack generate-net --junctions KIND --lanes N --seed SEED` wrote them
+TOWNS = {114: ("traffic_light", 2), 125: ("right_before_left", 1), 134: ("traffic_light", 3)}
+
+
+@pytest.fixture(scope="module")
+def towns(tmp_path_factory) -> dict[int, Path]:
+    folder = tmp_path_factory.mktemp("towns")
+    return {seed: generate_random_net(folder, RandomNetConfig(seed=seed, junctions=kind, max_lanes=lanes))
+            for seed, (kind, lanes) in TOWNS.items()}
+
+
+def collided_with(config: RunConfig) -> list[tuple[str, str]]:
+    """The other vehicle and the kind of each collision of the episode."""
+    return [(c.other_id, c.kind) for c in run_episode(config).collisions]
+
+
+def test_a_truck_at_its_line_beside_the_exit_is_passed_and_one_turning_across_the_entry_is_waited_for_at_it(towns):
+    # round 12 (bench/soak.py --episodes 144 --seed 43000 --faults none), dqn 3,043,118 on town 125 at 150 veh/h:
+    # turning right, the ego stopped mid-turn for a 12-m truck waiting at its line in the lane beside its exit (0.5-0.7
+    # m from its sweep, inside 0.5 m plus twice the track's standard deviation), its nose over that lane's line; the
+    # truck set off on its left turn into it. Arriving later, braking for the turn, the ego rolled in for the truck
+    # turning across its entry and stopped 3.6 m inside, where the truck's body swept
+    config = RunConfig(scenario=towns[125], policy="dqn", seed=3043118, density_veh_h_lane=150.0, duration_s=80.0)
+    assert collided_with(config) == []
+    stopped_inside = SupervisorConfig(gap_acceptance=GapAcceptance(line_stop_decel_mps2=0.0))
+    assert collided_with(replace(config, safety=stopped_inside)) == [("v30", "hit_while_standing")]
+    as_found = SupervisorConfig(gap_acceptance=GapAcceptance(line_stop_decel_mps2=0.0, waiting_outside_clearance_m=0.5))
+    assert collided_with(replace(config, safety=as_found, planner=TrajectoryConfig(curve_brake_onset_mps2=math.inf))) \
+        == [("v30", "hit_while_standing")]
+
+
+@pytest.mark.parametrize("policy,seed,truck", [("random", 3045015, "v85"), ("fsm", 3045093, "v91")])
+def test_in_a_double_left_turn_a_truck_passing_in_the_outer_lane_is_let_by_at_the_line(towns, policy, seed, truck):
+    # round 13 (bench/soak.py --episodes 144 --seed 45000 --faults none), town 134 at 250 veh/h: moving off towards a
+    # triple left turn, the ego was passed in the lane to its right by a 12-m truck at 10-13 m/s, which braked for the
+    # turn beside it; laid along its chord, the truck's body swept into the ego's lane (random: `front`, at fault)
+    config = RunConfig(scenario=towns[134], policy=policy, seed=seed, density_veh_h_lane=250.0, duration_s=40.0)
+    assert collided_with(config) == []
+    beside = collided_with(replace(config, planner=TrajectoryConfig(long_vehicle_m=math.inf)))
+    assert [other for other, _ in beside] == [truck]
+
+
+def test_braking_for_a_turn_gently_and_early_the_ego_is_not_caught_beside_a_truck_in_it(towns):
+    # round 11 (bench/soak.py --episodes 144 --seed 42000 --faults none), fsm 3,042,057 on town 114 at 250 veh/h: the
+    # reference took the IDM's ease towards the falling curve limit into a double right turn at 10 m/s (15 m/s^2 of
+    # lateral acceleration), the MPC braked at 5 m/s^2 short of it, and a 12-m truck in the outer lane, catching up at
+    # 14 m/s, swept the ego from behind in the turn (not at fault)
+    config = RunConfig(scenario=towns[114], policy="fsm", seed=3042057, density_veh_h_lane=250.0, duration_s=110.0)
+    assert collided_with(config) == []
+    as_found = TrajectoryConfig(curve_brake_onset_mps2=math.inf, long_vehicle_m=math.inf)
+    assert collided_with(replace(config, planner=as_found)) == [("v128", "hit_from_behind")]
