@@ -48,7 +48,7 @@ class TrajectoryConfig:
     long_vehicle_moving_mps: float = 0.5
     turn_beside_min_rad: float = 0.5
     turn_beside_preview_m: float = 40.0
-    curve_brake_onset_mps2: float = 1.0  # a curve ahead asking for braking this hard is braked for at that rate (inf:
+    curve_brake_onset_mps2: float = 2.0  # a curve ahead asking for braking this hard is braked for at that rate (inf:
     # never; the IDM alone eases towards the curve limit)
     abort_max_curvature_1pm: float = 0.2  # an abort's return no sharper, at the slowest its clock runs (inf: no bound)
     idm: IDMParams = field(default_factory=IDMParams)
@@ -137,9 +137,12 @@ def curve_speed_limit(frame: FrenetFrame, ego_s: float, preview_m: float, max_la
         return math.inf, math.inf, math.inf
     v_curve_sq = max_lat_accel_mps2 / np.maximum(np.abs(frame.kappa[ahead]), 1e-9)
     distance = frame.s[ahead] - ego_s
-    hardest = int(np.argmax((speed_mps ** 2 - v_curve_sq) / np.maximum(distance, 0.1)))
-    return (float(np.sqrt(np.min(v_curve_sq + 2.0 * decel_mps2 * distance))), float(distance[hardest]),
-            float(v_curve_sq[hardest]))
+    limit_mps = float(np.sqrt(np.min(v_curve_sq + 2.0 * decel_mps2 * distance)))
+    braked_for = distance >= 1.0  # the curve where the ego is already is the desired speed's (by the IDM)
+    if not np.any(braked_for):
+        return limit_mps, math.inf, math.inf
+    hardest = int(np.argmax(np.where(braked_for, (speed_mps ** 2 - v_curve_sq) / np.maximum(distance, 1.0), -np.inf)))
+    return limit_mps, float(distance[hardest]), float(v_curve_sq[hardest])
 
 
 def lateral_clock_rate(speed_mps: float | np.ndarray, config: TrajectoryConfig) -> np.ndarray:
@@ -280,8 +283,8 @@ class FrenetPlanner:
             wanted = idm_accel(v, desired, gap, v - leader_speed, idm)
             if drop_back:
                 wanted = min(wanted, -c.idm.comfort_decel_mps2)
-            if v * v > curve_speed_sq:
-                for_curve = (v * v - curve_speed_sq) / (2.0 * max(curve_m - distance, 0.1))
+            if v * v > curve_speed_sq and distance < curve_m - 1.0:
+                for_curve = (v * v - curve_speed_sq) / (2.0 * (curve_m - distance))
                 if for_curve >= onset:
                     wanted = min(wanted, -for_curve)
             v_next = max(v + min(max(wanted, min_accel), max_accel) * dt, 0.0)
