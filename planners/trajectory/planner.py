@@ -44,10 +44,10 @@ class TrajectoryConfig:
     max_stop_decel_mps2: float = 4.0
     max_decel_mps2: float = 8.0
     max_curvature_1pm: float = 0.2
-    long_vehicle_m: float = 7.0  # a vehicle this long is not driven beside in a turn
-    long_vehicle_moving_mps: float = 0.5
-    turn_beside_min_rad: float = 0.5
-    turn_beside_preview_m: float = 40.0
+    long_vehicle_m: float = 7.0  # a vehicle this long is not driven beside in a turn ...
+    long_vehicle_moving_mps: float = 0.5  # ... moving faster than this, alongside
+    turn_beside_min_rad: float = 0.5  # a turn through at least this ...
+    turn_beside_preview_m: float = 40.0  # ... within this ahead of the ego's front, or inside it
     curve_brake_onset_mps2: float = 2.0  # a curve ahead asking for braking this hard is braked for at that rate (inf:
     # never; the IDM alone eases towards the curve limit)
     abort_max_curvature_1pm: float = 0.2  # an abort's return no sharper, at the slowest its clock runs (inf: no bound)
@@ -270,9 +270,9 @@ class FrenetPlanner:
             frame, path.ego_s, c.curve_preview_m, c.clearing_lat_accel_mps2 if clearing else c.max_lat_accel_mps2,
             c.idm.comfort_decel_mps2, speed0)
         desired = min(path.speed_limit_mps, c.max_speed_mps, curve_limit_mps)
-        # the IDM only eases towards a falling desired speed: above it, at the curve the speed it would take asked
-        # for 15 m/s^2 of lateral acceleration, and the MPC braked at 5 m/s^2 short of a turn (town 3,042,057);
-        # braking at the rate that meets that curve at its speed, from where that rate reaches curve_brake_onset_mps2
+        # the IDM only eases towards a desired speed that falls as a curve nears: the reference met a turn at 10 m/s
+        # (15 m/s^2 of lateral acceleration), and the MPC braked at 5 m/s^2 short of it (town 3,042,057); besides it,
+        # brake at the rate that meets the curve at its speed, once that rate reaches curve_brake_onset_mps2
         onset = c.curve_brake_onset_mps2
         n = int(round(c.horizon_s / c.dt_s)) + 1
         # plain floats: thirty tiny steps cost more in numpy's indexing than in their arithmetic
