@@ -141,7 +141,8 @@ def curve_speed_limit(frame: FrenetFrame, ego_s: float, preview_m: float, max_la
     braked_for = distance >= 1.0  # the curve where the ego is already is the desired speed's (by the IDM)
     if not np.any(braked_for):
         return limit_mps, math.inf, math.inf
-    hardest = int(np.argmax(np.where(braked_for, (speed_mps ** 2 - v_curve_sq) / np.maximum(distance, 1.0), -np.inf)))
+    distance, v_curve_sq = distance[braked_for], v_curve_sq[braked_for]
+    hardest = int(np.argmax((speed_mps ** 2 - v_curve_sq) / distance))
     return limit_mps, float(distance[hardest]), float(v_curve_sq[hardest])
 
 
