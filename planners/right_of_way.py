@@ -62,7 +62,8 @@ class GapAcceptance:
     crossing_lookahead_m: float = 40.0
     crossing_clearance_m: float = 0.5  # beside both bodies, when a crossing track is in the ego's way
     priority_crossing_clearance_m: float = 0.25  # the same, for a moving car whose connection gives way to the ego's
-    waiting_outside_clearance_m: float = 0.25  # the same, for a standing one whose centre is outside the junction
+    waiting_outside_clearance_m: float = 0.25  # the same, for a standing one waiting at its line outside the junction
+    waiting_front_in_m: float = 1.0  # a standing car with its front at most this far into the junction waits at its line
     check_view: bool = True  # count a car where the sensors cannot see
     view_check_decel_mps2: float = 3.0  # the view is checked from where the ego stops at the line braking at this
     indicator_trust_s: float = 4.0  # a turn signal shown this long is no lane change's (traffic's last 3 s)
@@ -412,6 +413,18 @@ def _turns_away_from_all(track: Track, foes: tuple[FoePath, ...], config: GapAcc
     return False
 
 
+def _waiting_at_its_line(track: Track, heading_rad: float, area_xy: np.ndarray, config: GapAcceptance) -> bool:
+    """Whether a standing track lying along ``heading_rad`` waits at its line outside the junction: its front no more
+    than ``waiting_front_in_m`` in (its centre outside, when which way it lies is unknown). A 12-m truck standing
+    inside on its connection, its centre just outside, was passed as if at its line, at 0.25 m: its box, estimated
+    0.4 m short of its body, let the ego creep up to it, 5 cm off, and into it (random town 3,046,035)."""
+    point = track.mean[:2]
+    if math.isfinite(heading_rad):
+        point = point + (track.length_m / 2 - config.waiting_front_in_m) * np.array([math.cos(heading_rad),
+                                                                                    math.sin(heading_rad)])
+    return not inside_polygon(point[None, :], area_xy)[0]
+
+
 def _foe_of(track: Track, foes: tuple[FoePath, ...], config: GapAcceptance) -> int | None:
     """Which of the ``foes``' connections the track drives (or stands) on, or None."""
     for i, foe in enumerate(foes):
@@ -652,7 +665,7 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
             # one waiting outside, at its line, is passed as closely as a car that gives way: the ego's exit lane
             # runs 0.5-1 m beside a truck at the line of the lane beside it; stopped for it mid-turn, the ego stood
             # with its nose over that lane's line, and the truck, setting off, drove into it (town 3,043,118)
-            outside = not inside_polygon(track.mean[None, :2], junction.area_xy)[0]
+            outside = _waiting_at_its_line(track, lies, junction.area_xy, config)
             clearance = (config.waiting_outside_clearance_m if outside else config.crossing_clearance_m) \
                 + 2.0 * math.sqrt(float(np.max(np.linalg.eigvalsh(track.covariance[:2, :2]))))
             gap = travel_to_standing_m(path, ego_length_m, ego_width_m, track, lies, clearance,

@@ -30,6 +30,7 @@ from hierarchy.types import (
 )
 from hierarchy.validation import require_finite
 from scenarios.binaries import sumo_binary
+from scenarios.bodies import BodyTrails
 from scenarios.collision import COLLISION_RULES, CollisionEvent, EgoInLane, classify_collision
 from scenarios.demand import EGO_TYPE_ID, write_demand
 from scenarios.errors import ScenarioError, SumoStartError
@@ -94,12 +95,16 @@ class WorldConfig:
     # along its heading (the lane of its front bumper, as before 2026-12-20)
     fcd_output: str = ""  # a file for SUMO's floating-car-data output (every vehicle, every step), for users' tools
     vanished_memory_s: float = 2.0  # how long the ground truth keeps where a vehicle left the simulation
+    body_trail_min_length_m: float = 7.0  # vehicles this long are laid along the path their front drove where SUMO's
+    # angle departs from it (``scenarios.bodies``); inf: SUMO's angle always, as before 2026-12-24
 
     def __post_init__(self) -> None:
         require_finite(self, ("step_length_s", "ego_length_m", "ego_width_m", "insert_timeout_s"))
         if self.context_range_m is not None:
             require_finite(self, ("context_range_m",))
         require_finite(self, ("lateral_resolution_m", "contact_margin_m"), strict=False)
+        if not self.body_trail_min_length_m > 0.0:  # inf allowed: no vehicle is laid along its trail
+            raise ValueError(f"WorldConfig.body_trail_min_length_m must be > 0, got {self.body_trail_min_length_m!r}")
 
 
 def simulation_options(config: WorldConfig, seed: int) -> list[str]:
@@ -207,6 +212,7 @@ class SumoWorld:
         self._pose: EgoPose | None = None
         self._prev_pose: EgoPose | None = None
         self._context: dict = {}
+        self._bodies = BodyTrails(config.body_trail_min_length_m)
         self._lanes: LaneGeometry | None = None
         self._truth: GroundTruth | None = None
         self._signal_ahead: tuple | None = None
@@ -513,6 +519,7 @@ class SumoWorld:
         if edge in self.route[self._route_index:]:
             self._route_index = self.route.index(edge, self._route_index)
         self._context = self._sumo.vehicle.getContextSubscriptionResults(EGO_ID) or {}
+        self._bodies.update(self._context)
         self._lanes = self._truth = None
 
     def _keep_to_entered_connection(self, lane_before: str) -> None:
@@ -593,7 +600,7 @@ class SumoWorld:
 
     def _record_collision(self, other: str, source: str) -> None:
         values = self._context[other]
-        yaw = float(yaw_from_sumo_angle(values[tc.VAR_ANGLE]))
+        yaw = self._bodies.yaw_rad(other, values[tc.VAR_LENGTH], float(yaw_from_sumo_angle(values[tc.VAR_ANGLE])))
         other_xy = np.array(along_heading(*values[tc.VAR_POSITION], yaw, -values[tc.VAR_LENGTH] / 2))
         path = self.lane_geometry().ego_lane
         in_lane = EgoInLane(path.ego_d, self._ego_lane_heading(), path.width_m, self.config.ego_length_m,
@@ -652,6 +659,8 @@ class SumoWorld:
                             v[tc.VAR_SIGNALS]) for v in others], dtype=float).reshape(len(ids), 7)
         speed, length, width = values[:, 3].copy(), values[:, 4].copy(), values[:, 5].copy()
         yaw = yaw_from_sumo_angle(values[:, 2])
+        for k in np.flatnonzero(length >= self._bodies.min_length_m).tolist():
+            yaw[k] = self._bodies.yaw_rad(ids[k], float(length[k]), float(yaw[k]))
         xy = np.stack(along_heading(values[:, 0], values[:, 1], yaw, -length / 2), axis=1)
         indicators = _TURN_OF_BLINKER_BITS[values[:, 6].astype(int) & 7]
         return GroundTruth(t=self.t, ids=ids, xy=xy, yaw=yaw, speed_mps=speed, length_m=length, width_m=width,

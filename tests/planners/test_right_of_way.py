@@ -383,7 +383,8 @@ def test_a_truck_whose_front_corner_reaches_into_the_turning_ego_s_sweep_is_in_i
 def test_a_truck_waiting_at_its_line_beside_the_ego_s_exit_is_passed_closer_than_one_inside():
     """Random town 3,043,118: a 12-m truck waiting at its line in the lane beside the ego's exit, 0.5-0.7 m from the
     ego's sweep, stopped the ego mid-turn with its nose over that lane's line; the truck set off into it. Waiting
-    outside the junction, it is passed at ``waiting_outside_clearance_m`` (0.25 m); the same body inside, at 0.5 m."""
+    outside the junction, it is passed at ``waiting_outside_clearance_m`` (0.25 m); the same body inside, at 0.5 m, and
+    so is one whose front is more than ``waiting_front_in_m`` in, though its centre is outside."""
     area = np.array([[0.0, -5.0], [20.0, -5.0], [20.0, 15.0], [0.0, 15.0]])
     inside = replace(junction(), distance_m=-1.0, area_xy=area)
     path = replace(TURN_AND_EXIT, ego_s=1.0)
@@ -398,6 +399,9 @@ def test_a_truck_waiting_at_its_line_beside_the_ego_s_exit_is_passed_closer_than
                             inside, config) is not None  # 0.4 m: nearer than that
     in_the_junction = replace(waiting, mean=np.array([x, 14.0, 0.0, 0.0]))
     assert crossing_in_path(path, 3.0, 4.7, 1.85, (in_the_junction,), inside, config) is not None
+    # random town 3,046,035: its centre still outside, but its front 3 m in: it stands in the junction
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (replace(waiting, mean=np.array([x, 18.0, 0.0, 0.0])),), inside,
+                            config) is not None
 
 
 def test_for_a_truck_standing_in_its_way_the_ego_waits_short_of_the_conflict_zones_it_would_stand_in():

@@ -1,5 +1,5 @@
-"""Episodes of the random towns found in the nominal soaks of rounds 11-13 (docs/reliability.md), each a collision in
-a turn: every one must end without one now, and the rule that prevents it must be what does.
+"""Episodes of the random towns found in the nominal soaks of rounds 11-14 (docs/reliability.md), each a collision in
+or out of a turn: every one must end without one now, and the rule that prevents it must be what does.
 
 They replay with the stack of 2026-12-24 on, whose reference brakes for a curve ahead at the rate that meets it at
 its speed; the cases found before it are in test_known_cases.py.
@@ -17,16 +17,19 @@ from hierarchy.supervisor import SupervisorConfig
 from planners.right_of_way import GapAcceptance
 from planners.trajectory.planner import TrajectoryConfig
 from scenarios.random_net import RandomNetConfig, generate_random_net
+from scenarios.world import WorldConfig
 
 # the towns, as `drivestack generate-net --junctions KIND --lanes N --seed SEED` wrote them
-TOWNS = {114: ("traffic_light", 2), 125: ("right_before_left", 1), 134: ("traffic_light", 3)}
+TOWNS = {114: ("traffic_light", 2), 125: ("right_before_left", 1), 134: ("traffic_light", 3), 144: ("traffic_light", 3)}
 
 
 @pytest.fixture(scope="module")
 def towns(tmp_path_factory) -> dict[int, Path]:
     folder = tmp_path_factory.mktemp("towns")
-    return {seed: generate_random_net(folder, RandomNetConfig(seed=seed, junctions=kind, max_lanes=lanes))
-            for seed, (kind, lanes) in TOWNS.items()}
+    towns = {seed: generate_random_net(folder, RandomNetConfig(seed=seed, junctions=kind, max_lanes=lanes))
+             for seed, (kind, lanes) in TOWNS.items()}
+    towns[146] = generate_random_net(folder, RandomNetConfig(seed=146, junctions="allway_stop", iterations=10))
+    return towns
 
 
 def collided_with(config: RunConfig) -> list[tuple[str, str]]:
@@ -73,3 +76,25 @@ def test_braking_for_a_turn_gently_and_early_the_ego_is_not_caught_beside_a_truc
     assert collided_with(config) == []
     as_found = TrajectoryConfig(curve_brake_onset_mps2=math.inf, long_vehicle_m=math.inf)
     assert collided_with(replace(config, planner=as_found)) == [("v128", "hit_from_behind")]
+
+
+def test_a_truck_changing_lanes_as_it_leaves_a_turn_keeps_its_body_on_the_path_it_drove(towns):
+    # round 14 (bench/soak.py --episodes 144 --seed 46000 --faults none), random 3,046,015 on town 144 at 250 veh/h:
+    # the ego turned left from the middle lane beside a 12-m truck turning right from the right lane; the truck began
+    # a lane change as its front left the turn, SUMO put its back at the start of its new lane, and its body, laid
+    # along SUMO's angle, swung 8 m in one step into the ego (`front`, booked at fault; no contact in SUMO)
+    config = RunConfig(scenario=towns[144], policy="random", seed=3046015, density_veh_h_lane=250.0, duration_s=75.0)
+    assert collided_with(config) == []
+    as_sumo_has_it = replace(config, world=WorldConfig(body_trail_min_length_m=math.inf))
+    assert collided_with(as_sumo_has_it) == [("v130", "front")]
+
+
+def test_a_truck_standing_inside_with_its_centre_outside_is_not_passed_as_if_it_waited_at_its_line(towns):
+    # round 14, random 3,046,035 on town 146 (all-way stops) at 150 veh/h: in a junction filling up, the ego stood
+    # facing a 12-m truck standing on its connection inside, its front 5 m in and its centre just outside; taken for
+    # one waiting at its line, it was passed at 0.25 m (plus twice its deviation), its box estimated 0.4 m short of its
+    # body. Each time the check let go, the ego crept on: from 0.75 m to 5 cm in 70 s, then into it (`front`, at fault)
+    config = RunConfig(scenario=towns[146], policy="random", seed=3046035, density_veh_h_lane=150.0, duration_s=120.0)
+    assert collided_with(config) == []
+    by_its_centre = SupervisorConfig(gap_acceptance=GapAcceptance(waiting_front_in_m=6.0))  # the truck's half length
+    assert collided_with(replace(config, safety=by_its_centre)) == [("v39", "front")]
