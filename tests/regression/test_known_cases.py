@@ -88,6 +88,7 @@ from planners.right_of_way import GapAcceptance, predicted_motions
 from planners.trajectory import planner as planner_module
 from planners.trajectory.idm import IDMParams
 from planners.trajectory.planner import FrenetPlanner, TrajectoryConfig
+from scenarios.bodies import BodyTrails
 from scenarios.random_net import RandomNetConfig, generate_random_net
 from scenarios.world import SumoWorld, WorldConfig
 
@@ -173,11 +174,13 @@ def straight_on_only(track, steps_s, config, foes=()):
 @pytest.fixture(autouse=True)
 def before_the_curve_braking(monkeypatch):
     """Every case here was found before 2026-12-24, when the reference began to brake for a curve ahead at the rate
-    that meets it at its speed (the IDM alone eased towards the curve limit): that changes every episode with a turn,
-    so they replay with the IDM alone, as found. The cases found since are in test_known_cases_turns.py."""
+    that meets it at its speed (the IDM alone eased towards the curve limit) and long vehicles began to lie along the
+    path their fronts drove (``scenarios.bodies``; SUMO's angle before): both change every episode with a turn or a
+    truck, so they replay as found. The cases found since are in test_known_cases_turns.py."""
     curve_speed_limit = planner_module.curve_speed_limit
     monkeypatch.setattr(planner_module, "curve_speed_limit",
                         lambda *args: (curve_speed_limit(*args)[0], math.inf, math.inf))
+    monkeypatch.setattr(BodyTrails, "yaw_rad", lambda self, vid, length_m, sumo_yaw_rad: sumo_yaw_rad)
 
 
 @pytest.fixture
