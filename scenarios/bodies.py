@@ -1,14 +1,16 @@
-"""Where a long vehicle's body lies: along the path its front drove.
+"""Where a long vehicle's body lies: along the path its front drove, where SUMO's angle says otherwise.
 
-SUMO reports a vehicle's angle as the chord from its back to its front, but while a vehicle changes lanes with its
-back still on the lanes behind it (a lane change begun just past a junction), SUMO puts the back at the start of the
-vehicle's lane (``MSVehicle::getBackPosition``), and the angle turns at once to that lane's direction. A 12-m truck
-that began a lane change as it came out of a right turn swung its rear 8 m sideways in one step, into the ego
-passing on its left (random town 3,046,015, booked at fault). A long vehicle's body is laid instead along the chord
-of the path its front drove, from where the front was one length ago: where SUMO's back is on that path (any turn,
-any straight lane) the two agree; in a lane change the chord turns with the front's sideways drift, as a real
-trailer's does. Laid along the chord only where SUMO's angle departed from it, a truck's box jumped when the chord
-took over (random town 3,046,119: 0.3 m sideways into the ego beside it as the truck's front crossed its line).
+SUMO reports a vehicle's angle as the chord from its back to its front. While a vehicle changes lanes with its
+back still on the lanes behind it (a lane change begun just past a junction), SUMO puts the back at the start of
+the vehicle's lane instead (``MSVehicle::getBackPosition``), and the angle turns at once to that lane's direction.
+A 12-m truck that began a lane change as it came out of a right turn swung its rear 8 m sideways in one step, into
+the ego passing on its left (random town 3,046,015, booked at fault). The front positions each long vehicle drove
+through tell where its back really is; SUMO's angle stands wherever it agrees with them, and wherever the front
+is a length into its lane. Laid along that chord always, tried, trucks that SUMO moves sideways at walking pace to
+pass the ego standing in its lane (a lane change over a few metres) swept their bodies through it: the sensor-fault
+regression's highway episodes (seeds 3 and 4) ended hit from behind. Where the chord takes over from an angle SUMO
+had turned for a lane change, the box can still jump (random town 3,046,119: 0.3 m, as a truck's front crossed its
+line beside the standing ego).
 """
 
 from __future__ import annotations
@@ -22,11 +24,13 @@ import traci.constants as tc
 
 @dataclass
 class _Trail:
-    """The front positions a vehicle drove through, by distance driven."""
+    """The front positions a vehicle drove through, by distance driven (the first entry's is 0)."""
 
     s: list[float]
     x: list[float]
     y: list[float]
+    edge: str
+    edge_entered_s: float = 0.0
 
     def point_at(self, s: float) -> tuple[float, float]:
         k = max(bisect_left(self.s, s), 1)
@@ -37,8 +41,9 @@ class _Trail:
 class BodyTrails:
     """The trails of the long vehicles around the ego, updated every step from SUMO's context subscription."""
 
-    def __init__(self, min_length_m: float = 7.0, max_step_m: float = 10.0):
+    def __init__(self, min_length_m: float = 7.0, tolerance_rad: float = 0.05, max_step_m: float = 10.0):
         self.min_length_m = min_length_m
+        self.tolerance_rad = tolerance_rad  # SUMO's angle within this of the trail's chord is SUMO's, kept
         self.max_step_m = max_step_m  # a front that moves further in one step was teleported: its trail starts again
         self._trails: dict[str, _Trail] = {}
 
@@ -50,10 +55,11 @@ class BodyTrails:
             if length < self.min_length_m:
                 continue
             x, y = values[tc.VAR_POSITION]
+            edge = values[tc.VAR_LANE_ID].rsplit("_", 1)[0]
             trail = self._trails.get(vid)
             step = math.inf if trail is None else math.hypot(x - trail.x[-1], y - trail.y[-1])
             if step > self.max_step_m:
-                trail = _Trail([0.0], [x], [y])
+                trail = _Trail([0.0], [x], [y], edge)
             elif step > 0.0:
                 trail.s.append(trail.s[-1] + step)
                 trail.x.append(x)
@@ -61,14 +67,17 @@ class BodyTrails:
                 keep = max(bisect_left(trail.s, trail.s[-1] - length) - 1, 0)
                 if keep:
                     del trail.s[:keep], trail.x[:keep], trail.y[:keep]
+            if edge != trail.edge:
+                trail.edge, trail.edge_entered_s = edge, trail.s[-1]
             trails[vid] = trail
         self._trails = trails
 
     def yaw_rad(self, vid: str, length_m: float, sumo_yaw_rad: float) -> float:
-        """The vehicle's heading: the chord from where its front was one length ago to where it is; SUMO's angle
-        until its front has driven a length in the ego's view."""
+        """The vehicle's heading: the chord from where its back is to its front while SUMO's back is not on the
+        path (its front less than a length into its lane), SUMO's angle otherwise."""
         trail = self._trails.get(vid)
-        if trail is None or trail.s[-1] - trail.s[0] < length_m:
+        if trail is None or trail.s[-1] - trail.edge_entered_s >= length_m or trail.s[-1] - trail.s[0] < length_m:
             return sumo_yaw_rad
         back_x, back_y = trail.point_at(trail.s[-1] - length_m)
-        return math.atan2(trail.y[-1] - back_y, trail.x[-1] - back_x)
+        chord = math.atan2(trail.y[-1] - back_y, trail.x[-1] - back_x)
+        return sumo_yaw_rad if abs(math.remainder(chord - sumo_yaw_rad, 2.0 * math.pi)) <= self.tolerance_rad else chord

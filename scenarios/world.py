@@ -95,8 +95,8 @@ class WorldConfig:
     # along its heading (the lane of its front bumper, as before 2026-12-20)
     fcd_output: str = ""  # a file for SUMO's floating-car-data output (every vehicle, every step), for users' tools
     vanished_memory_s: float = 2.0  # how long the ground truth keeps where a vehicle left the simulation
-    body_trail_min_length_m: float = 7.0  # vehicles this long lie along the path their front drove, not SUMO's
-    # angle (``scenarios.bodies``); inf: SUMO's angle always, as before 2026-12-24
+    body_trail_min_length_m: float = 7.0  # vehicles this long lie along the path their front drove where SUMO's
+    # angle departs from it just past a lane's start (``scenarios.bodies``); inf: SUMO's angle always, as before
 
     def __post_init__(self) -> None:
         require_finite(self, ("step_length_s", "ego_length_m", "ego_width_m", "insert_timeout_s"))

@@ -175,8 +175,8 @@ def straight_on_only(track, steps_s, config, foes=()):
 def before_the_curve_braking(monkeypatch):
     """Every case here was found before 2026-12-24, when the reference began to brake for a curve ahead at the rate
     that meets it at its speed (the IDM alone eased towards the curve limit) and long vehicles began to lie along the
-    path their fronts drove (``scenarios.bodies``; SUMO's angle before): both change every episode with a turn or a
-    truck, so they replay as found. The cases found since are in test_known_cases_turns.py."""
+    path their fronts drove where SUMO's angle departs from it (``scenarios.bodies``): both change episodes with a
+    turn or a truck, so they replay as found. The cases found since are in test_known_cases_turns.py."""
     curve_speed_limit = planner_module.curve_speed_limit
     monkeypatch.setattr(planner_module, "curve_speed_limit",
                         lambda *args: (curve_speed_limit(*args)[0], math.inf, math.inf))

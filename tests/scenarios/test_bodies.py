@@ -1,4 +1,4 @@
-"""A long vehicle's body along the path its front drove (``scenarios.bodies``)."""
+"""A long vehicle's body along the path its front drove, where SUMO's angle departs from it."""
 
 import math
 
@@ -9,21 +9,21 @@ from scenarios.bodies import BodyTrails
 TRUCK_M, CAR_M = 12.0, 4.5
 
 
-def _context(x: float, y: float, length_m: float = TRUCK_M) -> dict:
-    return {"truck": {tc.VAR_POSITION: (x, y), tc.VAR_LENGTH: length_m}}
+def _context(x: float, y: float, lane: str, length_m: float = TRUCK_M) -> dict:
+    return {"truck": {tc.VAR_POSITION: (x, y), tc.VAR_LENGTH: length_m, tc.VAR_LANE_ID: lane}}
 
 
 def _drive_right_turn(trails: BodyTrails, length_m: float = TRUCK_M) -> tuple[float, float]:
-    """North up to (0, 0), a quarter circle of 10 m radius to the right, then east for 0.5 m; the front's last
-    position."""
+    """North on 'in_0' up to (0, 0), a quarter circle of 10 m radius to the right, then east on 'out_0' for 0.5 m;
+    returns the front's last position."""
     for k in range(40):
-        trails.update(_context(0.0, -20.0 + 0.5 * k, length_m))
+        trails.update(_context(0.0, -20.0 + 0.5 * k, "in_0", length_m))
     radius, steps = 10.0, 31
     for k in range(1, steps + 1):
         a = 0.5 * math.pi * k / steps
-        trails.update(_context(radius - radius * math.cos(a), radius * math.sin(a), length_m))
+        trails.update(_context(radius - radius * math.cos(a), radius * math.sin(a), ":j_0_0", length_m))
     x, y = radius + 0.5, radius
-    trails.update(_context(x, y, length_m))
+    trails.update(_context(x, y, "out_0", length_m))
     return x, y
 
 
@@ -39,23 +39,19 @@ def test_a_truck_just_out_of_a_turn_lies_along_the_path_it_drove_not_along_its_l
     assert yaw > 0.5  # the chord points 0.55 rad north of east, not along the lane out
 
 
-def test_on_a_straight_lane_the_body_lies_along_it_before_the_turn_and_after_it():
+def test_sumo_angle_is_kept_where_it_agrees_with_the_path():
     trails = BodyTrails()
-    for k in range(40):
-        trails.update(_context(0.0, -20.0 + 0.5 * k))
-    assert abs(trails.yaw_rad("truck", TRUCK_M, 0.3) - math.pi / 2) < 1e-9
+    _drive_right_turn(trails)
+    chord = trails.yaw_rad("truck", TRUCK_M, 0.0)
+    assert trails.yaw_rad("truck", TRUCK_M, chord + 0.03) == chord + 0.03
+
+
+def test_sumo_angle_stands_once_the_front_is_a_length_into_its_lane():
+    trails = BodyTrails()
     x, y = _drive_right_turn(trails)
     for k in range(1, 26):
-        trails.update(_context(x + 0.5 * k, y))
-    assert abs(trails.yaw_rad("truck", TRUCK_M, 0.3)) < 1e-9
-
-
-def test_a_standing_truck_keeps_its_heading():
-    trails = BodyTrails()
-    x, y = _drive_right_turn(trails)
-    before = trails.yaw_rad("truck", TRUCK_M, 0.0)
-    trails.update(_context(x, y))
-    assert trails.yaw_rad("truck", TRUCK_M, 0.7) == before
+        trails.update(_context(x + 0.5 * k, y, "out_0"))
+    assert trails.yaw_rad("truck", TRUCK_M, 0.3) == 0.3
 
 
 def test_cars_and_vehicles_without_a_trail_keep_sumo_angle():
@@ -68,7 +64,7 @@ def test_cars_and_vehicles_without_a_trail_keep_sumo_angle():
 def test_a_teleported_truck_starts_its_trail_again():
     trails = BodyTrails()
     _drive_right_turn(trails)
-    trails.update(_context(200.0, 10.0))
+    trails.update(_context(200.0, 10.0, "far_0"))
     assert trails.yaw_rad("truck", TRUCK_M, 0.0) == 0.0
 
 
@@ -76,5 +72,5 @@ def test_vehicles_that_left_the_context_are_forgotten():
     trails = BodyTrails()
     _drive_right_turn(trails)
     trails.update({})
-    trails.update(_context(10.5, 10.0))
+    trails.update(_context(10.5, 10.0, "out_0"))
     assert trails.yaw_rad("truck", TRUCK_M, 0.0) == 0.0
