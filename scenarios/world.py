@@ -600,8 +600,9 @@ class SumoWorld:
 
     def _record_collision(self, other: str, source: str) -> None:
         values = self._context[other]
-        yaw = self._bodies.yaw_rad(other, values[tc.VAR_LENGTH], float(yaw_from_sumo_angle(values[tc.VAR_ANGLE])))
-        other_xy = np.array(along_heading(*values[tc.VAR_POSITION], yaw, -values[tc.VAR_LENGTH] / 2))
+        truth = self.ground_truth()
+        k = truth.ids.index(other)
+        yaw, other_xy = float(truth.yaw[k]), truth.xy[k]
         path = self.lane_geometry().ego_lane
         in_lane = EgoInLane(path.ego_d, self._ego_lane_heading(), path.width_m, self.config.ego_length_m,
                             self.config.ego_width_m)

@@ -19,17 +19,18 @@ from planners.trajectory.planner import TrajectoryConfig
 from scenarios.random_net import RandomNetConfig, generate_random_net
 from scenarios.world import WorldConfig
 
-# the towns, as `drivestack generate-net --junctions KIND --lanes N --seed SEED` wrote them
-TOWNS = {114: ("traffic_light", 2), 125: ("right_before_left", 1), 134: ("traffic_light", 3), 144: ("traffic_light", 3)}
+# the towns, as `drivestack generate-net --junctions KIND --lanes N --size SIZE --seed SEED` wrote them
+TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
+         RandomNetConfig(seed=125, junctions="right_before_left", max_lanes=1),
+         RandomNetConfig(seed=134, junctions="traffic_light", max_lanes=3),
+         RandomNetConfig(seed=144, junctions="traffic_light", max_lanes=3),
+         RandomNetConfig(seed=146, junctions="allway_stop", iterations=10))
 
 
 @pytest.fixture(scope="module")
 def towns(tmp_path_factory) -> dict[int, Path]:
     folder = tmp_path_factory.mktemp("towns")
-    towns = {seed: generate_random_net(folder, RandomNetConfig(seed=seed, junctions=kind, max_lanes=lanes))
-             for seed, (kind, lanes) in TOWNS.items()}
-    towns[146] = generate_random_net(folder, RandomNetConfig(seed=146, junctions="allway_stop", iterations=10))
-    return towns
+    return {town.seed: generate_random_net(folder, town) for town in TOWNS}
 
 
 def collided_with(config: RunConfig) -> list[tuple[str, str]]:
