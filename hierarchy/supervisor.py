@@ -127,6 +127,9 @@ class SupervisorConfig:
     origin_leader_clear_s: float = 3.0  # a change starts only if the ego keeps standstill_gap_m this long to the car
     # ahead in the lane it leaves, at their speeds (about the time the lateral move takes to leave the lane), the ego's
     lane_change_creep_speed_mps: float = 3.0  # at least this (slower, the planner's lateral move runs by distance)
+    lane_change_max_lateral_speed_mps: float = 0.5  # a change starts only with the ego moving across its lane no
+    # faster (town 3,047,127: the change left begun 0.6 s after an abort's return, swinging right at 2.8 m/s, ran
+    # the ego off the road to the right)
     minimal_risk_after_s: float = 1.0
     fault_noticed_late_s: float = 1.0  # the health monitor may flag a fault this late: the tracks before are suspect
     controlled_stop_decel_mps2: float = 2.0
@@ -310,6 +313,8 @@ class SafetySupervisor:
         if self._out_of_junction_m < world.ego_length_m + c.junction_exit_room_m \
                 and _traffic_off_the_lanes_near(world, c.junction_exit_clearance_m):
             return "traffic_out_of_junction"
+        if abs(world.ego_lateral_speed_mps()) > c.lane_change_max_lateral_speed_mps:
+            return "ego_not_settled"
         if world.perception_degraded:
             return "perception_degraded"
         if not world.perception_established and c.established_perception_for_lane_change:

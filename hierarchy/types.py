@@ -530,6 +530,11 @@ class WorldModel:
         (an acceleration lane, a lane drop; not a lane that turns off the route)."""
         return self.lanes.paths[offset].dead_end and self.lane_ends_before_goal(offset)
 
+    def ego_lateral_speed_mps(self) -> float:
+        """How fast the ego moves across its lane (positive to the left), by its heading against the lane's."""
+        lane = self.lanes.ego_lane
+        return self.ego.speed_mps * math.sin(self.ego.yaw - float(lane.pose_at(lane.ego_s)[2]))
+
     def leader_in_path(self, margin_m: float = 0.3) -> Neighbour | None:
         """The nearest track ahead on the ego's road whose body, with ``margin_m`` beside each, overlaps the ego's
         width, whatever lane either is assigned to: straddling a lane line (a change begun or given up) the ego's

@@ -51,6 +51,7 @@ class TrajectoryConfig:
     curve_brake_onset_mps2: float = 2.0  # a curve ahead asking for braking this hard is braked for at that rate (inf:
     # never; the IDM alone eases towards the curve limit)
     abort_max_curvature_1pm: float = 0.2  # an abort's return no sharper, at the slowest its clock runs (inf: no bound)
+    abort_max_lat_accel_mps2: float = 3.0  # ... and with no more lateral acceleration than this (inf: no bound)
     idm: IDMParams = field(default_factory=IDMParams)
     # on roads limited to urban speeds: queues discharge at a signal's green as SUMO's drivers do
     urban_idm: IDMParams = field(default_factory=lambda: IDMParams(time_headway_s=1.0, max_accel_mps2=2.0))
@@ -230,9 +231,11 @@ class FrenetPlanner:
             # below lateral_clock_speed_mps): random town 3,043,050, aborted at 4.8 m/s braking to 2.7, 1.3 m across,
             # returned on a 1-s plan run by distance over 3 m; its reference swung 1 rad off the lane and ran it off
             # the road on the other side
+            # (town 3,047,127: aborted at 6 m/s, 1.4 m across, the return asked for 7 m/s^2; the wheel, turned hard
+            # and unwound at its rate limit, swung the ego 0.3 rad past its lane's heading)
             clock_speed = max(slowest_mps, c.lateral_clock_speed_mps)
             quintic = staying_in_lane(quintic, d0, float(v0), float(a0), 0.5 * path.width_m - c.abort_margin_m,
-                                      c.abort_max_curvature_1pm * clock_speed ** 2)
+                                      min(c.abort_max_curvature_1pm * clock_speed ** 2, c.abort_max_lat_accel_mps2))
         return LateralPlan(world.t, 0.0, quintic, frozenset(path.lane_ids))
 
     def _speed_profile(self, world: WorldModel, path: LanePath, offset: int, frame: FrenetFrame):

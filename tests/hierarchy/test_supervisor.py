@@ -180,6 +180,15 @@ def test_in_a_queue_only_the_route_may_ask_for_a_lane_change(straight_world):
     assert supervisor.rejection(exit_right, Maneuver.CHANGE_LEFT) == "route_requires_other_side"
 
 
+def test_a_lane_change_starts_only_once_the_ego_has_stopped_moving_across_its_lane(straight_world):
+    supervisor = SafetySupervisor()
+    def heading(yaw_rad: float):
+        return staged(straight_world, [], ego=EgoState(500.0, LANE_WIDTH_M, yaw_rad, 20.0))
+    assert supervisor.rejection(heading(-0.05), Maneuver.CHANGE_LEFT) == "ego_not_settled"  # 1 m/s to the right
+    assert supervisor.rejection(heading(0.05), Maneuver.CHANGE_LEFT) == "ego_not_settled"  # overshooting left
+    assert supervisor.rejection(heading(0.01), Maneuver.CHANGE_LEFT) is None
+
+
 def test_blind_the_ego_brakes_for_where_the_last_leader_could_have_stopped_then_stops_in_lane(straight_world):
     from dataclasses import replace
 

@@ -107,6 +107,10 @@ SOAKED_FIELDS_OF_VIEW = tuple(replace(f, range_m=160.0) if f.name == "front_long
 # ego placed in SUMO by its front bumper (now by its centre's lane), so
 # that an episode replayed "as then" meets the situation it was found in
 AS_SOAKED = WorldConfig(context_range_m=150.0, sumo_lane_by_centre=False)
+# before 2026-12-24's third session: a lane change could start with the ego still moving across its lane, and an
+# abort's return asked for as much lateral acceleration as the curvature limit gave at its speed
+UNSETTLED_LANE_CHANGES = dict(lane_change_max_lateral_speed_mps=1e9)
+ABORTS_AS_SHARP_AS_THEN = TrajectoryConfig(abort_max_lat_accel_mps2=math.inf)
 AS_FOUND = WorldConfig(sumo_lane_by_centre=False)  # the junction bench's episodes, found in the wider world
 # the gap acceptance before 2026-12-24: a track crossing inside was waited for where the ways meet, not at the line, and
 # a car waiting at its line outside the junction was passed at crossing_clearance_m
@@ -330,7 +334,9 @@ def test_a_lane_level_contact_of_bodies_apart_is_counted_apart_not_as_a_collisio
     result = run_episode(RunConfig(scenario=scenario, policy=as_found(policy), seed=seed, density_veh_h_lane=density,
                                    duration_s=60.0, random_faults=True, sensing=as_soaked, world=AS_SOAKED,
                                    safety=SupervisorConfig(fault_noticed_late_s=0.0,
-                                                           established_perception_for_lane_change=False)))
+                                                           established_perception_for_lane_change=False,
+                                                           **UNSETTLED_LANE_CHANGES),
+                                   planner=ABORTS_AS_SHARP_AS_THEN))
     assert result.collisions == () and result.metrics["sumo_lane_contacts"] == 1
 
 
@@ -392,8 +398,8 @@ def test_a_lane_change_given_up_in_a_merge_queue_is_not_taken_back_over_a_car_me
     monkeypatch.setattr(SafetySupervisor, "should_abort", lambda self, world, offset, returning=False:
                         should_abort(self, world, offset))
     as_then = replace(config, world=WorldConfig(sumo_lane_by_centre=False),
-                      safety=SupervisorConfig(established_perception_for_lane_change=False),
-                      planner=TrajectoryConfig(abort_max_curvature_1pm=math.inf))  # its returns as sharp as then
+                      safety=SupervisorConfig(established_perception_for_lane_change=False, **UNSETTLED_LANE_CHANGES),
+                      planner=replace(ABORTS_AS_SHARP_AS_THEN, abort_max_curvature_1pm=math.inf))
     assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("front", True)]
 
 

@@ -40,9 +40,10 @@ def test_short_training_run_learns(tmp_path):
     learner = DQNLearner(ENV.observation.size, 3, DQN, seed=0)
     learner.online = trained.network
     after = greedy_return(learner, trained.normalizer, ENV, HELD_OUT)
-    # untrained: a lane change every few seconds (-0.3 each); trained: it learned to keep its lane
+    # untrained: a lane change every few seconds (-0.3 each; -0.6: four in the two episodes, as many as the supervisor
+    # lets start); trained: it learned to keep its lane, changing at most once in the two and half as often or less
     assert before <= -0.5, f"untrained return {before:.2f}: pick a seed whose untrained policy changes lanes"
-    assert after >= before + 0.5 and after >= -0.3, (before, after)
+    assert after >= -0.3 and after >= 0.5 * before, (before, after)
 
 
 TIMING_COLUMNS = ("train_wall_s", "env_steps_per_s", "updates_per_s")

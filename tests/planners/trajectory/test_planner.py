@@ -202,6 +202,20 @@ def test_an_abort_at_walking_pace_comes_back_no_sharper_than_the_curvature_limit
     assert reference.y[-1] < ego.y and np.max(reference.y) < ego.y + 0.3
 
 
+def test_an_abort_at_town_speed_comes_back_within_its_lateral_acceleration(straight_world):
+    """Random town 3,047,127: aborted at 6 m/s 1.4 m across and moving out, the ego came back on a return that asked
+    for 7 m/s^2 (the curvature limit at that speed); turned hard and unwound at its rate limit, the wheel swung the
+    ego 0.3 rad past its lane's heading, and the next change ran it off the road."""
+    def peak_lat_accel_mps2(config: TrajectoryConfig) -> float:
+        planner = FrenetPlanner(config)
+        planner.plan(straight_world(EgoState(0.0, LANE_WIDTH_M, 0.0, 6.0)), Maneuver.CHANGE_LEFT)
+        ego = EgoState(20.0, LANE_WIDTH_M + 1.37, 0.17, 6.1)
+        reference = planner.plan(straight_world(ego, t=2.0), Maneuver.KEEP_LANE)
+        return float(np.max(np.abs(reference.curvature * reference.speed_mps ** 2)))
+    assert peak_lat_accel_mps2(TrajectoryConfig()) <= 3.0 * 1.05  # the profile's discretisation
+    assert peak_lat_accel_mps2(TrajectoryConfig(abort_max_lat_accel_mps2=math.inf)) > 5.0
+
+
 def on_ramp_world(ramp_end_x, track_x, track_speed, dead_end=True):
     """The ego in lane 1 at x = 0 and 22 m/s; a car in lane 0 (ending at ``ramp_end_x``: with no way on, or turning
     off the route) ahead of it."""
