@@ -1,5 +1,6 @@
-"""Episodes of the random towns found in the nominal soaks of rounds 11-14 (docs/reliability.md), each a collision in
-or out of a turn: every one must end without one now, and the rule that prevents it must be what does.
+"""Episodes of the random towns found in the soaks of rounds 11-14 (docs/reliability.md), each a collision in or out
+of a turn or a departure from the road: every one must end without one now, and the rule that prevents it must be
+what does.
 
 They replay with the stack of 2026-12-24 on, whose reference brakes for a curve ahead at the rate that meets it at
 its speed; the cases found before it are in test_known_cases.py.
@@ -11,6 +12,7 @@ from pathlib import Path
 
 import pytest
 
+from hierarchy.faults import FAULT_KINDS
 from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import run_episode
 from hierarchy.supervisor import SupervisorConfig
@@ -23,6 +25,7 @@ from scenarios.world import WorldConfig
 TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=125, junctions="right_before_left", max_lanes=1),
          RandomNetConfig(seed=134, junctions="traffic_light", max_lanes=3),
+         RandomNetConfig(seed=142, iterations=10),
          RandomNetConfig(seed=144, junctions="traffic_light", max_lanes=3),
          RandomNetConfig(seed=146, junctions="allway_stop", iterations=10))
 
@@ -99,3 +102,21 @@ def test_a_truck_standing_inside_with_its_centre_outside_is_not_passed_as_if_it_
     assert collided_with(config) == []
     by_its_centre = SupervisorConfig(gap_acceptance=GapAcceptance(waiting_front_in_m=6.0))  # the truck's half length
     assert collided_with(replace(config, safety=by_its_centre)) == [("v39", "front")]
+
+
+def test_an_abort_comes_back_gently_and_the_next_change_waits_until_the_ego_has_stopped_swinging(towns):
+    # round 14's fault soak (bench/soak.py --episodes 150 --seed 47000 --faults random-all), fsm 3,047,127 on town 142
+    # at 250 veh/h: setting off from a minimal-risk stop, the route's change left was aborted at 6 m/s 1.4 m across for
+    # a car closing from behind; the return asked for 7 m/s^2, the wheel, turned hard and unwound at its rate limit,
+    # swung the ego 0.3 rad past its lane's heading, and the change left begun 0.6 s later, the ego still swinging
+    # right at 2.8 m/s, ran it off the road to the right
+    config = RunConfig(scenario=towns[142], policy="fsm", seed=3047127, density_veh_h_lane=250.0, duration_s=60.0,
+                       random_faults=True, random_fault_kinds=FAULT_KINDS)
+    result = run_episode(config)
+    assert result.outcome == "goal" and result.collisions == () and result.metrics["aborted_lane_changes"] >= 1
+    as_found = replace(config, planner=TrajectoryConfig(abort_max_lat_accel_mps2=math.inf),
+                       safety=SupervisorConfig(lane_change_max_lateral_speed_mps=1e9))
+    assert run_episode(as_found).outcome == "off_road"
+    # either rule alone keeps it on the road
+    for one_off in (replace(config, planner=as_found.planner), replace(config, safety=as_found.safety)):
+        assert run_episode(one_off).outcome != "off_road"
