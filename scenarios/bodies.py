@@ -30,6 +30,7 @@ class _Trail:
     x: list[float]
     y: list[float]
     edge: str
+    length_m: float
     edge_entered_s: float = 0.0
 
     def point_at(self, s: float) -> tuple[float, float]:
@@ -59,7 +60,7 @@ class BodyTrails:
             trail = self._trails.get(vid)
             step = math.inf if trail is None else math.hypot(x - trail.x[-1], y - trail.y[-1])
             if step > self.max_step_m:
-                trail = _Trail([0.0], [x], [y], edge)
+                trail = _Trail([0.0], [x], [y], edge, length)
             elif step > 0.0:
                 trail.s.append(trail.s[-1] + step)
                 trail.x.append(x)
@@ -72,11 +73,14 @@ class BodyTrails:
             trails[vid] = trail
         self._trails = trails
 
-    def yaw_rad(self, vid: str, length_m: float, sumo_yaw_rad: float) -> float:
-        """The vehicle's heading: the chord from where its back is to its front while SUMO's back is not on the
-        path (its front less than a length into its lane), SUMO's angle otherwise."""
+    def yaw_rad(self, vid: str, sumo_yaw_rad: float) -> float:
+        """The vehicle's heading: for a long vehicle, the chord from where its back is to its front while SUMO's back
+        is not on the path (its front less than a length into its lane); SUMO's angle otherwise."""
         trail = self._trails.get(vid)
-        if trail is None or trail.s[-1] - trail.edge_entered_s >= length_m or trail.s[-1] - trail.s[0] < length_m:
+        if trail is None:
+            return sumo_yaw_rad
+        length_m = trail.length_m
+        if trail.s[-1] - trail.edge_entered_s >= length_m or trail.s[-1] - trail.s[0] < length_m:
             return sumo_yaw_rad
         back_x, back_y = trail.point_at(trail.s[-1] - length_m)
         chord = math.atan2(trail.y[-1] - back_y, trail.x[-1] - back_x)

@@ -184,7 +184,7 @@ def before_the_curve_braking(monkeypatch):
     curve_speed_limit = planner_module.curve_speed_limit
     monkeypatch.setattr(planner_module, "curve_speed_limit",
                         lambda *args: (curve_speed_limit(*args)[0], math.inf, math.inf))
-    monkeypatch.setattr(BodyTrails, "yaw_rad", lambda self, vid, length_m, sumo_yaw_rad: sumo_yaw_rad)
+    monkeypatch.setattr(BodyTrails, "yaw_rad", lambda self, vid, sumo_yaw_rad: sumo_yaw_rad)
 
 
 @pytest.fixture

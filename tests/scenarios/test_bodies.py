@@ -31,7 +31,7 @@ def test_a_truck_just_out_of_a_turn_lies_along_the_path_it_drove_not_along_its_l
     trails = BodyTrails()
     x, y = _drive_right_turn(trails)
     # SUMO's glitch: a lane change begun here puts the back at the lane's start, the angle the lane's (east: 0)
-    yaw = trails.yaw_rad("truck", TRUCK_M, 0.0)
+    yaw = trails.yaw_rad("truck", 0.0)
     # the back 12 m back along the path the front drove: 0.5 m on the lane out, 11.5 m on the arc
     arc = 0.5 * math.pi * 10.0 - (TRUCK_M - 0.5)
     back = (10.0 - 10.0 * math.cos(arc / 10.0), 10.0 * math.sin(arc / 10.0))
@@ -42,8 +42,8 @@ def test_a_truck_just_out_of_a_turn_lies_along_the_path_it_drove_not_along_its_l
 def test_sumo_angle_is_kept_where_it_agrees_with_the_path():
     trails = BodyTrails()
     _drive_right_turn(trails)
-    chord = trails.yaw_rad("truck", TRUCK_M, 0.0)
-    assert trails.yaw_rad("truck", TRUCK_M, chord + 0.03) == chord + 0.03
+    chord = trails.yaw_rad("truck", 0.0)
+    assert trails.yaw_rad("truck", chord + 0.03) == chord + 0.03
 
 
 def test_sumo_angle_stands_once_the_front_is_a_length_into_its_lane():
@@ -51,21 +51,21 @@ def test_sumo_angle_stands_once_the_front_is_a_length_into_its_lane():
     x, y = _drive_right_turn(trails)
     for k in range(1, 26):
         trails.update(_context(x + 0.5 * k, y, "out_0"))
-    assert trails.yaw_rad("truck", TRUCK_M, 0.3) == 0.3
+    assert trails.yaw_rad("truck", 0.3) == 0.3
 
 
 def test_cars_and_vehicles_without_a_trail_keep_sumo_angle():
     trails = BodyTrails()
     _drive_right_turn(trails, CAR_M)
-    assert trails.yaw_rad("truck", CAR_M, 0.0) == 0.0
-    assert trails.yaw_rad("unseen", TRUCK_M, 0.2) == 0.2
+    assert trails.yaw_rad("truck", 0.0) == 0.0
+    assert trails.yaw_rad("unseen", 0.2) == 0.2
 
 
 def test_a_teleported_truck_starts_its_trail_again():
     trails = BodyTrails()
     _drive_right_turn(trails)
     trails.update(_context(200.0, 10.0, "far_0"))
-    assert trails.yaw_rad("truck", TRUCK_M, 0.0) == 0.0
+    assert trails.yaw_rad("truck", 0.0) == 0.0
 
 
 def test_vehicles_that_left_the_context_are_forgotten():
@@ -73,4 +73,4 @@ def test_vehicles_that_left_the_context_are_forgotten():
     _drive_right_turn(trails)
     trails.update({})
     trails.update(_context(10.5, 10.0, "out_0"))
-    assert trails.yaw_rad("truck", TRUCK_M, 0.0) == 0.0
+    assert trails.yaw_rad("truck", 0.0) == 0.0
