@@ -19,6 +19,7 @@ import math
 from bisect import bisect_left
 from dataclasses import dataclass
 
+import numpy as np
 import traci.constants as tc
 
 
@@ -72,6 +73,14 @@ class BodyTrails:
                 trail.edge, trail.edge_entered_s = edge, trail.s[-1]
             trails[vid] = trail
         self._trails = trails
+
+    def correct_yaws(self, ids: tuple[str, ...], yaws: np.ndarray) -> None:
+        """Replace in place the angle in ``yaws`` (SUMO's, in ``ids`` order) of each vehicle with a trail by its
+        ``yaw_rad``; the ground truth's read calls it every step, so the other vehicles cost only a lookup."""
+        trails = self._trails
+        for k, vid in enumerate(ids):
+            if vid in trails:
+                yaws[k] = self.yaw_rad(vid, float(yaws[k]))
 
     def yaw_rad(self, vid: str, sumo_yaw_rad: float) -> float:
         """The vehicle's heading: for a long vehicle, the chord from where its back is to its front while SUMO's back

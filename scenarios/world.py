@@ -660,8 +660,7 @@ class SumoWorld:
                             v[tc.VAR_SIGNALS]) for v in others], dtype=float).reshape(len(ids), 7)
         speed, length, width = values[:, 3].copy(), values[:, 4].copy(), values[:, 5].copy()
         yaw = yaw_from_sumo_angle(values[:, 2])
-        for k, vid in enumerate(ids):
-            yaw[k] = self._bodies.yaw_rad(vid, float(yaw[k]))
+        self._bodies.correct_yaws(ids, yaw)
         xy = np.stack(along_heading(values[:, 0], values[:, 1], yaw, -length / 2), axis=1)
         indicators = _TURN_OF_BLINKER_BITS[values[:, 6].astype(int) & 7]
         return GroundTruth(t=self.t, ids=ids, xy=xy, yaw=yaw, speed_mps=speed, length_m=length, width_m=width,
