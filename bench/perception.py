@@ -38,14 +38,15 @@ from scenarios.world import SumoWorld, lane_following_pose  # noqa: E402
 THROUGH = ("main_in", "merge", "main_mid", "diverge", "main_out")
 
 
-def synthetic_traffic(n: int, t: float, rng_seed: int = 0) -> GroundTruth:
-    """n vehicles on 3 lanes within 60 m ahead and behind, spaced so that none hides another."""
+def synthetic_traffic(n: int, t: float, rng_seed: int = 0, speed_mps: float = 22.0) -> GroundTruth:
+    """n vehicles on 3 lanes within 60 m ahead and behind, spaced so that none hides another, all of them and the
+    ego driving at ``speed_mps`` (what the sensor measures is how they move: the tracks confirm and stay)."""
     rng = np.random.default_rng(rng_seed)
     lanes = np.arange(n) % 3
-    x = np.linspace(-55.0, 55.0, n) + rng.uniform(-0.5, 0.5, n) + 2.0 * t
-    xy = np.stack([x, 3.5 * (lanes - 1) + 0.0 * x], axis=1)
-    return GroundTruth(t, tuple(f"v{i}" for i in range(n)), xy, np.zeros(n), np.full(n, 22.0), np.full(n, 4.5),
-                       np.full(n, 1.8), tuple("lane" for _ in range(n)), np.array([2.0 * t, 0.0]), 0.0)
+    x = np.linspace(-55.0, 55.0, n) + rng.uniform(-0.5, 0.5, n) + speed_mps * t
+    xy = np.stack([x, 3.5 * (lanes - 1)], axis=1)
+    return GroundTruth(t, tuple(f"v{i}" for i in range(n)), xy, np.zeros(n), np.full(n, speed_mps), np.full(n, 4.5),
+                       np.full(n, 1.8), tuple("lane" for _ in range(n)), np.array([speed_mps * t, 0.0]), 0.0)
 
 
 def per_tick_ms(n: int, ticks: int, motion_model: str = "imm") -> float:

@@ -12,7 +12,7 @@ import enum
 import functools
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import MISSING, dataclass, field, fields
 
 import numpy as np
 
@@ -127,6 +127,14 @@ class Track:
     def speed_mps(self) -> float:
         return float(np.hypot(self.mean[2], self.mean[3]))
 
+    @classmethod
+    def of_fields(cls, **values: object) -> Track:
+        """A track of these fields and the defaults for the rest, without the frozen ``__init__``'s per-field work
+        (the tracker hands on every confirmed track every tick); the caller gives each field its declared type."""
+        track = object.__new__(cls)
+        track.__dict__.update(_TRACK_DEFAULTS, **values)
+        return track
+
     def placed(self, lane_index: int | None, s: float, d: float) -> Track:
         """This track with its lane and Frenet coordinates in the ego's lane frame (``dataclasses.replace``'s
         result without its per-field work: every track is placed every tick)."""
@@ -138,6 +146,9 @@ class Track:
     def position_sigma_m(self) -> float:
         """Standard deviation of the position along its most uncertain axis (m)."""
         return float(math.sqrt(max(np.linalg.eigvalsh(self.covariance[:2, :2])[-1], 0.0)))
+
+
+_TRACK_DEFAULTS = {f.name: f.default for f in fields(Track) if f.default is not MISSING}
 
 
 def wrap_angle(angle_rad: np.ndarray) -> np.ndarray:

@@ -135,7 +135,7 @@ class PerceptionHealth:
         near = len(nis) + scattered
         scattered_frame = scattered > max(2.0, c.scattered_share * near)
         self._scattered_frames = self._scattered_frames + 1 if scattered_frame else 0
-        self._nis.extend(float(x) for x in nis)
+        self._nis.extend(nis.tolist())
         noisy = len(self._nis) == c.nis_window and float(np.mean(self._nis)) > c.nis_mean_limit
         self._window.append((expected, missed, near, scattered))
         expected_n, missed_n, near_n, scattered_n = (sum(column) for column in zip(*self._window))

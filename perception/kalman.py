@@ -14,6 +14,7 @@ import numpy as np
 from filterpy.common import Q_discrete_white_noise
 
 DIM = 4
+_IDENTITY = np.eye(DIM)
 
 
 def transition(dt: float) -> np.ndarray:
@@ -35,9 +36,16 @@ def process_noise(dt: float, accel_variance: float) -> np.ndarray:
     return _process_noise(round(dt, 9), accel_variance)
 
 
+@lru_cache(maxsize=64)
+def _transition(dt: float) -> np.ndarray:
+    F = transition(dt)
+    F.setflags(write=False)
+    return F
+
+
 def predict(x: np.ndarray, P: np.ndarray, dt: float, accel_variance: float) -> tuple[np.ndarray, np.ndarray]:
     """Predicted means (n, 4) and covariances (n, 4, 4) after ``dt`` seconds."""
-    F = transition(dt)
+    F = _transition(dt)
     return x @ F.T, F @ P @ F.T + process_noise(dt, accel_variance)
 
 
@@ -51,7 +59,7 @@ def update(x: np.ndarray, P: np.ndarray, z: np.ndarray, R: np.ndarray,
     inverse innovation covariances, when the caller has them already."""
     K = P @ (np.linalg.inv(innovation_covariance(P, R)) if S_inv is None else S_inv)
     x_new = x + np.einsum("nij,nj->ni", K, z - x)
-    I_KH = np.eye(DIM) - K
+    I_KH = _IDENTITY - K
     P_new = I_KH @ P @ np.swapaxes(I_KH, 1, 2) + K @ R @ np.swapaxes(K, 1, 2)
     return x_new, P_new
 

@@ -127,6 +127,9 @@ class ObjectSensor:
         self.config = config
         self._seed = seed
         self.time_origin_s = 0.0
+        self._covariance = config.measurement_covariance()  # what every frame reports, a noise fault or not
+        self._covariance.setflags(write=False)
+        self._sigmas = np.sqrt(np.diag(self._covariance))
         self.reset()
 
     def reset(self) -> None:
@@ -149,11 +152,11 @@ class ObjectSensor:
         detected = seen & (rng.random(len(gt)) < p_detect)
         noise = self._fault("noise", t)
         factor = noise.magnitude if noise else 1.0
-        covariance = c.measurement_covariance()  # what the sensor reports: a noise fault does not announce itself
+        sigmas = self._sigmas if factor == 1.0 else np.sqrt(np.diag(c.measurement_covariance(factor)))
         idx = np.flatnonzero(detected)
         velocity = gt.speed_mps[idx, None] * np.stack([np.cos(gt.yaw[idx]), np.sin(gt.yaw[idx])], axis=1)
         truth = np.hstack([gt.xy[idx], velocity])
-        z = truth + rng.standard_normal(truth.shape) * np.sqrt(np.diag(c.measurement_covariance(factor)))
+        z = truth + rng.standard_normal(truth.shape) * sigmas
         size = np.stack([gt.length_m[idx], gt.width_m[idx]], axis=1) + rng.standard_normal((len(idx), 2)) * c.size_sigma_m
         indicators = np.where(self._indicator_rng.random(len(idx)) < c.indicator_miss_probability, 0,
                               gt.turn_signals[idx])
@@ -169,7 +172,7 @@ class ObjectSensor:
             size = np.vstack([size, np.full((clutter, 2), [1.0, 1.0])])
             indicators = np.concatenate([indicators, np.zeros(clutter, dtype=int)])
             box_yaw = np.concatenate([box_yaw, self._box_yaw_rng.uniform(0.0, math.pi, clutter)])
-        return DetectionFrame(t, z, np.maximum(size, 0.5), covariance, indicators, box_yaw)
+        return DetectionFrame(t, z, np.maximum(size, 0.5), self._covariance, indicators, box_yaw)
 
     def frame(self, gt: GroundTruth, ego_xy: np.ndarray, ego_yaw: float, t: float) -> DetectionFrame | None:
         """The frame that reaches the tracker at time ``t`` (measured ``latency_s`` earlier), or None yet."""

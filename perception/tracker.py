@@ -90,6 +90,7 @@ class MultiObjectTracker:
         self.confirmed = np.zeros(0, dtype=bool)
         self.t: float | None = None
         self._lost = np.zeros((0, 5))  # tentative tracks lost unconfirmed: t, x, y, vx, vy
+        self._ahead: tuple[float, tuple[np.ndarray, ...]] | None = None  # confirmed_tracks' prediction, for step
         self._next_id = 0
         self.rejected_measurements = 0
         self.health.reset()
@@ -115,25 +116,32 @@ class MultiObjectTracker:
 
         ``in_view(positions, widths)`` tells which predicted tracks the sensor must have seen (for the
         health monitors); without it, every confirmed track updated within ``expected_within_s`` is expected."""
+        ahead, self._ahead = self._ahead, None
         if frame is None:
             return
         if self.t is not None and frame.t <= self.t:
             self.health.on_stale_frame()
             return
-        finite = np.all(np.isfinite(frame.z), axis=1) & np.all(np.isfinite(frame.size), axis=1)
-        self.rejected_measurements += int(np.count_nonzero(~finite))
-        z, size, R = frame.z[finite], frame.size[finite], frame.covariance
-        indicators = frame.indicators[finite] if frame.indicators is not None else np.zeros(len(z), dtype=int)
-        box_yaw = frame.box_yaw[finite] if frame.box_yaw is not None else np.full(len(z), np.nan)
+        z, size, R = frame.z, frame.size, frame.covariance
+        indicators = frame.indicators if frame.indicators is not None else np.zeros(len(z), dtype=int)
+        box_yaw = frame.box_yaw if frame.box_yaw is not None else np.full(len(z), np.nan)
+        finite = np.isfinite(z).all(axis=1) & np.isfinite(size).all(axis=1)
+        if not finite.all():
+            self.rejected_measurements += int(np.count_nonzero(~finite))
+            z, size, indicators, box_yaw = z[finite], size[finite], indicators[finite], box_yaw[finite]
         c = self.config
         if self.t is not None and len(self.x):
-            self._predict(frame.t - self.t)
+            # the tracks handed on at the last tick were predicted to this frame's time already
+            predicted = ahead[1] if ahead is not None and ahead[0] == frame.t else self._predicted(frame.t - self.t)
+            self.x, self.P, self.xm, self.Pm, self.mu = predicted
         self.t = frame.t
         expected = self.confirmed & (frame.t - self.updated <= c.health.expected_within_s + 1e-9)
         if in_view is not None and expected.any():
             expected &= in_view(self.x[:, :2], self.size[:, 1])
         assigned_tracks, assigned_dets, near_a_track, nis = self._associate(z, R)
-        unassigned = np.delete(z, assigned_dets, axis=0)
+        unmatched = np.ones(len(z), dtype=bool)
+        unmatched[assigned_dets] = False
+        unassigned = z[unmatched]
         scattered = self._scattered(unassigned)
         # a car seen outside its track's gate (braking harder than the filter follows) yet too near it to start a
         # track of its own is not one the sensor missed
@@ -155,10 +163,11 @@ class MultiObjectTracker:
         expired = np.where(self.confirmed, frame.t - self.updated > c.coast_s, hopeless)
         lost = expired & ~self.confirmed
         # a detection inside a track's gate, or within birth_clearance_m of a confirmed track, is no new object
-        fresh = ~near_a_track & ~self._near_confirmed(z)
-        fresh[assigned_dets] = False
+        fresh = unmatched & ~near_a_track & ~self._near_confirmed(z)
         reborn = self._reborn(z[fresh], frame.t)
-        self._lost = np.vstack([self._lost, np.column_stack([np.full(np.count_nonzero(lost), frame.t), self.x[lost]])])
+        if lost.any():
+            self._lost = np.vstack([self._lost, np.column_stack([np.full(np.count_nonzero(lost), frame.t),
+                                                                 self.x[lost]])])
         keep = ~expired & ~self._duplicates()
         if not keep.all():
             self._keep(keep)
@@ -190,13 +199,13 @@ class MultiObjectTracker:
         turn = np.remainder(box_yaw - self.heading[tracks] + 0.5 * np.pi, np.pi) - 0.5 * np.pi
         self.heading[tracks] = np.where(known, self.heading[tracks] + self.config.size_smoothing * turn, box_yaw)
 
-    def _predict(self, dt: float) -> None:
+    def _predicted(self, dt: float) -> tuple[np.ndarray, ...]:
+        """Every track's filter ``dt`` seconds on: x, P, and the IMM's mode means, covariances and probabilities."""
         c = self.config
         if c.motion_model == "imm":
-            self.xm, self.Pm, self.mu = imm.predict(self.xm, self.Pm, self.mu, dt, c.accel_variance_m2ps4, c.imm)
-            self.x, self.P = imm.combine(self.xm, self.Pm, self.mu)
-        else:
-            self.x, self.P = kalman.predict(self.x, self.P, dt, c.accel_variance_m2ps4)
+            xm, Pm, mu = imm.predict(self.xm, self.Pm, self.mu, dt, c.accel_variance_m2ps4, c.imm)
+            return *imm.combine(xm, Pm, mu), xm, Pm, mu
+        return *kalman.predict(self.x, self.P, dt, c.accel_variance_m2ps4), self.xm, self.Pm, self.mu
 
     def _update(self, tracks: np.ndarray, z: np.ndarray, R: np.ndarray) -> None:
         if self.config.motion_model == "imm":
@@ -242,9 +251,10 @@ class MultiObjectTracker:
         x = self.x
         def near(i: int, j: int) -> np.ndarray:
             return (x[:, None, i] - x[None, :, i]) ** 2 + (x[:, None, j] - x[None, :, j]) ** 2 < 1.0
-        close = near(0, 1) & near(2, 3)
-        older = self.born[None, :] < self.born[:, None]
-        return np.any(close & older & self.confirmed[None, :], axis=1)
+        candidates = near(0, 1) & (self.born[None, :] < self.born[:, None]) & self.confirmed[None, :]
+        if not candidates.any():  # as nearly always: no two tracks within a metre
+            return np.zeros(n, dtype=bool)
+        return np.any(candidates & near(2, 3), axis=1)
 
     def _start_tracks(self, detections: np.ndarray, z: np.ndarray, size: np.ndarray, indicators: np.ndarray,
                       R: np.ndarray, t: float) -> None:
@@ -281,11 +291,10 @@ class MultiObjectTracker:
         c = self.config
         if t <= self.t:
             x, P = self.x[index], self.P[index]
-        elif c.motion_model == "imm":
-            x, P = imm.combine(*imm.predict(self.xm[index], self.Pm[index], self.mu[index], t - self.t,
-                                            c.accel_variance_m2ps4, c.imm))
         else:
-            x, P = kalman.predict(self.x[index], self.P[index], t - self.t, c.accel_variance_m2ps4)
+            # the next frame's step starts from this prediction when that frame is of time t
+            self._ahead = (t, self._predicted(t - self.t))
+            x, P = self._ahead[1][0][index], self._ahead[1][1][index]
         lit = (self.indicator[index] != 0) & (t - self.indicator_seen[index] <= c.indicator_hold_s + 1e-9)
         indicator = np.where(lit, self.indicator[index], 0)
         indicator_on_s = np.where(lit, t - self.indicator_since[index], 0.0)
@@ -293,8 +302,8 @@ class MultiObjectTracker:
         columns = zip(self.ids[index].tolist(), self.size[index].tolist(), (t - self.born[index]).tolist(),
                       self.updated[index].tolist(), self.heading[index].tolist(), indicator.tolist(),
                       indicator_on_s.tolist(), turn_rate.tolist())
-        return [Track(track_id=track_id, mean=x[k], covariance=P[k], length_m=size[0], width_m=size[1], age_s=age,
-                      last_update_s=updated, heading_rad=heading, indicator=lit_side, indicator_on_s=on_s,
-                      turn_rate_radps=rate)
+        return [Track.of_fields(track_id=track_id, mean=x[k], covariance=P[k], length_m=size[0], width_m=size[1],
+                                age_s=age, last_update_s=updated, heading_rad=heading, indicator=lit_side,
+                                indicator_on_s=on_s, turn_rate_radps=rate)
                 for k, (track_id, size, age, updated, heading, lit_side, on_s, rate) in enumerate(columns)]
 

@@ -3,7 +3,7 @@ import math
 import numpy as np
 from scipy.stats import chi2
 
-from hierarchy.types import LEFT, RIGHT
+from hierarchy.types import LEFT, RIGHT, Track
 from perception.sensor import DetectionFrame
 from perception.tracker import MultiObjectTracker, TrackerConfig
 
@@ -287,3 +287,31 @@ def test_a_sensor_blind_from_the_start_is_noticed_but_a_burst_of_clutter_on_an_e
         return np.vstack([seen + rng.normal(0.0, 0.3, seen.shape), ghosts(rng.poisson(0.3))])
     assert run(lambda t: ghosts(rng.poisson(0.7))) is None
     assert run(rarely_seen) == "dropout"
+
+
+def test_the_tracks_handed_on_ahead_of_the_last_frame_leave_the_filters_as_they_would_be():
+    """``confirmed_tracks`` predicts every filter to the asked time and the next frame's step starts from that when
+    the frame is of that time; asked for another time, or not at all, the filters end bit for bit the same."""
+    rng = np.random.default_rng(3)
+    frames = [frame(0.1 * k, [[20.0 + 2.0 * k + rng.normal(0, 0.3), 0.0], [45.0 + 1.9 * k, 3.5 + rng.normal(0, 0.3)]])
+              for k in range(30)]
+    for motion_model in ("cv", "imm"):
+        asked_ahead, asked_elsewhere, never_asked = (MultiObjectTracker(TrackerConfig(motion_model=motion_model))
+                                                     for _ in range(3))
+        for k, f in enumerate(frames):
+            for tracker in (asked_ahead, asked_elsewhere, never_asked):
+                tracker.step(f)
+            ahead = asked_ahead.confirmed_tracks(0.1 * (k + 1))
+            asked_elsewhere.confirmed_tracks(0.1 * (k + 1) + 0.05)
+        assert len(ahead) == 2 and ahead[0].position[0] > 20.0 + 2.0 * 29 + 1.0  # predicted on, past the last frame
+        for name in ("x", "P", "xm", "Pm", "mu"):
+            assert np.array_equal(getattr(asked_ahead, name), getattr(never_asked, name)), (motion_model, name)
+            assert np.array_equal(getattr(asked_elsewhere, name), getattr(never_asked, name)), (motion_model, name)
+
+
+def test_a_track_made_without_the_dataclass_init_equals_one_made_with_it():
+    fields = dict(track_id=4, mean=np.arange(4.0), covariance=np.eye(4), length_m=12.0, heading_rad=0.3, indicator=LEFT)
+    fast, made = Track.of_fields(**fields), Track(**fields)
+    assert fast.lane_index is None and fast.width_m == 1.8 and fast.turn_rate_radps == 0.0
+    assert vars(fast).keys() == vars(made).keys()
+    assert all(np.array_equal(getattr(fast, name), getattr(made, name)) for name in vars(made))
