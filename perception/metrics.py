@@ -54,9 +54,9 @@ class PerceptionEvaluator:
         in_range = np.flatnonzero(distance <= self.range_m)
         for track in tracks:
             self._track_ever_matched.setdefault(track.track_id, False)
+        for i in in_range.tolist():
+            self._in_range_since.setdefault(gt.ids[i], gt.t)
         if not tracks:
-            for i in in_range:
-                self._in_range_since.setdefault(gt.ids[i], gt.t)
             return
         means = np.array([t.mean for t in tracks])
         d = np.hypot(gt.xy[in_range, None, 0] - means[None, :, 0], gt.xy[in_range, None, 1] - means[None, :, 1])
@@ -68,8 +68,6 @@ class PerceptionEvaluator:
         error = means[ks] - np.concatenate([gt.xy[rows], velocity], axis=1)
         covariance = np.array([tracks[k].covariance for k in ks]).reshape(-1, 4, 4)
         nees = np.einsum("ij,ij->i", error, np.linalg.solve(covariance, error[:, :, None])[:, :, 0])
-        for i in in_range:
-            self._in_range_since.setdefault(gt.ids[i], gt.t)
         for i, k in zip(rows.tolist(), ks.tolist()):
             vid, track_id = gt.ids[i], tracks[k].track_id
             self._ever_tracked.add(vid)
