@@ -249,13 +249,14 @@ class SafetySupervisor:
 
     # --- checks --------------------------------------------------------------------------
 
-    def gap_is_safe(self, world: WorldModel, offset: int, margin: float = 1.0) -> str | None:
-        """None when the lane ``offset`` has safe gaps ahead and behind, else the reason it has not."""
+    def gap_is_safe(self, world: WorldModel, offset: int, margin: float = 1.0, ahead_too: bool = True) -> str | None:
+        """None when the lane ``offset`` has safe gaps ahead (unless not ``ahead_too``) and behind, else the reason it
+        has not."""
         c = self.config
         # the lane's own neighbours and those coming into it: one changing in must not hide one in the lane behind it
         in_lane, coming_in = world.neighbours(offset), world.neighbours(offset, c.merging_horizon_s, signalled=True)
         v = world.ego.speed_mps
-        for ahead in _distinct(in_lane[0], coming_in[0]):
+        for ahead in _distinct(in_lane[0], coming_in[0]) if ahead_too else ():
             gap = ahead.gap_m - c.uncertainty_sigmas * ahead.track.position_sigma_m
             need = rss_safe_distance(v, ahead.track.speed_mps, c.ego_response_s, c.response_accel_mps2,
                                      c.rear_brake_min_mps2, c.front_brake_max_mps2)
@@ -383,9 +384,12 @@ class SafetySupervisor:
         return cap
 
     def should_abort(self, world: WorldModel, target_offset: int, returning: bool = False) -> bool:
-        """A running lane change whose target-lane gap has closed to under half the safe distance.
+        """A running lane change whose target-lane gap has closed to under half the safe distance: ahead and behind
+        before the ego is across, behind only once it is.
 
-        Asked until the ego is centred, so ``target_offset`` is 0 once it is across. A change not yet across is
+        Asked until the ego is centred, so ``target_offset`` is 0 once it is across. Across, the car ahead is the
+        ego's leader, braked for in this lane; taking the ego back over the line for it does not help and, slowing
+        into a queue, stopped it on the line. A change not yet across is
         also aborted when the ego has slowed into a queue (unless the route needs it): creeping sideways at walking
         pace cannot be steered cleanly. Not a return from an abort (``returning``): the ego straddles the line, the
         lane SUMO places it in flips as it creeps, and each flip would abort the return towards the other lane. On
@@ -398,7 +402,12 @@ class SafetySupervisor:
         if target_offset != 0 and not returning and world.ego.speed_mps < c.min_lane_change_speed_mps \
                 and route.required_lane_offset * target_offset <= 0:
             return True
-        return self.gap_is_safe(world, target_offset, margin=c.abort_gap_factor) is not None
+        # town 3,050,075: 1.4 s across into the route's lane at 6.4 m/s, a car standing 9 m ahead in the queue at a red
+        # light (1.5 s to collision) sent the ego back to the lane it had left; behind the queue's car it overlapped,
+        # it stopped on the line and stood there 24 s until a car in that lane, which SUMO's driver did not see the
+        # ego in, ran into it
+        return self.gap_is_safe(world, target_offset, margin=c.abort_gap_factor, ahead_too=target_offset != 0) \
+            is not None
 
     def emergency_brake(self, world: WorldModel) -> bool:
         """AEB: brake fully while the time to collision with the leader, or a track the ego's body overlaps, is short

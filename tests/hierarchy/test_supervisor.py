@@ -110,6 +110,18 @@ def test_a_change_slowed_into_a_queue_is_aborted_but_not_the_return_from_it(stra
     assert supervisor.should_abort(cut_off, 1, returning=True)  # a closed gap still ends a return
 
 
+def test_across_a_change_is_aborted_for_a_car_closing_behind_not_for_one_ahead(straight_world):
+    # town 3,050,075: across into the route's lane, a car standing in the queue ahead sent the ego back; behind the
+    # queue's car it still overlapped it stopped on the line, and stood there until a car in that lane hit it
+    supervisor = SafetySupervisor()
+    standing_ahead = staged(straight_world, [(515.0, LANE_WIDTH_M, 0.0)])
+    assert supervisor.gap_is_safe(standing_ahead, 0, margin=0.5) == "unsafe_gap_ahead"
+    assert not supervisor.should_abort(standing_ahead, 0)  # across: brake for it in this lane
+    assert supervisor.should_abort(staged(straight_world, [(515.0, 2 * LANE_WIDTH_M, 0.0)]), 1)  # not across: abort
+    closing_behind = staged(straight_world, [(485.0, LANE_WIDTH_M, 38.0)])
+    assert supervisor.should_abort(closing_behind, 0)
+
+
 def test_on_degraded_perception_a_lane_change_stays_in_the_lane_the_ego_is_in(straight_world):
     # Soak seed 3,001,412: across into the new lane under a noise fault, the ego was sent back over the
     # boundary on tracks it could not trust, in front of a car closing at 20 m/s that it no longer tracked.

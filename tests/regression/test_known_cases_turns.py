@@ -1,4 +1,4 @@
-"""Episodes of the random towns found in the soaks of rounds 11-14 (docs/reliability.md), each a collision in or out
+"""Episodes of the random towns found in the soaks of rounds 11-16 (docs/reliability.md), each a collision in or out
 of a turn or a departure from the road: every one must end without one now, and the rule that prevents it must be
 what does.
 
@@ -15,7 +15,7 @@ import pytest
 from hierarchy.faults import FAULT_KINDS
 from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import run_episode
-from hierarchy.supervisor import SupervisorConfig
+from hierarchy.supervisor import SafetySupervisor, SupervisorConfig
 from planners.right_of_way import GapAcceptance
 from planners.trajectory.planner import TrajectoryConfig
 from scenarios.random_net import RandomNetConfig, generate_random_net
@@ -27,7 +27,8 @@ TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=134, junctions="traffic_light", max_lanes=3),
          RandomNetConfig(seed=142, iterations=10),
          RandomNetConfig(seed=144, junctions="traffic_light", max_lanes=3),
-         RandomNetConfig(seed=146, junctions="allway_stop", iterations=10))
+         RandomNetConfig(seed=146, junctions="allway_stop", iterations=10),
+         RandomNetConfig(seed=164, junctions="traffic_light", max_lanes=3))
 
 
 @pytest.fixture(scope="module")
@@ -120,3 +121,23 @@ def test_an_abort_comes_back_gently_and_the_next_change_waits_until_the_ego_has_
     # either rule alone keeps it on the road
     for one_off in (replace(config, planner=as_found.planner), replace(config, safety=as_found.safety)):
         assert run_episode(one_off).outcome != "off_road"
+
+
+def test_across_a_lane_change_a_car_ahead_is_braked_for_in_the_new_lane_not_fled_back_over_the_line(towns,
+                                                                                                    monkeypatch):
+    # round 16 (bench/soak.py --episodes 144 --seed 50000 --faults none), fsm 3,050,075 on town 164 at 250 veh/h: 1.4 s
+    # across the route's change left at 6.4 m/s, a car standing 9 m ahead in the queue at a red light (1.5 s to
+    # collision) aborted the change; going back, the ego stopped on the line behind the queue's car it still overlapped,
+    # and stood there 24 s until a car in the lane it had left, whose SUMO driver saw it in the other lane, ran into it
+    config = RunConfig(scenario=towns[164], policy="fsm", seed=3050075, density_veh_h_lane=250.0, duration_s=40.0)
+    result = run_episode(config)
+    assert result.collisions == () and result.metrics["aborted_lane_changes"] == 0
+    should_abort = SafetySupervisor.should_abort
+
+    def also_for_the_car_ahead(self, world, offset, returning=False):
+        return should_abort(self, world, offset, returning) or (
+            offset == 0 and not world.perception_degraded and world.actuator_fault is None
+            and self.gap_is_safe(world, 0, margin=self.config.abort_gap_factor) is not None)
+
+    monkeypatch.setattr(SafetySupervisor, "should_abort", also_for_the_car_ahead)
+    assert collided_with(config) == [("v179", "hit_from_behind")]
