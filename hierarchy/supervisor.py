@@ -402,10 +402,8 @@ class SafetySupervisor:
         if target_offset != 0 and not returning and world.ego.speed_mps < c.min_lane_change_speed_mps \
                 and route.required_lane_offset * target_offset <= 0:
             return True
-        # town 3,050,075: 1.4 s across into the route's lane at 6.4 m/s, a car standing 9 m ahead in the queue at a red
-        # light (1.5 s to collision) sent the ego back to the lane it had left; behind the queue's car it overlapped,
-        # it stopped on the line and stood there 24 s until a car in that lane, which SUMO's driver did not see the
-        # ego in, ran into it
+        # across, the car ahead does not count (town 3,050,075, docs/reliability.md: fled back from a queue's car, the
+        # ego stopped on the line and was hit there from behind 24 s later)
         return self.gap_is_safe(world, target_offset, margin=c.abort_gap_factor, ahead_too=target_offset != 0) \
             is not None
 
