@@ -292,9 +292,9 @@ class MultiObjectTracker:
         if t <= self.t:
             x, P = self.x[index], self.P[index]
         else:
-            # the next frame's step starts from this prediction when that frame is of time t
-            self._ahead = (t, self._predicted(t - self.t))
-            x, P = self._ahead[1][0][index], self._ahead[1][1][index]
+            predicted = self._predicted(t - self.t)
+            self._ahead = (t, predicted)  # where the next frame's step starts when that frame is of time t
+            x, P = predicted[0][index], predicted[1][index]
         lit = (self.indicator[index] != 0) & (t - self.indicator_seen[index] <= c.indicator_hold_s + 1e-9)
         indicator = np.where(lit, self.indicator[index], 0)
         indicator_on_s = np.where(lit, t - self.indicator_since[index], 0.0)
