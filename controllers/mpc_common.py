@@ -118,6 +118,9 @@ def initial_state(ego: EgoState) -> np.ndarray:
     return z
 
 
+_REFERENCE_FIELDS = ("x", "y", "yaw", "speed_mps", "curvature")
+
+
 def resample_reference(trajectory: Trajectory, horizon: int, dt_s: float, params: VehicleParams,
                        ego_yaw: float) -> Reference:
     """Interpolate the trajectory at the MPC steps; steering from curvature, acceleration from speed."""
@@ -128,20 +131,22 @@ def resample_reference(trajectory: Trajectory, horizon: int, dt_s: float, params
     if span < horizon * dt_s - 1e-6:
         raise ValueError(f"reference covers {span:.2f} s, shorter than the MPC horizon of {horizon * dt_s:.2f} s "
                          f"({horizon} steps of {dt_s} s)")
-    if not all(np.isfinite(getattr(trajectory, name)).all() for name in ("x", "y", "yaw", "speed_mps", "curvature")):
-        bad = [n for n in ("x", "y", "yaw", "speed_mps", "curvature") if not np.isfinite(getattr(trajectory, n)).all()]
+    if not np.isfinite(np.concatenate([getattr(trajectory, name) for name in _REFERENCE_FIELDS])).all():
+        bad = [n for n in _REFERENCE_FIELDS if not np.isfinite(getattr(trajectory, n)).all()]
         raise ValueError(f"reference {', '.join(bad)} has non-finite values")
-    times = t[0] + np.arange(horizon + 1) * dt_s
     yaw = np.asarray(trajectory.yaw, dtype=float)
-    if np.max(np.abs(np.diff(yaw))) > math.pi:
+    if np.abs(np.diff(yaw)).max() > math.pi:
         yaw = np.unwrap(yaw)
-    yaw = yaw + 2 * math.pi * round((ego_yaw - yaw[0]) / (2 * math.pi))
+    turns = round((ego_yaw - yaw[0]) / (2 * math.pi))
+    if turns:
+        yaw = yaw + 2 * math.pi * turns
     steps = np.diff(t[:horizon + 1])
     if len(t) > horizon and abs(steps.max() - dt_s) < 1e-9 and abs(steps.min() - dt_s) < 1e-9:
         n = horizon + 1  # the planner's steps are the MPC's: no interpolation needed
         x, y, yaw_k = trajectory.x[:n], trajectory.y[:n], yaw[:n]
         speed, curvature = trajectory.speed_mps[:n], trajectory.curvature[:n]
     else:
+        times = t[0] + np.arange(horizon + 1) * dt_s
         x, y, yaw_k = np.interp(times, t, trajectory.x), np.interp(times, t, trajectory.y), np.interp(times, t, yaw)
         speed, curvature = np.interp(times, t, trajectory.speed_mps), np.interp(times, t, trajectory.curvature)
     sideslip = np.arcsin(np.clip(params.cg_to_rear_m * curvature, -0.9, 0.9))
@@ -228,11 +233,13 @@ class GuardedMpc:
 
     def _acceptable(self, result: SolveResult) -> bool:
         u = result.inputs
-        lim = self.limits
-        return bool(result.ok and u.shape == (self.config.horizon, 2) and np.all(np.isfinite(u))
-                    and np.all(np.abs(u[:, 0]) <= lim.steer_rad + LIMIT_TOLERANCE)
-                    and np.all((u[:, 1] >= lim.accel_min_mps2 - LIMIT_TOLERANCE)
-                               & (u[:, 1] <= lim.accel_max_mps2 + LIMIT_TOLERANCE)))
+        if not (result.ok and u.shape == (self.config.horizon, 2)):
+            return False
+        lim, accel = self.limits, u[:, 1]
+        # a NaN fails every comparison and an infinity the bounds: no separate finiteness test
+        return bool(np.abs(u[:, 0]).max() <= lim.steer_rad + LIMIT_TOLERANCE
+                    and accel.min() >= lim.accel_min_mps2 - LIMIT_TOLERANCE
+                    and accel.max() <= lim.accel_max_mps2 + LIMIT_TOLERANCE)
 
     def control(self, ego: EgoState, trajectory: Trajectory) -> Command:
         z0 = initial_state(ego)

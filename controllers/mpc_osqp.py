@@ -106,7 +106,7 @@ class LtvMpcOsqp(GuardedMpc):
         P = _Pattern((self.nvar, self.nvar))
         steps = np.arange(1, N + 1)
         factor = np.where(steps == N, c.terminal_factor, 1.0)
-        self._factor = factor
+        self._position_weights = 2 * c.lateral * factor, 2 * c.longitudinal * factor
         iz = self._iz
         self._p_xx = P.add(iz(steps, X), iz(steps, X), 1.0)
         self._p_xy = P.add(iz(steps, X), iz(steps, Y), 0.0)
@@ -125,7 +125,7 @@ class LtvMpcOsqp(GuardedMpc):
             P.add(self._iu(k[:-1], j), self._iu(k[1:], j), -2 * rate[j])
         P.add(self._is, self._is, 2e-3)
         self._P_pattern = P
-        self._rate_weights = rate
+        self._rate_weights_2 = 2 * rate
         self._q = np.zeros(self.nvar)
         self._q[self._is] = c.slack
 
@@ -139,8 +139,9 @@ class LtvMpcOsqp(GuardedMpc):
         A.add(np.arange(NX * (N + 1)), np.arange(NX * (N + 1)), 1.0)
         dyn = lambda j: NX * (k + 1) + j  # noqa: E731
         self._a = {}
-        for j, m in ((X, YAW), (X, V), (X, STEER), (Y, YAW), (Y, V), (Y, STEER), (YAW, V), (YAW, STEER), (V, ACC)):
+        for j, m in ((X, YAW), (X, V), (X, STEER), (Y, YAW), (Y, V), (Y, STEER), (YAW, V), (YAW, STEER)):
             self._a[(j, m)] = A.add(dyn(j), iz(k, m), 0.0)
+        A.add(dyn(V), iz(k, ACC), -self.config.dt_s * self.g_a)
         for j in range(NX):
             diagonal = {STEER: -self.e_s, ACC: -self.e_a}.get(j, -1.0)
             A.add(dyn(j), iz(k, j), diagonal)
@@ -187,16 +188,16 @@ class LtvMpcOsqp(GuardedMpc):
     # --- per step ----------------------------------------------------------------------------
 
     def _update(self, z0: np.ndarray, ref: Reference, previous_input: np.ndarray) -> None:
-        p, c, N, dt = self.params, self.config.weights, self.config.horizon, self.config.dt_s
+        p, N, dt = self.params, self.config.horizon, self.config.dt_s
         L, lr = p.wheelbase_m, p.cg_to_rear_m
         psi, v, steer = ref.yaw[:-1], ref.speed[:-1], ref.steer
         ratio = lr / L
-        tan_d = np.tan(steer)
-        beta = np.arctan(ratio * tan_d)
-        dbeta = ratio / np.cos(steer) ** 2 / (1.0 + (ratio * tan_d) ** 2)
+        ratio_tan = ratio * np.tan(steer)
+        beta = np.arctan(ratio_tan)
+        dbeta = ratio / np.cos(steer) ** 2 / (1.0 + ratio_tan ** 2)
         theta = psi + beta
         sin_t, cos_t = np.sin(theta), np.cos(theta)
-        g_s, g_a = self.g_s, self.g_a
+        g_s = self.g_s
         # A_k and B_k entries, written as the negated coefficients that stand in the constraint rows
         # (common factors computed once, in the order the full products would take)
         vals = self._A_pattern.values
@@ -213,7 +214,6 @@ class LtvMpcOsqp(GuardedMpc):
         vals[a[(Y, STEER)]] = -(y_steer * g_s)
         vals[a[(YAW, V)]] = -dt * np.sin(beta) / lr
         vals[a[(YAW, STEER)]] = yaw_steer * g_s
-        vals[a[(V, ACC)]] = -dt * g_a
         b = self._b
         vals[b[(X, 0)]] = x_steer * (1 - g_s)
         vals[b[(Y, 0)]] = -(y_steer * (1 - g_s))
@@ -224,14 +224,15 @@ class LtvMpcOsqp(GuardedMpc):
         # position weights rotated into the reference's frame
         heading = ref.path_heading[1:]
         sh, ch = np.sin(heading), np.cos(heading)
-        w_lat, w_lon = 2 * c.lateral * self._factor, 2 * c.longitudinal * self._factor
+        w_lat, w_lon = self._position_weights
         pv = self._P_pattern.values
         pv[self._p_xx] = w_lon * ch ** 2 + w_lat * sh ** 2
         pv[self._p_xy] = (w_lon - w_lat) * ch * sh
         pv[self._p_yy] = w_lon * sh ** 2 + w_lat * ch ** 2
         # bounds
         rows = self._rows
-        u_ref = np.stack([ref.steer, ref.accel], axis=1)
+        self._u_ref = u_ref = np.empty((N, NU))
+        u_ref[:, 0], u_ref[:, 1] = ref.steer, ref.accel
         e0 = z0 - np.array([ref.x[0], ref.y[0], ref.yaw[0], ref.speed[0], ref.steer[0], ref.accel[0]])
         lower, upper = self._l, self._u
         lower[:NX], upper[:NX] = e0, e0
@@ -239,7 +240,9 @@ class LtvMpcOsqp(GuardedMpc):
         r = rows["input"]
         lower[r:r + NU * N] = (low - u_ref).ravel()
         upper[r:r + NU * N] = (high - u_ref).ravel()
-        change = np.diff(np.vstack([previous_input, u_ref]), axis=0)  # reference change per step, k = 0..N-1
+        change = np.empty((N, NU))  # reference change per step, k = 0..N-1
+        change[0] = u_ref[0] - previous_input
+        change[1:] = u_ref[1:] - u_ref[:-1]
         r = rows["rate"]
         lower[r:r + NU * N] = (-step - change).ravel()
         upper[r:r + NU * N] = (step - change).ravel()
@@ -251,24 +254,26 @@ class LtvMpcOsqp(GuardedMpc):
         held = -ref.speed[1:] - max(0.0, -z0[ACC]) * self.params.accel_lag_s
         lower[r:r + N] = np.minimum(held, self._fastest_speed_error(e0, u_ref[:, 1], float(previous_input[1]))) - 0.01
         a_max = self.config.max_lat_accel_mps2
-        steer_state_ref = np.append(ref.steer[1:], ref.steer[-1])
+        steer_state_ref = np.concatenate((ref.steer[1:], ref.steer[-1:]))
         r = rows["lat"]
         upper[r:r + N] = a_max - lat_coeff * steer_state_ref
         upper[r + N:r + 2 * N] = a_max + lat_coeff * steer_state_ref
         # linear cost of the rate terms
-        change_next = np.vstack([change[1:], np.zeros((1, NU))])
-        self._q[self.nz:self.nz + NU * N] = (2 * self._rate_weights * (change - change_next)).ravel()
+        change_step = change.copy()  # this step's change less the next one's (none after the last)
+        change_step[:-1] -= change[1:]
+        self._q[self.nz:self.nz + NU * N] = (self._rate_weights_2 * change_step).ravel()
 
     def _fastest_speed_error(self, e0: np.ndarray, accel_ref: np.ndarray, previous_accel: float) -> np.ndarray:
         """The speed error at steps 1..N with the acceleration command raised as fast as the jerk limit allows
         (the highest speed the model can reach: its speed rows are only bounded below)."""
         dt, step, high = self.config.dt_s, float(self._input_step[1]), float(self._input_high[1])
+        from_state, from_input = dt * self.g_a, dt * (1.0 - self.g_a)
+        keep, take = self.e_a, 1.0 - self.e_a
         e_v, e_acc, command, reached = float(e0[V]), float(e0[ACC]), previous_accel, []
         for ref_accel in accel_ref.tolist():
             command = min(command + step, high)
             du = command - ref_accel
-            e_v, e_acc = e_v + dt * self.g_a * e_acc + dt * (1.0 - self.g_a) * du, \
-                self.e_a * e_acc + (1.0 - self.e_a) * du
+            e_v, e_acc = e_v + from_state * e_acc + from_input * du, keep * e_acc + take * du
             reached.append(e_v)
         return np.array(reached)
 
@@ -288,5 +293,5 @@ class LtvMpcOsqp(GuardedMpc):
             return SolveResult(False, np.zeros((0, NU)), iterations, str(result.info.status))
         self._x_prev = result.x
         du = result.x[self.nz:self.nz + self.nu].reshape(-1, NU)
-        inputs = np.stack([ref.steer, ref.accel], axis=1) + du
+        inputs = self._u_ref + du
         return SolveResult(True, inputs, iterations, str(result.info.status))
