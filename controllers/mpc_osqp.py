@@ -20,6 +20,9 @@ iteration limit on one step in four; at 1e-3 none do, and tracking stays within
 4 cm RMS), polish off (it doubled the solve time here without changing the applied
 input measurably), max_iter 1000 (at 200, 8 solves in 6 town episodes ran out, slowing hard for a tight
 turn or starting from a stop; they converge within 1000, and the usual solve takes under 100),
+check_termination 5 (at OSQP's default, 25, a solve converged in 13-20 iterations stops only at the 25th; a check
+at every iteration costs more than it saves), scaling 2 Ruiz passes (the default 10 are redone at every update,
+since the matrices change: 0.10 instead of 0.16 ms an update, and no more iterations),
 time_limit = the controller's time budget when one is set. At a standstill the controller holds the
 brakes without a solve (``GuardedMpc``): there the linearised model has no lateral dynamics.
 """
@@ -88,7 +91,8 @@ class LtvMpcOsqp(GuardedMpc):
         self._is = self.nz + self.nu + k
         self._build_cost()
         self._build_constraints()
-        settings = dict(eps_abs=1e-3, eps_rel=1e-3, max_iter=1000, polishing=False, warm_starting=True, verbose=False)
+        settings = dict(eps_abs=1e-3, eps_rel=1e-3, max_iter=1000, polishing=False, warm_starting=True, verbose=False,
+                        check_termination=5, scaling=2)
         if config.time_budget_ms is not None:
             settings["time_limit"] = config.time_budget_ms / 1e3
         self._solver = osqp.OSQP()
