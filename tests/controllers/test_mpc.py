@@ -53,6 +53,15 @@ def test_lane_change_violates_no_limit(lane_change):
     assert controller.stats.failures == 0
 
 
+def test_osqp_stops_a_converged_lane_change_solve_before_its_25th_iteration():
+    """OSQP checks termination every 5 iterations: at its default of 25, each of these solves ran to the 25th."""
+    record = run_closed_loop(SyntheticRoad.straight(), LtvMpcOsqp(PARAMS), EgoState(0.0, LANE_WIDTH_M, 0.0, 30.0), 4.0,
+                             lane_change_schedule(1.0, origin_index=1, offset=1))
+    iterations = np.array(record.iterations)
+    assert np.median(iterations) <= 20
+    assert np.all(iterations % 5 == 0)
+
+
 @pytest.mark.parametrize("name", sorted(CONTROLLERS))
 def test_90_degree_turn_of_radius_12_m_at_6_mps(name):
     record = run_closed_loop(SyntheticRoad.turn(12.0), CONTROLLERS[name](), EgoState(-60.0, 0.0, 0.0, 6.0), 30.0)
