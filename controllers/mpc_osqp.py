@@ -39,6 +39,8 @@ from controllers.vehicle import VehicleParams
 NX, NU = 6, 2
 X, Y, YAW, V, STEER, ACC = range(NX)
 _ACCEPTED = (1, 2)  # OSQP_SOLVED, OSQP_SOLVED_INACCURATE
+OSQP_SETTINGS = dict(eps_abs=1e-3, eps_rel=1e-3, max_iter=1000, polishing=False, warm_starting=True, verbose=False,
+                     check_termination=5, scaling=2)
 
 
 class _Pattern:
@@ -79,7 +81,9 @@ class LtvMpcOsqp(GuardedMpc):
 
     name = "osqp_ltv"
 
-    def __init__(self, params: VehicleParams = VehicleParams(), config: MpcConfig = MpcConfig()):
+    def __init__(self, params: VehicleParams = VehicleParams(), config: MpcConfig = MpcConfig(),
+                 osqp_settings: dict | None = None):
+        """``osqp_settings`` override ``OSQP_SETTINGS``, by OSQP's own names (an unknown name is a ValueError)."""
         super().__init__(params, config)
         N, dt = config.horizon, config.dt_s
         self.e_s, self.g_s, self.e_a, self.g_a = lag_factors(params, dt)
@@ -91,12 +95,14 @@ class LtvMpcOsqp(GuardedMpc):
         self._is = self.nz + self.nu + k
         self._build_cost()
         self._build_constraints()
-        settings = dict(eps_abs=1e-3, eps_rel=1e-3, max_iter=1000, polishing=False, warm_starting=True, verbose=False,
-                        check_termination=5, scaling=2)
+        settings = {**OSQP_SETTINGS, **(osqp_settings or {})}
         if config.time_budget_ms is not None:
             settings["time_limit"] = config.time_budget_ms / 1e3
         self._solver = osqp.OSQP()
-        self._solver.setup(self._P_pattern.build(), self._q, self._A_pattern.build(), self._l, self._u, **settings)
+        try:
+            self._solver.setup(self._P_pattern.build(), self._q, self._A_pattern.build(), self._l, self._u, **settings)
+        except ValueError as err:
+            raise ValueError(f"LtvMpcOsqp: osqp_settings {osqp_settings!r}: {err}") from err
         self._x_prev: np.ndarray | None = None
         lim = self.limits
         self._input_low = np.array([-lim.steer_rad, lim.accel_min_mps2])

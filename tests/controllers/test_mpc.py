@@ -144,6 +144,8 @@ def test_bad_weights_and_limits_are_errors():
         MpcWeights.from_diagonals(np.ones(3), np.ones(2), np.ones(2))
     with pytest.raises(ValueError, match="lower bound above upper"):
         MpcConfig(accel_bounds_mps2=(2.0, -2.0))
+    with pytest.raises(ValueError, match=r"LtvMpcOsqp: osqp_settings \{'check_terminaton': 5\}: .*check_terminaton"):
+        LtvMpcOsqp(PARAMS, osqp_settings={"check_terminaton": 5})
 
 
 @pytest.mark.parametrize("name", sorted(CONTROLLERS))

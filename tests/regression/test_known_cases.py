@@ -91,6 +91,7 @@ from planners.trajectory.planner import FrenetPlanner, TrajectoryConfig
 from scenarios.bodies import BodyTrails
 from scenarios.random_net import RandomNetConfig, generate_random_net
 from scenarios.world import SumoWorld, WorldConfig
+from tests.regression.controllers_as_found import OSQP_BEFORE_2026_12_24
 
 SOAK_CASES = [("highway", "dqn", 3001412, 1600.0), ("highway", "random", 3001625, 600.0),
               ("highway-exit", "dqn", 3001638, 1000.0), ("highway-exit", "random", 3001703, 1000.0),
@@ -302,7 +303,8 @@ def test_a_lane_change_given_up_over_the_line_minds_the_car_in_the_lane_it_strad
     monkeypatch.setattr(WorldModel, "leader_in_path", lambda self, margin_m=0.0: None)
     request.getfixturevalue("before_the_bodies")
     # and with no room asked for a lane change before a red light, as then (the room rules, later, stop that change)
-    as_then = replace(config, safety=SupervisorConfig(slow_lane_change_room_m=0.0, lane_change_room_s=0.0))
+    as_then = replace(config, safety=SupervisorConfig(slow_lane_change_room_m=0.0, lane_change_room_s=0.0),
+                      controller=OSQP_BEFORE_2026_12_24)
     assert [c.ego_at_fault for c in run_episode(as_then).collisions] == [True]
 
 @pytest.mark.parametrize("policy,seed", LEFT_TURNS)
@@ -661,7 +663,8 @@ def test_at_an_all_way_stop_a_car_that_came_after_the_ego_is_not_one_it_lacked_p
     # off from its line after it, drove into its side. Booked at fault (every all-way link gives way to every other),
     # it was the car's turn to wait: at an all-way stop the cars go by order of arrival
     town = generate_random_net(tmp_path, RandomNetConfig(seed=106, junctions="allway_stop", max_lanes=3))
-    config = RunConfig(scenario=town, policy="dqn", seed=3041083, density_veh_h_lane=150.0, duration_s=120.0)
+    config = RunConfig(scenario=town, policy="dqn", seed=3041083, density_veh_h_lane=150.0, duration_s=120.0,
+                       controller=OSQP_BEFORE_2026_12_24)  # with OSQP's settings since, the car passes behind
     collisions = run_episode(config).collisions
     assert [(c.other_id, c.kind, c.ego_at_fault) for c in collisions] == [("v66", "hit_from_side", False)]
     assert "came after the ego by order of arrival" in collisions[0].rule

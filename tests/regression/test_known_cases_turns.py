@@ -20,6 +20,7 @@ from planners.right_of_way import GapAcceptance
 from planners.trajectory.planner import TrajectoryConfig
 from scenarios.random_net import RandomNetConfig, generate_random_net
 from scenarios.world import WorldConfig
+from tests.regression.controllers_as_found import OSQP_BEFORE_2026_12_24
 
 # the towns, as `drivestack generate-net --junctions KIND --lanes N --size SIZE --seed SEED` wrote them
 TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
@@ -54,7 +55,8 @@ def test_a_truck_at_its_line_beside_the_exit_is_passed_and_one_turning_across_th
     as_found = replace(config, planner=TrajectoryConfig(curve_brake_onset_mps2=math.inf))
     assert collided_with(as_found) == []
     before = SupervisorConfig(gap_acceptance=GapAcceptance(line_stop_decel_mps2=0.0, waiting_outside_clearance_m=0.5))
-    assert collided_with(replace(as_found, safety=before)) == [("v30", "hit_while_standing")]
+    assert collided_with(replace(as_found, safety=before, controller=OSQP_BEFORE_2026_12_24)) == \
+        [("v30", "hit_while_standing")]
     later = replace(config, planner=TrajectoryConfig(curve_brake_onset_mps2=1.0))
     assert collided_with(later) == []
     stopped_inside = SupervisorConfig(gap_acceptance=GapAcceptance(line_stop_decel_mps2=0.0))
@@ -102,7 +104,7 @@ def test_a_truck_standing_inside_with_its_centre_outside_is_not_passed_as_if_it_
     config = RunConfig(scenario=towns[146], policy="random", seed=3046035, density_veh_h_lane=150.0, duration_s=120.0)
     assert collided_with(config) == []
     by_its_centre = SupervisorConfig(gap_acceptance=GapAcceptance(waiting_front_in_m=6.0))  # the truck's half length
-    assert collided_with(replace(config, safety=by_its_centre)) == [("v39", "front")]
+    assert collided_with(replace(config, safety=by_its_centre, controller=OSQP_BEFORE_2026_12_24)) == [("v39", "front")]
 
 
 def test_an_abort_comes_back_gently_and_the_next_change_waits_until_the_ego_has_stopped_swinging(towns):
