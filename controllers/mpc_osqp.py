@@ -135,7 +135,7 @@ class LtvMpcOsqp(GuardedMpc):
             P.add(self._iu(k[:-1], j), self._iu(k[1:], j), -2 * rate[j])
         P.add(self._is, self._is, 2e-3)
         self._P_pattern = P
-        self._rate_weights_2 = 2 * rate
+        self._twice_rate_weights = 2 * rate
         self._q = np.zeros(self.nvar)
         self._q[self._is] = c.slack
 
@@ -271,7 +271,7 @@ class LtvMpcOsqp(GuardedMpc):
         # linear cost of the rate terms
         change_step = change.copy()  # this step's change less the next one's (none after the last)
         change_step[:-1] -= change[1:]
-        self._q[self.nz:self.nz + NU * N] = (self._rate_weights_2 * change_step).ravel()
+        self._q[self.nz:self.nz + NU * N] = (self._twice_rate_weights * change_step).ravel()
 
     def _fastest_speed_error(self, e0: np.ndarray, accel_ref: np.ndarray, previous_accel: float) -> np.ndarray:
         """The speed error at steps 1..N with the acceleration command raised as fast as the jerk limit allows
