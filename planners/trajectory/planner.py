@@ -59,6 +59,7 @@ class TrajectoryConfig:
     clearing_accel_mps2: float = 2.5  # inside a junction entered without priority: clear it briskly
     clearing_lat_accel_mps2: float = 3.0
     merge_anticipation_s: float = 4.0  # a car ahead whose lane beside the ego's ends within this (at its speed) merges
+    waiting_to_come_in_mps: float = 3.0  # a car ahead beside, signalling into the ego's lane, slower than this: a leader
 
     def __post_init__(self) -> None:
         if not (self.dt_s > 0 and self.horizon_s >= 2 * self.dt_s):
@@ -91,6 +92,20 @@ def signalling_leaders(world: WorldModel, offset: int) -> list[Neighbour]:
     ahead = world.neighbours(offset + (1 if offset > 0 else -1))[0]  # None where there is no such lane
     signal_in = RIGHT if offset > 0 else LEFT
     return [ahead] if ahead is not None and ahead.gap_m > 0.0 and ahead.track.indicator == signal_in else []
+
+
+def waiting_to_come_in(world: WorldModel, offset: int, max_speed_mps: float) -> list[Neighbour]:
+    """The nearest car ahead in each lane beside the lane ``offset``, clear of the ego's front, that signals towards
+    it, standing or creeping (slower than ``max_speed_mps``): it waits to come in, as at the end of a lane it must
+    leave, and gets room (random town fsm 3,052,021: a car standing at its lane's end 40 m ahead signalled into the
+    ego's lane for 2 s, then turned into it 15 m ahead of the ego at 13 m/s, which only the AEB braked for)."""
+    found = []
+    for beside, signal_in in ((offset - 1, LEFT), (offset + 1, RIGHT)):
+        ahead = world.neighbours(beside)[0]  # None where there is no such lane
+        if ahead is not None and ahead.gap_m > 0.0 and ahead.track.indicator == signal_in \
+                and ahead.track.speed_mps < max_speed_mps:
+            found.append(ahead)
+    return found
 
 
 def long_vehicles_turning_beside(world: WorldModel, offset: int,
@@ -244,7 +259,8 @@ class FrenetPlanner:
         # during a lane change, mind the leader in the origin lane too
         leaders = [n for n in (world.neighbours(offset)[0], world.neighbours(0)[0] if offset else None,
                                world.leader_in_path(), *merging_leaders(world, offset, c.merge_anticipation_s),
-                               *signalling_leaders(world, offset), *turning_beside)
+                               *signalling_leaders(world, offset), *turning_beside,
+                               *waiting_to_come_in(world, offset, c.waiting_to_come_in_mps))
                    if n is not None]
         nearest = min(leaders, key=lambda n: n.gap_m, default=None)
         gap, leader_speed = (nearest.gap_m, nearest.track.speed_mps) if nearest is not None else (np.inf, 0.0)

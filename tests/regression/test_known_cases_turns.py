@@ -29,7 +29,8 @@ TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=142, iterations=10),
          RandomNetConfig(seed=144, junctions="traffic_light", max_lanes=3),
          RandomNetConfig(seed=146, junctions="allway_stop", iterations=10),
-         RandomNetConfig(seed=164, junctions="traffic_light", max_lanes=3))
+         RandomNetConfig(seed=164, junctions="traffic_light", max_lanes=3),
+         RandomNetConfig(seed=174, junctions="traffic_light", max_lanes=3))
 
 
 @pytest.fixture(scope="module")
@@ -143,3 +144,15 @@ def test_across_a_lane_change_a_car_ahead_is_braked_for_in_the_new_lane_not_fled
 
     monkeypatch.setattr(SafetySupervisor, "should_abort", also_for_the_car_ahead)
     assert collided_with(config) == [("v179", "hit_from_behind")]
+
+
+def test_a_car_standing_at_its_lanes_end_signalling_into_the_egos_lane_is_given_room(towns):
+    # round 17 (bench/soak.py --episodes 144 --seed 52000 --faults none), fsm 3,052,021 on town 174 at 250 veh/h: a car
+    # 40 m ahead in the lane to the left stopped at its lane's end 35 m before a junction, signalled right, into the
+    # ego's lane, and 2 s later turned into it, standing, 15 m ahead of the ego at 13 m/s; seen in its path only then,
+    # braked for by the AEB alone, it was hit (`front`, at fault). A car standing or creeping beside, signalling into
+    # the ego's lane, is now a leader for the planner (unit test in tests/planners/trajectory/test_planner.py)
+    config = RunConfig(scenario=towns[174], policy="fsm", seed=3052021, density_veh_h_lane=250.0, duration_s=30.0)
+    assert collided_with(config) == []
+    as_found = replace(config, planner=TrajectoryConfig(waiting_to_come_in_mps=0.0))
+    assert collided_with(as_found) == [("v97", "front")]

@@ -290,3 +290,19 @@ def test_a_car_ahead_signalling_into_the_lane_the_ego_changes_to_from_the_lane_b
     ahead_x = 2.35 + 2.5 + 6.0
     assert plan(LEFT, ahead_x) < 16.0
     assert min(plan(0, ahead_x), plan(RIGHT, ahead_x), plan(LEFT, 4.0), plan(LEFT, ahead_x, Maneuver.KEEP_LANE)) > 20.0
+
+
+def test_a_car_standing_beside_ahead_signalling_into_the_egos_lane_gets_room(straight_world):
+    """In lane 1 at 13 m/s, a car standing 40 m ahead in lane 2 signalling right, into the ego's lane, is braked for;
+    signalling away, not signalling, rolling at 8 m/s or level with the ego it is not (random town fsm 3,052,021: one
+    standing at its lane's end turned into the ego's lane 15 m ahead of it)."""
+    def plan(indicator: int, x: float = 40.0, speed: float = 0.0) -> float:
+        ego = EgoState(0.0, LANE_WIDTH_M, 0.0, 13.0)
+        world = straight_world(ego)
+        waiting = replace(track_at(0, x, 2 * LANE_WIDTH_M, speed), indicator=indicator)
+        world = straight_world(ego, assign_lanes([waiting], world.lanes, world.lanes.ego_lane.ego_s, 1.0))
+        return FrenetPlanner(TrajectoryConfig(horizon_s=4.0)).plan(world, Maneuver.KEEP_LANE).speed_mps[-1]
+
+    assert plan(RIGHT) < 6.0
+    assert min(plan(LEFT), plan(0), plan(RIGHT, speed=8.0), plan(RIGHT, x=3.0)) > 12.5
+    assert plan(RIGHT, speed=8.0) == pytest.approx(plan(0, speed=8.0))
