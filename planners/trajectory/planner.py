@@ -60,6 +60,7 @@ class TrajectoryConfig:
     clearing_lat_accel_mps2: float = 3.0
     merge_anticipation_s: float = 4.0  # a car ahead whose lane beside the ego's ends within this (at its speed) merges
     waiting_to_come_in_mps: float = 3.0  # a car ahead beside, signalling into the ego's lane, slower than this: a leader
+    waiting_to_come_in_room_m: float = 3.0  # ... braked for this much short of its rear: room for it to come in
 
     def __post_init__(self) -> None:
         if not (self.dt_s > 0 and self.horizon_s >= 2 * self.dt_s):
@@ -94,17 +95,25 @@ def signalling_leaders(world: WorldModel, offset: int) -> list[Neighbour]:
     return [ahead] if ahead is not None and ahead.gap_m > 0.0 and ahead.track.indicator == signal_in else []
 
 
-def waiting_to_come_in(world: WorldModel, offset: int, max_speed_mps: float) -> list[Neighbour]:
-    """The nearest car ahead in each lane beside the lane ``offset``, clear of the ego's front, that signals towards
-    it, standing or creeping (slower than ``max_speed_mps``): it waits to come in, as at the end of a lane it must
-    leave, and gets room (random town fsm 3,052,021: a car standing at its lane's end 40 m ahead signalled into the
-    ego's lane for 2 s, then turned into it 15 m ahead of the ego at 13 m/s, which only the AEB braked for)."""
+def waiting_to_come_in(world: WorldModel, offset: int, max_speed_mps: float, room_m: float) -> list[Neighbour]:
+    """The nearest car ahead in each lane beside the lane ``offset``, ``room_m`` clear of the ego's front, that signals
+    towards it, standing or creeping (slower than ``max_speed_mps``): it waits to come in, as at the end of a lane it must
+    leave, and is a leader ``room_m`` short of its rear, where SUMO's driver finds the gap it needs behind (random
+    town fsm 3,052,021: a car standing at its lane's end 40 m ahead signalled into the ego's lane for 2 s, then turned
+    into it 15 m ahead of the ego at 13 m/s, which only the AEB braked for). Only before a junction, and only for a
+    car with its rear before it: in a junction the lanes beside are other connections, and a signal there means a turn
+    (random 3,052,068 stopped 16 s inside for one in the other lane of its exit)."""
+    if world.ego.lane_id.startswith(":"):
+        return []
+    junction = world.route.junction
+    before_m = junction.distance_m if junction is not None else math.inf
     found = []
     for beside, signal_in in ((offset - 1, LEFT), (offset + 1, RIGHT)):
         ahead = world.neighbours(beside)[0]  # None where there is no such lane
-        if ahead is not None and ahead.gap_m > 0.0 and ahead.track.indicator == signal_in \
+        # one less than room_m ahead has no gap to come into ahead of the ego, nor would the ego's waiting give it one
+        if ahead is not None and room_m < ahead.gap_m < before_m and ahead.track.indicator == signal_in \
                 and ahead.track.speed_mps < max_speed_mps:
-            found.append(ahead)
+            found.append(replace(ahead, gap_m=ahead.gap_m - room_m))
     return found
 
 
@@ -260,7 +269,7 @@ class FrenetPlanner:
         leaders = [n for n in (world.neighbours(offset)[0], world.neighbours(0)[0] if offset else None,
                                world.leader_in_path(), *merging_leaders(world, offset, c.merge_anticipation_s),
                                *signalling_leaders(world, offset), *turning_beside,
-                               *waiting_to_come_in(world, offset, c.waiting_to_come_in_mps))
+                               *waiting_to_come_in(world, offset, c.waiting_to_come_in_mps, c.waiting_to_come_in_room_m))
                    if n is not None]
         nearest = min(leaders, key=lambda n: n.gap_m, default=None)
         gap, leader_speed = (nearest.gap_m, nearest.track.speed_mps) if nearest is not None else (np.inf, 0.0)

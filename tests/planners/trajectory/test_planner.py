@@ -293,16 +293,26 @@ def test_a_car_ahead_signalling_into_the_lane_the_ego_changes_to_from_the_lane_b
 
 
 def test_a_car_standing_beside_ahead_signalling_into_the_egos_lane_gets_room(straight_world):
-    """In lane 1 at 13 m/s, a car standing 40 m ahead in lane 2 signalling right, into the ego's lane, is braked for;
-    signalling away, not signalling, rolling at 8 m/s or level with the ego it is not (random town fsm 3,052,021: one
+    """In lane 1 at 13 m/s, a car standing 40 m ahead in lane 2 signalling right, into the ego's lane, is braked for,
+    3 m short of its rear; signalling away, not signalling, rolling at 8 m/s, less than 3 m clear of the ego's front,
+    with its rear past a junction ahead, or the ego inside a junction, it is not (random town fsm 3,052,021: one
     standing at its lane's end turned into the ego's lane 15 m ahead of it)."""
-    def plan(indicator: int, x: float = 40.0, speed: float = 0.0) -> float:
+    def plan(indicator: int, x: float = 40.0, speed: float = 0.0, junction_m: float | None = None,
+             lane_id: str | None = None, horizon_s: float = 4.0):
         ego = EgoState(0.0, LANE_WIDTH_M, 0.0, 13.0)
         world = straight_world(ego)
         waiting = replace(track_at(0, x, 2 * LANE_WIDTH_M, speed), indicator=indicator)
         world = straight_world(ego, assign_lanes([waiting], world.lanes, world.lanes.ego_lane.ego_s, 1.0))
-        return FrenetPlanner(TrajectoryConfig(horizon_s=4.0)).plan(world, Maneuver.KEEP_LANE).speed_mps[-1]
+        if junction_m is not None:
+            world = replace(world, route=replace(world.route, junction=JunctionAhead(junction_m, "M", 20.0, ())))
+        if lane_id is not None:
+            world = replace(world, ego=replace(world.ego, lane_id=lane_id))
+        return FrenetPlanner(TrajectoryConfig(horizon_s=horizon_s)).plan(world, Maneuver.KEEP_LANE)
 
-    assert plan(RIGHT) < 6.0
-    assert min(plan(LEFT), plan(0), plan(RIGHT, speed=8.0), plan(RIGHT, x=3.0)) > 12.5
-    assert plan(RIGHT, speed=8.0) == pytest.approx(plan(0, speed=8.0))
+    assert plan(RIGHT).speed_mps[-1] < 6.0
+    stopped = plan(RIGHT, horizon_s=12.0)
+    assert stopped.speed_mps[-1] < 0.5 and stopped.x[-1] < 40.0 - 0.5 * (4.5 + 4.7) - 3.0
+    assert plan(RIGHT, junction_m=60.0).speed_mps[-1] < 6.0
+    passed = (plan(LEFT), plan(0), plan(RIGHT, speed=8.0), plan(RIGHT, x=7.0), plan(RIGHT, junction_m=20.0),
+              plan(RIGHT, lane_id=":j_0_0"))
+    assert min(p.speed_mps[-1] for p in passed) > 12.5
