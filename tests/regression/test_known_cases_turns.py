@@ -148,7 +148,7 @@ def test_across_a_lane_change_a_car_ahead_is_braked_for_in_the_new_lane_not_fled
 
 def test_a_car_standing_at_its_lanes_end_signalling_into_the_egos_lane_is_given_room(towns):
     # round 17 (bench/soak.py --episodes 144 --seed 52000 --faults none), fsm 3,052,021 on town 174 at 250 veh/h: a car
-    # 40 m ahead in the lane to the left stopped at its lane's end 35 m before a junction, signalled right, into the
+    # 40 m ahead in the lane to the left stopped at that lane's end, the junction's line, signalled right, into the
     # ego's lane, and 2 s later turned into it, standing, 15 m ahead of the ego at 13 m/s; seen in its path only then,
     # braked for by the AEB alone, it was hit (`front`, at fault). A car standing or creeping beside, signalling into
     # the ego's lane, is now a leader for the planner (unit test in tests/planners/trajectory/test_planner.py)
