@@ -143,7 +143,9 @@ def test_across_a_lane_change_a_car_ahead_is_braked_for_in_the_new_lane_not_fled
             and self.gap_is_safe(world, 0, margin=self.config.abort_gap_factor) is not None)
 
     monkeypatch.setattr(SafetySupervisor, "should_abort", also_for_the_car_ahead)
-    assert collided_with(config) == [("v179", "hit_from_behind")]
+    # as found also in that the queue's car, signalling into the ego's lane, was no leader then (round 17's rule)
+    as_found = replace(config, planner=TrajectoryConfig(waiting_to_come_in_mps=0.0))
+    assert collided_with(as_found) == [("v179", "hit_from_behind")]
 
 
 def test_a_car_standing_at_its_lanes_end_signalling_into_the_egos_lane_is_given_room(towns):
