@@ -102,6 +102,8 @@ class LtvMpcOsqp(GuardedMpc):
         try:
             self._solver.setup(self._P_pattern.build(), self._q, self._A_pattern.build(), self._l, self._u, **settings)
         except ValueError as err:
+            if not osqp_settings:
+                raise
             raise ValueError(f"LtvMpcOsqp: osqp_settings {osqp_settings!r}: {err}") from err
         self._x_prev: np.ndarray | None = None
         lim = self.limits
@@ -197,7 +199,8 @@ class LtvMpcOsqp(GuardedMpc):
 
     # --- per step ----------------------------------------------------------------------------
 
-    def _update(self, z0: np.ndarray, ref: Reference, previous_input: np.ndarray) -> None:
+    def _update(self, z0: np.ndarray, ref: Reference, previous_input: np.ndarray) -> np.ndarray:
+        """The QP's values for this step; returns the reference inputs (N, 2) the solution's deviations add to."""
         p, N, dt = self.params, self.config.horizon, self.config.dt_s
         L, lr = p.wheelbase_m, p.cg_to_rear_m
         psi, v, steer = ref.yaw[:-1], ref.speed[:-1], ref.steer
@@ -241,7 +244,7 @@ class LtvMpcOsqp(GuardedMpc):
         pv[self._p_yy] = w_lon * sh ** 2 + w_lat * ch ** 2
         # bounds
         rows = self._rows
-        self._u_ref = u_ref = np.empty((N, NU))
+        u_ref = np.empty((N, NU))
         u_ref[:, 0], u_ref[:, 1] = ref.steer, ref.accel
         e0 = z0 - np.array([ref.x[0], ref.y[0], ref.yaw[0], ref.speed[0], ref.steer[0], ref.accel[0]])
         lower, upper = self._l, self._u
@@ -272,6 +275,7 @@ class LtvMpcOsqp(GuardedMpc):
         change_step = change.copy()  # this step's change less the next one's (none after the last)
         change_step[:-1] -= change[1:]
         self._q[self.nz:self.nz + NU * N] = (self._twice_rate_weights * change_step).ravel()
+        return u_ref
 
     def _fastest_speed_error(self, e0: np.ndarray, accel_ref: np.ndarray, previous_accel: float) -> np.ndarray:
         """The speed error at steps 1..N with the acceleration command raised as fast as the jerk limit allows
@@ -288,7 +292,7 @@ class LtvMpcOsqp(GuardedMpc):
         return np.array(reached)
 
     def _solve(self, z0: np.ndarray, ref: Reference, previous_input: np.ndarray) -> SolveResult:
-        self._update(z0, ref, previous_input)
+        u_ref = self._update(z0, ref, previous_input)
         solver = self._solver
         solver.update(Px=self._P_pattern.data(), Ax=self._A_pattern.data(), q=self._q, l=self._l, u=self._u)
         if self._x_prev is not None:
@@ -303,5 +307,5 @@ class LtvMpcOsqp(GuardedMpc):
             return SolveResult(False, np.zeros((0, NU)), iterations, str(result.info.status))
         self._x_prev = result.x
         du = result.x[self.nz:self.nz + self.nu].reshape(-1, NU)
-        inputs = self._u_ref + du
+        inputs = u_ref + du
         return SolveResult(True, inputs, iterations, str(result.info.status))

@@ -90,9 +90,15 @@ def signalling_leaders(world: WorldModel, offset: int) -> list[Neighbour]:
     changing left from the lane beyond the ego's target as the ego changed right, 2.4 m ahead of its front)."""
     if offset == 0:
         return []
-    ahead = world.neighbours(offset + (1 if offset > 0 else -1))[0]  # None where there is no such lane
-    signal_in = RIGHT if offset > 0 else LEFT
-    return [ahead] if ahead is not None and ahead.gap_m > 0.0 and ahead.track.indicator == signal_in else []
+    ahead = _signalling_into(world, offset + (1 if offset > 0 else -1), offset)
+    return [ahead] if ahead is not None and ahead.gap_m > 0.0 else []
+
+
+def _signalling_into(world: WorldModel, lane: int, into: int) -> Neighbour | None:
+    """The nearest car ahead in the lane ``lane`` if it signals towards the lane ``into`` beside it (None where there
+    is no such lane)."""
+    ahead = world.neighbours(lane)[0]
+    return ahead if ahead is not None and ahead.track.indicator == (RIGHT if lane > into else LEFT) else None
 
 
 def waiting_to_come_in(world: WorldModel, offset: int, max_speed_mps: float, room_m: float) -> list[Neighbour]:
@@ -108,11 +114,10 @@ def waiting_to_come_in(world: WorldModel, offset: int, max_speed_mps: float, roo
     junction = world.route.junction
     before_m = junction.distance_m if junction is not None else math.inf
     found = []
-    for beside, signal_in in ((offset - 1, LEFT), (offset + 1, RIGHT)):
-        ahead = world.neighbours(beside)[0]  # None where there is no such lane
+    for beside in (offset - 1, offset + 1):
+        ahead = _signalling_into(world, beside, offset)
         # one less than room_m ahead has no gap to come into ahead of the ego, nor would the ego's waiting give it one
-        if ahead is not None and room_m < ahead.gap_m < before_m and ahead.track.indicator == signal_in \
-                and ahead.track.speed_mps < max_speed_mps:
+        if ahead is not None and room_m < ahead.gap_m < before_m and ahead.track.speed_mps < max_speed_mps:
             found.append(replace(ahead, gap_m=ahead.gap_m - room_m))
     return found
 

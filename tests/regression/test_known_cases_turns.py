@@ -22,6 +22,9 @@ from scenarios.random_net import RandomNetConfig, generate_random_net
 from scenarios.world import WorldConfig
 from tests.regression.controllers_as_found import OSQP_BEFORE_2026_12_24
 
+# before round 17 (2026-12-24, fifth session) a car standing beside, signalling into the ego's lane, was no leader
+NOT_LETTING_IN = TrajectoryConfig(waiting_to_come_in_mps=0.0)
+
 # the towns, as `drivestack generate-net --junctions KIND --lanes N --size SIZE --seed SEED` wrote them
 TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=125, junctions="right_before_left", max_lanes=1),
@@ -144,8 +147,7 @@ def test_across_a_lane_change_a_car_ahead_is_braked_for_in_the_new_lane_not_fled
 
     monkeypatch.setattr(SafetySupervisor, "should_abort", also_for_the_car_ahead)
     # as found also in that the queue's car, signalling into the ego's lane, was no leader then (round 17's rule)
-    as_found = replace(config, planner=TrajectoryConfig(waiting_to_come_in_mps=0.0))
-    assert collided_with(as_found) == [("v179", "hit_from_behind")]
+    assert collided_with(replace(config, planner=NOT_LETTING_IN)) == [("v179", "hit_from_behind")]
 
 
 def test_a_car_standing_at_its_lanes_end_signalling_into_the_egos_lane_is_given_room(towns):
@@ -156,5 +158,4 @@ def test_a_car_standing_at_its_lanes_end_signalling_into_the_egos_lane_is_given_
     # the ego's lane, is now a leader for the planner (unit test in tests/planners/trajectory/test_planner.py)
     config = RunConfig(scenario=towns[174], policy="fsm", seed=3052021, density_veh_h_lane=250.0, duration_s=30.0)
     assert collided_with(config) == []
-    as_found = replace(config, planner=TrajectoryConfig(waiting_to_come_in_mps=0.0))
-    assert collided_with(as_found) == [("v97", "front")]
+    assert collided_with(replace(config, planner=NOT_LETTING_IN)) == [("v97", "front")]
