@@ -546,26 +546,32 @@ class WorldModel:
         lane = self.lanes.ego_lane
         return self.ego.speed_mps * math.sin(self.ego.yaw - float(lane.pose_at(lane.ego_s)[2]))
 
-    def leader_in_path(self, margin_m: float = 0.3) -> Neighbour | None:
+    def leader_in_path(self, margin_m: float = 0.3, toward_d: float | None = None) -> Neighbour | None:
         """The nearest track ahead on the ego's road whose body, with ``margin_m`` beside each, overlaps the ego's
         width, whatever lane either is assigned to: straddling a lane line (a change begun or given up) the ego's
         body is in both lanes, and a car lying at an angle to the lane (stopped halfway through a change) reaches
-        across it with an end."""
-        key = ("in_path", margin_m)
+        across it with an end. With ``toward_d`` (the lateral offset in the ego's lane the ego is steering to), the
+        width it sweeps on its way there: a car centred in the lane beyond the target reaches into it with its body
+        (random town 3,054,105: a truck stopping halfway through a change away from the ego's target lane, its centre
+        in the lane beyond, its rear in the target, was no leader until the ego's own body reached it)."""
+        key = ("in_path", margin_m, toward_d)
         if key not in self._neighbours:
-            ego_d, half_ego = self.ego.d, 0.5 * self.ego_width_m + margin_m
+            ego_d = self.ego.d
+            low, high = (ego_d, ego_d) if toward_d is None else (min(ego_d, toward_d), max(ego_d, toward_d))
+            half_ego = 0.5 * self.ego_width_m + margin_m
             ahead = None
             for track in self.tracks:
-                if track.lane_index is not None and track.s >= 0.0 and (ahead is None or track.s < ahead.s) \
-                        and abs(track.d - ego_d) < half_ego + self._half_breadth_m(track):
-                    ahead = track
+                if track.lane_index is not None and track.s >= 0.0 and (ahead is None or track.s < ahead.s):
+                    aside_m = max(low - track.d, track.d - high, 0.0)  # from the swept width's middle line
+                    if aside_m < half_ego + self._half_breadth_m(track, aside_m):
+                        ahead = track
             self._neighbours[key] = None if ahead is None else self._ahead(ahead)
         return self._neighbours[key]
 
-    def _half_breadth_m(self, track: Track) -> float:
+    def _half_breadth_m(self, track: Track, aside_m: float) -> float:
         """Half the breadth across the ego's lane of the track's body, lying along its heading (along the lane where
-        it has none)."""
-        far_aside = abs(track.d - self.ego.d) > 0.5 * (self.ego_width_m + track.length_m) + 1.0
+        it has none), ``aside_m`` beside the ego."""
+        far_aside = aside_m > 0.5 * (self.ego_width_m + track.length_m) + 1.0
         if far_aside or not math.isfinite(track.heading_rad):
             return 0.5 * track.width_m  # too far aside to reach over whichever way it lies, or no heading
         lane = self.lanes.ego_lane

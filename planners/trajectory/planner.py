@@ -270,9 +270,11 @@ class FrenetPlanner:
     def _speed_profile(self, world: WorldModel, path: LanePath, offset: int, frame: FrenetFrame):
         c = self.config
         turning_beside, let_by = long_vehicles_turning_beside(world, offset, c)
-        # during a lane change, mind the leader in the origin lane too
+        # during a lane change, mind the leader in the origin lane too, and any body ahead across the ego's way to
+        # its lateral target (the target lane's centre, in the ego lane's frame)
+        in_path = world.leader_in_path(toward_d=world.ego.d - path.ego_d)
         leaders = [n for n in (world.neighbours(offset)[0], world.neighbours(0)[0] if offset else None,
-                               world.leader_in_path(), *merging_leaders(world, offset, c.merge_anticipation_s),
+                               in_path, *merging_leaders(world, offset, c.merge_anticipation_s),
                                *signalling_leaders(world, offset), *turning_beside,
                                *waiting_to_come_in(world, offset, c.waiting_to_come_in_mps, c.waiting_to_come_in_room_m))
                    if n is not None]

@@ -290,7 +290,7 @@ def test_a_partial_dropout_that_thins_the_tracks_out_is_noticed(monkeypatch):
     as_before = replace(config, sensing=PerceptionConfig(tracker=three_per_frame))
     assert run_episode(as_before).metrics["degraded_s"] < 20.0  # noticed late
     # and the collision it led to, now also stopped by the AEB on the car the changing ego overlaps as it reappears
-    monkeypatch.setattr(WorldModel, "leader_in_path", lambda self, margin_m=0.0: None)
+    monkeypatch.setattr(WorldModel, "leader_in_path", lambda self, margin_m=0.0, toward_d=None: None)
     assert [c.ego_at_fault for c in run_episode(as_before).collisions] == [True]
 
 
@@ -300,7 +300,7 @@ def test_a_lane_change_given_up_over_the_line_minds_the_car_in_the_lane_it_strad
     config = RunConfig(scenario="town", policy="fsm", seed=6115, duration_s=35.0, world=AS_FOUND)
     result = run_episode(config)
     assert [c for c in result.collisions if c.ego_at_fault] == []
-    monkeypatch.setattr(WorldModel, "leader_in_path", lambda self, margin_m=0.0: None)
+    monkeypatch.setattr(WorldModel, "leader_in_path", lambda self, margin_m=0.0, toward_d=None: None)
     request.getfixturevalue("before_the_bodies")
     # and with no room asked for a lane change before a red light, as then (the room rules, later, stop that change)
     as_then = replace(config, safety=SupervisorConfig(slow_lane_change_room_m=0.0, lane_change_room_s=0.0),
@@ -515,7 +515,7 @@ def test_in_a_queue_the_ego_does_not_creep_into_a_car_lying_across_the_lane_line
     config = RunConfig(scenario=towns[61], policy="random", seed=3026048, density_veh_h_lane=100.0, duration_s=120.0)
     assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
     request.getfixturevalue("before_the_lane_change_rules")
-    monkeypatch.setattr(WorldModel, "_half_breadth_m", lambda self, track: 0.5 * track.width_m)
+    monkeypatch.setattr(WorldModel, "_half_breadth_m", lambda self, track, aside_m: 0.5 * track.width_m)
     remember = MultiObjectTracker._remember_headings
     monkeypatch.setattr(MultiObjectTracker, "_remember_headings",
                         lambda self, tracks, box_yaw: remember(self, tracks[:0], box_yaw[:0]))

@@ -1,4 +1,4 @@
-"""Episodes of the random towns found in the soaks of rounds 11-16 (docs/reliability.md), each a collision in or out
+"""Episodes of the random towns found in the soaks of rounds 11-18 (docs/reliability.md), each a collision in or out
 of a turn or a departure from the road: every one must end without one now, and the rule that prevents it must be
 what does.
 
@@ -16,6 +16,7 @@ from hierarchy.faults import FAULT_KINDS
 from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import run_episode
 from hierarchy.supervisor import SafetySupervisor, SupervisorConfig
+from hierarchy.types import WorldModel
 from planners.right_of_way import GapAcceptance
 from planners.trajectory.planner import TrajectoryConfig
 from scenarios.random_net import RandomNetConfig, generate_random_net
@@ -33,7 +34,8 @@ TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=144, junctions="traffic_light", max_lanes=3),
          RandomNetConfig(seed=146, junctions="allway_stop", iterations=10),
          RandomNetConfig(seed=164, junctions="traffic_light", max_lanes=3),
-         RandomNetConfig(seed=174, junctions="traffic_light", max_lanes=3))
+         RandomNetConfig(seed=174, junctions="traffic_light", max_lanes=3),
+         RandomNetConfig(seed=184, junctions="traffic_light", max_lanes=3))
 
 
 @pytest.fixture(scope="module")
@@ -159,3 +161,18 @@ def test_a_car_standing_at_its_lanes_end_signalling_into_the_egos_lane_is_given_
     config = RunConfig(scenario=towns[174], policy="fsm", seed=3052021, density_veh_h_lane=250.0, duration_s=30.0)
     assert collided_with(config) == []
     assert collided_with(replace(config, planner=NOT_LETTING_IN)) == [("v97", "front")]
+
+
+def test_a_change_brakes_for_a_truck_whose_rear_reaches_into_the_target_lane(towns, monkeypatch):
+    # round 18 (bench/soak.py --episodes 144 --seed 54000 --faults none), random 3,054,105 on town 184 at 250 veh/h: the
+    # ego changed left at 10 m/s towards a 12-m truck 30 m ahead that was itself changing left, out of the ego's target
+    # lane, as it braked for a queue; its centre crossed into the lane beyond, and there it stopped, 0.15 rad to its
+    # lane, its rear 1 m into the ego's target. No leader by its centre, it was in the path only once the ego's own
+    # body reached it, 1.3 m short (`front`, at fault). The planner now brakes for a body ahead anywhere across the
+    # width the ego sweeps on its way to its lateral target (unit test in tests/planners/trajectory/test_planner.py)
+    config = RunConfig(scenario=towns[184], policy="random", seed=3054105, density_veh_h_lane=250.0, duration_s=90.0)
+    assert collided_with(config) == []
+    in_path = WorldModel.leader_in_path
+    monkeypatch.setattr(WorldModel, "leader_in_path",
+                        lambda self, margin_m=0.3, toward_d=None: in_path(self, margin_m))  # the ego's body only
+    assert collided_with(config) == [("v115", "front")]

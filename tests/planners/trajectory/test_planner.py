@@ -262,6 +262,25 @@ def test_a_car_in_the_next_lane_that_a_straddling_ego_overlaps_is_a_leader(strai
     assert centred.leader_in_path() is None and ref.speed_mps[-1] > 11.0
 
 
+def test_a_change_brakes_for_a_body_reaching_into_its_target_lane_from_the_lane_beyond(straight_world):
+    """Random town 3,054,105: a 12-m truck stopping halfway through a change away from the ego's target lane, its
+    centre in the lane beyond, its rear 1 m into the target, was no leader until the ego's own body reached it."""
+    def change_left(track_y: float):
+        ego = EgoState(0.0, 0.0, 0.0, 9.0)
+        world = straight_world(ego)
+        truck = Track(0, np.array([30.0, track_y, 1.0, 0.0]), np.zeros((4, 4)), length_m=12.0, width_m=2.5,
+                      heading_rad=0.0)
+        world = straight_world(ego, assign_lanes([truck], world.lanes, world.lanes.ego_lane.ego_s, 1.0))
+        return world, FrenetPlanner(TrajectoryConfig(horizon_s=8.0)).plan(world, Maneuver.CHANGE_LEFT)
+
+    reaching_in, ref = change_left(1.5 * LANE_WIDTH_M + 0.25)  # its right side 1 m over the line
+    assert reaching_in.neighbours(1)[0] is None and reaching_in.leader_in_path() is None  # by centre, and the ego's body
+    assert reaching_in.leader_in_path(toward_d=LANE_WIDTH_M).track.track_id == 0
+    assert ref.x[-1] < 30.0 + 8.0 * 1.0 - 0.5 * (12.0 + 4.7) and ref.speed_mps[-1] < 1.5  # behind it, at its speed
+    centred, ref = change_left(2 * LANE_WIDTH_M)  # in its own lane: passed
+    assert centred.leader_in_path(toward_d=LANE_WIDTH_M) is None and ref.speed_mps[-1] > 8.9
+
+
 def test_on_a_road_limited_to_urban_speeds_the_ego_pulls_away_as_briskly_as_a_queue_discharges():
     """The urban car-following (1.0 s headway, 2.0 m/s^2) below 60 km/h; the highway's (1.5 s, 1.5 m/s^2) above."""
     def start_accel(speed_limit_mps: float) -> float:
