@@ -44,6 +44,15 @@ def towns(tmp_path_factory) -> dict[int, Path]:
     return {town.seed: generate_random_net(folder, town) for town in TOWNS}
 
 
+@pytest.fixture
+def body_in_the_egos_path_only(monkeypatch) -> None:
+    """Before round 18 (2026-12-24, sixth session) a body ahead was in the ego's path only where it overlapped the
+    ego's body, not the width the ego sweeps on its way to its lateral target."""
+    in_path = WorldModel.leader_in_path
+    monkeypatch.setattr(WorldModel, "leader_in_path",
+                        lambda self, margin_m=0.3, toward_d=None: in_path(self, margin_m))
+
+
 def collided_with(config: RunConfig) -> list[tuple[str, str]]:
     """The other vehicle and the kind of each collision of the episode."""
     return [(c.other_id, c.kind) for c in run_episode(config).collisions]
@@ -70,12 +79,14 @@ def test_a_truck_at_its_line_beside_the_exit_is_passed_and_one_turning_across_th
 
 
 @pytest.mark.parametrize("policy,seed,truck", [("random", 3045015, "v85"), ("fsm", 3045093, "v91")])
-def test_in_a_double_left_turn_a_truck_passing_in_the_outer_lane_is_let_by_at_the_line(towns, policy, seed, truck):
+def test_in_a_double_left_turn_a_truck_passing_in_the_outer_lane_is_let_by_at_the_line(towns, policy, seed, truck,
+                                                                                      request):
     # round 13 (bench/soak.py --episodes 144 --seed 45000 --faults none), town 134 at 250 veh/h: moving off towards a
     # triple left turn, the ego was passed in the lane to its right by a 12-m truck at 10-13 m/s, which braked for the
     # turn beside it; laid along its chord, the truck's body swept into the ego's lane (random: `front`, at fault)
     config = RunConfig(scenario=towns[134], policy=policy, seed=seed, density_veh_h_lane=250.0, duration_s=40.0)
     assert collided_with(config) == []
+    request.getfixturevalue("body_in_the_egos_path_only")  # as found (fsm: round 18's rule brakes for it too)
     beside = collided_with(replace(config, planner=TrajectoryConfig(long_vehicle_m=math.inf)))
     assert [other for other, _ in beside] == [truck]
 
@@ -163,7 +174,7 @@ def test_a_car_standing_at_its_lanes_end_signalling_into_the_egos_lane_is_given_
     assert collided_with(replace(config, planner=NOT_LETTING_IN)) == [("v97", "front")]
 
 
-def test_a_change_brakes_for_a_truck_whose_rear_reaches_into_the_target_lane(towns, monkeypatch):
+def test_a_change_brakes_for_a_truck_whose_rear_reaches_into_the_target_lane(towns, request):
     # round 18 (bench/soak.py --episodes 144 --seed 54000 --faults none), random 3,054,105 on town 184 at 250 veh/h: the
     # ego changed left at 10 m/s towards a 12-m truck 30 m ahead that was itself changing left, out of the ego's target
     # lane, as it braked for a queue; its centre crossed into the lane beyond, and there it stopped, 0.15 rad to its
@@ -172,7 +183,5 @@ def test_a_change_brakes_for_a_truck_whose_rear_reaches_into_the_target_lane(tow
     # width the ego sweeps on its way to its lateral target (unit test in tests/planners/trajectory/test_planner.py)
     config = RunConfig(scenario=towns[184], policy="random", seed=3054105, density_veh_h_lane=250.0, duration_s=90.0)
     assert collided_with(config) == []
-    in_path = WorldModel.leader_in_path
-    monkeypatch.setattr(WorldModel, "leader_in_path",
-                        lambda self, margin_m=0.3, toward_d=None: in_path(self, margin_m))  # the ego's body only
+    request.getfixturevalue("body_in_the_egos_path_only")
     assert collided_with(config) == [("v115", "front")]
