@@ -557,12 +557,13 @@ class WorldModel:
         key = ("in_path", margin_m, toward_d)
         if key not in self._neighbours:
             ego_d = self.ego.d
-            low, high = (ego_d, ego_d) if toward_d is None else (min(ego_d, toward_d), max(ego_d, toward_d))
+            target_d = ego_d if toward_d is None else toward_d
+            low, high = min(ego_d, target_d), max(ego_d, target_d)
             half_ego = 0.5 * self.ego_width_m + margin_m
             ahead = None
             for track in self.tracks:
                 if track.lane_index is not None and track.s >= 0.0 and (ahead is None or track.s < ahead.s):
-                    aside_m = max(low - track.d, track.d - high, 0.0)  # from the swept width's middle line
+                    aside_m = max(low - track.d, track.d - high, 0.0)  # its centre beside the ego centre's way
                     if aside_m < half_ego + self._half_breadth_m(track, aside_m):
                         ahead = track
             self._neighbours[key] = None if ahead is None else self._ahead(ahead)
