@@ -444,7 +444,9 @@ class JunctionAhead:
     ``exit_lane`` the lane the ego leaves it by, ``foe_lane_ids`` every lane (approach or
     internal) of a connection the ego's gives way to. A turn that crosses oncoming traffic may
     wait inside the junction, ``wait_at_m`` past the stop line at the end of internal lane
-    ``wait_lane`` (SUMO's internal junction); there ``distance_m`` is negative.
+    ``wait_lane`` (SUMO's internal junction); there ``distance_m`` is negative. ``ways_apart``: the other
+    connections through it that meet the ego's nowhere, each from its approach lane on along its exit lane, so a
+    car on one can be predicted along it rather than straight on.
     """
 
     distance_m: float
@@ -459,6 +461,7 @@ class JunctionAhead:
     foe_link_states: tuple[str, ...] = ()
     area_xy: np.ndarray | None = None  # the junction's outline, (n, 2)
     phase_over: bool = False  # inside, waiting: the ego's own green has ended; it clears the junction first
+    ways_apart: tuple[LanePath, ...] = ()
 
     @property
     def gives_way(self) -> bool:

@@ -61,7 +61,8 @@ class GapAcceptance:
     min_turn_rate_radps: float = 0.1  # a track turning faster is predicted along its turn too
     crossing_lookahead_m: float = 40.0
     crossing_clearance_m: float = 0.5  # beside both bodies, when a crossing track is in the ego's way
-    priority_crossing_clearance_m: float = 0.25  # the same, for a moving car whose connection gives way to the ego's
+    priority_crossing_clearance_m: float = 0.25  # the same, for a car whose connection gives way to the ego's (one
+    # standing outside the junction: at its line, below)
     waiting_outside_clearance_m: float = 0.25  # the same, for a standing one waiting at its line outside the junction
     waiting_front_in_m: float = 1.0  # a standing car with its front at most this far into the junction waits at its line
     check_view: bool = True  # count a car where the sensors cannot see
@@ -539,20 +540,26 @@ def moving_heading_rad(track: Track) -> float:
     return track.heading_rad if forwards else math.remainder(track.heading_rad + math.pi, 2 * math.pi)
 
 
-def predicted_motions(track: Track, steps_s: np.ndarray, config: GapAcceptance,
-                      foes: tuple[FoePath, ...] = ()) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Where a moving track may be at ``steps_s`` ahead, and heading which way: straight on (``moving_heading_rad``);
-    along each of the ``foes``' connections it drives on, at its speed; and, while its filter sees it turn
-    (``Track.turn_rate_radps`` beyond ``min_turn_rate_radps``), along that turn (random town 3,023,141: a car
-    turning left out of the junction beside the ego, predicted straight on, passed clear of the ego's path, and
-    turning met the ego's front; its filter saw the turn 1 s late, the net's connection at once)."""
+def predicted_motions(track: Track, steps_s: np.ndarray, config: GapAcceptance, foes: tuple[FoePath, ...] = (),
+                      ways_apart: tuple[LanePath, ...] = ()) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Where a moving track may be at ``steps_s`` ahead, and heading which way: along each of the ``foes``'
+    connections and ``ways_apart`` it drives on, at its speed; straight on (``moving_heading_rad``) unless on one
+    of ``ways_apart`` (dqn 3,054,009 on town 184: a truck leaving the junction towards the ego where the road bends,
+    predicted straight on, cut across the ego's lane 40 m short of the junction, and the ego stopped there, to be
+    run into from behind); and, while its filter sees it turn (``Track.turn_rate_radps`` beyond
+    ``min_turn_rate_radps``), along that turn (random town 3,023,141: a car turning left out of the junction beside
+    the ego, predicted straight on, passed clear of the ego's path, and turning met the ego's front; its filter saw
+    the turn 1 s late, the net's connection at once)."""
     speed, heading = track.speed_mps, moving_heading_rad(track)
-    motions = [(track.mean[:2] + (speed * steps_s)[:, None] * np.array([math.cos(heading), math.sin(heading)]),
-                np.full(len(steps_s), heading))]
-    for foe in foes:
-        on, s = _on_path(track, foe.path, config)
-        if on and s < foe.path.length_m:  # its front on the path, its body along the chord to its rear, as SUMO's
-            motions.append(bodies_along(foe.path, s + track.length_m / 2 + speed * steps_s, track.length_m))
+
+    def along(paths) -> list[tuple[np.ndarray, np.ndarray]]:  # its front on each, its body along the chord, as SUMO's
+        return [bodies_along(path, s + track.length_m / 2 + speed * steps_s, track.length_m) for path in paths
+                for on, s in (_on_path(track, path, config),) if on and s < path.length_m]
+
+    motions = along(ways_apart) or [(track.mean[:2] + (speed * steps_s)[:, None] * np.array([math.cos(heading),
+                                                                                           math.sin(heading)]),
+                                     np.full(len(steps_s), heading))]
+    motions += along(foe.path for foe in foes)
     rate = track.turn_rate_radps
     if abs(rate) >= config.min_turn_rate_radps:
         headings = heading + rate * steps_s
@@ -597,6 +604,27 @@ def _gap_to_moving_m(track: Track, points: np.ndarray, headings: np.ndarray, ste
     if clear_s + config.margin_s < enters_s or arrive_s > passed_s + config.margin_s:
         return None
     return gap
+
+
+def standing_clearance_m(track: Track, lies_rad: float, junction: JunctionAhead, foe: int | None,
+                         config: GapAcceptance) -> float:
+    """How far from a standing track's body, lying along ``lies_rad`` on the junction's foe connection ``foe`` (or
+    None), the ego's passes: ``crossing_clearance_m``; ``waiting_outside_clearance_m`` for one waiting at its line
+    outside the junction; ``priority_crossing_clearance_m`` for one on a connection that gives way to the ego's; plus
+    twice its position's standard deviation.
+
+    At its line: the ego's exit lane runs 0.5-1 m beside a truck at the line of the lane beside it; stopped for it
+    mid-turn, the ego stood with its nose over that lane's line, and the truck, setting off, drove into it (town
+    3,043,118). Giving way: a truck waiting inside to turn left across the ego's way stood 0.64 m beside the ego's
+    path, and the ego stopped by it in the junction for 15 s, in the way of the traffic it had priority over, while
+    the truck waited for it (dqn 3,054,009 on town 184)."""
+    if _waiting_at_its_line(track, lies_rad, junction.area_xy, config):
+        clearance = config.waiting_outside_clearance_m
+    elif foe is not None and not junction.foes[foe].yields_to_it:
+        clearance = config.priority_crossing_clearance_m
+    else:
+        clearance = config.crossing_clearance_m
+    return clearance + 2.0 * math.sqrt(float(np.max(np.linalg.eigvalsh(track.covariance[:2, :2]))))
 
 
 def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, ego_width_m: float,
@@ -648,9 +676,13 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
                 return sweeps[clearance_m]
 
             own_green = clearing and foe is not None and states[foe] in ("g", "G")
+            # on a way apart, it is predicted along it unless it may also take a connection the ego has the right
+            # of way over, which is not predicted along
+            apart = () if any(on and s < f.path.length_m for f in junction.foes if not f.yields_to_it
+                              for on, s in (_on_path(track, f.path, config),)) else junction.ways_apart
             gaps = [_gap_to_moving_m(track, points, headings, steps, path, sweep, front_s, ego_speed_mps,
                                      ego_length_m, ego_width_m, clearance, own_green, config)
-                    for points, headings in predicted_motions(track, steps, config, yielded_to)]
+                    for points, headings in predicted_motions(track, steps, config, yielded_to, apart)]
             if all(gap is None for gap in gaps):
                 continue
             gap = min(gap for gap in gaps if gap is not None)
@@ -662,12 +694,7 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
         else:
             lies = _heading_at(junction.foes[foe].path, track.mean[None, :2]) if foe is not None \
                 else track.heading_rad
-            # one waiting outside, at its line, is passed as closely as a car that gives way: the ego's exit lane
-            # runs 0.5-1 m beside a truck at the line of the lane beside it; stopped for it mid-turn, the ego stood
-            # with its nose over that lane's line, and the truck, setting off, drove into it (town 3,043,118)
-            outside = _waiting_at_its_line(track, lies, junction.area_xy, config)
-            clearance = (config.waiting_outside_clearance_m if outside else config.crossing_clearance_m) \
-                + 2.0 * math.sqrt(float(np.max(np.linalg.eigvalsh(track.covariance[:2, :2]))))
+            clearance = standing_clearance_m(track, lies, junction, foe, config)
             gap = travel_to_standing_m(path, ego_length_m, ego_width_m, track, lies, clearance,
                                        config.crossing_lookahead_m)
             if gap is None:

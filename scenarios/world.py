@@ -721,7 +721,8 @@ class SumoWorld:
 
     def _junction_map(self, lane: str, to_lane: str, via: str) -> JunctionAhead:
         """The junction as the connection from ``lane`` to ``to_lane`` meets it, from the net (distance and signal
-        states are the caller's): its way through, the foes' paths that meet it, its exit lane, its waiting point."""
+        states are the caller's): its way through, the foes' paths that meet it, the ways through it that do not,
+        its exit lane, its waiting point."""
         sumo, road = self._sumo, self.road
         connections = [c for c in road.net.getLane(lane).getOutgoing() if c.getToLane().getID() == to_lane]
         through = road.via_lanes(connections[0]) if connections else ([via] if via else [])
@@ -734,7 +735,7 @@ class SumoWorld:
         ours = road.path_through(through) if through else None
         ego_size = (self.config.ego_length_m, self.config.ego_width_m)
         traffic_sizes = sorted({(v.length_m, v.width_m) for v in self.scenario.vehicle_types} | {ego_size})
-        foes, foe_lanes = [], set(yielded)
+        foes, foe_lanes, apart = [], set(yielded), []
         for approach in sorted(approaches - {lane}):  # a car from the ego's own lane is a leader or a follower
             gives_way_to = approach in yielded
             approach_lane = road.net.getLane(approach)
@@ -754,6 +755,7 @@ class SumoWorld:
                         and contact[1] + ego_size[0] > BODY_CONTACT_PAST_LINE_M:
                     met = (contact[0], contact[2], math.nan)
                 if met is None:  # the two never come close (e.g. into side by side lanes)
+                    apart.append(road.path_through([approach, *chain, conn.getToLane().getID()]))
                     continue
                 meeting.append((chain, foe, met, contact))
                 if gives_way_to:
@@ -770,7 +772,7 @@ class SumoWorld:
         wait_at = sumo.lane.getLength(wait_lane) if wait_lane else 0.0
         area = np.asarray(node.getShape(), dtype=float)[:, :2] if len(node.getShape()) >= 3 else None
         return JunctionAhead(0.0, "", crossing, tuple(foes), road.path_through([to_lane]), frozenset(foe_lanes),
-                             turn, wait_at, wait_lane, area_xy=area)
+                             turn, wait_at, wait_lane, area_xy=area, ways_apart=tuple(apart))
 
     def outcome(self) -> str | None:
         """Why the episode ends now: 'collision', 'off_road', 'goal', 'wrong_exit' (the end of a route re-planned

@@ -404,6 +404,46 @@ def test_a_truck_waiting_at_its_line_beside_the_ego_s_exit_is_passed_closer_than
                             config) is not None
 
 
+def test_a_truck_standing_beside_the_path_on_a_connection_that_gives_way_to_the_ego_s_is_passed_closer():
+    """dqn 3,054,009 on town 184: a 12-m truck waiting inside to turn left across the ego's way stood 0.64 m beside
+    the ego's path; at 0.5 m the ego stopped by it inside the junction for 15 s, in the way of the traffic it had
+    priority over, while the truck waited for it. On a connection that gives way to the ego's, it is passed at
+    ``priority_crossing_clearance_m``; on one the ego yields to, or on none, at ``crossing_clearance_m``."""
+    area = np.array([[0.0, -5.0], [20.0, -5.0], [20.0, 15.0], [0.0, 15.0]])
+    path = replace(TURN_AND_EXIT, ego_s=1.0)
+    x = 12.0 - 1.85 / 2 - 2.5 / 2 - 0.6  # 0.6 m between the two bodies on the straight exit
+    truck = Track(10, np.array([x, 17.0, 0.0, 0.0]), np.eye(4) * 0.01, length_m=12.0, width_m=2.5, lane_index=None,
+                  heading_rad=-math.pi / 2)
+    southbound = LanePath.of_polyline("north_in_0", np.array([[x, 215.0], [x, 15.0], [x, 0.0]]), 3.5, 13.9)
+
+    def standing_on(yields_to_it):
+        foe = FoePath(southbound, 200.0, 210.0, 20.0, math.pi / 2, yields_to_it=yields_to_it)
+        return replace(junction(), distance_m=-1.0, area_xy=area, foes=(foe,))
+
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (truck,), standing_on(yields_to_it=False)) is None
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (truck,), standing_on(yields_to_it=True)) is not None
+    assert crossing_in_path(path, 3.0, 4.7, 1.85, (truck,), replace(standing_on(False), foes=())) is not None
+
+
+def test_a_car_leaving_the_junction_on_a_way_apart_is_predicted_along_it_not_straight_on():
+    """dqn 3,054,009 on town 184: a truck leaving the junction towards the ego where the road bends, predicted
+    straight on, cut across the ego's approach 40 m short of the junction, and the ego braked to a stop there, to be
+    run into from behind. On one of the junction's ``ways_apart`` (and on no connection the ego has priority over) a
+    car is predicted along that way."""
+    area = np.array([[-10.0, -12.0], [20.0, -12.0], [20.0, 12.0], [-10.0, 12.0]])
+    approach = LanePath.of_polyline("west_in_0", np.array([[-40.0, 28.25], [-10.0, -1.75], [60.0, -1.75]]), 3.5, 13.9)
+    path = replace(approach, ego_s=30.0 * math.sqrt(2.0) - 20.0 - 2.35)  # its front 20 m short of the bend
+    way_apart = LanePath.of_polyline("east_in_0", np.array([[60.0, 1.75], [-8.56, 1.75], [-38.56, 31.75]]), 3.5, 13.9)
+    leaving = Track(11, np.array([-5.0, 1.75, -14.0, 0.0]), np.eye(4) * 0.04, lane_index=None)  # westbound, inside
+    bare = replace(junction(), distance_m=20.0, area_xy=area, foes=())
+    assert crossing_in_path(path, 10.0, 4.7, 1.85, (leaving,), bare).reason == "crossing_traffic"  # straight on
+    apart = replace(bare, ways_apart=(way_apart,))
+    assert crossing_in_path(path, 10.0, 4.7, 1.85, (leaving,), apart) is None
+    # on a connection the ego has priority over too, which is not predicted along: straight on as well
+    giving_way = FoePath(way_apart, 10.0, 60.0, 30.0, math.pi / 2, yields_to_it=False)
+    assert crossing_in_path(path, 10.0, 4.7, 1.85, (leaving,), replace(apart, foes=(giving_way,))) is not None
+
+
 def test_for_a_truck_standing_in_its_way_the_ego_waits_short_of_the_conflict_zones_it_would_stand_in():
     """The same truck waited for the oncoming traffic the ego, stopped just short of the truck, then held up: the ego
     waits short of the oncoming lane's conflict zone instead; inside that zone already, just short of the truck."""

@@ -97,6 +97,16 @@ def test_the_minor_road_yields_to_the_major_one_and_not_the_other_way(nets):
     assert reason_to_wait(major, (car_on(from_south, from_south.conflict_s - 20.0, 8.0),), 8.0, 4.7) is None
 
 
+def test_the_ways_through_that_meet_the_egos_nowhere_run_on_along_their_exit_lanes(nets):
+    straight_on = junction_seen_on(nets["priority"], ("w_in", "e_out"))
+    ends = {(way.lane_ids[0], way.lane_ids[-1]) for way in straight_on.ways_apart}
+    # the oncoming straight way and right turn and the right turn from the north pass clear of the ego's way east
+    assert ends == {("e_in_0", "w_out_0"), ("e_in_0", "n_out_0"), ("n_in_0", "w_out_0")}
+    foes = {(f.path.lane_ids[0], f.link[1]) for f in straight_on.foes}
+    assert not any((way.lane_ids[0], way.lane_ids[1]) in foes for way in straight_on.ways_apart)
+    assert all(way.length_m > 120.0 + 100.0 for way in straight_on.ways_apart)  # approach, junction, exit lane
+
+
 def test_a_trucks_body_turning_into_the_road_beside_the_ego_widens_the_conflict_to_the_egos_line(nets):
     """The major road's left turn into the road the minor-road ego comes from: the two centre lines cross 6.9 m past
     the ego's line, but a 12-m truck of the traffic, laid along the chord of its turn, sweeps over the line, and the

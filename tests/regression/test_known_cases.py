@@ -171,7 +171,7 @@ def along_velocity(track):
     return math.atan2(track.mean[3], track.mean[2])
 
 
-def straight_on_only(track, steps_s, config, foes=()):
+def straight_on_only(track, steps_s, config, foes=(), ways_apart=()):
     """The crossing check's prediction as it was: straight on alone (along the velocity, with ``along_velocity``)."""
     return predicted_motions(track, steps_s, config)[:1]
 
@@ -189,7 +189,7 @@ def before_the_curve_braking(monkeypatch):
 
 
 @pytest.fixture
-def before_the_bodies(monkeypatch):
+def before_the_bodies(monkeypatch, before_the_ways_apart):
     """The stack before 2026-12-22: conflict zones where the centre lines cross (not where the bodies may touch), a
     track crossing the ego's path predicted straight on, and no rule holding a lane change short of a junction where
     ways cross; the episodes found before then meet their situations again."""
@@ -209,7 +209,7 @@ def before_the_signals(monkeypatch):
 
 
 @pytest.fixture
-def before_the_lane_change_rules(monkeypatch):
+def before_the_lane_change_rules(monkeypatch, before_the_ways_apart):
     """The stack before 2026-12-23: a lane change could start inside a junction and close behind the car ahead in the
     lane it left, and the lateral plan ran in time alone, kept however far the ego fell behind it."""
     monkeypatch.setattr(SafetySupervisor, "_in_junction", lambda self, world: False)
@@ -551,7 +551,7 @@ def test_at_a_walk_a_route_lane_change_is_not_begun_just_short_of_a_junction(req
 
 
 def test_no_lane_change_starts_inside_a_junction_nor_past_a_car_it_would_reach_before_it_is_out_of_its_lane(
-        tmp_path, monkeypatch):
+        tmp_path, monkeypatch, request):
     # nominal random-town soak round 9, random 3,033,013 on town 92 (generate-net --lanes 3 --seed 92 --size 14) at
     # 250 veh/h: the route's change right, refused before a left turn, was approved 0.4 m into it (the room rule saw no
     # junction ahead once inside one); carried through the turn beside a car taking the other connection, the ego was
@@ -568,6 +568,7 @@ def test_no_lane_change_starts_inside_a_junction_nor_past_a_car_it_would_reach_b
     town = generate_random_net(tmp_path, RandomNetConfig(seed=92, iterations=14, max_lanes=3))
     config = RunConfig(scenario=town, policy="random", seed=3033013, density_veh_h_lane=250.0, duration_s=120.0)
     assert run_episode(config).outcome == "goal"
+    request.getfixturevalue("before_the_ways_apart")
     with monkeypatch.context() as as_then:
         as_then.setattr(SafetySupervisor, "_in_junction", lambda self, world: False)
         assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("cut_in", True)]
@@ -656,7 +657,8 @@ def test_a_car_the_ego_yields_to_standing_at_its_line_may_set_off_at_once(town_1
     assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("right_of_way", True)]
 
 
-def test_at_an_all_way_stop_a_car_that_came_after_the_ego_is_not_one_it_lacked_priority_over(tmp_path):
+def test_at_an_all_way_stop_a_car_that_came_after_the_ego_is_not_one_it_lacked_priority_over(tmp_path,
+                                                                                              before_the_ways_apart):
     # nominal soak on round 10's towns (bench/soak.py --episodes 144 --seed 41000 --faults none), dqn 3,041,083 on
     # town 106 (generate-net --junctions allway_stop --lanes 3 --seed 106) at 150 veh/h: the ego stopped at its line
     # 10 s before the car stopped at its own, went, stopped inside for a car crossing its path, and the car, moving

@@ -58,7 +58,8 @@ def collided_with(config: RunConfig) -> list[tuple[str, str]]:
     return [(c.other_id, c.kind) for c in run_episode(config).collisions]
 
 
-def test_a_truck_at_its_line_beside_the_exit_is_passed_and_one_turning_across_the_entry_is_waited_for_at_it(towns):
+def test_a_truck_at_its_line_beside_the_exit_is_passed_and_one_turning_across_the_entry_is_waited_for_at_it(towns,
+                                                                                                           request):
     # round 12 (bench/soak.py --episodes 144 --seed 43000 --faults none), dqn 3,043,118 on town 125 at 150 veh/h, with
     # the IDM alone slowing for the turn, as found: turning right, the ego stopped mid-turn for a 12-m truck waiting at
     # its line in the lane beside its exit (0.5-0.7 m from its sweep, inside 0.5 m plus twice the track's standard
@@ -69,6 +70,7 @@ def test_a_truck_at_its_line_beside_the_exit_is_passed_and_one_turning_across_th
     config = RunConfig(scenario=towns[125], policy="dqn", seed=3043118, density_veh_h_lane=150.0, duration_s=80.0)
     as_found = replace(config, planner=TrajectoryConfig(curve_brake_onset_mps2=math.inf))
     assert collided_with(as_found) == []
+    request.getfixturevalue("before_the_ways_apart")  # the counterfactuals as found
     before = SupervisorConfig(gap_acceptance=GapAcceptance(line_stop_decel_mps2=0.0, waiting_outside_clearance_m=0.5))
     assert collided_with(replace(as_found, safety=before, controller=OSQP_BEFORE_2026_12_24)) == \
         [("v30", "hit_while_standing")]
@@ -87,11 +89,12 @@ def test_in_a_double_left_turn_a_truck_passing_in_the_outer_lane_is_let_by_at_th
     config = RunConfig(scenario=towns[134], policy=policy, seed=seed, density_veh_h_lane=250.0, duration_s=40.0)
     assert collided_with(config) == []
     request.getfixturevalue("body_in_the_egos_path_only")  # as found (fsm: round 18's rule brakes for it too)
+    request.getfixturevalue("before_the_ways_apart")
     beside = collided_with(replace(config, planner=TrajectoryConfig(long_vehicle_m=math.inf)))
     assert [other for other, _ in beside] == [truck]
 
 
-def test_braking_for_a_turn_gently_and_early_the_ego_is_not_caught_beside_a_truck_in_it(towns):
+def test_braking_for_a_turn_gently_and_early_the_ego_is_not_caught_beside_a_truck_in_it(towns, request):
     # round 11 (bench/soak.py --episodes 144 --seed 42000 --faults none), fsm 3,042,057 on town 114 at 250 veh/h: the
     # reference took the IDM's ease towards the falling curve limit into a double right turn at 10 m/s (15 m/s^2 of
     # lateral acceleration), the MPC braked at 5 m/s^2 short of it, and a 12-m truck in the outer lane, catching up at
@@ -99,6 +102,7 @@ def test_braking_for_a_turn_gently_and_early_the_ego_is_not_caught_beside_a_truc
     config = RunConfig(scenario=towns[114], policy="fsm", seed=3042057, density_veh_h_lane=250.0, duration_s=110.0)
     assert collided_with(config) == []
     as_found = TrajectoryConfig(curve_brake_onset_mps2=math.inf, long_vehicle_m=math.inf)
+    request.getfixturevalue("before_the_ways_apart")
     assert collided_with(replace(config, planner=as_found)) == [("v128", "hit_from_behind")]
 
 
@@ -113,13 +117,14 @@ def test_a_truck_changing_lanes_as_it_leaves_a_turn_keeps_its_body_on_the_path_i
     assert collided_with(as_sumo_has_it) == [("v130", "front")]
 
 
-def test_a_truck_standing_inside_with_its_centre_outside_is_not_passed_as_if_it_waited_at_its_line(towns):
+def test_a_truck_standing_inside_with_its_centre_outside_is_not_passed_as_if_it_waited_at_its_line(towns, request):
     # round 14, random 3,046,035 on town 146 (all-way stops) at 150 veh/h: in a junction filling up, the ego stood
     # facing a 12-m truck standing on its connection inside, its front 5 m in and its centre just outside; taken for
     # one waiting at its line, it was passed at 0.25 m (plus twice its deviation), its box estimated 0.4 m short of its
     # body. Each time the check let go, the ego crept on: from 0.75 m to 5 cm in 70 s, then into it (`front`, at fault)
     config = RunConfig(scenario=towns[146], policy="random", seed=3046035, density_veh_h_lane=150.0, duration_s=120.0)
     assert collided_with(config) == []
+    request.getfixturevalue("before_the_ways_apart")
     by_its_centre = SupervisorConfig(gap_acceptance=GapAcceptance(waiting_front_in_m=6.0))  # the truck's half length
     assert collided_with(replace(config, safety=by_its_centre, controller=OSQP_BEFORE_2026_12_24)) == [("v39", "front")]
 
@@ -185,3 +190,19 @@ def test_a_change_brakes_for_a_truck_whose_rear_reaches_into_the_target_lane(tow
     assert collided_with(config) == []
     request.getfixturevalue("body_in_the_egos_path_only")
     assert collided_with(config) == [("v115", "front")]
+
+
+def test_a_truck_leaving_the_junction_where_the_road_bends_is_predicted_along_its_lane_not_across_the_egos(
+        towns, request):
+    # round 18, dqn 3,054,009 on town 184 at 250 veh/h: halfway through a change left on its green, 40 m short of the
+    # junction, the ego braked at up to 8 m/s^2 to a stop for trucks leaving the junction towards it: the road bends
+    # there, and predicted straight on they cut across its lane; a truck in the lane it was changing into ran into it
+    # (`hit_from_behind`). On a way through the junction that meets the ego's nowhere, a car is now predicted along
+    # it and its exit lane; past that stop, a truck waiting inside to turn left across the ego's way stood 0.64 m
+    # beside its path and held the ego by it, inside, for 15 s: a car standing on a connection that gives way to the
+    # ego's is now passed at `priority_crossing_clearance_m` (unit tests in tests/planners/test_right_of_way.py)
+    config = RunConfig(scenario=towns[184], policy="dqn", seed=3054009, density_veh_h_lane=250.0, duration_s=125.0)
+    result = run_episode(config)
+    assert result.collisions == () and result.metrics["distance_km"] > 0.55  # 0.45 km as found: on through the junction
+    request.getfixturevalue("before_the_ways_apart")
+    assert collided_with(config) == [("v127", "hit_from_behind")]

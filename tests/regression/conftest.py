@@ -1,0 +1,20 @@
+"""Fixtures the known cases share: the stack as it was before a rule, so a case's counterfactual replays as found."""
+
+from dataclasses import replace
+
+import pytest
+
+from planners import right_of_way
+from scenarios.world import SumoWorld
+
+
+@pytest.fixture
+def before_the_ways_apart(monkeypatch) -> None:
+    """The stack before 2026-12-24's seventh session: a car on a way through the junction that meets the ego's nowhere
+    was predicted straight on, and one standing on a connection that gives way to the ego's was passed as any other."""
+    junction_map = SumoWorld._junction_map
+    monkeypatch.setattr(SumoWorld, "_junction_map",
+                        lambda self, *args: replace(junction_map(self, *args), ways_apart=()))
+    clearance = right_of_way.standing_clearance_m
+    monkeypatch.setattr(right_of_way, "standing_clearance_m",
+                        lambda track, lies_rad, junction, foe, config: clearance(track, lies_rad, junction, None, config))
