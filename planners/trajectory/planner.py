@@ -138,8 +138,15 @@ def long_vehicles_turning_beside(world: WorldModel, offset: int,
     entry_heading = float(path.pose_at(path.ego_s + junction.distance_m)[2])
     exit_heading = float(junction.exit_lane.pose_at(0.0)[2])
     outer = offset + (RIGHT if math.remainder(exit_heading - entry_heading, math.tau) > 0.0 else LEFT)
-    if not world.lanes.has_lane(outer) or world.lane_left_m(outer) < junction.distance_m + junction.crossing_m:
-        return [], None  # no lane there, or it does not turn with the ego's
+    if not world.lanes.has_lane(outer):
+        return [], None
+    # it turns with the ego's on the route, or into another exit by a way whose bodies may touch the ego's (fsm
+    # 3,055,144 on town 181: a 12-m truck turning left from the outer lane into a sharper exit set off beside the
+    # ego on the same green and swept it from the side)
+    beside_lane = world.lanes.paths[outer].lane_id
+    if world.lane_left_m(outer) < junction.distance_m + junction.crossing_m and not any(
+            f.link[0] == beside_lane and math.isnan(f.angle_rad) for f in junction.foes):
+        return [], None
     ahead, behind = world.neighbours(outer)
     leaders, let_by = [], None
     if ahead is not None and ahead.track.length_m >= config.long_vehicle_m:

@@ -35,6 +35,7 @@ TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=146, junctions="allway_stop", iterations=10),
          RandomNetConfig(seed=164, junctions="traffic_light", max_lanes=3),
          RandomNetConfig(seed=174, junctions="traffic_light", max_lanes=3),
+         RandomNetConfig(seed=181, iterations=12, max_lanes=3),
          RandomNetConfig(seed=184, junctions="traffic_light", max_lanes=3))
 
 
@@ -206,3 +207,17 @@ def test_a_truck_leaving_the_junction_where_the_road_bends_is_predicted_along_it
     assert result.collisions == () and result.metrics["distance_km"] > 0.55  # 0.45 km as found: on through the junction
     request.getfixturevalue("before_the_ways_apart")
     assert collided_with(config) == [("v127", "hit_from_behind")]
+
+
+def test_a_truck_turning_from_the_lane_beside_into_another_exit_by_a_way_touching_the_egos_is_let_by(towns):
+    # round 18's fault soak (bench/soak.py --episodes 150 --seed 55000 --faults random-all --duration 60), fsm
+    # 3,055,144 on town 181 at 200 veh/h: at the line of a left turn, a 12-m truck in the lane to the right, whose way
+    # turns left too, into a sharper exit, and whose body may touch the ego's (no rule between the two in the net),
+    # crept up beside the ego through the red; on the green both moved off, and the truck swept the ego from the side
+    # 3.7 s later (`hit_from_side`). The long vehicle turning beside is let by at the line now also where the lane
+    # beside leaves the route by such a way (unit test in tests/planners/trajectory/test_planner.py)
+    config = RunConfig(scenario=towns[181], policy="fsm", seed=3055144, density_veh_h_lane=200.0, duration_s=60.0,
+                       random_faults=True, random_fault_kinds=FAULT_KINDS)
+    assert collided_with(config) == []
+    no_long_vehicle_rule = replace(config, planner=TrajectoryConfig(long_vehicle_m=math.inf))
+    assert collided_with(no_long_vehicle_rule) == [("v36", "hit_from_side")]

@@ -6,7 +6,18 @@ import pytest
 
 from hierarchy.run.closed_loop import LANE_WIDTH_M, SyntheticRoad
 from hierarchy.stack import assign_lanes
-from hierarchy.types import LEFT, RIGHT, EgoState, JunctionAhead, LanePath, Maneuver, RouteContext, Track, WorldModel
+from hierarchy.types import (
+    LEFT,
+    RIGHT,
+    EgoState,
+    FoePath,
+    JunctionAhead,
+    LanePath,
+    Maneuver,
+    RouteContext,
+    Track,
+    WorldModel,
+)
 from planners.trajectory.frenet import FrenetFrame
 from planners.trajectory.planner import FrenetPlanner, TrajectoryConfig, long_vehicles_turning_beside
 from planners.trajectory.quintic import Quintic, lane_change_duration_s
@@ -161,6 +172,22 @@ def test_near_a_double_turn_a_truck_in_the_outer_lane_is_followed_or_let_by_at_t
     waits = FrenetPlanner(config).plan(closing, Maneuver.KEEP_LANE)
     goes = FrenetPlanner(config).plan(free, Maneuver.KEEP_LANE)
     assert waits.speed_mps[-1] < goes.speed_mps[-1] - 2.0  # it heads for a stop at the line
+
+
+def test_a_truck_turning_from_the_outer_lane_into_another_exit_by_a_way_touching_the_egos_is_let_by_too():
+    """fsm 3,055,144 on town 181: a 12-m truck in the outer lane, whose lane leaves the ego's route, turned into a
+    sharper exit than the ego's on the same green by a way whose bodies may touch the ego's (no rule between the two
+    in the net), set off beside the ego and swept it from the side."""
+    config = TrajectoryConfig()
+    other_exit = world_before_double_left_turn(-21.0, 6.0, outer_turns=False)
+    assert long_vehicles_turning_beside(other_exit, 0, config) == ([], None)
+    junction = other_exit.route.junction
+    touching = FoePath(other_exit.lanes.paths[-1], 200.0, 210.0, 8.0, math.nan, link=("lane_0", ":j_4_0"))
+    with_way = replace(other_exit, route=replace(other_exit.route, junction=replace(junction, foes=(touching,))))
+    assert long_vehicles_turning_beside(with_way, 0, config) == ([], "passing")
+    crossing = replace(touching, angle_rad=math.pi / 2)  # a way whose centre line crosses the ego's: the gap's
+    with_crossing = replace(other_exit, route=replace(other_exit.route, junction=replace(junction, foes=(crossing,))))
+    assert long_vehicles_turning_beside(with_crossing, 0, config) == ([], None)
 
 
 def test_a_replanned_lane_change_starts_from_how_the_ego_moves_not_from_the_old_plan(straight_world):
