@@ -60,7 +60,7 @@ from dataclasses import dataclass, field, fields
 import numpy as np
 
 from hierarchy.layers import TacticalPolicy, reset_if_supported
-from hierarchy.types import ALL_WAY_STOP, Decision, GiveWay, JunctionAhead, Maneuver, Neighbour, WorldModel
+from hierarchy.types import ALL_WAY_STOP, LEFT, RIGHT, Decision, GiveWay, JunctionAhead, Maneuver, Neighbour, WorldModel
 from hierarchy.validation import require_finite
 from planners.right_of_way import (
     GapAcceptance,
@@ -118,6 +118,8 @@ class SupervisorConfig:
     aeb_time_to_collision_s: float = 1.5
     aeb_release_time_to_collision_s: float = 3.0
     abort_gap_factor: float = 0.5
+    abort_stop_decel_mps2: float = 4.0  # a change is aborted only where the ego can stop braking at this in the lane
+    # it is in before that lane ends
     merging_horizon_s: float = 2.0
     min_lane_change_speed_mps: float = 5.0
     slow_lane_change_room_m: float = 20.0  # slower than that, a lane change starts only with this much room ahead
@@ -391,7 +393,8 @@ class SafetySupervisor:
         ego's leader, braked for in this lane; taking the ego back over the line for it does not help and, slowing
         into a queue, stopped it on the line. A change not yet across is
         also aborted when the ego has slowed into a queue (unless the route needs it): creeping sideways at walking
-        pace cannot be steered cleanly. Not a return from an abort (``returning``): the ego straddles the line, the
+        pace cannot be steered cleanly. Never where the lane it is in ends before the ego could stop in it
+        (``_would_run_out_of_lane``). Not a return from an abort (``returning``): the ego straddles the line, the
         lane SUMO places it in flips as it creeps, and each flip would abort the return towards the other lane. On
         degraded perception the ego stays in the lane it is in: a change not across is aborted, one across is
         finished there, never taken back over the boundary.
@@ -399,6 +402,8 @@ class SafetySupervisor:
         c, route = self.config, world.route
         if world.perception_degraded or world.actuator_fault is not None:
             return target_offset != 0  # cross no boundary on untrusted tracks or actuators: stay in this lane
+        if self._would_run_out_of_lane(world, target_offset):
+            return False
         if target_offset != 0 and not returning and world.ego.speed_mps < c.min_lane_change_speed_mps \
                 and route.required_lane_offset * target_offset <= 0:
             return True
@@ -406,6 +411,21 @@ class SafetySupervisor:
         # ego stopped on the line and was hit there from behind 24 s later)
         return self.gap_is_safe(world, target_offset, margin=c.abort_gap_factor, ahead_too=target_offset != 0) \
             is not None
+
+    def _would_run_out_of_lane(self, world: WorldModel, target_offset: int) -> bool:
+        """Whether an abort now would leave the ego in a lane that stops nearer than it could stop in it (braking at
+        ``abort_stop_decel_mps2``), with no car in the target lane beside it: the change goes on. That lane is the
+        one the ego is in while not across, else the one it left, on the side it still straddles towards. Round 19's
+        fsm 3,056,108: aborted 5 m before its lane's end at 7 m/s for a car closing behind in the target lane, the
+        ego overran the end into the junction; there, placed in the target lane, it was sent back towards the lane
+        it had left, stopped, and that car ran into it."""
+        stay = 0 if target_offset != 0 else (LEFT if world.ego.d > 0.0 else RIGHT)
+        speed = world.ego.speed_mps
+        if not world.lanes.has_lane(stay) or not world.lane_is_dropped(stay) \
+                or world.lane_left_m(stay) >= speed ** 2 / (2.0 * self.config.abort_stop_decel_mps2):
+            return False
+        return all(n is None or n.gap_m > 0.0 for n in world.neighbours(target_offset, self.config.merging_horizon_s,
+                                                                          True))
 
     def emergency_brake(self, world: WorldModel) -> bool:
         """AEB: brake fully while the time to collision with the leader, or a track the ego's body overlaps, is short

@@ -9,7 +9,7 @@ import pytest
 from hierarchy.run.closed_loop import LANE_WIDTH_M
 from hierarchy.stack import assign_lanes
 from hierarchy.supervisor import SafetySupervisor, SupervisorConfig, rss_safe_distance
-from hierarchy.types import LEFT, RIGHT, EgoState, GiveWay, Maneuver, Track
+from hierarchy.types import LEFT, RIGHT, EgoState, GiveWay, LanePath, Maneuver, Track
 from planners.tactical.fsm import FsmPolicy
 
 EGO = EgoState(500.0, LANE_WIDTH_M, 0.0, 25.0)
@@ -120,6 +120,34 @@ def test_across_a_change_is_aborted_for_a_car_closing_behind_not_for_one_ahead(s
     assert supervisor.should_abort(staged(straight_world, [(515.0, 2 * LANE_WIDTH_M, 0.0)]), 1)  # not across: abort
     closing_behind = staged(straight_world, [(485.0, LANE_WIDTH_M, 38.0)])
     assert supervisor.should_abort(closing_behind, 0)
+
+
+def lane_ending_at(world, offset, end_x):
+    """``world`` with the lane ``offset`` ending at ``end_x`` with no way on (a lane that leads nowhere)."""
+    path = world.lanes.paths[offset]
+    short = LanePath.of_polyline(path.lane_id, np.array([[-100.0, path.xy[0, 1]], [end_x, path.xy[0, 1]]]),
+                                 path.width_m, path.speed_limit_mps, path.lane_index)
+    short = replace(short, ego_s=path.ego_s, ego_d=path.ego_d, dead_end=True)
+    return replace(world, lanes=replace(world.lanes, paths={**world.lanes.paths, offset: short}))
+
+
+def test_a_change_is_not_aborted_into_a_lane_that_ends_before_the_ego_could_stop_in_it(straight_world):
+    # round 19, fsm 3,056,108: 5 m before the end of a lane that led nowhere, at 7 m/s, the change out of it was
+    # aborted for a car closing behind in the target lane; the ego overran the end into the junction, was sent back
+    # there towards the lane it had left, stopped, and the car ran into it
+    supervisor = SafetySupervisor()
+    ego = EgoState(500.0, LANE_WIDTH_M, 0.0, 10.0)
+    closing = staged(straight_world, [(488.0, 2 * LANE_WIDTH_M, 16.0)], ego=ego)
+    assert supervisor.should_abort(closing, 1)
+    assert not supervisor.should_abort(lane_ending_at(closing, 0, 510.0), 1)  # 10 m: 12.5 m to stop at 4 m/s^2
+    assert supervisor.should_abort(lane_ending_at(closing, 0, 530.0), 1)  # 30 m: room to stop in it
+    alongside = staged(straight_world, [(497.0, 2 * LANE_WIDTH_M, 10.0)], ego=ego)
+    assert supervisor.should_abort(lane_ending_at(alongside, 0, 510.0), 1)  # going on would drive into it
+    # across, straddling back towards the lane it left, which ends: the change is finished in this lane
+    across = staged(straight_world, [(488.0, 2 * LANE_WIDTH_M, 16.0)], ego=EgoState(500.0, 2 * LANE_WIDTH_M - 1.0,
+                                                                                      0.0, 10.0))
+    assert supervisor.should_abort(across, 0)
+    assert not supervisor.should_abort(lane_ending_at(across, RIGHT, 510.0), 0)
 
 
 def test_on_degraded_perception_a_lane_change_stays_in_the_lane_the_ego_is_in(straight_world):

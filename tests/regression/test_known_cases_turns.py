@@ -36,7 +36,8 @@ TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=164, junctions="traffic_light", max_lanes=3),
          RandomNetConfig(seed=174, junctions="traffic_light", max_lanes=3),
          RandomNetConfig(seed=181, iterations=12, max_lanes=3),
-         RandomNetConfig(seed=184, junctions="traffic_light", max_lanes=3))
+         RandomNetConfig(seed=184, junctions="traffic_light", max_lanes=3),
+         RandomNetConfig(seed=191, iterations=12, max_lanes=3))
 
 
 @pytest.fixture(scope="module")
@@ -221,3 +222,17 @@ def test_a_truck_turning_from_the_lane_beside_into_another_exit_by_a_way_touchin
     assert collided_with(config) == []
     no_long_vehicle_rule = replace(config, planner=TrajectoryConfig(long_vehicle_m=math.inf))
     assert collided_with(no_long_vehicle_rule) == [("v36", "hit_from_side")]
+
+
+def test_a_change_out_of_a_lane_that_leads_nowhere_is_not_aborted_where_the_lane_ends_too_soon_to_stop_in(towns):
+    # round 19 (bench/soak.py --episodes 144 --seed 56000 --faults none), fsm 3,056,108 on town 191 at 200 veh/h: two
+    # changes right to leave a lane that led nowhere; 5 m before its end, at 7 m/s, the second was aborted for a car
+    # closing behind in the target lane. The ego overran the end into the junction, where SUMO placed it in the
+    # target lane's connection; an abort there sent it back towards the lane it had left, it stopped, and the car
+    # ran into it (`hit_from_behind`). No abort now leaves the ego in a lane that ends before it could stop in it
+    # braking at `abort_stop_decel_mps2` (unit test in tests/hierarchy/test_supervisor.py)
+    config = RunConfig(scenario=towns[191], policy="fsm", seed=3056108, density_veh_h_lane=200.0, duration_s=120.0)
+    result = run_episode(config)
+    assert result.collisions == () and result.metrics["distance_km"] > 0.95
+    any_abort = replace(config, safety=SupervisorConfig(abort_stop_decel_mps2=1e9))  # any lane stops it in time
+    assert collided_with(any_abort) == [("v18", "hit_from_behind")]
