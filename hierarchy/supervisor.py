@@ -414,7 +414,8 @@ class SafetySupervisor:
 
     def _would_run_out_of_lane(self, world: WorldModel, target_offset: int) -> bool:
         """Whether an abort now would leave the ego in a lane that stops nearer than it could stop in it (braking at
-        ``abort_stop_decel_mps2``), with no car in the target lane beside it: the change goes on. That lane is the
+        ``abort_stop_decel_mps2``): the change goes on (not across, unless a car in the target lane is alongside).
+        That lane is the
         one the ego is in while not across, else the one it left, on the side it still straddles towards. Round 19's
         fsm 3,056,108: aborted 5 m before its lane's end at 7 m/s for a car closing behind in the target lane, the
         ego overran the end into the junction; there, placed in the target lane, it was sent back towards the lane
@@ -424,8 +425,9 @@ class SafetySupervisor:
         if not world.lanes.has_lane(stay) or not world.lane_is_dropped(stay) \
                 or world.lane_left_m(stay) >= speed ** 2 / (2.0 * self.config.abort_stop_decel_mps2):
             return False
-        return all(n is None or n.gap_m > 0.0 for n in world.neighbours(target_offset, self.config.merging_horizon_s,
-                                                                          True))
+        # the ego leaves its lane either way, into the target lane or over the lane's end; not into a car alongside
+        return target_offset == 0 or all(n is None or n.gap_m > 0.0 for n in world.neighbours(
+            target_offset, self.config.merging_horizon_s, True))
 
     def emergency_brake(self, world: WorldModel) -> bool:
         """AEB: brake fully while the time to collision with the leader, or a track the ego's body overlaps, is short

@@ -137,14 +137,14 @@ def test_a_change_is_not_aborted_into_a_lane_that_ends_before_the_ego_could_stop
     # there towards the lane it had left, stopped, and the car ran into it
     supervisor = SafetySupervisor()
     ego = EgoState(500.0, LANE_WIDTH_M, 0.0, 10.0)
-    closing = staged(straight_world, [(488.0, 2 * LANE_WIDTH_M, 16.0)], ego=ego)
+    closing = staged(straight_world, [(486.0, 2 * LANE_WIDTH_M, 14.0)], ego=ego)  # 9.4 m back, 4 m/s faster
     assert supervisor.should_abort(closing, 1)
     assert not supervisor.should_abort(lane_ending_at(closing, 0, 510.0), 1)  # 10 m: 12.5 m to stop at 4 m/s^2
     assert supervisor.should_abort(lane_ending_at(closing, 0, 530.0), 1)  # 30 m: room to stop in it
     alongside = staged(straight_world, [(497.0, 2 * LANE_WIDTH_M, 10.0)], ego=ego)
     assert supervisor.should_abort(lane_ending_at(alongside, 0, 510.0), 1)  # going on would drive into it
     # across, straddling back towards the lane it left, which ends: the change is finished in this lane
-    across = staged(straight_world, [(488.0, 2 * LANE_WIDTH_M, 16.0)], ego=EgoState(500.0, 2 * LANE_WIDTH_M - 1.0,
+    across = staged(straight_world, [(486.0, 2 * LANE_WIDTH_M, 14.0)], ego=EgoState(500.0, 2 * LANE_WIDTH_M - 1.0,
                                                                                       0.0, 10.0))
     assert supervisor.should_abort(across, 0)
     assert not supervisor.should_abort(lane_ending_at(across, RIGHT, 510.0), 0)
