@@ -415,11 +415,10 @@ class SafetySupervisor:
     def _would_run_out_of_lane(self, world: WorldModel, target_offset: int) -> bool:
         """Whether an abort now would leave the ego in a lane that stops nearer than it could stop in it (braking at
         ``abort_stop_decel_mps2``): the change goes on (not across, unless a car in the target lane is alongside).
-        That lane is the
-        one the ego is in while not across, else the one it left, on the side it still straddles towards. Round 19's
-        fsm 3,056,108: aborted 5 m before its lane's end at 7 m/s for a car closing behind in the target lane, the
-        ego overran the end into the junction; there, placed in the target lane, it was sent back towards the lane
-        it had left, stopped, and that car ran into it."""
+        That lane is the one the ego is in while not across, else the one it left, on the side it still straddles
+        towards. Round 19's fsm 3,056,108: aborted 5 m before its lane's end at 7 m/s for a car closing behind in the
+        target lane, the ego overran the end into the junction; there, placed in the target lane, it was sent back
+        towards the lane it had left, stopped, and that car ran into it."""
         stay = 0 if target_offset != 0 else (LEFT if world.ego.d > 0.0 else RIGHT)
         speed = world.ego.speed_mps
         if not world.lanes.has_lane(stay) or not world.lane_is_dropped(stay) \

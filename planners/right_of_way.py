@@ -61,8 +61,8 @@ class GapAcceptance:
     min_turn_rate_radps: float = 0.1  # a track turning faster is predicted along its turn too
     crossing_lookahead_m: float = 40.0
     crossing_clearance_m: float = 0.5  # beside both bodies, when a crossing track is in the ego's way
-    priority_crossing_clearance_m: float = 0.25  # the same, for a car whose connection gives way to the ego's (one
-    # standing outside the junction: at its line, below)
+    priority_crossing_clearance_m: float = 0.25  # the same, for a car (moving or standing) whose connection gives
+    # way to the ego's
     waiting_outside_clearance_m: float = 0.25  # the same, for a standing one waiting at its line outside the junction
     waiting_front_in_m: float = 1.0  # a standing car with its front at most this far into the junction waits at its line
     check_view: bool = True  # count a car where the sensors cannot see
