@@ -678,8 +678,8 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
             own_green = clearing and foe is not None and states[foe] in ("g", "G")
             # on a way apart, it is predicted along it unless it may also take a connection the ego has the right
             # of way over, which is not predicted along
-            apart = () if any(on and s < f.path.length_m for f in junction.foes if not f.yields_to_it
-                              for on, s in (_on_path(track, f.path, config),)) else junction.ways_apart
+            apart = () if _foe_of(track, tuple(f for f in junction.foes if not f.yields_to_it), config) is not None \
+                else junction.ways_apart
             gaps = [_gap_to_moving_m(track, points, headings, steps, path, sweep, front_s, ego_speed_mps,
                                      ego_length_m, ego_width_m, clearance, own_green, config)
                     for points, headings in predicted_motions(track, steps, config, yielded_to, apart)]
