@@ -12,8 +12,9 @@ perception degraded, with an actuator fault declared, minimal-risk maneuvers, by
 collision is listed with a one-line command that reproduces it (and every collision at all, with the rule
 that booked it, so the classifier's calls can be checked, beside the faults drawn; every episode that ended with the
 ego off the road; with ``--faults none``, every episode whose perception was degraded at all: a false alarm), and
-so is every episode whose ego SUMO could not insert (traffic too
-dense at its departure), which is not counted. ``soak_by_policy.png`` (in ``--out``) shows the per-policy figures.
+so is every episode whose ego SUMO could not insert (traffic too dense at its departure), which is not counted.
+``per_episode`` holds each episode's outcome, distance and mean speed, so that two runs of the same seeds can be
+compared episode by episode. ``soak_by_policy.png`` (in ``--out``) shows the per-policy figures.
 """
 
 from __future__ import annotations
@@ -166,6 +167,10 @@ def main() -> None:
     at_fault = [{**c, "collisions": [h for h in c["collisions"] if h["ego_at_fault"]]}
                 for c in collided if any(h["ego_at_fault"] for h in c["collisions"])]
     off_road = [{"command": e.command(), "faults": e.drawn_faults()} for e, s, _ in results if s.outcome == "off_road"]
+    per_episode = sorted(({"seed": e.seed, "scenario": e.scenario, "policy": e.policy, "outcome": s.outcome,
+                           "distance_m": s.distance_m, "mean_speed_mps": s.distance_m / s.duration_s if s.duration_s
+                           else 0.0, "collisions": s.collisions, "collisions_at_fault": s.collisions_at_fault}
+                          for e, s, _ in results), key=lambda r: r["seed"])
     # with no fault injected, every second of degraded perception is a false alarm
     false_alarms = [{"command": e.command(), "degraded_s": s.degraded_s, "minimal_risk_maneuvers": s.minimal_risk_maneuvers}
                     for e, s, _ in results if e.faults == "none" and s.degraded_s > 0.0]
@@ -175,7 +180,7 @@ def main() -> None:
     write_figures({"episodes": len(results), "collisions_at_fault": total,
                    "at_fault_per_1000_episodes": 1000.0 * total / len(results), "by_policy": by_policy,
                    "at_fault_episodes": at_fault, "collision_episodes": collided, "off_road_episodes": off_road,
-                   "not_started": not_started,
+                   "not_started": not_started, "per_episode": per_episode,
                    **({"false_alarms": false_alarms} if args.faults == "none" else {})}, args.json)
 
 

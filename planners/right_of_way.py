@@ -92,6 +92,15 @@ def time_to_cover_s(distance_m: float, speed_mps: float, accel_mps2: float, top_
     return (top_speed_mps - speed_mps) / accel_mps2 + (distance_m - to_top_m) / top_speed_mps
 
 
+def distance_speeding_up_m(steps_s: np.ndarray, speed_mps: float, accel_mps2: float,
+                           top_speed_mps: float) -> np.ndarray:
+    """How far a vehicle drives in ``steps_s`` from ``speed_mps``, accelerating at ``accel_mps2`` up to
+    ``top_speed_mps``."""
+    to_top_s = max(top_speed_mps - speed_mps, 0.0) / accel_mps2
+    speeding = np.minimum(steps_s, to_top_s)
+    return speed_mps * speeding + 0.5 * accel_mps2 * speeding ** 2 + max(top_speed_mps, speed_mps) * (steps_s - speeding)
+
+
 def crossing_speed_mps(junction: JunctionAhead, config: GapAcceptance) -> float:
     """The ego's top speed through the junction: its connection's mean curvature at ``turn_lat_accel_mps2``."""
     turn = junction.turn_rad / max(junction.crossing_m, 1.0)
@@ -549,17 +558,29 @@ def predicted_motions(track: Track, steps_s: np.ndarray, config: GapAcceptance, 
     run into from behind); and, while its filter sees it turn (``Track.turn_rate_radps`` beyond
     ``min_turn_rate_radps``), along that turn (random town 3,023,141: a car turning left out of the junction beside
     the ego, predicted straight on, passed clear of the ego's path, and turning met the ego's front; its filter saw
-    the turn 1 s late, the net's connection at once)."""
+    the turn 1 s late, the net's connection at once). Along a foe's connection below its speed limit, also
+    speeding up to it at ``foe_start_accel_mps2``, as the gap acceptance takes a foe outside (fsm 3,054,131 on
+    town 186: a 12-m truck setting off at 0.5 m/s across the ego's way at an all-way stop, predicted 1.5 m on in
+    3 s, let the ego move off into its conflict zone; it covered 13 m and swept the ego)."""
     speed, heading = track.speed_mps, moving_heading_rad(track)
 
-    def along(paths) -> list[tuple[np.ndarray, np.ndarray]]:  # its front on each, its body along the chord, as SUMO's
-        return [bodies_along(path, s + track.length_m / 2 + speed * steps_s, track.length_m) for path in paths
-                for on, s in (_on_path(track, path, config),) if on and s < path.length_m]
+    def along(paths, speeding_up: bool = False) -> list[tuple[np.ndarray, np.ndarray]]:
+        motions = []  # its front on each path, its body along the chord, as SUMO lays it
+        for path in paths:
+            on, s = _on_path(track, path, config)
+            if not on or s >= path.length_m:
+                continue
+            travels = [speed * steps_s]
+            if speeding_up and speed < path.speed_limit_mps:
+                travels.append(distance_speeding_up_m(steps_s, speed, config.foe_start_accel_mps2,
+                                                      path.speed_limit_mps))
+            motions += [bodies_along(path, s + track.length_m / 2 + travel, track.length_m) for travel in travels]
+        return motions
 
     motions = along(ways_apart) or [(track.mean[:2] + (speed * steps_s)[:, None] * np.array([math.cos(heading),
                                                                                            math.sin(heading)]),
                                      np.full(len(steps_s), heading))]
-    motions += along(foe.path for foe in foes)
+    motions += along((foe.path for foe in foes), speeding_up=True)
     rate = track.turn_rate_radps
     if abs(rate) >= config.min_turn_rate_radps:
         headings = heading + rate * steps_s

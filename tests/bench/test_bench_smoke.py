@@ -44,6 +44,9 @@ def test_benchmark_smoke(tmp_path, script, keys):
         assert len(listed) == sum(p["collisions"] for p in figures["by_policy"].values())
         assert sum(h["ego_at_fault"] for h in listed) == figures["collisions_at_fault"]
         assert len(figures["off_road_episodes"]) == sum(p["off_road"] for p in figures["by_policy"].values())
+        assert [e["seed"] for e in figures["per_episode"]] == [3_000_000, 3_000_001, 3_000_002]
+        assert sum(e["distance_m"] for e in figures["per_episode"]) == pytest.approx(
+            1000.0 * sum(p["distance_km"] for p in figures["by_policy"].values()))
     if script == "junctions.py":
         assert set(figures["goal_reached_rate"]) == {f"{s}/{p}" for s in ("town", "intersection")
                                                      for p in ("sumo", "fsm", "dqn")}

@@ -12,6 +12,7 @@ from planners.right_of_way import (
     conflict_reach_m,
     crossing_in_path,
     crossing_speed_mps,
+    distance_speeding_up_m,
     ego_zone_start_m,
     give_way,
     moving_heading_rad,
@@ -509,6 +510,31 @@ def test_a_track_its_filter_sees_turning_is_predicted_along_its_turn_too():
     wait = crossing_in_path(path, 3.0, 4.7, 1.85, (turning,), inside)
     assert wait is not None and wait.reason == "crossing_traffic" and wait.stop_m < 10.0  # short of x = 12
     assert crossing_in_path(path, 3.0, 4.7, 1.85, (turning,), inside, GapAcceptance(min_turn_rate_radps=0.6)) is None
+
+
+def test_distance_speeding_up_to_a_top_speed():
+    steps = np.array([0.0, 1.0, 2.0, 4.0])
+    assert distance_speeding_up_m(steps, 1.0, 2.0, 5.0) == pytest.approx([0.0, 2.0, 6.0, 16.0])  # 5 m/s after 2 s
+    assert distance_speeding_up_m(steps, 6.0, 2.0, 5.0) == pytest.approx(6.0 * steps)  # above it: on at its speed
+
+
+def test_a_truck_setting_off_across_the_egos_way_is_predicted_speeding_up_along_its_connection():
+    """Fsm 3,054,131 on town 186 (all-way stops): a 12-m truck setting off at 0.5 m/s across the ego's way, predicted
+    at that speed, came 1.5 m on in 3 s and let the standing ego move off into its conflict zone; it came 13 m on
+    and swept the ego. Along a connection the ego yields to, it may speed up to the lane's limit as well."""
+    area = np.array([[0.0, -5.0], [20.0, -5.0], [20.0, 15.0], [0.0, 15.0]])
+    straight = LanePath.of_polyline(":s_0", np.array([[-50.0, -1.75], [60.0, -1.75]]), 3.5, 13.9)
+    path = replace(straight, ego_s=49.65)  # the ego's front 2 m into the junction
+    south = LanePath.of_polyline("north_in_0", np.array([[12.0, 215.0], [12.0, -50.0]]), 3.5, 13.9)
+    ego_s, foe_s, angle = straight.first_crossing(south)
+    inside = replace(junction(), area_xy=area, foes=(FoePath(south, 200.0, foe_s, ego_s - 50.0, angle),))
+    truck = Track(8, np.array([12.0, 14.0, 0.0, -0.6]), np.eye(4) * 0.04, lane_index=None, length_m=12.0,
+                  width_m=2.5, heading_rad=-math.pi / 2)  # its front 6.25 m from the ego's side
+    wait = crossing_in_path(path, 0.0, 4.7, 1.85, (truck,), inside)
+    assert wait is not None and wait.reason == "crossing_traffic" and wait.stop_m < 10.0
+    at_its_speed = GapAcceptance(foe_start_accel_mps2=1e-9)  # predicted on at 0.6 m/s only: 1.8 m in 3 s
+    assert crossing_in_path(path, 0.0, 4.7, 1.85, (truck,), inside, at_its_speed) is None
+    assert crossing_in_path(path, 0.0, 4.7, 1.85, (truck,), replace(inside, foes=())) is None  # on no foe's way
 
 
 def test_a_creeping_track_is_predicted_along_its_body_not_its_swinging_velocity():

@@ -18,3 +18,10 @@ def before_the_ways_apart(monkeypatch) -> None:
     clearance = right_of_way.standing_clearance_m
     monkeypatch.setattr(right_of_way, "standing_clearance_m",
                         lambda track, lies_rad, junction, foe, config: clearance(track, lies_rad, junction, None, config))
+
+
+@pytest.fixture
+def before_the_foes_speeding_up(monkeypatch) -> None:
+    """The stack before 2026-12-24's eighth session: a car on a foe's connection inside the junction was predicted on
+    at its speed only, never speeding up."""
+    monkeypatch.setattr(right_of_way, "distance_speeding_up_m", lambda steps_s, speed_mps, *_: speed_mps * steps_s)

@@ -657,8 +657,8 @@ def test_a_car_the_ego_yields_to_standing_at_its_line_may_set_off_at_once(town_1
     assert [(c.kind, c.ego_at_fault) for c in run_episode(as_then).collisions] == [("right_of_way", True)]
 
 
-def test_at_an_all_way_stop_a_car_that_came_after_the_ego_is_not_one_it_lacked_priority_over(tmp_path,
-                                                                                              before_the_ways_apart):
+def test_at_an_all_way_stop_a_car_that_came_after_the_ego_is_not_one_it_lacked_priority_over(
+        tmp_path, before_the_ways_apart, before_the_foes_speeding_up):
     # nominal soak on round 10's towns (bench/soak.py --episodes 144 --seed 41000 --faults none), dqn 3,041,083 on
     # town 106 (generate-net --junctions allway_stop --lanes 3 --seed 106) at 150 veh/h: the ego stopped at its line
     # 10 s before the car stopped at its own, went, stopped inside for a car crossing its path, and the car, moving

@@ -1,4 +1,4 @@
-"""Episodes of the random towns found in the soaks of rounds 11-18 (docs/reliability.md), each a collision in or out
+"""Episodes of the random towns found in the soaks of rounds 11-19 (docs/reliability.md), each a collision in or out
 of a turn or a departure from the road: every one must end without one now, and the rule that prevents it must be
 what does.
 
@@ -37,6 +37,7 @@ TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=174, junctions="traffic_light", max_lanes=3),
          RandomNetConfig(seed=181, iterations=12, max_lanes=3),
          RandomNetConfig(seed=184, junctions="traffic_light", max_lanes=3),
+         RandomNetConfig(seed=186, junctions="allway_stop", iterations=10),
          RandomNetConfig(seed=191, iterations=12, max_lanes=3))
 
 
@@ -73,6 +74,7 @@ def test_a_truck_at_its_line_beside_the_exit_is_passed_and_one_turning_across_th
     as_found = replace(config, planner=TrajectoryConfig(curve_brake_onset_mps2=math.inf))
     assert collided_with(as_found) == []
     request.getfixturevalue("before_the_ways_apart")  # the counterfactuals as found
+    request.getfixturevalue("before_the_foes_speeding_up")
     before = SupervisorConfig(gap_acceptance=GapAcceptance(line_stop_decel_mps2=0.0, waiting_outside_clearance_m=0.5))
     assert collided_with(replace(as_found, safety=before, controller=OSQP_BEFORE_2026_12_24)) == \
         [("v30", "hit_while_standing")]
@@ -236,3 +238,17 @@ def test_a_change_out_of_a_lane_that_leads_nowhere_is_not_aborted_where_the_lane
     assert result.collisions == () and result.metrics["distance_km"] > 0.95
     any_abort = replace(config, safety=SupervisorConfig(abort_stop_decel_mps2=1e9))  # any lane stops it in time
     assert collided_with(any_abort) == [("v18", "hit_from_behind")]
+
+
+def test_a_truck_setting_off_across_the_egos_way_is_waited_for_as_speeding_up(towns, request):
+    # round 18 (bench/soak.py --episodes 144 --seed 54000 --faults none), fsm 3,054,131 on town 186 at 150 veh/h, as
+    # re-soaked on 2026-12-24's seventh session: inside an all-way stop the ego waited for a 12-m truck arriving at
+    # its line; as the truck set off on a turn across the ego's way, at 0.5 m/s, predicted 1.5 m on in 3 s, the ego
+    # moved off too and stopped 1.8 m on, in the truck's conflict zone, and the truck swept it
+    # (`hit_while_standing`). A car on a connection the ego yields to is now predicted speeding up along it as well
+    # (unit test in tests/planners/test_right_of_way.py)
+    config = RunConfig(scenario=towns[186], policy="fsm", seed=3054131, density_veh_h_lane=150.0, duration_s=120.0)
+    result = run_episode(config)
+    assert result.collisions == () and result.metrics["distance_km"] > 0.45  # 0.25 km as found
+    request.getfixturevalue("before_the_foes_speeding_up")
+    assert collided_with(config) == [("v36", "hit_while_standing")]
