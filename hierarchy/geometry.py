@@ -59,18 +59,18 @@ def boxes_overlap_pairwise(centres: np.ndarray, headings: np.ndarray, half_size:
     """Which of the (n, m) pairs of the n boxes at ``centres`` and the m at ``other_centres`` overlap (the
     separating-axis test of ``boxes_overlap``, on the pairs whose centres are near enough for their boxes to meet)."""
     reach = math.hypot(*half_size) + math.hypot(*other_half_size)
-    meets = np.sum((other_centres[None, :, :] - centres[:, None, :]) ** 2, axis=-1) <= reach ** 2
+    meets = (other_centres[None, :, 0] - centres[:, None, 0]) ** 2 + (other_centres[None, :, 1] - centres[:, None, 1]) ** 2 \
+        <= reach ** 2
     i, j = np.nonzero(meets)
-    u1 = np.stack([np.cos(headings[i]), np.sin(headings[i])], axis=1)
-    u2 = np.stack([np.cos(other_headings[j]), np.sin(other_headings[j])], axis=1)
-    v1, v2 = np.stack([-u1[:, 1], u1[:, 0]], axis=1), np.stack([-u2[:, 1], u2[:, 0]], axis=1)
-    offset = other_centres[j] - centres[i]
+    # in components: numpy's reductions over pairs of coordinates cost more than the arithmetic
+    ux, uy = np.cos(headings[i]), np.sin(headings[i])
+    ox, oy = np.cos(other_headings[j]), np.sin(other_headings[j])
+    dx, dy = other_centres[j, 0] - centres[i, 0], other_centres[j, 1] - centres[i, 1]
     separated = np.zeros(len(i), dtype=bool)
-    for axis in (u1, v1, u2, v2):
-        extent = half_size[0] * np.abs(np.sum(u1 * axis, axis=1)) + half_size[1] * np.abs(np.sum(v1 * axis, axis=1)) \
-            + other_half_size[0] * np.abs(np.sum(u2 * axis, axis=1)) \
-            + other_half_size[1] * np.abs(np.sum(v2 * axis, axis=1))
-        separated |= np.abs(np.sum(offset * axis, axis=1)) > extent
+    for ax, ay in ((ux, uy), (-uy, ux), (ox, oy), (-oy, ox)):
+        extent = half_size[0] * np.abs(ux * ax + uy * ay) + half_size[1] * np.abs(-uy * ax + ux * ay) \
+            + other_half_size[0] * np.abs(ox * ax + oy * ay) + other_half_size[1] * np.abs(-oy * ax + ox * ay)
+        separated |= np.abs(dx * ax + dy * ay) > extent
     meets[i[separated], j[separated]] = False
     return meets
 

@@ -33,7 +33,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from hierarchy.geometry import bodies_along, boxes_overlap
+from hierarchy.geometry import bodies_along, boxes_overlap, boxes_overlap_pairwise
 from hierarchy.types import ALL_WAY_STOP, FoePath, GiveWay, JunctionAhead, LanePath, Track
 from hierarchy.validation import require_finite
 
@@ -507,6 +507,14 @@ class EgoSweep:
             meets = (np.abs(along) < self.half_size[0] + r) & (np.abs(beside) < self.half_size[1] + r)
         return int(np.argmax(meets)) if meets.any() else None
 
+    def first_meetings(self, centres: np.ndarray, headings_rad: np.ndarray, half_size: tuple[float, float]) -> np.ndarray:
+        """For each of the boxes at ``centres`` (m, 2) lying along ``headings_rad``, the first pose of the sweep at
+        which the ego's body meets it, -1 where the sweep stays clear of it (``first_meeting`` of many at once)."""
+        if not len(self.travel_m):
+            return np.full(len(centres), -1)
+        meets = boxes_overlap_pairwise(self.centres, self.yaw, self.half_size, centres, headings_rad, half_size)
+        return np.where(meets.any(axis=0), np.argmax(meets, axis=0), -1)
+
     def travel_before_m(self, pose: int) -> float:
         """How far the ego may drive short of the sweep's ``pose``."""
         return float(self.travel_m[pose - 1]) if pose > 0 else 0.0
@@ -607,13 +615,13 @@ def _gap_to_moving_m(track: Track, points: np.ndarray, headings: np.ndarray, ste
     # nearer than its centre (town soak 3,004,422 with the minimal-risk stop at the line)
     if not in_way.any():
         return None
-    sweep, half_size = sweep_of(), (track.length_m / 2, track.width_m / 2)
-    meetings = [(k, pose) for k in np.flatnonzero(in_way)
-                for pose in (sweep.first_meeting(points[k], float(headings[k]), half_size),) if pose is not None]
-    if not meetings:
+    steps = np.flatnonzero(in_way)
+    poses = sweep_of().first_meetings(points[steps], headings[steps], (track.length_m / 2, track.width_m / 2))
+    met = poses >= 0
+    if not met.any():
         return None
-    gap = min(sweep.travel_before_m(pose) for _, pose in meetings)
-    enters_s = float(steps_s[meetings[0][0]])
+    gap = sweep_of().travel_before_m(int(poses[met].min()))  # the sweep's travel grows pose by pose
+    enters_s = float(steps_s[steps[met][0]])
     if own_green and track.speed_mps / (2.0 * max(enters_s, 0.05)) <= config.yellow_stop_decel_mps2:
         return None  # it can stop (v^2 / 2d, d = v t): it lets the ego clear
     passed_s = enters_s + (track.length_m + 2 * corridor) / track.speed_mps
