@@ -55,7 +55,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -147,8 +147,6 @@ class SupervisorConfig:
     clear_ahead_m: float = 100.0
     stop_line_reach_m: float = 3.0  # a stop this close to the line counts as the full stop a stop sign asks for
     all_way_first_wait_s: float = 6.0  # at an all-way stop, how long the ego lets go first a car that was there first
-    no_rule_wait_s: float = 6.0  # how long, standing at its line, the ego waits for cars at their lines that may set
-    # off at once on connections the net has no rule with (``GapAcceptance.no_rule_sets_off``); then they wait for it
     standstill_gap_m: float = 3.0
     keep_right: bool = False  # keep-right rules (see the module docstring); False: free lane choice
     keep_right_decel_mps2: float = 1.5
@@ -248,7 +246,6 @@ class SafetySupervisor:
         self._stopped_at_line = False  # at the stop sign or all-way stop ahead
         self._there_first: frozenset[int] = frozenset()  # at an all-way stop: the cars standing at their lines then
         self._stopped_at_t = 0.0
-        self._standing_at_line_since: float | None = None  # the ego, at the line of the junction ahead
         self.unseen.reset()
         reset_if_supported(self.fallback)
 
@@ -470,26 +467,12 @@ class SafetySupervisor:
             if self._there_first and world.t - self._stopped_at_t < c.all_way_first_wait_s:
                 return GiveWay("there_first", junction.distance_m)
         entered_with_priority = junction.distance_m < 0.0 and not junction.gives_way  # nothing to yield to inside
-        gap_acceptance = self._gap_acceptance_at_line(world)
         wait = None if entered_with_priority else \
-            right_of_way(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, gap_acceptance,
+            right_of_way(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, c.gap_acceptance,
                          self._unseen_traffic(world))
         crossing = crossing_in_path(world.lanes.ego_lane, world.ego.speed_mps, world.ego_length_m, world.ego_width_m,
                                     world.tracks, junction, c.gap_acceptance)
         return min((w for w in (wait, crossing) if w is not None), key=lambda w: w.stop_m, default=None)
-
-    def _gap_acceptance_at_line(self, world: WorldModel) -> GapAcceptance:
-        """The gap acceptance for the junction ahead: once the ego has stood at its line ``no_rule_wait_s``, cars on
-        connections the net has no rule with wait for it (random town 3,058,097: with the right of way, the ego stood
-        at its line to the episode's end for a car at its own that never set off)."""
-        junction, c = world.route.junction, self.config
-        if not 0.0 <= junction.distance_m <= c.stop_line_reach_m:  # not at the line of the junction ahead
-            self._standing_at_line_since = None
-        elif self._standing_at_line_since is None and world.ego.speed_mps < 0.1:
-            self._standing_at_line_since = world.t  # (kept as it moves off over the line)
-        if self._standing_at_line_since is not None and world.t - self._standing_at_line_since >= c.no_rule_wait_s:
-            return replace(c.gap_acceptance, no_rule_sets_off=False)
-        return c.gap_acceptance
 
     def _unseen_traffic(self, world: WorldModel) -> tuple[float | None, ...] | None:
         """Per foe of the junction ahead, the nearest place on its path where a car not seen may be (None where the

@@ -9,7 +9,7 @@ import pytest
 from hierarchy.run.closed_loop import LANE_WIDTH_M
 from hierarchy.stack import assign_lanes
 from hierarchy.supervisor import SafetySupervisor, SupervisorConfig, rss_safe_distance
-from hierarchy.types import LEFT, RIGHT, EgoState, FoePath, GiveWay, LanePath, Maneuver, Track
+from hierarchy.types import LEFT, RIGHT, EgoState, GiveWay, LanePath, Maneuver, Track
 from planners.tactical.fsm import FsmPolicy
 
 EGO = EgoState(500.0, LANE_WIDTH_M, 0.0, 25.0)
@@ -519,31 +519,6 @@ def test_at_an_all_way_stop_the_cars_there_first_go_first(straight_world):
     patient = SafetySupervisor()
     patient.give_way(at(0.0, (there_first,)))
     assert patient.give_way(at(6.5, (there_first,))) is None  # it has let the ego go for 6 s: the ego goes
-
-
-def test_standing_at_its_line_the_ego_waits_for_a_car_on_a_connection_with_no_rule_only_so_long(straight_world):
-    """A car at its line on a connection the net has no rule with may set off at once, with the right of way too;
-    one that has not in ``no_rule_wait_s`` waits for the ego (random town 3,058,097: with the right of way, the ego
-    stood at its line to the episode's end for a car at its own that never set off)."""
-    from tests.planners.test_right_of_way import ENTRY_S, ONCOMING, TURN, junction
-
-    ego_s, foe_s, _ = TURN.first_crossing(ONCOMING)
-    untouched = FoePath(ONCOMING, ENTRY_S, foe_s, ego_s, math.nan, contact=(ego_s - 2.0, ego_s + 5.0, foe_s - 6.0,
-                                                                             foe_s + 6.0))
-
-    def at(t, speed_mps=0.0, distance_m=1.0):
-        world = staged(straight_world, [], ego=EgoState(500.0, LANE_WIDTH_M, 0.0, speed_mps), t=t)
-        no_rule = replace(junction("M", distance_m), foes=(untouched,))
-        return replace(world, tracks=(at_its_line,), route=replace(world.route, junction=no_rule))
-
-    at_its_line = Track(1, np.array([16.25, 1.75, 0.0, 0.0]), np.eye(4) * 0.04)
-    supervisor = SafetySupervisor()
-    assert supervisor.give_way(at(0.0, speed_mps=8.0, distance_m=20.0)).reason == "foe_not_giving_way"
-    assert supervisor.give_way(at(1.0)).reason == "foe_not_giving_way"  # standing at the line from here
-    assert supervisor.give_way(at(6.5)).reason == "foe_not_giving_way"
-    assert supervisor.give_way(at(7.0)) is None  # 6 s at its line: it waits for the ego
-    assert supervisor.give_way(at(7.5, speed_mps=1.0)) is None  # moving off
-    assert supervisor.give_way(at(0.0, speed_mps=8.0, distance_m=20.0)).reason == "foe_not_giving_way"  # anew
 
 
 def test_a_change_towards_a_car_signalling_into_the_same_lane_from_beyond_it_is_refused_and_aborted(straight_world):
