@@ -113,10 +113,9 @@ AS_SOAKED = WorldConfig(context_range_m=150.0, sumo_lane_by_centre=False)
 UNSETTLED_LANE_CHANGES = dict(lane_change_max_lateral_speed_mps=1e9)
 ABORTS_AS_SHARP_AS_THEN = TrajectoryConfig(abort_max_lat_accel_mps2=math.inf)
 AS_FOUND = WorldConfig(sumo_lane_by_centre=False)  # the junction bench's episodes, found in the wider world
-# the gap acceptance before 2026-12-24: a track crossing inside was waited for where the ways meet, not at the line, a
-# car waiting at its line outside the junction was passed at crossing_clearance_m, and with the right of way one at
-# its line on a connection with no rule with the ego's was taken to wait
-BEFORE_THE_TURNS = dict(line_stop_decel_mps2=0.0, waiting_outside_clearance_m=0.5, no_rule_sets_off=False)
+# the gap acceptance before 2026-12-24: a track crossing inside was waited for where the ways meet, not at the line, and
+# a car waiting at its line outside the junction was passed at crossing_clearance_m
+BEFORE_THE_TURNS = dict(line_stop_decel_mps2=0.0, waiting_outside_clearance_m=0.5)
 MERGE_QUEUE = dict(scenario="highway", seed=88000, density_veh_h_lane=1600.0, duration_s=120.0)
 EARLY_POLICY = Path(__file__).parent / "fixtures" / "prioritized_seed1_step1500"
 # the DQN shipped when these episodes were found (trained 2026-12-12): the one shipped since starts otherwise
@@ -521,7 +520,7 @@ def test_in_a_queue_the_ego_does_not_creep_into_a_car_lying_across_the_lane_line
     monkeypatch.setattr(MultiObjectTracker, "_remember_headings",
                         lambda self, tracks, box_yaw: remember(self, tracks[:0], box_yaw[:0]))
     # (and, as then, no wait for a car that can no longer stop at its line where the ego has the right of way)
-    trusting = SupervisorConfig(gap_acceptance=GapAcceptance(not_giving_way_decel_mps2=1e9, no_rule_sets_off=False))
+    trusting = SupervisorConfig(gap_acceptance=GapAcceptance(not_giving_way_decel_mps2=1e9))
     assert [(c.kind, c.ego_at_fault) for c in run_episode(replace(config, safety=trusting)).collisions] == \
         [("front", True)]
 
@@ -570,14 +569,11 @@ def test_no_lane_change_starts_inside_a_junction_nor_past_a_car_it_would_reach_b
     config = RunConfig(scenario=town, policy="random", seed=3033013, density_veh_h_lane=250.0, duration_s=120.0)
     assert run_episode(config).outcome == "goal"
     request.getfixturevalue("before_the_ways_apart")
-    request.getfixturevalue("before_the_foes_speeding_up")
     with monkeypatch.context() as as_then:
         as_then.setattr(SafetySupervisor, "_in_junction", lambda self, world: False)
-        trusting_no_rule = SupervisorConfig(gap_acceptance=GapAcceptance(no_rule_sets_off=False))
-        assert [(c.kind, c.ego_at_fault) for c in run_episode(replace(config, safety=trusting_no_rule)).collisions] \
-            == [("cut_in", True)]
+        assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("cut_in", True)]
     monkeypatch.setattr(planner, "lateral_clock_rate", lambda speed, config: np.ones_like(np.asarray(speed, float)))
-    as_then = replace(config, safety=replace(trusting_no_rule, origin_leader_clear_s=1e-9),
+    as_then = replace(config, safety=SupervisorConfig(origin_leader_clear_s=1e-9),
                       planner=TrajectoryConfig(replan_lateral_lag_m=1e9))
     assert run_episode(as_then).outcome == "off_road"
 
@@ -608,7 +604,7 @@ def test_with_the_right_of_way_the_ego_waits_for_a_car_that_can_no_longer_stop_a
     config = RunConfig(scenario=towns[93], policy="random", seed=3034122, density_veh_h_lane=200.0, duration_s=60.0,
                        random_faults=True, random_fault_kinds=FAULT_KINDS)
     assert [c for c in run_episode(config).collisions if c.ego_at_fault] == []
-    trusting = SupervisorConfig(gap_acceptance=GapAcceptance(not_giving_way_decel_mps2=1e9, no_rule_sets_off=False))
+    trusting = SupervisorConfig(gap_acceptance=GapAcceptance(not_giving_way_decel_mps2=1e9))
     assert [(c.kind, c.ego_at_fault) for c in run_episode(replace(config, safety=trusting)).collisions] == \
         [("front", True)]
 
