@@ -72,12 +72,10 @@ class GapAcceptance:
     line_stop_decel_mps2: float = 4.0  # for a track crossing inside, the ego stops at its line if braking less will do
     # (0: never)
     at_line_m: float = 5.0  # a car standing with its front this near its line may set off before the ego clears
-    no_rule_sets_off: bool = True  # with the right of way too, where the net has no rule between the ego's connection
-    # and another's (only the bodies may touch), a car on that one may set off at once
 
     def __post_init__(self) -> None:
         require_finite(self, (f.name for f in fields(self)
-                              if f.name not in ("wait_inside", "check_view", "no_rule_sets_off", "line_stop_decel_mps2")))
+                              if f.name not in ("wait_inside", "check_view", "line_stop_decel_mps2")))
         require_finite(self, ("line_stop_decel_mps2",), strict=False)
 
 
@@ -326,15 +324,8 @@ def reason_to_wait(junction: JunctionAhead, tracks: tuple[Track, ...], ego_speed
         # with the right of way where no signal rules: for a car that can no longer stop at its line, which will not
         # give way (random-town fault soak 3,034,122: a car merging from a minor road entered at 9.5 m/s, SUMO's
         # driver not seeing the ego, and the ego, its first reason to wait 1 m short of its line, met it inside)
-        if junction.link_state != "M":
-            return None
-        # a connection the net has no rule with (only the bodies may touch) gives way to nothing, so a car on it may
-        # set off at once (dqn 3,043,118 on town 125: a 12-m truck at its line, turning into the lane beside the
-        # ego's approach, set off as the ego came; the ego, too near its line to stop there, stood 0.8 m in, and the
-        # truck's body swept its corner)
-        no_rule = [i for i, foe in enumerate(junction.foes) if math.isnan(foe.angle_rad) and config.no_rule_sets_off]
-        if _foe_arriving(junction, foes, tracks, ego_speed_mps, ego_length_m, config, not_stopping_only=True) is None \
-                and (not no_rule or _foe_arriving(junction, no_rule, tracks, ego_speed_mps, ego_length_m, config) is None):
+        if junction.link_state != "M" or _foe_arriving(
+                junction, foes, tracks, ego_speed_mps, ego_length_m, config, not_stopping_only=True) is None:
             return None
         return "foe_not_giving_way"
     return _foe_arriving(junction, foes, tracks, ego_speed_mps, ego_length_m, config, unseen)

@@ -193,22 +193,6 @@ def test_with_the_right_of_way_where_no_signal_rules_a_car_that_can_no_longer_st
     assert reason_to_wait(junction("G"), (too_close_to_stop,), 8.0, 4.7) is None
 
 
-def test_with_the_right_of_way_a_car_at_its_line_on_a_connection_with_no_rule_counts():
-    """Dqn 3,043,118 on town 125: a 12-m truck standing at its line, on a connection the net has no rule with (only the
-    bodies may touch), set off as the ego came with the right of way (`M`); the ego, too near its line to stop
-    there, stood 0.8 m in, and the truck's body swept its corner. Such a connection gives way to nothing: a car
-    standing at its line on it may set off at once; on one that gives way to the ego's it waits."""
-    ego_s, foe_s, _ = TURN.first_crossing(ONCOMING)
-    untouched = FoePath(ONCOMING, ENTRY_S, foe_s, ego_s, math.nan, contact=(ego_s - 2.0, ego_s + 5.0, foe_s - 6.0,
-                                                                             foe_s + 6.0))
-    no_rule = replace(junction("M"), foes=(untouched,))
-    at_its_line = car(14.0 + 2.25, 1.75, 0.0)  # standing, its front at its line
-    assert reason_to_wait(no_rule, (at_its_line,), 8.0, 4.7) == "foe_not_giving_way"
-    assert reason_to_wait(junction("M"), (at_its_line,), 8.0, 4.7) is None
-    assert reason_to_wait(no_rule, (at_its_line,), 8.0, 4.7, GapAcceptance(no_rule_sets_off=False)) is None
-    assert reason_to_wait(no_rule, (car(14.0 + 60.0, 1.75, 0.0),), 8.0, 4.7) is None  # far from its line
-
-
 def test_bad_gap_acceptance_is_named():
     with pytest.raises(ValueError, match="start_accel_mps2"):
         GapAcceptance(start_accel_mps2=0.0)

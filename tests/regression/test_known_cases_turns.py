@@ -68,25 +68,19 @@ def test_a_truck_at_its_line_beside_the_exit_is_passed_and_one_turning_across_th
     # its line in the lane beside its exit (0.5-0.7 m from its sweep, inside 0.5 m plus twice the track's standard
     # deviation), its nose over that lane's line; the truck set off on its left turn into it. Braking for the turn
     # from 1 m/s^2 on, the ego arrived later, rolled in for the truck setting off across its entry and stopped 3.6 m
-    # inside, where the truck's body swept. Braking from 2 m/s^2, the default, it was too near its line to stop there
-    # when the truck set off, and was hit standing 0.8 m inside: the truck's connection has no rule with the ego's
-    # (only the bodies may touch), and a car at its line on such a connection may now set off at once, with the
-    # right of way too (unit test in tests/planners/test_right_of_way.py)
+    # inside, where the truck's body swept. (Braking from 2 m/s^2, the default, it is too near its line to stop there
+    # when the truck sets off, and is hit standing inside: docs/reliability.md, still open.)
     config = RunConfig(scenario=towns[125], policy="dqn", seed=3043118, density_veh_h_lane=150.0, duration_s=80.0)
-    assert collided_with(config) == []
-    trusting_no_rule = SupervisorConfig(gap_acceptance=GapAcceptance(no_rule_sets_off=False))
-    assert collided_with(replace(config, safety=trusting_no_rule)) == [("v30", "hit_while_standing")]
     as_found = replace(config, planner=TrajectoryConfig(curve_brake_onset_mps2=math.inf))
     assert collided_with(as_found) == []
     request.getfixturevalue("before_the_ways_apart")  # the counterfactuals as found
     request.getfixturevalue("before_the_foes_speeding_up")
-    before = SupervisorConfig(gap_acceptance=GapAcceptance(line_stop_decel_mps2=0.0, waiting_outside_clearance_m=0.5,
-                                                           no_rule_sets_off=False))
+    before = SupervisorConfig(gap_acceptance=GapAcceptance(line_stop_decel_mps2=0.0, waiting_outside_clearance_m=0.5))
     assert collided_with(replace(as_found, safety=before, controller=OSQP_BEFORE_2026_12_24)) == \
         [("v30", "hit_while_standing")]
     later = replace(config, planner=TrajectoryConfig(curve_brake_onset_mps2=1.0))
     assert collided_with(later) == []
-    stopped_inside = SupervisorConfig(gap_acceptance=GapAcceptance(line_stop_decel_mps2=0.0, no_rule_sets_off=False))
+    stopped_inside = SupervisorConfig(gap_acceptance=GapAcceptance(line_stop_decel_mps2=0.0))
     assert collided_with(replace(later, safety=stopped_inside)) == [("v30", "hit_while_standing")]
 
 
