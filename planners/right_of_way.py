@@ -615,12 +615,12 @@ def _gap_to_moving_m(track: Track, points: np.ndarray, headings: np.ndarray, ste
     # nearer than its centre (town soak 3,004,422 with the minimal-risk stop at the line)
     if not in_way.any():
         return None
-    steps = np.flatnonzero(in_way)
-    poses = sweep_of().first_meetings(points[steps], headings[steps], (track.length_m / 2, track.width_m / 2))
+    sweep, steps = sweep_of(), np.flatnonzero(in_way)
+    poses = sweep.first_meetings(points[steps], headings[steps], (track.length_m / 2, track.width_m / 2))
     met = poses >= 0
     if not met.any():
         return None
-    gap = sweep_of().travel_before_m(int(poses[met].min()))  # the sweep's travel grows pose by pose
+    gap = sweep.travel_before_m(int(poses[met].min()))  # the sweep's travel grows pose by pose
     enters_s = float(steps_s[steps[met][0]])
     if own_green and track.speed_mps / (2.0 * max(enters_s, 0.05)) <= config.yellow_stop_decel_mps2:
         return None  # it can stop (v^2 / 2d, d = v t): it lets the ego clear
