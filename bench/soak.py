@@ -167,10 +167,10 @@ def main() -> None:
     at_fault = [{**c, "collisions": [h for h in c["collisions"] if h["ego_at_fault"]]}
                 for c in collided if any(h["ego_at_fault"] for h in c["collisions"])]
     off_road = [{"command": e.command(), "faults": e.drawn_faults()} for e, s, _ in results if s.outcome == "off_road"]
-    per_episode = sorted(({"seed": e.seed, "scenario": e.scenario, "policy": e.policy, "outcome": s.outcome,
-                           "distance_m": s.distance_m, "mean_speed_mps": s.distance_m / s.duration_s if s.duration_s
-                           else 0.0, "collisions": s.collisions, "collisions_at_fault": s.collisions_at_fault}
-                          for e, s, _ in results), key=lambda r: r["seed"])
+    per_episode = [{"seed": e.seed, "scenario": e.scenario, "policy": e.policy, "outcome": s.outcome,
+                    "distance_m": s.distance_m, "mean_speed_mps": s.distance_m / s.duration_s if s.duration_s else 0.0,
+                    "collisions": s.collisions, "collisions_at_fault": s.collisions_at_fault}
+                   for e, s, _ in results]  # in the episodes' order (the workers keep it): by seed
     # with no fault injected, every second of degraded perception is a false alarm
     false_alarms = [{"command": e.command(), "degraded_s": s.degraded_s, "minimal_risk_maneuvers": s.minimal_risk_maneuvers}
                     for e, s, _ in results if e.faults == "none" and s.degraded_s > 0.0]

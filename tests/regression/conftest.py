@@ -22,6 +22,6 @@ def before_the_ways_apart(monkeypatch) -> None:
 
 @pytest.fixture
 def before_the_foes_speeding_up(monkeypatch) -> None:
-    """The stack before 2026-12-24's eighth session: a car on a foe's connection inside the junction was predicted on
-    at its speed only, never speeding up."""
+    """The stack before round 20 (2026-12-25, docs/reliability.md): a car on a foe's connection inside the junction
+    was predicted on at its speed only, never speeding up."""
     monkeypatch.setattr(right_of_way, "distance_speeding_up_m", lambda steps_s, speed_mps, *_: speed_mps * steps_s)
