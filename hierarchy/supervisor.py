@@ -147,6 +147,8 @@ class SupervisorConfig:
     clear_ahead_m: float = 100.0
     stop_line_reach_m: float = 3.0  # a stop this close to the line counts as the full stop a stop sign asks for
     all_way_first_wait_s: float = 6.0  # at an all-way stop, how long the ego lets go first a car that was there first
+    inside_set_off_wait_s: float = 3.0  # standing inside an all-way stop, how long after a car stops at its line the
+    # ego takes it as setting off across its way (after that, it waits for the ego)
     standstill_gap_m: float = 3.0
     keep_right: bool = False  # keep-right rules (see the module docstring); False: free lane choice
     keep_right_decel_mps2: float = 1.5
@@ -246,6 +248,7 @@ class SafetySupervisor:
         self._stopped_at_line = False  # at the stop sign or all-way stop ahead
         self._there_first: frozenset[int] = frozenset()  # at an all-way stop: the cars standing at their lines then
         self._stopped_at_t = 0.0
+        self._standing_since: dict[int, float] = {}  # near an all-way stop: since when each standing track stands
         self.unseen.reset()
         reset_if_supported(self.fallback)
 
@@ -452,6 +455,7 @@ class SafetySupervisor:
         if junction is None or junction.distance_m < 0.0:  # inside: the next stop sign asks for its own stop
             self._stopped_at_line, self._there_first = False, frozenset()
         if junction is None:
+            self._standing_since = {}
             return None
         if junction.distance_m >= 0.0 and junction.link_state in FULL_STOP_LINK_STATES and not self._stopped_at_line:
             self._stopped_at_line = world.ego.speed_mps < 0.1 and junction.distance_m <= c.stop_line_reach_m
@@ -471,8 +475,24 @@ class SafetySupervisor:
             right_of_way(junction, world.tracks, world.ego.speed_mps, world.ego_length_m, c.gap_acceptance,
                          self._unseen_traffic(world))
         crossing = crossing_in_path(world.lanes.ego_lane, world.ego.speed_mps, world.ego_length_m, world.ego_width_m,
-                                    world.tracks, junction, c.gap_acceptance)
+                                    world.tracks, junction, c.gap_acceptance, self._may_set_off(world, junction))
         return min((w for w in (wait, crossing) if w is not None), key=lambda w: w.stop_m, default=None)
+
+    def _may_set_off(self, world: WorldModel, junction: JunctionAhead) -> frozenset[int]:
+        """The ego standing inside an all-way stop: the tracks that have stood for less than ``inside_set_off_wait_s``,
+        which, at their lines, may set off across its way. A SUMO driver goes after its stop whether it sees the
+        ego or not: a 12-m truck did, 0.5 s after it stopped, and swept the ego that had moved off 1.4 m into its
+        way (random 3,054,071 on town 186; standing on, the ego would have been passed 0.25 m off)."""
+        if junction.link_state != ALL_WAY_STOP:
+            self._standing_since = {}
+            return frozenset()
+        moving_mps = self.config.gap_acceptance.moving_mps
+        self._standing_since = {t.track_id: self._standing_since.get(t.track_id, world.t)
+                                for t in world.tracks if t.speed_mps <= moving_mps}
+        if junction.distance_m >= 0.0 or world.ego.speed_mps > moving_mps:
+            return frozenset()
+        return frozenset(i for i, since in self._standing_since.items()
+                         if world.t - since < self.config.inside_set_off_wait_s)
 
     def _unseen_traffic(self, world: WorldModel) -> tuple[float | None, ...] | None:
         """Per foe of the junction ahead, the nearest place on its path where a car not seen may be (None where the

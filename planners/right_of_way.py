@@ -600,12 +600,14 @@ def predicted_motions(track: Track, steps_s: np.ndarray, config: GapAcceptance, 
 
 def _gap_to_moving_m(track: Track, points: np.ndarray, headings: np.ndarray, steps_s: np.ndarray, path: LanePath,
                      sweep_of: Callable[[], EgoSweep], front_s: float, ego_speed_mps: float, ego_length_m: float,
-                     ego_width_m: float, clearance_m: float, own_green: bool, config: GapAcceptance) -> float | None:
+                     ego_width_m: float, clearance_m: float, own_green: bool, config: GapAcceptance,
+                     speeding_up_mps2: float = 0.0) -> float | None:
     """How far the ego may drive short of a moving track at ``points`` (``headings``) ``steps_s`` ahead, or None when
     it passes clear of the ego's sweep (``sweep_of``: built only for a track that comes near the ego's path), passes
     before the ego could get there, or comes after the ego has cleared;
     ``own_green``: it entered on its own fresh green while the ego clears after its own, and lets the ego clear
-    when it can stop."""
+    when it can stop; ``speeding_up_mps2``: how hard it speeds up along ``points`` (it passes the ego's path at the
+    speed it has there)."""
     half_along_m = track.width_m / 2  # it lies across the path
     s, d = path.project(points)
     corridor = ego_width_m / 2 + track.length_m / 2 + clearance_m
@@ -624,7 +626,7 @@ def _gap_to_moving_m(track: Track, points: np.ndarray, headings: np.ndarray, ste
     enters_s = float(steps_s[steps[met][0]])
     if own_green and track.speed_mps / (2.0 * max(enters_s, 0.05)) <= config.yellow_stop_decel_mps2:
         return None  # it can stop (v^2 / 2d, d = v t): it lets the ego clear
-    passed_s = enters_s + (track.length_m + 2 * corridor) / track.speed_mps
+    passed_s = enters_s + (track.length_m + 2 * corridor) / max(track.speed_mps + speeding_up_mps2 * enters_s, 0.1)
     clear_s = time_to_cover_s(gap + ego_length_m + 2 * (half_along_m + clearance_m), ego_speed_mps,
                               config.start_accel_mps2)
     # the earliest it could get there, going now: standing is no arrival "never", or the ego, let go, moves off into
@@ -658,7 +660,8 @@ def standing_clearance_m(track: Track, lies_rad: float, junction: JunctionAhead,
 
 def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, ego_width_m: float,
                      tracks: tuple[Track, ...], junction: JunctionAhead | None,
-                     config: GapAcceptance = GapAcceptance()) -> GiveWay | None:
+                     config: GapAcceptance = GapAcceptance(), may_set_off: frozenset[int] = frozenset()
+                     ) -> GiveWay | None:
     """Stop short of a track inside the junction, on no lane of the ego's, that moves across the ego's path ahead
     (any of its ``predicted_motions``) and will be in the ego's way when the ego gets there, or stands where the
     ego's body would sweep; None when
@@ -671,13 +674,15 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
     the ego clears after its green, a track that entered on its own green and can still stop short of the ego's path
     must let the ego clear. A moving track that signals a turn away from the ego's path (``turning_away``) is taken
     at its word here too; one on a connection that gives way to the ego's is passed at
-    ``priority_crossing_clearance_m``. Tracks still outside the junction are the gap
-    acceptance's."""
+    ``priority_crossing_clearance_m``. A track of ``may_set_off`` (whatever its lane) standing at its line on a
+    connection the ego yields to is also taken as setting off now, speeding up from rest at ``foe_start_accel_mps2``:
+    the ego does not move off across its way unless it clears before the track could get there. Tracks still
+    outside the junction are the gap acceptance's."""
     if junction is None or junction.area_xy is None:
         return None
     area_low, area_high = junction.area_xy.min(axis=0), junction.area_xy.max(axis=0)
     across = [t for t in tracks if t.lane_index is None and _reaches_into(t, junction.area_xy, area_low, area_high)]
-    if not across:
+    if not across and not may_set_off:
         return None
     states = junction.foe_link_states or ("G",) * len(junction.foes)
     clearing = clearing_after_its_green(junction)
@@ -685,6 +690,15 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
     front_s = path.ego_s + ego_length_m / 2
     stop: float | None = None
     sweeps: dict[float, EgoSweep] = {}  # for the moving tracks, by clearance: each built once, when first needed
+
+    def sweep_of(clearance_m: float) -> Callable[[], EgoSweep]:
+        def sweep() -> EgoSweep:
+            if clearance_m not in sweeps:
+                sweeps[clearance_m] = EgoSweep.along(path, ego_length_m, ego_width_m, clearance_m,
+                                                     config.crossing_lookahead_m)
+            return sweeps[clearance_m]
+        return sweep
+
     # along the connections the ego yields to: one that gives way to the ego's is taken to (its car, crept in from a
     # minor road, predicted on along it, stopped the ego mid-turn in its way, and SUMO's driver drove into its side)
     yielded_to = tuple(f for f in junction.foes if f.yields_to_it)
@@ -698,12 +712,7 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
             # rather than stop across its path (stopped there, it stood with its tail in that car's lane)
             clearance = config.crossing_clearance_m if foe is None or junction.foes[foe].yields_to_it \
                 else config.priority_crossing_clearance_m
-            def sweep(clearance_m: float = clearance) -> EgoSweep:  # built once per clearance, when first needed
-                if clearance_m not in sweeps:
-                    sweeps[clearance_m] = EgoSweep.along(path, ego_length_m, ego_width_m, clearance_m,
-                                                         config.crossing_lookahead_m)
-                return sweeps[clearance_m]
-
+            sweep = sweep_of(clearance)
             own_green = clearing and foe is not None and states[foe] in ("g", "G")
             # on a way apart, it is predicted along it unless it may also take a connection the ego has the right
             # of way over, which is not predicted along
@@ -730,4 +739,30 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
                 continue
             gap = short_of_conflict_zones(junction, gap, ego_length_m, config)
         stop = max(gap, 0.0) if stop is None else min(stop, max(gap, 0.0))
+    # whatever lane it was given: inside, the lanes beside the ego's path are its approach's, and a truck facing the
+    # ego at its line on the road the ego turns into was the lane beside (random 3,054,071 on town 186)
+    for track in (t for t in tracks if t.track_id in may_set_off and t.speed_mps <= config.moving_mps):
+        gap = _gap_to_setting_off_m(track, junction, path, sweep_of(config.crossing_clearance_m), steps, front_s,
+                                    ego_speed_mps, ego_length_m, ego_width_m, config)
+        if gap is not None:
+            stop = max(gap, 0.0) if stop is None else min(stop, max(gap, 0.0))
     return None if stop is None else GiveWay("crossing_traffic", stop, in_the_way=True)
+
+
+def _gap_to_setting_off_m(track: Track, junction: JunctionAhead, path: LanePath, sweep_of: Callable[[], EgoSweep],
+                          steps_s: np.ndarray, front_s: float, ego_speed_mps: float, ego_length_m: float,
+                          ego_width_m: float, config: GapAcceptance) -> float | None:
+    """How far the ego may drive short of a standing track waiting at its line on a connection the ego yields to,
+    were it to set off now speeding up from rest at ``foe_start_accel_mps2``; None when it waits elsewhere, signals
+    a turn away from the ego's path, or would pass clear or after the ego."""
+    foe = _foe_of(track, junction.foes, config)
+    if foe is None or not junction.foes[foe].yields_to_it or _turns_away_from_all(track, junction.foes, config):
+        return None
+    foe_path = junction.foes[foe].path
+    if not _waiting_at_its_line(track, _heading_at(foe_path, track.mean[None, :2]), junction.area_xy, config):
+        return None
+    front = _on_path(track, foe_path, config)[1] + track.length_m / 2
+    travel = distance_speeding_up_m(steps_s, 0.0, config.foe_start_accel_mps2, foe_path.speed_limit_mps)
+    points, headings = bodies_along(foe_path, front + travel, track.length_m)
+    return _gap_to_moving_m(track, points, headings, steps_s, path, sweep_of, front_s, ego_speed_mps, ego_length_m,
+                            ego_width_m, config.crossing_clearance_m, False, config, config.foe_start_accel_mps2)
