@@ -521,6 +521,38 @@ def test_at_an_all_way_stop_the_cars_there_first_go_first(straight_world):
     assert patient.give_way(at(6.5, (there_first,))) is None  # it has let the ego go for 6 s: the ego goes
 
 
+def test_standing_inside_an_all_way_stop_the_ego_names_the_cars_that_stopped_lately_as_may_set_off(straight_world,
+                                                                                                  monkeypatch):
+    """Random 3,054,071 on town 186: a truck set off 0.5 s after it stopped at its line, across the way of the ego
+    standing inside. A car that has stood ``inside_set_off_wait_s`` waits (for the ego, as SUMO's drivers may)."""
+    from dataclasses import replace
+
+    import hierarchy.supervisor as supervisor_module
+    from tests.planners.test_right_of_way import junction
+
+    named = []
+    monkeypatch.setattr(supervisor_module, "crossing_in_path", lambda *args: named.append(args[-1]))
+
+    def at(t, tracks, distance_m=-2.0, ego_speed_mps=0.0, state="w"):
+        world = staged(straight_world, [], ego=EgoState(500.0, LANE_WIDTH_M, 0.0, ego_speed_mps), t=t)
+        world = replace(world, tracks=tracks, route=replace(world.route, junction=junction(state, distance_m)))
+        supervisor.give_way(world)
+        return named[-1]
+
+    standing = Track(1, np.array([16.5, 1.75, 0.0, 0.0]), np.eye(4) * 0.04, heading_rad=math.pi)
+    moving = replace(standing, mean=np.array([18.0, 1.75, -3.0, 0.0]))
+    supervisor = SafetySupervisor()
+    assert at(0.0, (moving,)) == frozenset()
+    assert at(1.0, (standing,)) == {1}
+    assert at(3.9, (standing,)) == {1}
+    assert at(4.1, (standing,)) == frozenset()  # it has stood 3.1 s: it waits
+    assert at(4.2, (moving,)) == frozenset() and at(4.3, (standing,)) == {1}  # it moved: its stand starts again
+    assert at(4.4, (standing,), ego_speed_mps=2.0) == frozenset()  # the ego on its way through: not for it
+    assert at(4.5, (standing,), distance_m=3.0) == frozenset()  # not yet in: the gap acceptance's
+    supervisor.reset()
+    assert at(0.0, (standing,), state="=") == frozenset()  # right before left: a car at its line waits there
+
+
 def test_a_change_towards_a_car_signalling_into_the_same_lane_from_beyond_it_is_refused_and_aborted(straight_world):
     """Changing right from lane 2 into lane 1 while a truck in lane 0, 2.5 m ahead of the ego's front, signals left
     into lane 1 (highway-exit random 3,040,103: both moved into lane 1, the truck cut in, the ego hit it); without

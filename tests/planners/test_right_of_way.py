@@ -537,6 +537,31 @@ def test_a_truck_setting_off_across_the_egos_way_is_predicted_speeding_up_along_
     assert crossing_in_path(path, 0.0, 4.7, 1.85, (truck,), replace(inside, foes=())) is None  # on no foe's way
 
 
+def test_standing_inside_the_ego_does_not_move_off_across_the_way_of_a_car_that_may_set_off_from_its_line():
+    """Random 3,054,071 on town 186 (all-way stops): standing inside, the ego moved off 1.4 m into the way of a 12-m
+    truck that had stopped at its line 0.5 s before; the truck set off and swept it (standing on, it would have been
+    passed 0.25 m off). A car the supervisor names (``may_set_off``) is taken as setting off from rest now."""
+    area = np.array([[0.0, -5.0], [20.0, -5.0], [20.0, 6.0], [0.0, 6.0]])
+    straight = LanePath.of_polyline(":s_0", np.array([[-50.0, -1.75], [60.0, -1.75]]), 3.5, 13.9)
+    path = replace(straight, ego_s=49.65)  # the ego's front 2 m into the junction
+    south = LanePath.of_polyline("north_in_0", np.array([[12.0, 206.0], [12.0, -50.0]]), 3.5, 13.9)
+    ego_s, foe_s, angle = straight.first_crossing(south)
+    foe = FoePath(south, 200.0, foe_s, ego_s - 50.0, angle)
+    inside = replace(junction("w", -2.0), area_xy=area, foes=(foe,))
+    truck = Track(8, np.array([12.0, 12.5, 0.0, 0.0]), np.eye(4) * 0.04, lane_index=1, length_m=12.0, width_m=2.5,
+                  heading_rad=-math.pi / 2)  # its front 0.5 m short of its line; given the lane beside the ego's
+    assert crossing_in_path(path, 0.0, 4.7, 1.85, (truck,), inside) is None  # standing, it waits
+    wait = crossing_in_path(path, 0.0, 4.7, 1.85, (truck,), inside, may_set_off=frozenset({8}))
+    assert wait is not None and wait.reason == "crossing_traffic"
+    assert wait.stop_m == pytest.approx(12.0 - 1.25 - 0.5 - 2.0, abs=0.3)  # short of its body, 0.5 m off
+    gives_way = replace(inside, foes=(replace(foe, yields_to_it=False),))
+    assert crossing_in_path(path, 0.0, 4.7, 1.85, (truck,), gives_way, may_set_off=frozenset({8})) is None
+    farther_back = replace(truck, mean=np.array([12.0, 22.0, 0.0, 0.0]))  # queued, not at its line
+    assert crossing_in_path(path, 0.0, 4.7, 1.85, (farther_back,), inside, may_set_off=frozenset({8})) is None
+    past_its_way = replace(path, ego_s=50.0 + 12.0 + 1.25 + 0.5 + 2.35 + 0.1)  # the ego's rear 0.6 m past its body
+    assert crossing_in_path(past_its_way, 0.0, 4.7, 1.85, (truck,), inside, may_set_off=frozenset({8})) is None
+
+
 def test_a_creeping_track_is_predicted_along_its_body_not_its_swinging_velocity():
     """A 12-m truck creeping off in the lane beside the ego's way out, its velocity swung 0.3 rad towards the ego's
     lane (a creeping track's velocity does that; its boxes' heading does not): laid along the velocity, its body's
