@@ -688,7 +688,7 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
     clearing = clearing_after_its_green(junction)
     steps = np.arange(0.0, config.crossing_horizon_s + 1e-9, 0.25)
     front_s = path.ego_s + ego_length_m / 2
-    stop: float | None = None
+    stops: list[float] = []  # where the ego stops short of each track in its way
     sweeps: dict[float, EgoSweep] = {}  # for the moving tracks, by clearance: each built once, when first needed
 
     def sweep_of(clearance_m: float) -> Callable[[], EgoSweep]:
@@ -738,15 +738,15 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
             if gap is None:
                 continue
             gap = short_of_conflict_zones(junction, gap, ego_length_m, config)
-        stop = max(gap, 0.0) if stop is None else min(stop, max(gap, 0.0))
+        stops.append(max(gap, 0.0))
     # whatever lane it was given: inside, the lanes beside the ego's path are its approach's, and a truck facing the
     # ego at its line on the road the ego turns into was the lane beside (random 3,054,071 on town 186)
     for track in (t for t in tracks if t.track_id in may_set_off and t.speed_mps <= config.moving_mps):
         gap = _gap_to_setting_off_m(track, junction, path, sweep_of(config.crossing_clearance_m), steps, front_s,
                                     ego_speed_mps, ego_length_m, ego_width_m, config)
         if gap is not None:
-            stop = max(gap, 0.0) if stop is None else min(stop, max(gap, 0.0))
-    return None if stop is None else GiveWay("crossing_traffic", stop, in_the_way=True)
+            stops.append(max(gap, 0.0))
+    return GiveWay("crossing_traffic", min(stops), in_the_way=True) if stops else None
 
 
 def _gap_to_setting_off_m(track: Track, junction: JunctionAhead, path: LanePath, sweep_of: Callable[[], EgoSweep],
