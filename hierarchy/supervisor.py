@@ -435,9 +435,9 @@ class SafetySupervisor:
         """AEB: brake fully while the time to collision with the leader, or a track the ego's body overlaps, is short
         (with hysteresis)."""
         # the shortest time to collision, not the nearest track's: one merging in ahead, faster than the ego, must not
-        # hide a standing car in its path beyond it
+        # hide a standing car in its path beyond it, nor one that turns off past a body reaching in from beside
         ttc = min((max(n.gap_m, 0.0) / n.closing_speed_mps
-                   for n in (world.neighbours(0, 0.5 * self.config.merging_horizon_s)[0], world.leader_in_path())
+                   for n in (world.neighbours(0, 0.5 * self.config.merging_horizon_s)[0], *world.leaders_in_path())
                    if n is not None and n.closing_speed_mps > 0.0), default=np.inf)
         threshold = self.config.aeb_release_time_to_collision_s if self._braking else self.config.aeb_time_to_collision_s
         self._braking = ttc < threshold

@@ -557,20 +557,36 @@ class WorldModel:
         width it sweeps on its way there: a car centred in the lane beyond the target reaches into it with its body
         (random town 3,054,105: a truck stopping halfway through a change away from the ego's target lane, its centre
         in the lane beyond, its rear in the target, was no leader until the ego's own body reached it)."""
-        key = ("in_path", margin_m, toward_d)
+        in_path = self.leaders_in_path(margin_m, toward_d)
+        return in_path[0] if in_path else None
+
+    def leaders_in_path(self, margin_m: float = 0.3, toward_d: float | None = None, lane_offset: int = 0,
+                        beyond_slower_than_mps: float = 2.0) -> tuple[Neighbour, ...]:
+        """``leader_in_path`` and, beyond it, nearest first, every other track in the ego's way so found that stands
+        or creeps (slower than ``beyond_slower_than_mps``) and is assigned to a lane other than the lane
+        ``lane_offset``: a body reaching in from beside, which the leader may slip past on its own way while the ego
+        cannot (round 21's fault soak, dqn 3,061,060 on town 211: a 12-m truck standing across the ego's connection
+        inside a junction, its centre in the lane beside, hid behind a car that turned off past it, and was braked
+        for 9.4 m short). One in that lane beyond the leader, or one moving, is the leader's to stop for."""
+        key = ("in_path", margin_m, toward_d, lane_offset, beyond_slower_than_mps)
         if key not in self._neighbours:
             ego_d = self.ego.d
             target_d = ego_d if toward_d is None else toward_d
             low, high = min(ego_d, target_d), max(ego_d, target_d)
             half_ego = 0.5 * self.ego_width_m + margin_m
-            ahead = None
-            for track in self.tracks:
-                if track.lane_index is not None and track.s >= 0.0 and (ahead is None or track.s < ahead.s):
-                    aside_m = max(low - track.d, track.d - high, 0.0)  # its centre beside the ego centre's way
-                    if aside_m < half_ego + self._half_breadth_m(track, aside_m):
-                        ahead = track
-            self._neighbours[key] = None if ahead is None else self._ahead(ahead)
+            in_path = sorted((track for track in self.tracks if track.lane_index is not None and track.s >= 0.0
+                              and self._overlaps_way(track, low, high, half_ego)), key=lambda track: track.s)
+            lane = self.lanes.lane_index + lane_offset
+            self._neighbours[key] = tuple(self._ahead(track) for k, track in enumerate(in_path)
+                                          if k == 0 or (track.lane_index != lane
+                                                        and track.speed_mps < beyond_slower_than_mps))
         return self._neighbours[key]
+
+    def _overlaps_way(self, track: Track, low_d: float, high_d: float, half_ego_m: float) -> bool:
+        """Whether ``track``'s body reaches within ``half_ego_m`` of the ego centre's way from ``low_d`` to
+        ``high_d``."""
+        aside_m = max(low_d - track.d, track.d - high_d, 0.0)  # its centre beside the ego centre's way
+        return aside_m < half_ego_m + self._half_breadth_m(track, aside_m)
 
     def _half_breadth_m(self, track: Track, aside_m: float) -> float:
         """Half the breadth across the ego's lane of the track's body, lying along its heading (along the lane where

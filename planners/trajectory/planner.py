@@ -279,7 +279,7 @@ class FrenetPlanner:
         turning_beside, let_by = long_vehicles_turning_beside(world, offset, c)
         # during a lane change, mind the leader in the origin lane too, and any body ahead across the ego's way to
         # its lateral target (the target lane's centre, in the ego lane's frame)
-        in_path = world.leader_in_path(toward_d=world.ego.d - path.ego_d)
+        in_path, *beyond = world.leaders_in_path(toward_d=world.ego.d - path.ego_d, lane_offset=offset) or (None,)
         leaders = [n for n in (world.neighbours(offset)[0], world.neighbours(0)[0] if offset else None,
                                in_path, *merging_leaders(world, offset, c.merge_anticipation_s),
                                *signalling_leaders(world, offset), *turning_beside,
@@ -322,8 +322,12 @@ class FrenetPlanner:
         dt, min_accel, max_accel = c.dt_s, -c.max_decel_mps2, idm.max_accel_mps2
         v, distance = float(speed0), 0.0
         speed, travelled, accel = [v], [0.0], []
+        # what lies in the ego's way beyond the leader, reaching in from beside: braked for too, where it asks more
+        beyond = [(far.gap_m, far.track.speed_mps) for far in beyond if far.gap_m > gap]
         for _ in range(1, n):
             wanted = idm_accel(v, desired, gap, v - leader_speed, idm)
+            for far_gap, far_speed in beyond:
+                wanted = min(wanted, idm_accel(v, desired, far_gap, v - far_speed, idm))
             if drop_back:
                 wanted = min(wanted, -c.idm.comfort_decel_mps2)
             if v * v > curve_speed_sq and distance < curve_m - 1.0:
@@ -335,6 +339,7 @@ class FrenetPlanner:
             step = 0.5 * (v + v_next) * dt
             distance += step
             gap += leader_speed * dt - step
+            beyond = [(far_gap + far_speed * dt - step, far_speed) for far_gap, far_speed in beyond]
             speed.append(v_next)
             travelled.append(distance)
             v = v_next

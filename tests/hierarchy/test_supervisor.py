@@ -188,6 +188,16 @@ def test_emergency_braking_for_a_standing_car_in_the_path_beyond_a_faster_one_me
     assert SafetySupervisor().emergency_brake(world)  # the standing car: 20 m at 25 m/s, 0.8 s
 
 
+def test_emergency_braking_for_a_body_across_the_path_beyond_a_leader_that_slips_past_it(straight_world):
+    leader = Track(0, np.array([510.0, LANE_WIDTH_M, 30.0, 0.0]), np.diag([0.04, 0.04, 0.1, 0.1]))
+    truck = Track(1, np.array([528.0, 2 * LANE_WIDTH_M, 0.0, 0.0]), np.diag([0.04, 0.04, 0.1, 0.1]), length_m=12.0,
+                  width_m=2.5, heading_rad=0.75 * math.pi)  # its centre in the lane beside, its body across the ego's
+    world = straight_world(EGO)
+    world = straight_world(EGO, assign_lanes([leader, truck], world.lanes, world.lanes.ego_lane.ego_s, 1.0))
+    assert world.leader_in_path().track.track_id == 0 and world.leader_in_path().closing_speed_mps < 0
+    assert SafetySupervisor().emergency_brake(world)  # the truck's body: about 20 m at 25 m/s
+
+
 def test_a_car_stopped_halfway_through_a_change_in_the_next_lane_is_in_the_path_when_it_lies_across_the_line(
         straight_world):
     """Random town 61, random 3,026,048: in a queue, a car stood in the lane to the left, 32 degrees to it, its centre

@@ -4,6 +4,7 @@ from dataclasses import replace
 
 import pytest
 
+from hierarchy.types import WorldModel
 from planners import right_of_way
 from scenarios.world import SumoWorld
 
@@ -25,3 +26,12 @@ def before_the_foes_speeding_up(monkeypatch) -> None:
     """The stack before round 20 (2026-12-25, docs/reliability.md): a car on a foe's connection inside the junction
     was predicted on at its speed only, never speeding up."""
     monkeypatch.setattr(right_of_way, "distance_speeding_up_m", lambda steps_s, speed_mps, *_: speed_mps * steps_s)
+
+
+@pytest.fixture
+def before_bodies_beyond_the_leader(monkeypatch) -> None:
+    """The stack before round 21's fault soak (2026-12-25, docs/reliability.md): of the bodies in the ego's way only
+    the nearest was braked for."""
+    leaders_in_path = WorldModel.leaders_in_path
+    monkeypatch.setattr(WorldModel, "leaders_in_path", lambda self, margin_m=0.3, toward_d=None, lane_offset=0,
+                        beyond_slower_than_mps=2.0: leaders_in_path(self, margin_m, toward_d)[:1])

@@ -290,7 +290,7 @@ def test_a_partial_dropout_that_thins_the_tracks_out_is_noticed(monkeypatch):
     as_before = replace(config, sensing=PerceptionConfig(tracker=three_per_frame))
     assert run_episode(as_before).metrics["degraded_s"] < 20.0  # noticed late
     # and the collision it led to, now also stopped by the AEB on the car the changing ego overlaps as it reappears
-    monkeypatch.setattr(WorldModel, "leader_in_path", lambda self, margin_m=0.0, toward_d=None: None)
+    monkeypatch.setattr(WorldModel, "leaders_in_path", lambda self, *args, **kwargs: ())
     assert [c.ego_at_fault for c in run_episode(as_before).collisions] == [True]
 
 
@@ -300,7 +300,7 @@ def test_a_lane_change_given_up_over_the_line_minds_the_car_in_the_lane_it_strad
     config = RunConfig(scenario="town", policy="fsm", seed=6115, duration_s=35.0, world=AS_FOUND)
     result = run_episode(config)
     assert [c for c in result.collisions if c.ego_at_fault] == []
-    monkeypatch.setattr(WorldModel, "leader_in_path", lambda self, margin_m=0.0, toward_d=None: None)
+    monkeypatch.setattr(WorldModel, "leaders_in_path", lambda self, *args, **kwargs: ())
     request.getfixturevalue("before_the_bodies")
     # and with no room asked for a lane change before a red light, as then (the room rules, later, stop that change)
     as_then = replace(config, safety=SupervisorConfig(slow_lane_change_room_m=0.0, lane_change_room_s=0.0),
@@ -573,6 +573,7 @@ def test_no_lane_change_starts_inside_a_junction_nor_past_a_car_it_would_reach_b
         as_then.setattr(SafetySupervisor, "_in_junction", lambda self, world: False)
         assert [(c.kind, c.ego_at_fault) for c in run_episode(config).collisions] == [("cut_in", True)]
     monkeypatch.setattr(planner, "lateral_clock_rate", lambda speed, config: np.ones_like(np.asarray(speed, float)))
+    request.getfixturevalue("before_bodies_beyond_the_leader")
     as_then = replace(config, safety=SupervisorConfig(origin_leader_clear_s=1e-9),
                       planner=TrajectoryConfig(replan_lateral_lag_m=1e9))
     assert run_episode(as_then).outcome == "off_road"

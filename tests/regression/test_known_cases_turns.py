@@ -1,4 +1,4 @@
-"""Episodes of the random towns found in the soaks of rounds 11-19 (docs/reliability.md), each a collision in or out
+"""Episodes of the random towns found in the soaks of rounds 11-21 (docs/reliability.md), each a collision in or out
 of a turn or a departure from the road: every one must end without one now, and the rule that prevents it must be
 what does.
 
@@ -38,7 +38,8 @@ TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=181, iterations=12, max_lanes=3),
          RandomNetConfig(seed=184, junctions="traffic_light", max_lanes=3),
          RandomNetConfig(seed=186, junctions="allway_stop", iterations=10),
-         RandomNetConfig(seed=191, iterations=12, max_lanes=3))
+         RandomNetConfig(seed=191, iterations=12, max_lanes=3),
+         RandomNetConfig(seed=211, iterations=12, max_lanes=3))
 
 
 @pytest.fixture(scope="module")
@@ -51,9 +52,9 @@ def towns(tmp_path_factory) -> dict[int, Path]:
 def body_in_the_egos_path_only(monkeypatch) -> None:
     """Before round 18 (2026-12-24, sixth session) a body ahead was in the ego's path only where it overlapped the
     ego's body, not the width the ego sweeps on its way to its lateral target."""
-    in_path = WorldModel.leader_in_path
-    monkeypatch.setattr(WorldModel, "leader_in_path",
-                        lambda self, margin_m=0.3, toward_d=None: in_path(self, margin_m))
+    in_path = WorldModel.leaders_in_path
+    monkeypatch.setattr(WorldModel, "leaders_in_path", lambda self, margin_m=0.3, toward_d=None, lane_offset=0,
+                        beyond_slower_than_mps=2.0: in_path(self, margin_m)[:1])  # nor any beyond it (round 21)
 
 
 def collided_with(config: RunConfig) -> list[tuple[str, str]]:
@@ -252,3 +253,18 @@ def test_a_truck_setting_off_across_the_egos_way_is_waited_for_as_speeding_up(to
     assert result.collisions == () and result.metrics["distance_km"] > 0.45  # 0.25 km as found
     request.getfixturevalue("before_the_foes_speeding_up")
     assert collided_with(config) == [("v36", "hit_while_standing")]
+
+
+def test_a_truck_standing_across_the_egos_way_beyond_a_car_that_turns_off_past_it_is_braked_for(towns, request):
+    # round 21's fault soak (bench/soak.py --episodes 150 --seed 61000 --faults random-all --duration 60), dqn
+    # 3,061,060 on town 211 at 200 veh/h, weak brakes (73 % lost from 12.9 s): changing left 9.5 m before a junction,
+    # the ego followed a car into it; a 12-m truck stood inside, across the ego's connection, its centre in the lane
+    # beside. Only the nearest body in the ego's way was braked for; the car turned off past the truck, and the truck
+    # was braked for 9.4 m short, too late for the weak brakes (`front`, at fault). Now every body reaching into the
+    # ego's way from beside, beyond its leader, is braked for too (unit tests in tests/planners/trajectory/test_planner.py
+    # and tests/hierarchy/test_supervisor.py)
+    config = RunConfig(scenario=towns[211], policy="dqn", seed=3061060, density_veh_h_lane=200.0, duration_s=60.0,
+                       random_faults=True, random_fault_kinds=FAULT_KINDS)
+    assert collided_with(config) == []
+    request.getfixturevalue("before_bodies_beyond_the_leader")
+    assert collided_with(config) == [("v29", "front")]

@@ -308,6 +308,29 @@ def test_a_change_brakes_for_a_body_reaching_into_its_target_lane_from_the_lane_
     assert centred.leader_in_path(toward_d=LANE_WIDTH_M) is None and ref.speed_mps[-1] > 8.9
 
 
+def test_a_body_reaching_into_the_egos_way_beyond_a_leader_that_slips_past_it_is_braked_for(straight_world):
+    """Round 21's fault soak, dqn 3,061,060 on town 211: a 12-m truck standing at an angle, its centre in the lane
+    beside, lay across the ego's way beyond the car ahead, which turned off past it; only the nearest body in the
+    way was braked for, and the truck 9.4 m short (with weak brakes: hit at 2.5 m/s)."""
+    def plan(truck_heading_rad: float, truck_y: float = 2 * LANE_WIDTH_M):
+        ego = EgoState(0.0, LANE_WIDTH_M, 0.0, 11.0)
+        world = straight_world(ego)
+        leader = track_at(0, 15.0, LANE_WIDTH_M, 11.5)
+        truck = Track(1, np.array([40.0, truck_y, 0.0, 0.0]), np.zeros((4, 4)), length_m=12.0, width_m=2.5,
+                      heading_rad=truck_heading_rad)
+        world = straight_world(ego, assign_lanes([leader, truck], world.lanes, world.lanes.ego_lane.ego_s, 1.0))
+        return world, FrenetPlanner(TrajectoryConfig(horizon_s=8.0)).plan(world, Maneuver.KEEP_LANE)
+
+    across, ref = plan(0.75 * math.pi)
+    assert across.leader_in_path().track.track_id == 0
+    assert [n.track.track_id for n in across.leaders_in_path()] == [0, 1]
+    assert ref.speed_mps[-1] < 0.5 and ref.x[-1] < 40.0 - 0.5 * 4.7  # short of the truck's body across the lane
+    along, ref = plan(0.0)  # lying along its own lane: out of the way
+    assert [n.track.track_id for n in along.leaders_in_path()] == [0] and ref.speed_mps[-1] > 10.0
+    in_lane, _ = plan(0.0, LANE_WIDTH_M)  # in the ego's lane: the leader's to stop for, and followed
+    assert [n.track.track_id for n in in_lane.leaders_in_path()] == [0]
+
+
 def test_on_a_road_limited_to_urban_speeds_the_ego_pulls_away_as_briskly_as_a_queue_discharges():
     """The urban car-following (1.0 s headway, 2.0 m/s^2) below 60 km/h; the highway's (1.5 s, 1.5 m/s^2) above."""
     def start_accel(speed_limit_mps: float) -> float:
