@@ -567,7 +567,8 @@ class WorldModel:
         ``lane_offset``: a body reaching in from beside, which the leader may slip past on its own way while the ego
         cannot (round 21's fault soak, dqn 3,061,060 on town 211: a 12-m truck standing across the ego's connection
         inside a junction, its centre in the lane beside, hid behind a car that turned off past it, and was braked
-        for 9.4 m short). One in that lane beyond the leader, or one moving, is the leader's to stop for."""
+        for 9.4 m short). One in that lane beyond the leader, or one moving, is the leader's to stop for; beyond the
+        leader the ego's body is taken where it steers to (``toward_d``), not where it is."""
         key = ("in_path", margin_m, toward_d, lane_offset, beyond_slower_than_mps)
         if key not in self._neighbours:
             ego_d = self.ego.d
@@ -577,9 +578,12 @@ class WorldModel:
             in_path = sorted((track for track in self.tracks if track.lane_index is not None and track.s >= 0.0
                               and self._overlaps_way(track, low, high, half_ego)), key=lambda track: track.s)
             lane = self.lanes.lane_index + lane_offset
+            # beyond the leader the ego will be where it steers to: a car creeping to an all-way stop's line 72 m
+            # ahead, 3 m beside the ego's lane centre, reached the 0.7 m the ego was off it, centring
             self._neighbours[key] = tuple(self._ahead(track) for k, track in enumerate(in_path)
                                           if k == 0 or (track.lane_index != lane
-                                                        and track.speed_mps < beyond_slower_than_mps))
+                                                        and track.speed_mps < beyond_slower_than_mps
+                                                        and self._overlaps_way(track, target_d, target_d, half_ego)))
         return self._neighbours[key]
 
     def _overlaps_way(self, track: Track, low_d: float, high_d: float, half_ego_m: float) -> bool:
