@@ -571,7 +571,6 @@ def predicted_motions(track: Track, steps_s: np.ndarray, config: GapAcceptance, 
     town 186: a 12-m truck setting off at 0.5 m/s across the ego's way at an all-way stop, predicted 1.5 m on in
     3 s, let the ego move off into its conflict zone; it covered 13 m and swept the ego)."""
     speed, heading = track.speed_mps, moving_heading_rad(track)
-    turns_left_rad = []  # on each path it drives on, how far the path turns on over the distance it covers
 
     def along(paths, speeding_up: bool = False) -> list[tuple[np.ndarray, np.ndarray]]:
         motions = []  # its front on each path, its body along the chord, as SUMO lays it
@@ -579,8 +578,6 @@ def predicted_motions(track: Track, steps_s: np.ndarray, config: GapAcceptance, 
             on, s = _on_path(track, path, config)
             if not on or s >= path.length_m:
                 continue
-            on_there = float(path.pose_at(min(s + track.length_m / 2 + speed * float(steps_s[-1]), path.length_m))[2])
-            turns_left_rad.append(math.remainder(on_there - heading, math.tau))
             travels = [speed * steps_s]
             if speeding_up and speed < path.speed_limit_mps:
                 travels.append(distance_speeding_up_m(steps_s, speed, config.foe_start_accel_mps2,
@@ -594,24 +591,11 @@ def predicted_motions(track: Track, steps_s: np.ndarray, config: GapAcceptance, 
     motions += along((foe.path for foe in foes), speeding_up=True)
     rate = track.turn_rate_radps
     if abs(rate) >= config.min_turn_rate_radps:
-        # no further than the way it drives on turns, where it turns that way: a car turning left onto the road
-        # beside the ego's, turned on at its filter's rate, came back across the ego's lane 13 m ahead of it, and the
-        # ego, changing lanes, braked at 7 m/s^2 for it (fsm 3,062,126 on town 221); then straight on
-        turning_s = _turning_s(steps_s, rate, turns_left_rad)
-        headings = heading + rate * turning_s
+        headings = heading + rate * steps_s
         motions.append((track.mean[:2] + (speed / rate) * np.stack([np.sin(headings) - math.sin(heading),
-                                                                     math.cos(heading) - np.cos(headings)], axis=1)
-                        + (speed * (steps_s - turning_s))[:, None] * np.stack([np.cos(headings), np.sin(headings)],
-                                                                               axis=1),
+                                                                     math.cos(heading) - np.cos(headings)], axis=1),
                         headings))
     return motions
-
-
-def _turning_s(steps_s: np.ndarray, rate_radps: float, turns_left_rad: list[float]) -> np.ndarray:
-    """How long a car turning at ``rate_radps`` has turned by each of ``steps_s``: no longer than it takes to turn
-    as far as the farthest of ``turns_left_rad`` (how far each way it drives on turns on) that turns its way."""
-    same_way = [abs(turn) for turn in turns_left_rad if turn * rate_radps > 0.0]
-    return np.minimum(steps_s, max(same_way) / abs(rate_radps)) if same_way else steps_s
 
 
 def _gap_to_moving_m(track: Track, points: np.ndarray, headings: np.ndarray, steps_s: np.ndarray, path: LanePath,

@@ -16,7 +16,6 @@ from planners.right_of_way import (
     ego_zone_start_m,
     give_way,
     moving_heading_rad,
-    predicted_motions,
     reason_to_wait,
     time_to_cover_s,
     travel_to_standing_m,
@@ -511,25 +510,6 @@ def test_a_track_its_filter_sees_turning_is_predicted_along_its_turn_too():
     wait = crossing_in_path(path, 3.0, 4.7, 1.85, (turning,), inside)
     assert wait is not None and wait.reason == "crossing_traffic" and wait.stop_m < 10.0  # short of x = 12
     assert crossing_in_path(path, 3.0, 4.7, 1.85, (turning,), inside, GapAcceptance(min_turn_rate_radps=0.6)) is None
-
-
-def test_a_turn_its_filter_sees_is_predicted_no_further_than_the_way_it_drives_on_turns():
-    """Fsm 3,062,126 on town 221: a car turning left out of the junction onto the road beside the ego's, turned on at
-    its filter's rate for the whole horizon, came back across the ego's lane 13 m ahead of it, and the ego braked at
-    7 m/s^2 for it. On a way of the net it turns no further than that way does, then goes straight on."""
-    arc = np.linspace(0.0, math.pi / 2, 20)
-    way = LanePath.of_polyline("west_in_0", np.concatenate([[[-20.0, 0.0]], np.stack(
-        [10.0 * np.sin(arc), 10.0 * (1.0 - np.cos(arc))], axis=1), [[10.0, 60.0]]]), 3.5, 13.9)
-    half = math.pi / 4
-    turning = Track(5, np.array([10.0 * math.sin(half), 10.0 * (1.0 - math.cos(half)), 5.0 * math.cos(half),
-                                 5.0 * math.sin(half)]), np.eye(4) * 0.04, lane_index=None, turn_rate_radps=0.5)
-    steps = np.arange(0.0, 3.0 + 1e-9, 0.25)
-    points, headings = predicted_motions(turning, steps, GapAcceptance(), ways_apart=(way,))[-1]  # along its turn
-    assert headings[-1] == pytest.approx(math.pi / 2) and headings[2] == pytest.approx(half + 0.25)
-    assert np.allclose(points[-3:, 0], points[-1, 0])  # straight on, north, once turned
-    assert np.all(np.diff(points[:, 1]) > 0.0)  # never turned back towards where it came from
-    unmatched = predicted_motions(turning, steps, GapAcceptance())[-1][1]
-    assert unmatched[-1] == pytest.approx(half + 1.5)  # on no way of the net: along its turn for the whole horizon
 
 
 def test_distance_speeding_up_to_a_top_speed():

@@ -36,9 +36,3 @@ def before_bodies_beyond_the_leader(monkeypatch) -> None:
     monkeypatch.setattr(WorldModel, "leaders_in_path", lambda self, margin_m=0.3, toward_d=None, lane_offset=0,
                         beyond_slower_than_mps=2.0: leaders_in_path(self, margin_m, toward_d)[:1])
 
-
-@pytest.fixture
-def before_turns_end(monkeypatch) -> None:
-    """The stack before round 22 (2026-12-25, docs/reliability.md): a moving car its filter saw turning was predicted
-    along that turn for the whole horizon, however far the way it drove on turned."""
-    monkeypatch.setattr(right_of_way, "_turning_s", lambda steps_s, *_: steps_s)

@@ -1,4 +1,4 @@
-"""Episodes of the random towns found in the soaks of rounds 11-22 (docs/reliability.md), each a collision in or out
+"""Episodes of the random towns found in the soaks of rounds 11-21 (docs/reliability.md), each a collision in or out
 of a turn or a departure from the road: every one must end without one now, and the rule that prevents it must be
 what does.
 
@@ -39,8 +39,7 @@ TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=184, junctions="traffic_light", max_lanes=3),
          RandomNetConfig(seed=186, junctions="allway_stop", iterations=10),
          RandomNetConfig(seed=191, iterations=12, max_lanes=3),
-         RandomNetConfig(seed=211, iterations=12, max_lanes=3),
-         RandomNetConfig(seed=221, iterations=12, max_lanes=3))
+         RandomNetConfig(seed=211, iterations=12, max_lanes=3))
 
 
 @pytest.fixture(scope="module")
@@ -270,16 +269,3 @@ def test_a_truck_standing_across_the_egos_way_beyond_a_car_that_turns_off_past_i
     request.getfixturevalue("before_bodies_beyond_the_leader")
     assert collided_with(config) == [("v29", "front")]
 
-
-def test_a_car_turning_onto_the_road_beside_is_predicted_to_turn_no_further_than_its_way(towns, request):
-    # round 22 (bench/soak.py --episodes 144 --seed 62000 --faults none), fsm 3,062,126 on town 221 at 200 veh/h:
-    # changing right 28 m before a red light, the ego braked at 7 m/s^2 mid-change for a car turning left out of
-    # the junction onto the road beside its own, whose turn, predicted on at its filter's rate for 3 s, came back
-    # across the ego's lane 13 m ahead. It stopped at the lane line, 0.24 rad askew, and a 12-m truck passing in the
-    # lane it had left hit its tail (`hit_from_behind`). A turn is now predicted no further than the way the car
-    # drives on turns (unit test in tests/planners/test_right_of_way.py)
-    config = RunConfig(scenario=towns[221], policy="fsm", seed=3062126, density_veh_h_lane=200.0, duration_s=120.0)
-    result = run_episode(config)
-    assert result.collisions == () and result.outcome == "goal"
-    request.getfixturevalue("before_turns_end")
-    assert collided_with(config) == [("v26", "hit_from_behind")]
