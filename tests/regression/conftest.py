@@ -35,4 +35,3 @@ def before_bodies_beyond_the_leader(monkeypatch) -> None:
     leaders_in_path = WorldModel.leaders_in_path
     monkeypatch.setattr(WorldModel, "leaders_in_path", lambda self, margin_m=0.3, toward_d=None, lane_offset=0,
                         beyond_slower_than_mps=2.0: leaders_in_path(self, margin_m, toward_d)[:1])
-

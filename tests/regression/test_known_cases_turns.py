@@ -260,7 +260,7 @@ def test_a_truck_standing_across_the_egos_way_beyond_a_car_that_turns_off_past_i
     # 3,061,060 on town 211 at 200 veh/h, weak brakes (73 % lost from 12.9 s): changing left 9.5 m before a junction,
     # the ego followed a car into it; a 12-m truck stood inside, across the ego's connection, its centre in the lane
     # beside. Only the nearest body in the ego's way was braked for; the car turned off past the truck, and the truck
-    # was braked for 9.4 m short, too late for the weak brakes (`front`, at fault). Now every body reaching into the
+    # was braked for 9.4 m short, too late for the weak brakes (`front`, at fault). Now a standing body reaching into the
     # ego's way from beside, beyond its leader, is braked for too (unit tests in tests/planners/trajectory/test_planner.py
     # and tests/hierarchy/test_supervisor.py)
     config = RunConfig(scenario=towns[211], policy="dqn", seed=3061060, density_veh_h_lane=200.0, duration_s=60.0,
