@@ -323,10 +323,10 @@ class FrenetPlanner:
         v, distance = float(speed0), 0.0
         speed, travelled, accel = [v], [0.0], []
         # what lies in the ego's way beyond the leader, reaching in from beside: braked for too, where it asks more
-        beyond = [(far.gap_m, far.track.speed_mps) for far in beyond if far.gap_m > gap]
+        far = [(body.gap_m, body.track.speed_mps) for body in beyond if body.gap_m > gap]
         for _ in range(1, n):
             wanted = idm_accel(v, desired, gap, v - leader_speed, idm)
-            for far_gap, far_speed in beyond:
+            for far_gap, far_speed in far:
                 wanted = min(wanted, idm_accel(v, desired, far_gap, v - far_speed, idm))
             if drop_back:
                 wanted = min(wanted, -c.idm.comfort_decel_mps2)
@@ -339,7 +339,7 @@ class FrenetPlanner:
             step = 0.5 * (v + v_next) * dt
             distance += step
             gap += leader_speed * dt - step
-            beyond = [(far_gap + far_speed * dt - step, far_speed) for far_gap, far_speed in beyond]
+            far = [(far_gap + far_speed * dt - step, far_speed) for far_gap, far_speed in far]
             speed.append(v_next)
             travelled.append(distance)
             v = v_next

@@ -49,12 +49,12 @@ def towns(tmp_path_factory) -> dict[int, Path]:
 
 
 @pytest.fixture
-def body_in_the_egos_path_only(monkeypatch) -> None:
+def body_in_the_egos_path_only(monkeypatch, before_bodies_beyond_the_leader) -> None:
     """Before round 18 (2026-12-24, sixth session) a body ahead was in the ego's path only where it overlapped the
-    ego's body, not the width the ego sweeps on its way to its lateral target."""
-    in_path = WorldModel.leaders_in_path
-    monkeypatch.setattr(WorldModel, "leaders_in_path", lambda self, margin_m=0.3, toward_d=None, lane_offset=0,
-                        beyond_slower_than_mps=2.0: in_path(self, margin_m)[:1])  # nor any beyond it (round 21)
+    ego's body, not the width the ego sweeps on its way to its lateral target (nor, before round 21, one beyond)."""
+    nearest_in_path = WorldModel.leaders_in_path
+    monkeypatch.setattr(WorldModel, "leaders_in_path", lambda self, margin_m=0.3, *args, **kwargs:
+                        nearest_in_path(self, margin_m))
 
 
 def collided_with(config: RunConfig) -> list[tuple[str, str]]:
