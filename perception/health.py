@@ -59,6 +59,7 @@ class HealthConfig:
     window_min_expected: float = 2.0  # tracks expected per frame on average before the miss rate counts (a few
     # tracks may turn away); as a partial dropout loses tracks, fewer are expected, so it must not be set high
     window_scatter_rate: float = 0.35  # scattered / detections near the tracks over the window: noise
+    window_min_near: float = 1.0  # detections near the tracks per frame on average before the scatter rate counts
     window_lost_tentative_rate: float = 0.7  # tentative tracks lost unconfirmed per frame, no confirmed one: blind
     release_lost_tentative_rate: float = 0.7  # a degradation ends only with fewer tentative tracks lost per frame
     window_min_reborn: int = 2  # tentative tracks born again where one was lost, over the window: cars, not clutter
@@ -67,7 +68,7 @@ class HealthConfig:
 
     def __post_init__(self) -> None:
         require_finite(self, ("dropout_miss_share", "scattered_share", "scatter_radius_m", "expected_within_s",
-                              "nis_mean_limit", "recover_s", "window_min_expected", "window_lost_tentative_rate",
+                              "nis_mean_limit", "recover_s", "window_min_expected", "window_min_near", "window_lost_tentative_rate",
                               "release_lost_tentative_rate", "rebirth_radius_m", "rebirth_within_s"))
         if not (self.dropout_miss_share <= 1 and self.scattered_share <= 1):
             raise ValueError("HealthConfig: dropout_miss_share and scattered_share must lie in (0, 1]")
@@ -140,7 +141,7 @@ class PerceptionHealth:
         self._window.append((expected, missed, near, scattered))
         expected_n, missed_n, near_n, scattered_n = (sum(column) for column in zip(*self._window))
         miss_rate = missed_n / expected_n if expected_n >= c.window_min_expected * c.window_frames else 0.0
-        scatter_rate = scattered_n / near_n if near_n >= 2 * c.window_frames else 0.0
+        scatter_rate = scattered_n / near_n if near_n >= c.window_min_near * c.window_frames else 0.0
         # a noisy sensor also makes tracks miss, but its detections still come, scattered: noise first
         if noisy or self._scattered_frames >= c.dropout_frames or scatter_rate >= c.window_scatter_rate:
             self._declare("noise")

@@ -315,3 +315,28 @@ def test_a_track_made_without_the_dataclass_init_equals_one_made_with_it():
     assert fast.lane_index is None and fast.width_m == 1.8 and fast.turn_rate_radps == 0.0
     assert vars(fast).keys() == vars(made).keys()
     assert all(np.array_equal(getattr(fast, name), getattr(made, name)) for name in vars(made))
+
+
+def test_a_noisy_sensor_is_noticed_within_a_second_with_two_cars_in_view():
+    """Round 23's fault soak, dqn 3,064,099 on town 234: standing 1.9 m behind the car ahead at a red light, two cars
+    in view, a noise fault of 7 times the sigmas. The detections scattered out of the gates (the frames say the noise
+    is nominal), and one that fitted turned the car ahead into one moving across the lane at 0.95 m/s, which no
+    lane took: the ego set off into it. Two cars, each seen 19 frames in 20, give fewer than the two detections near
+    the tracks a frame the scatter rate once waited for, so the fault went unnoticed. A healthy sensor in the same
+    scene, a ghost now and then, is no noise."""
+    def scene(k, factor, rng):
+        cars = np.array([[10.0, 0.0, 0.0, 0.0], [17.5, 0.0, 0.0, 0.0]])
+        z = cars[rng.random(2) < 0.95]
+        z = z + rng.normal(0.0, 0.3 * factor, z.shape)
+        if rng.random() < 0.3:
+            z = np.vstack([z, [rng.uniform(-150.0, 150.0), rng.choice([-60.0, 60.0]), 0.0, 0.0]])
+        return DetectionFrame(0.1 * k, z, np.tile([4.5, 1.8], (len(z), 1)), R)
+    for factor, fault in ((1.0, None), (7.0, "noise")):
+        rng = np.random.default_rng(5)
+        tracker = MultiObjectTracker()
+        for k in range(100):
+            tracker.step(scene(k, 1.0, rng))
+        assert not tracker.degraded
+        for k in range(100, 110):
+            tracker.step(scene(k, factor, rng))
+        assert tracker.health.fault == fault, factor

@@ -1,4 +1,4 @@
-"""Episodes of the random towns found in the soaks of rounds 11-21 (docs/reliability.md), each a collision in or out
+"""Episodes of the random towns found in the soaks of rounds 11-23 (docs/reliability.md), each a collision in or out
 of a turn or a departure from the road: every one must end without one now, and the rule that prevents it must be
 what does.
 
@@ -17,6 +17,9 @@ from hierarchy.run.config import RunConfig
 from hierarchy.run.episode import run_episode
 from hierarchy.supervisor import SafetySupervisor, SupervisorConfig
 from hierarchy.types import WorldModel
+from perception.health import HealthConfig
+from perception.pipeline import PerceptionConfig
+from perception.tracker import TrackerConfig
 from planners.right_of_way import GapAcceptance
 from planners.trajectory.planner import TrajectoryConfig
 from scenarios.random_net import RandomNetConfig, generate_random_net
@@ -39,7 +42,8 @@ TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=184, junctions="traffic_light", max_lanes=3),
          RandomNetConfig(seed=186, junctions="allway_stop", iterations=10),
          RandomNetConfig(seed=191, iterations=12, max_lanes=3),
-         RandomNetConfig(seed=211, iterations=12, max_lanes=3))
+         RandomNetConfig(seed=211, iterations=12, max_lanes=3),
+         RandomNetConfig(seed=234, junctions="traffic_light", max_lanes=3))
 
 
 @pytest.fixture(scope="module")
@@ -269,3 +273,17 @@ def test_a_truck_standing_across_the_egos_way_beyond_a_car_that_turns_off_past_i
     request.getfixturevalue("before_bodies_beyond_the_leader")
     assert collided_with(config) == [("v29", "front")]
 
+
+
+def test_a_noisy_sensor_is_noticed_with_two_cars_in_view_before_the_car_ahead_is_lost(towns):
+    # round 23's fault soak (bench/soak.py --episodes 150 --seed 64000 --faults random-all --duration 60), dqn
+    # 3,064,099 on town 234 at 250 veh/h: standing 1.9 m behind the car ahead at a red light, two cars in view, a noise
+    # fault of 7 times the sensor's sigmas from 19.6 s. The detections scattered out of the gates, and one that fitted
+    # had the car ahead moving across the lane at 0.95 m/s: no lane took it, and the ego set off into it 0.5 s later
+    # (`front`, at fault). Two cars seen 19 frames in 20 are fewer than the two detections near the tracks a frame the
+    # scatter rate waited for; now one a frame will do (unit test in tests/perception/test_tracker.py)
+    config = RunConfig(scenario=towns[234], policy="dqn", seed=3064099, density_veh_h_lane=250.0, duration_s=60.0,
+                       random_faults=True, random_fault_kinds=FAULT_KINDS)
+    assert collided_with(config) == []
+    as_found = PerceptionConfig(tracker=TrackerConfig(health=HealthConfig(window_min_near=2.0)))
+    assert collided_with(replace(config, sensing=as_found)) == [("v56", "front")]
