@@ -69,7 +69,8 @@ class HealthConfig:
     def __post_init__(self) -> None:
         require_finite(self, ("dropout_miss_share", "scattered_share", "scatter_radius_m", "expected_within_s",
                               "nis_mean_limit", "recover_s", "window_min_expected", "window_min_near",
-                              "window_lost_tentative_rate", "release_lost_tentative_rate", "rebirth_radius_m", "rebirth_within_s"))
+                              "window_lost_tentative_rate", "release_lost_tentative_rate", "rebirth_radius_m",
+                              "rebirth_within_s"))
         if not (self.dropout_miss_share <= 1 and self.scattered_share <= 1):
             raise ValueError("HealthConfig: dropout_miss_share and scattered_share must lie in (0, 1]")
         if min(self.stale_frames, self.dropout_frames, self.nis_window) < 1:
