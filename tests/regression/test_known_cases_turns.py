@@ -274,7 +274,6 @@ def test_a_truck_standing_across_the_egos_way_beyond_a_car_that_turns_off_past_i
     assert collided_with(config) == [("v29", "front")]
 
 
-
 def test_a_noisy_sensor_is_noticed_with_two_cars_in_view_before_the_car_ahead_is_lost(towns):
     # round 23's fault soak (bench/soak.py --episodes 150 --seed 64000 --faults random-all --duration 60), dqn
     # 3,064,099 on town 234 at 250 veh/h: standing 1.9 m behind the car ahead at a red light, two cars in view, a noise
