@@ -226,6 +226,20 @@ def test_a_car_turning_left_is_tracked_turning_left_one_driving_straight_is_not(
     assert cv[0].turn_rate_radps == 0.0  # a constant-velocity filter sees no turn
 
 
+def health_after(scene, seed, healthy, faulty):
+    """Frames ``scene(k, noise, rng)`` for (frames, noise) ``healthy`` then ``faulty``: whether the tracker was
+    degraded after the healthy ones, and its fault after the faulty ones."""
+    rng = np.random.default_rng(seed)
+    tracker = MultiObjectTracker()
+    start, verdicts = 0, []
+    for frames, noise in (healthy, faulty):
+        for k in range(start, start + frames):
+            tracker.step(scene(k, noise, rng))
+        start += frames
+        verdicts.append(tracker.degraded)
+    return verdicts[0], tracker.health.fault
+
+
 def test_clutter_and_a_queue_coming_into_view_are_no_noise_but_a_noisy_sensor_is_in_the_same_sparse_scene():
     """Scatter counts near the tracks only: two cars, a ghost a frame and six standing cars seen at once once were
     a third of the detections fitting no track (random town 43, seed 3,025,014: 1.5 s degraded, a stop)."""
@@ -238,13 +252,7 @@ def test_clutter_and_a_queue_coming_into_view_are_no_noise_but_a_noisy_sensor_is
         z = np.vstack([z, ghost])
         return DetectionFrame(0.1 * k, z, np.tile([4.5, 1.8], (len(z), 1)), R)
     for sigma_m, fault in ((0.3, None), (3.0, "noise")):
-        rng = np.random.default_rng(7)
-        tracker = MultiObjectTracker()
-        for k in range(10):
-            tracker.step(scene(k, 0.3, rng))
-        for k in range(10, 30):
-            tracker.step(scene(k, sigma_m, rng))
-        assert tracker.health.fault == fault, sigma_m
+        assert health_after(scene, 7, (10, 0.3), (20, sigma_m)) == (False, fault), sigma_m
 
 
 def test_a_standing_car_lies_as_its_boxes_do_a_moving_one_as_it_moves():
@@ -332,11 +340,4 @@ def test_a_noisy_sensor_is_noticed_within_a_second_with_two_cars_in_view():
             z = np.vstack([z, [rng.uniform(-150.0, 150.0), rng.choice([-60.0, 60.0]), 0.0, 0.0]])
         return DetectionFrame(0.1 * k, z, np.tile([4.5, 1.8], (len(z), 1)), R)
     for factor, fault in ((1.0, None), (7.0, "noise")):
-        rng = np.random.default_rng(5)
-        tracker = MultiObjectTracker()
-        for k in range(100):
-            tracker.step(scene(k, 1.0, rng))
-        assert not tracker.degraded
-        for k in range(100, 110):
-            tracker.step(scene(k, factor, rng))
-        assert tracker.health.fault == fault, factor
+        assert health_after(scene, 5, (100, 1.0), (10, factor)) == (False, fault), factor
