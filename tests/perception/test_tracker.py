@@ -231,13 +231,13 @@ def health_after(scene, seed, healthy, faulty):
     degraded after the healthy ones, and its fault after the faulty ones."""
     rng = np.random.default_rng(seed)
     tracker = MultiObjectTracker()
-    start, verdicts = 0, []
-    for frames, noise in (healthy, faulty):
-        for k in range(start, start + frames):
-            tracker.step(scene(k, noise, rng))
-        start += frames
-        verdicts.append(tracker.degraded)
-    return verdicts[0], tracker.health.fault
+    (healthy_frames, nominal), (faulty_frames, noisy) = healthy, faulty
+    for k in range(healthy_frames):
+        tracker.step(scene(k, nominal, rng))
+    degraded = tracker.degraded
+    for k in range(healthy_frames, healthy_frames + faulty_frames):
+        tracker.step(scene(k, noisy, rng))
+    return degraded, tracker.health.fault
 
 
 def test_clutter_and_a_queue_coming_into_view_are_no_noise_but_a_noisy_sensor_is_in_the_same_sparse_scene():
