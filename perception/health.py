@@ -18,9 +18,9 @@ Three monitors watch what reaches the tracker, frame by frame:
   every track, and in a sparse scene they alone were a third of the detections;
 - ``dropout`` too, with no confirmed track to expect: no track confirmed for ``window_frames`` while
   tentative ones are lost unconfirmed at ``window_lost_tentative_rate`` per frame or more and at least
-  ``window_min_reborn`` are born again where one was lost (a sensor blind from the start sees each car
-  too seldom to confirm it, and sees it again further on; clutter alone comes at 0.3 per frame, now and
-  then at twice that for a second or two, but falls anywhere).
+  ``window_min_reborn`` are born again where one was lost, moving as it did (a sensor blind from the start
+  sees each car too seldom to confirm it, and sees it again further on; clutter alone comes at 0.3 per
+  frame, now and then at twice that for a second or two, and falls anywhere, with any velocity).
 
 Until a track has been confirmed, or the window has run full, perception is not yet ``established``:
 an empty road and a blind sensor look alike (the supervisor then forbids lane changes).
@@ -62,15 +62,16 @@ class HealthConfig:
     window_min_near: float = 1.0  # detections near the tracks per frame on average before the scatter rate counts
     window_lost_tentative_rate: float = 0.7  # tentative tracks lost unconfirmed per frame, no confirmed one: blind
     release_lost_tentative_rate: float = 0.7  # a degradation ends only with fewer tentative tracks lost per frame
-    window_min_reborn: int = 2  # tentative tracks born again where one was lost, over the window: cars, not clutter
+    window_min_reborn: int = 3  # tentative tracks born again where one was lost, over the window: cars, not clutter
     rebirth_radius_m: float = 5.0  # born again: this near where a lost tentative track would be now ...
-    rebirth_within_s: float = 2.0  # ... lost no longer ago than this
+    rebirth_within_s: float = 2.0  # ... lost no longer ago than this ...
+    rebirth_max_velocity_change_mps: float = 1.0  # ... and moving as it did (2.4 sigmas of two readings' difference)
 
     def __post_init__(self) -> None:
         require_finite(self, ("dropout_miss_share", "scattered_share", "scatter_radius_m", "expected_within_s",
                               "nis_mean_limit", "recover_s", "window_min_expected", "window_min_near",
                               "window_lost_tentative_rate", "release_lost_tentative_rate", "rebirth_radius_m",
-                              "rebirth_within_s"))
+                              "rebirth_within_s", "rebirth_max_velocity_change_mps"))
         if not (self.dropout_miss_share <= 1 and self.scattered_share <= 1):
             raise ValueError("HealthConfig: dropout_miss_share and scattered_share must lie in (0, 1]")
         if min(self.stale_frames, self.dropout_frames, self.nis_window) < 1:

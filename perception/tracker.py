@@ -234,11 +234,17 @@ class MultiObjectTracker:
 
     def _reborn(self, z: np.ndarray, t: float) -> int:
         """New detections within ``rebirth_radius_m`` of where a tentative track lost in the last ``rebirth_within_s``
-        would be now: a car seen too seldom to confirm, seen again (clutter falls anywhere)."""
+        would be now, and within ``rebirth_max_velocity_change_mps`` of its velocity: a car seen too seldom to confirm,
+        seen again (clutter falls anywhere, with any velocity)."""
         c = self.config.health
         self._lost = self._lost[t - self._lost[:, 0] <= c.rebirth_within_s]
         predicted = self._lost[:, 1:3] + self._lost[:, 3:5] * (t - self._lost[:, :1])
-        return int(np.count_nonzero(_near_any(z, predicted, c.rebirth_radius_m)))
+        if not len(z) or not len(predicted):
+            return 0
+        off_prediction = np.hypot(z[:, None, 0] - predicted[None, :, 0], z[:, None, 1] - predicted[None, :, 1])
+        velocity_change = np.hypot(z[:, None, 2] - self._lost[None, :, 3], z[:, None, 3] - self._lost[None, :, 4])
+        again = (off_prediction < c.rebirth_radius_m) & (velocity_change < c.rebirth_max_velocity_change_mps)
+        return int(np.count_nonzero(again.any(axis=1)))
 
     def _near_confirmed(self, z: np.ndarray) -> np.ndarray:
         return _near_any(z, self.x[self.confirmed], self.config.birth_clearance_m)

@@ -3,7 +3,9 @@ import math
 import numpy as np
 from scipy.stats import chi2
 
-from hierarchy.types import LEFT, RIGHT, Track
+from hierarchy.types import LEFT, RIGHT, GroundTruth, Track
+from perception.health import HealthConfig
+from perception.pipeline import PerceptionConfig, SensorTracker
 from perception.sensor import DetectionFrame
 from perception.tracker import MultiObjectTracker, TrackerConfig
 
@@ -295,6 +297,22 @@ def test_a_sensor_blind_from_the_start_is_noticed_but_a_burst_of_clutter_on_an_e
         return np.vstack([seen + rng.normal(0.0, 0.3, seen.shape), ghosts(rng.poisson(0.3))])
     assert run(lambda t: ghosts(rng.poisson(0.7))) is None
     assert run(rarely_seen) == "dropout"
+
+
+def test_the_real_sensors_clutter_round_a_standing_ego_on_an_empty_road_is_no_dropout():
+    """Random town 256, fsm 3,070,023: on an empty road the ghosts of the short-range fields of view fell near one
+    another often enough to pass for cars seen again; a car seen again moves as it did, a ghost has any velocity."""
+    def first_dropout_s(health):
+        perception = SensorTracker(PerceptionConfig(tracker=TrackerConfig(health=health)), seed=38)
+        empty = np.zeros(0)
+        for k in range(600):
+            t = 0.1 * k
+            perception.update(GroundTruth(t, (), np.zeros((0, 2)), empty, empty, empty, empty, ()), t)
+            if perception.degraded:
+                return t
+        return None
+    assert first_dropout_s(HealthConfig(window_min_reborn=2, rebirth_max_velocity_change_mps=1e9)) is not None
+    assert first_dropout_s(HealthConfig()) is None
 
 
 def test_the_tracks_handed_on_ahead_of_the_last_frame_leave_the_filters_as_they_would_be():
