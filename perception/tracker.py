@@ -239,8 +239,6 @@ class MultiObjectTracker:
         c = self.config.health
         self._lost = self._lost[t - self._lost[:, 0] <= c.rebirth_within_s]
         predicted = self._lost[:, 1:3] + self._lost[:, 3:5] * (t - self._lost[:, :1])
-        if not len(z) or not len(predicted):
-            return 0
         off_prediction = np.hypot(z[:, None, 0] - predicted[None, :, 0], z[:, None, 1] - predicted[None, :, 1])
         velocity_change = np.hypot(z[:, None, 2] - self._lost[None, :, 3], z[:, None, 3] - self._lost[None, :, 4])
         again = (off_prediction < c.rebirth_radius_m) & (velocity_change < c.rebirth_max_velocity_change_mps)
