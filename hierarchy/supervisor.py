@@ -307,8 +307,7 @@ class SafetySupervisor:
             # it had left ran into its tail)
             if min(room_to_change_lanes_m(world, offset), crossing) < c.slow_lane_change_room_m:
                 return "no_room_to_finish_lane_change"
-        elif min(route.distance_to_stop_m, crossing) \
-                < max(c.slow_lane_change_room_m, world.ego.speed_mps * c.lane_change_room_s):
+        elif self._no_room_for_a_lane_change(world):
             # braking for a red light it would slow to a creep mid-change; a change carried into a junction leaves
             # the ego on the connection of the lane it left, aimed at the other's (random town dqn 6107: off the road)
             return "no_room_to_finish_lane_change"
@@ -331,6 +330,13 @@ class SafetySupervisor:
             if neighbour is not None and neighbour.gap_m < 60.0 and neighbour.track.position_sigma_m > c.max_track_sigma_m:
                 return "uncertain_track"
         return self.gap_is_safe(world, offset)
+
+    def _no_room_for_a_lane_change(self, world: WorldModel) -> bool:
+        """Whether a red or amber line, or a junction where ways cross, is nearer than ``lane_change_room_s`` of
+        driving (at least ``slow_lane_change_room_m``): a lateral move begun now would end there, or not end."""
+        c, route = self.config, world.route
+        room_m = min(route.distance_to_stop_m, distance_to_crossing_m(route.junction, c.crossing_junction_angle_rad))
+        return room_m < max(c.slow_lane_change_room_m, world.ego.speed_mps * c.lane_change_room_s)
 
     @property
     def _out_of_junction_m(self) -> float:
@@ -406,6 +412,11 @@ class SafetySupervisor:
         if world.perception_degraded or world.actuator_fault is not None:
             return target_offset != 0  # cross no boundary on untrusted tracks or actuators: stay in this lane
         if self._would_run_out_of_lane(world, target_offset):
+            return False
+        if target_offset == 0 and self._no_room_for_a_lane_change(world):
+            # across, this near a junction the way back over the line would end in it, or with the ego standing on
+            # the line before it (round 27, random 3,073,068: taken back 12 m before a priority junction for a car
+            # closing behind, the ego stopped astride the line, and that car hit it)
             return False
         if target_offset != 0 and not returning and world.ego.speed_mps < c.min_lane_change_speed_mps \
                 and route.required_lane_offset * target_offset <= 0:

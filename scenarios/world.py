@@ -810,6 +810,12 @@ class SumoWorld:
         self._route_lanes = self.road.route_lanes(self.route)
         self.reroutes += 1
         self._lanes = None
+        # what lies ahead along the new route, now rather than after the next step: a change taken back on the tick
+        # after a re-route saw no junction ahead (round 25, random 3,070,104)
+        if self._has_signals:
+            self._signal_ahead = self._next_signal()
+        if not self._ego_lane.startswith(":"):
+            self._junction = self.junction_ahead()
 
     def _off_road(self) -> bool:
         lanes = self.lane_geometry()

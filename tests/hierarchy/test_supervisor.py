@@ -122,6 +122,26 @@ def test_across_a_change_is_aborted_for_a_car_closing_behind_not_for_one_ahead(s
     assert supervisor.should_abort(closing_behind, 0)
 
 
+def test_across_a_change_is_not_taken_back_this_near_a_junction_where_ways_cross(straight_world):
+    """Round 27, random 3,073,068: across, 12 m before a priority junction at 6 m/s, the change was taken back for a
+    car closing behind; the ego stopped astride the line before the junction and that car hit it. Near a junction
+    the change is finished in the lane the ego is in, as one would not be begun there; not across, it is still
+    aborted (the ego stays in the lane it is in)."""
+    from hierarchy.types import FoePath, JunctionAhead, RouteContext
+
+    supervisor = SafetySupervisor()
+    across = FoePath(straight_world(EGO).lanes.ego_lane, 100.0, 110.0, 9.0, math.pi / 2)
+
+    def closing_behind(junction_m, ego_y):  # in the lane to the left, 4 m/s faster than the ego, 7 m back
+        route = RouteContext(("e",), junction=JunctionAhead(junction_m, "M", 20.0, (across,)))
+        return staged(straight_world, [(488.0, 2 * LANE_WIDTH_M, 10.0)], ego=EgoState(500.0, ego_y, 0.0, 6.0),
+                      route=route)
+
+    assert supervisor.should_abort(closing_behind(60.0, 2 * LANE_WIDTH_M - 1.4), 0)  # across into that lane
+    assert not supervisor.should_abort(closing_behind(12.0, 2 * LANE_WIDTH_M - 1.4), 0)  # 24 m needed at 6 m/s
+    assert supervisor.should_abort(closing_behind(12.0, LANE_WIDTH_M + 1.4), 1)  # not across: stay in this lane
+
+
 def lane_ending_at(world, offset, end_x):
     """``world`` with the lane ``offset`` ending at ``end_x`` with no way on (a lane that leads nowhere)."""
     path = world.lanes.paths[offset]

@@ -1,4 +1,4 @@
-"""Episodes of the random towns found in the soaks of rounds 11-23 (docs/reliability.md), each a collision in or out
+"""Episodes of the random towns found in the soaks of rounds 11-27 (docs/reliability.md), each a collision in or out
 of a turn or a departure from the road: every one must end without one now, and the rule that prevents it must be
 what does.
 
@@ -23,7 +23,7 @@ from perception.tracker import TrackerConfig
 from planners.right_of_way import GapAcceptance
 from planners.trajectory.planner import TrajectoryConfig
 from scenarios.random_net import RandomNetConfig, generate_random_net
-from scenarios.world import WorldConfig
+from scenarios.world import SumoWorld, WorldConfig
 from tests.regression.controllers_as_found import OSQP_BEFORE_2026_12_24
 
 # before round 17 (2026-12-24, fifth session) a car standing beside, signalling into the ego's lane, was no leader
@@ -43,13 +43,29 @@ TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=186, junctions="allway_stop", iterations=10),
          RandomNetConfig(seed=191, iterations=12, max_lanes=3),
          RandomNetConfig(seed=211, iterations=12, max_lanes=3),
-         RandomNetConfig(seed=234, junctions="traffic_light", max_lanes=3))
+         RandomNetConfig(seed=234, junctions="traffic_light", max_lanes=3),
+         RandomNetConfig(seed=253, junctions="priority", max_lanes=2),
+         RandomNetConfig(seed=273, junctions="priority", max_lanes=2))
 
 
 @pytest.fixture(scope="module")
 def towns(tmp_path_factory) -> dict[int, Path]:
     folder = tmp_path_factory.mktemp("towns")
     return {town.seed: generate_random_net(folder, town) for town in TOWNS}
+
+
+@pytest.fixture
+def stale_junction_after_a_re_route(monkeypatch) -> None:
+    """Before 2026-12-25's sixth session the junction and signal ahead were those of the route before a re-route
+    until the next step (on a lane that did not lead on along it: none)."""
+    reroute = SumoWorld.reroute
+
+    def as_before(self, edges):
+        junction, signal = self._junction, self._signal_ahead
+        reroute(self, edges)
+        self._junction, self._signal_ahead = junction, signal
+
+    monkeypatch.setattr(SumoWorld, "reroute", as_before)
 
 
 @pytest.fixture
@@ -286,3 +302,29 @@ def test_a_noisy_sensor_is_noticed_with_two_cars_in_view_before_the_car_ahead_is
     assert collided_with(config) == []
     as_found = PerceptionConfig(tracker=TrackerConfig(health=HealthConfig(window_min_near=2.0)))
     assert collided_with(replace(config, sensing=as_found)) == [("v56", "front")]
+
+
+def test_across_a_lane_change_near_a_junction_the_change_is_finished_not_taken_back(towns):
+    # round 27 (bench/soak.py --episodes 144 --seed 73000 --faults none --duration 120), random 3,073,068 on town 273
+    # at 200 veh/h: across into the route's lane 12 m before a priority junction at 6 m/s, the change was taken back
+    # for a car closing behind in that lane; the return, slowing for the junction, stopped the ego astride the line
+    # 2 m short of it, and the car hit it (`hit_from_behind`). Within a lane change's room of a junction where ways
+    # cross (the room a change needs to start) a change across is now finished in the lane the ego is in (unit test
+    # in tests/hierarchy/test_supervisor.py)
+    config = RunConfig(scenario=towns[273], policy="random", seed=3073068, density_veh_h_lane=200.0, duration_s=50.0)
+    assert collided_with(config) == []
+    no_room_asked = replace(config, safety=SupervisorConfig(slow_lane_change_room_m=0.0, lane_change_room_s=0.0))
+    assert collided_with(no_room_asked) == [("v45", "hit_from_behind")]
+
+
+def test_after_a_re_route_the_junction_ahead_is_the_new_routes_at_once(towns, request):
+    # round 25 (bench/soak.py --episodes 144 --seed 70000 --faults none --duration 120), random 3,070,104 on town 253
+    # at 200 veh/h: a change right for the route, 15 m before a priority junction, crossed into a lane that did not
+    # lead on along the route as re-planned 2.3 s before; on the step it crossed, the route was planned again, but
+    # the junction ahead was still the old route's (none from this lane), and the change was taken back for a car
+    # closing behind. Stopped astride the line 1.5 m short of the junction, the ego was hit from behind. The re-route
+    # now reads the junction and signal ahead along the new route at once
+    config = RunConfig(scenario=towns[253], policy="random", seed=3070104, density_veh_h_lane=200.0, duration_s=60.0)
+    assert collided_with(config) == []
+    request.getfixturevalue("stale_junction_after_a_re_route")
+    assert collided_with(config) == [("v92", "hit_from_behind")]
