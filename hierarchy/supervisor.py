@@ -124,8 +124,10 @@ class SupervisorConfig:
     min_lane_change_speed_mps: float = 5.0
     slow_lane_change_room_m: float = 20.0  # slower than that, a lane change starts only with this much room ahead
     lane_change_room_s: float = 4.0  # at any speed, a change starts only this many seconds' drive before a red line
-    # or a junction where the ego turns or a foe crosses its path at more than this angle (not a highway's merges)
+    # or a junction where the ego turns or a foe crosses its path at more than this angle (not a highway's merges),
     crossing_junction_angle_rad: float = 0.3
+    queue_stop_decel_mps2: float = 3.0  # or before where the target lane's car ahead would stand braking at this
+    # (before a red or amber line, or slower than min_lane_change_speed_mps: at the end of a queue)
     origin_leader_clear_s: float = 3.0  # a change starts only if the ego keeps standstill_gap_m this long to the car
     # ahead in the lane it leaves, at their speeds (about the time the lateral move takes to leave the lane), the ego's
     lane_change_creep_speed_mps: float = 3.0  # at least this (slower, the planner's lateral move runs by distance)
@@ -307,7 +309,7 @@ class SafetySupervisor:
             # it had left ran into its tail)
             if min(room_to_change_lanes_m(world, offset), crossing) < c.slow_lane_change_room_m:
                 return "no_room_to_finish_lane_change"
-        elif self._no_room_for_a_lane_change(world):
+        elif self._no_room_for_a_lane_change(world, offset):
             # braking for a red light it would slow to a creep mid-change; a change carried into a junction leaves
             # the ego on the connection of the lane it left, aimed at the other's (random town dqn 6107: off the road)
             return "no_room_to_finish_lane_change"
@@ -331,11 +333,21 @@ class SafetySupervisor:
                 return "uncertain_track"
         return self.gap_is_safe(world, offset)
 
-    def _no_room_for_a_lane_change(self, world: WorldModel) -> bool:
-        """Whether a red or amber line, or a junction where ways cross, is nearer than ``lane_change_room_s`` of
-        driving (at least ``slow_lane_change_room_m``): a lateral move begun now would end there, or not end."""
+    def _no_room_for_a_lane_change(self, world: WorldModel, offset: int = 0) -> bool:
+        """Whether a red or amber line, a junction where ways cross, or where the nearest car ahead in the lane
+        ``offset`` would stand is nearer than ``lane_change_room_s`` of driving (at least ``slow_lane_change_room_m``):
+        a lateral move begun now would end there, or not end. That car counts before a red or amber line (it joins
+        the queue there) or slower than ``min_lane_change_speed_mps`` (in one), standing after braking at
+        ``queue_stop_decel_mps2``."""
         c, route = self.config, world.route
         room_m = min(route.distance_to_stop_m, distance_to_crossing_m(route.junction, c.crossing_junction_angle_rad))
+        ahead = world.neighbours(offset)[0] if offset else None
+        if ahead is not None and (math.isfinite(route.distance_to_stop_m)
+                                  or ahead.track.speed_mps < c.min_lane_change_speed_mps):
+            # round 25, random 3,070,069: begun at 9.8 m/s 77 m before a red light, 16 m behind a car at 5.1 m/s
+            # slowing into the queue there, the change braked at 5.5 m/s^2 and left the ego standing with its body
+            # over the line, where a car passing in the lane it had left hit it
+            room_m = min(room_m, ahead.gap_m + ahead.track.speed_mps ** 2 / (2.0 * c.queue_stop_decel_mps2))
         return room_m < max(c.slow_lane_change_room_m, world.ego.speed_mps * c.lane_change_room_s)
 
     @property

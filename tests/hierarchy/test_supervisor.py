@@ -430,6 +430,30 @@ def test_at_any_speed_a_lane_change_starts_only_with_room_to_finish_it_before_a_
     assert change_right(12.0, math.inf).approved is Maneuver.CHANGE_RIGHT  # green: no line to stop at
 
 
+def test_a_lane_change_starts_only_with_room_to_finish_it_before_where_the_target_lanes_car_ahead_would_stand(
+        straight_world):
+    """Round 25, random 3,070,069: begun at 9.8 m/s 77 m before a red light, 16 m behind a car at 5.1 m/s slowing into
+    the queue there, the change braked at 5.5 m/s^2 and left the ego standing with its body over the line. Before a
+    red line, or slow, the target lane's car ahead is taken to stand where braking at 3 m/s^2 stops it; elsewhere
+    the gap checks alone judge it."""
+    from hierarchy.types import RouteContext
+
+    supervisor = SafetySupervisor()
+
+    def change_right(car_x, car_speed_mps, stop_m=77.0):
+        route = RouteContext(("e",), required_lane_offset=-1, distance_to_mandatory_change_m=80.0,
+                             distance_to_stop_m=stop_m)
+        world = staged(straight_world, [(car_x, 0.0, car_speed_mps)], ego=EgoState(500.0, LANE_WIDTH_M, 0.0, 9.8),
+                       route=route)
+        return supervisor.review(world, Maneuver.CHANGE_RIGHT)
+
+    # 16 m bumper to bumper (centres 20.6 m apart): 16 + 5.1^2 / 6 = 20 m of the 39 m needed at 9.8 m/s
+    assert change_right(520.6, 5.1).override_reason == "no_room_to_finish_lane_change"
+    assert change_right(540.0, 9.0).approved is Maneuver.CHANGE_RIGHT  # 35 + 13.5 m: room
+    assert change_right(520.6, 5.1, stop_m=math.inf).approved is Maneuver.CHANGE_RIGHT  # green, moving: the gaps'
+    assert change_right(530.0, 4.0, stop_m=math.inf).override_reason == "no_room_to_finish_lane_change"  # a queue
+
+
 def test_a_lane_change_starts_only_with_room_to_finish_it_before_a_junction_where_ways_cross(straight_world):
     """Carried into a junction, a change leaves the ego on the connection of the lane it left, aimed at the other's
     (random town dqn 6107: begun 17 m short of the line at 12.7 m/s, it ran off the road); a highway's merges and

@@ -29,6 +29,10 @@ from tests.regression.controllers_as_found import OSQP_BEFORE_2026_12_24
 # before round 17 (2026-12-24, fifth session) a car standing beside, signalling into the ego's lane, was no leader
 NOT_LETTING_IN = TrajectoryConfig(waiting_to_come_in_mps=0.0)
 
+# before round 25's fix (2026-12-25, sixth session) a change's room ended at no car ahead in the target lane but a
+# standing one (which now keeps the ego from the changes of some cases found before)
+NO_QUEUE_ROOM = SupervisorConfig(queue_stop_decel_mps2=1e-9)
+
 # the towns, as `drivestack generate-net --junctions KIND --lanes N --size SIZE --seed SEED` wrote them
 TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=125, junctions="right_before_left", max_lanes=1),
@@ -45,6 +49,7 @@ TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=211, iterations=12, max_lanes=3),
          RandomNetConfig(seed=234, junctions="traffic_light", max_lanes=3),
          RandomNetConfig(seed=253, junctions="priority", max_lanes=2),
+         RandomNetConfig(seed=254, junctions="traffic_light", max_lanes=3),
          RandomNetConfig(seed=273, junctions="priority", max_lanes=2))
 
 
@@ -138,7 +143,7 @@ def test_a_truck_changing_lanes_as_it_leaves_a_turn_keeps_its_body_on_the_path_i
     # along SUMO's angle, swung 8 m in one step into the ego (`front`, booked at fault; no contact in SUMO)
     config = RunConfig(scenario=towns[144], policy="random", seed=3046015, density_veh_h_lane=250.0, duration_s=75.0)
     assert collided_with(config) == []
-    as_sumo_has_it = replace(config, world=WorldConfig(body_trail_min_length_m=math.inf))
+    as_sumo_has_it = replace(config, world=WorldConfig(body_trail_min_length_m=math.inf), safety=NO_QUEUE_ROOM)
     assert collided_with(as_sumo_has_it) == [("v130", "front")]
 
 
@@ -214,7 +219,8 @@ def test_a_change_brakes_for_a_truck_whose_rear_reaches_into_the_target_lane(tow
     config = RunConfig(scenario=towns[184], policy="random", seed=3054105, density_veh_h_lane=250.0, duration_s=90.0)
     assert collided_with(config) == []
     request.getfixturevalue("body_in_the_egos_path_only")
-    assert collided_with(config) == [("v115", "front")]
+    assert collided_with(config) == []  # round 25's rule refuses this change now: the truck was slowing into a queue
+    assert collided_with(replace(config, safety=NO_QUEUE_ROOM)) == [("v115", "front")]
 
 
 def test_a_truck_leaving_the_junction_where_the_road_bends_is_predicted_along_its_lane_not_across_the_egos(
@@ -328,3 +334,16 @@ def test_after_a_re_route_the_junction_ahead_is_the_new_routes_at_once(towns, re
     assert collided_with(config) == []
     request.getfixturevalue("stale_junction_after_a_re_route")
     assert collided_with(config) == [("v92", "hit_from_behind")]
+
+
+def test_a_lane_change_before_a_red_light_starts_only_with_room_behind_where_the_target_lanes_car_will_stand(towns):
+    # round 25 (bench/soak.py --episodes 144 --seed 70000 --faults none --duration 120), random 3,070,069 on town 254
+    # at 250 veh/h: a change right for the route, begun at 9.8 m/s 77 m before a red light, 16 m behind a car at 5.1
+    # m/s slowing into the queue there; the ego braked at 5.5 m/s^2, crossed the line at 1.7 m/s and stood 2.3 m
+    # behind that car with its body 0.25 m over the line, and a car passing in the lane it had left hit it. Before a
+    # red light the target lane's car ahead is now taken to stand where braking at `queue_stop_decel_mps2` (3 m/s^2)
+    # stops it, and a change starts only with `lane_change_room_s` of driving to there (unit test in
+    # tests/hierarchy/test_supervisor.py)
+    config = RunConfig(scenario=towns[254], policy="random", seed=3070069, density_veh_h_lane=250.0, duration_s=70.0)
+    assert collided_with(config) == []
+    assert collided_with(replace(config, safety=NO_QUEUE_ROOM)) == [("v120", "hit_from_behind")]
