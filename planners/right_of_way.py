@@ -658,6 +658,16 @@ def standing_clearance_m(track: Track, lies_rad: float, junction: JunctionAhead,
     return clearance + 2.0 * math.sqrt(float(np.max(np.linalg.eigvalsh(track.covariance[:2, :2]))))
 
 
+def foes_predicted_along(foes: tuple[FoePath, ...], states: tuple[str, ...]) -> tuple[FoePath, ...]:
+    """The foe connections (their signal ``states``) along which a car inside the junction is predicted: those the
+    ego yields to, and those on red, whose cars inside are clearing the junction, as SUMO's drivers let them (round
+    27, dqn 3,073,096: a 12-m truck leaving its left turn's waiting point after its green, predicted straight on,
+    turned towards the ego as it met it, and swept it standing). One that gives way to the ego's is taken to (its
+    car, crept in from a minor road, predicted on along it, stopped the ego mid-turn in its way, and SUMO's driver
+    drove into its side)."""
+    return tuple(f for f, state in zip(foes, states) if f.yields_to_it or state in "rR")
+
+
 def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, ego_width_m: float,
                      tracks: tuple[Track, ...], junction: JunctionAhead | None,
                      config: GapAcceptance = GapAcceptance(), may_set_off: frozenset[int] = frozenset()
@@ -699,9 +709,7 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
             return sweeps[clearance_m]
         return sweep
 
-    # along the connections the ego yields to: one that gives way to the ego's is taken to (its car, crept in from a
-    # minor road, predicted on along it, stopped the ego mid-turn in its way, and SUMO's driver drove into its side)
-    yielded_to = tuple(f for f in junction.foes if f.yields_to_it)
+    yielded_to = foes_predicted_along(junction.foes, states)
     for track in across:
         moving = track.speed_mps > config.moving_mps
         foe = _foe_of(track, junction.foes, config)

@@ -537,6 +537,28 @@ def test_a_truck_setting_off_across_the_egos_way_is_predicted_speeding_up_along_
     assert crossing_in_path(path, 0.0, 4.7, 1.85, (truck,), replace(inside, foes=())) is None  # on no foe's way
 
 
+def test_a_truck_clearing_the_junction_on_its_red_is_predicted_along_its_connection_as_one_the_ego_yields_to():
+    """Round 27, dqn 3,073,096 on town 271: a 12-m truck that had waited inside at its left turn's waiting point through
+    its green set off to clear the junction on its red, across the way of the ego, which had entered on its own fresh
+    green. Its connection does not hold the ego, so it was predicted straight on only; turning towards the ego, it
+    swept it standing. On a red, a car inside is clearing the junction and is predicted along its connection."""
+    area = np.array([[0.0, -5.0], [20.0, -5.0], [20.0, 15.0], [0.0, 15.0]])
+    straight = LanePath.of_polyline(":s_0", np.array([[-50.0, -1.75], [60.0, -1.75]]), 3.5, 13.9)
+    path = replace(straight, ego_s=49.65)  # the ego's front 2 m into the junction
+    south = LanePath.of_polyline("north_in_0", np.array([[12.0, 215.0], [12.0, -50.0]]), 3.5, 13.9)
+    ego_s, foe_s, angle = straight.first_crossing(south)
+    foe = FoePath(south, 200.0, foe_s, ego_s - 50.0, angle, yields_to_it=False)
+    truck = Track(8, np.array([12.0, 14.0, 0.0, -0.6]), np.eye(4) * 0.04, lane_index=None, length_m=12.0,
+                  width_m=2.5, heading_rad=-math.pi / 2)  # its front 6.25 m from the ego's side, setting off
+
+    def on_its(state):
+        return replace(junction(), area_xy=area, foes=(foe,), foe_link_states=(state,))
+
+    assert crossing_in_path(path, 0.0, 4.7, 1.85, (truck,), on_its("G")) is None  # it gives way to the ego
+    clearing = crossing_in_path(path, 0.0, 4.7, 1.85, (truck,), on_its("r"))
+    assert clearing is not None and clearing.reason == "crossing_traffic" and clearing.stop_m < 10.0
+
+
 def test_standing_inside_the_ego_does_not_move_off_across_the_way_of_a_car_that_may_set_off_from_its_line():
     """Random 3,054,071 on town 186 (all-way stops): standing inside, the ego moved off 1.4 m into the way of a 12-m
     truck that had stopped at its line 0.5 s before; the truck set off and swept it (standing on, it would have been

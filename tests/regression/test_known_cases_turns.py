@@ -20,6 +20,7 @@ from hierarchy.types import WorldModel
 from perception.health import HealthConfig
 from perception.pipeline import PerceptionConfig
 from perception.tracker import TrackerConfig
+from planners import right_of_way
 from planners.right_of_way import GapAcceptance
 from planners.trajectory.planner import TrajectoryConfig
 from scenarios.random_net import RandomNetConfig, generate_random_net
@@ -50,6 +51,7 @@ TOWNS = (RandomNetConfig(seed=114, junctions="traffic_light", max_lanes=2),
          RandomNetConfig(seed=234, junctions="traffic_light", max_lanes=3),
          RandomNetConfig(seed=253, junctions="priority", max_lanes=2),
          RandomNetConfig(seed=254, junctions="traffic_light", max_lanes=3),
+         RandomNetConfig(seed=271, iterations=12, max_lanes=3),
          RandomNetConfig(seed=273, junctions="priority", max_lanes=2))
 
 
@@ -71,6 +73,14 @@ def stale_junction_after_a_re_route(monkeypatch) -> None:
         self._junction, self._signal_ahead = junction, signal
 
     monkeypatch.setattr(SumoWorld, "reroute", as_before)
+
+
+@pytest.fixture
+def not_predicted_clearing_on_red(monkeypatch) -> None:
+    """Before round 27 (2026-12-25, sixth session) a car inside the junction was predicted along its connection only
+    where the ego's connection yields to it, not where it clears the junction on its red."""
+    monkeypatch.setattr(right_of_way, "foes_predicted_along",
+                        lambda foes, states: tuple(f for f in foes if f.yields_to_it))
 
 
 @pytest.fixture
@@ -347,3 +357,17 @@ def test_a_lane_change_before_a_red_light_starts_only_with_room_behind_where_the
     config = RunConfig(scenario=towns[254], policy="random", seed=3070069, density_veh_h_lane=250.0, duration_s=70.0)
     assert collided_with(config) == []
     assert collided_with(replace(config, safety=NO_QUEUE_ROOM)) == [("v120", "hit_from_behind")]
+
+
+def test_a_truck_clearing_the_junction_on_its_red_is_waited_for_along_its_connection(towns, request):
+    # round 27 (bench/soak.py --episodes 144 --seed 73000 --faults none --duration 120), dqn 3,073,096 on town 271 at
+    # 200 veh/h: turning left into a signalised junction on a fresh green, the ego stopped inside for a car crossing,
+    # moved off, and stopped again for a 12-m truck that had waited at its own left turn's waiting point inside
+    # through its green and was clearing the junction on its red, setting off at 0.5-4 m/s; predicted straight on,
+    # it turned towards the ego as the ego drove up to the meeting point, and swept it standing
+    # (`hit_while_standing`). A car inside on a red foe connection is now predicted along it (unit test in
+    # tests/planners/test_right_of_way.py)
+    config = RunConfig(scenario=towns[271], policy="dqn", seed=3073096, density_veh_h_lane=200.0, duration_s=90.0)
+    assert collided_with(config) == []
+    request.getfixturevalue("not_predicted_clearing_on_red")
+    assert collided_with(config) == [("v27", "hit_while_standing")]
