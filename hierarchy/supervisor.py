@@ -9,15 +9,16 @@ junction's lanes, in no lane the gap check sees; in a queue, slower than ``min_l
 route may ask for a lane change: there it means metres of creeping sideways across two lanes, and only with
 ``slow_lane_change_room_m`` free ahead, lest it stop across the line with its tail in the lane it
 leaves, before a red light or the target lane's queue; faster, a change starts only
-``lane_change_room_s`` of driving, and at least that room, before a red or amber line or a junction where
-the ego turns or another way crosses its own), safety
+``lane_change_room_s`` of driving, and at least that room, before a red or amber line, a junction where
+the ego turns or another way crosses its own, or where the target lane's car ahead would stand at the end of a
+queue), safety
 (gap acceptance on tracks inflated by their uncertainty: an RSS safe longitudinal distance to
 the new leader and follower, and a floor on the time to collision) and certainty (no lane
 change on degraded perception, on perception not yet established - an empty road and a blind sensor look
 alike until a track is confirmed - or on too uncertain tracks in the target lane). A rejected
 maneuver is replaced by the fallback policy's choice when that one passes, else by keeping the
-lane. While a lane change runs it is watched every tick and aborted when its gap closes or,
-before the ego is across, when it slows into a queue;
+lane. While a lane change runs it is watched every tick and aborted when its gap closes (once across, not
+within that room of a junction or red line) or, before the ego is across, when it slows into a queue;
 automatic emergency braking overrides the controller when the time to collision with
 the leader falls below its threshold. Every override carries its reason.
 

@@ -709,7 +709,7 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
             return sweeps[clearance_m]
         return sweep
 
-    yielded_to = foes_predicted_along(junction.foes, states)
+    predicted_along = foes_predicted_along(junction.foes, states)
     for track in across:
         moving = track.speed_mps > config.moving_mps
         foe = _foe_of(track, junction.foes, config)
@@ -728,7 +728,7 @@ def crossing_in_path(path: LanePath, ego_speed_mps: float, ego_length_m: float, 
                 else junction.ways_apart
             gaps = [_gap_to_moving_m(track, points, headings, steps, path, sweep, front_s, ego_speed_mps,
                                      ego_length_m, ego_width_m, clearance, own_green, config)
-                    for points, headings in predicted_motions(track, steps, config, yielded_to, apart)]
+                    for points, headings in predicted_motions(track, steps, config, predicted_along, apart)]
             if all(gap is None for gap in gaps):
                 continue
             gap = min(gap for gap in gaps if gap is not None)
