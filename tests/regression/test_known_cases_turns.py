@@ -30,8 +30,8 @@ from tests.regression.controllers_as_found import OSQP_BEFORE_2026_12_24
 # before round 17 (2026-12-24, fifth session) a car standing beside, signalling into the ego's lane, was no leader
 NOT_LETTING_IN = TrajectoryConfig(waiting_to_come_in_mps=0.0)
 
-# before round 25's fix (2026-12-25, sixth session) a change's room ended at no car ahead in the target lane but a
-# standing one (which now keeps the ego from the changes of some cases found before)
+# before 2026-12-25's sixth session (random 3,070,069) no car ahead in the target lane ended a change's room at speed;
+# with this only a standing one does, as none in these cases was (the rule keeps the ego from some of their changes)
 NO_QUEUE_ROOM = SupervisorConfig(queue_stop_decel_mps2=1e-9)
 
 # the towns, as `drivestack generate-net --junctions KIND --lanes N --size SIZE --seed SEED` wrote them
@@ -229,7 +229,7 @@ def test_a_change_brakes_for_a_truck_whose_rear_reaches_into_the_target_lane(tow
     config = RunConfig(scenario=towns[184], policy="random", seed=3054105, density_veh_h_lane=250.0, duration_s=90.0)
     assert collided_with(config) == []
     request.getfixturevalue("body_in_the_egos_path_only")
-    assert collided_with(config) == []  # round 25's rule refuses this change now: the truck was slowing into a queue
+    assert collided_with(config) == []  # random 3,070,069's rule refuses this change now: the truck was slowing
     assert collided_with(replace(config, safety=NO_QUEUE_ROOM)) == [("v115", "front")]
 
 
