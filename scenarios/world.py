@@ -337,9 +337,7 @@ class SumoWorld:
                                       self.config.context_range_m or DEFAULT_CONTEXT_RANGE_M, _OTHER_VARS)
         self._pose = self._sumo_pose()
         self._read_subscriptions()
-        if self._has_signals:
-            self._signal_ahead = self._next_signal()
-        self._junction = self.junction_ahead()
+        self._read_ahead()
         self.t = sumo.simulation.getTime()
         return self._pose
 
@@ -541,6 +539,13 @@ class SumoWorld:
         self._ego_lane = min(frenet, key=lambda lane: abs(frenet[lane][1]))
         length = self.road.net.getLane(self._ego_lane).getLength()
         self._ego_lane_pos = min(max(frenet[self._ego_lane][0] + 0.5 * self.config.ego_length_m, 0.0), length)
+
+    def _read_ahead(self) -> None:
+        """The signal and, off the junctions' lanes, the junction ahead along the route as it is now."""
+        if self._has_signals:
+            self._signal_ahead = self._next_signal()
+        if not self._ego_lane.startswith(":"):
+            self._junction = self.junction_ahead()
 
     def _next_signal(self) -> tuple | None:
         ahead = self._sumo.vehicle.getNextTLS(EGO_ID)
@@ -810,12 +815,9 @@ class SumoWorld:
         self._route_lanes = self.road.route_lanes(self.route)
         self.reroutes += 1
         self._lanes = None
-        # what lies ahead along the new route, now rather than after the next step: a change taken back on the tick
-        # after a re-route saw no junction ahead (round 25, random 3,070,104)
-        if self._has_signals:
-            self._signal_ahead = self._next_signal()
-        if not self._ego_lane.startswith(":"):
-            self._junction = self.junction_ahead()
+        # along the new route now, not after the next step: a change taken back on the tick after a re-route saw
+        # no junction ahead (round 25, random 3,070,104)
+        self._read_ahead()
 
     def _off_road(self) -> bool:
         lanes = self.lane_geometry()
